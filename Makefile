@@ -1,0 +1,100 @@
+# SPDX-License-Identifier: Apache-2.0
+# One Makefile. Goals:
+#   make            build the tools and the SIL runner into build/
+#   make test       unit and integration tests (ASan + UBSan)
+#   make check      everything CI runs: deps, format, static analysis, cross, test, fuzz smoke
+#   make cross      control/ built freestanding for Cortex-M4F, purity proven
+#   make bench      benchmarks (not part of check)
+#   make fuzz       run the fuzzers for FUZZ_SECONDS each
+#   make format     rewrite sources with clang-format
+
+B        := build
+CC       ?= cc
+WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+            -Wformat=2 -Wvla -Wdouble-promotion -Wundef
+CSTD     := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
+CPPFLAGS := -I. -MMD -MP
+OPT      := -O2 -g
+SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+CFLAGS_REL  := $(CSTD) $(WARN) $(OPT)
+CFLAGS_TEST := $(CSTD) $(WARN) -O1 -g $(SAN)
+LDLIBS   := -lm
+FUZZ_SECONDS ?= 20
+
+CONTROL_SRC := $(wildcard control/*.c)
+SOURCES     := $(shell git ls-files '*.c' '*.h' 2>/dev/null || find . -name '*.[ch]' -not -path './build/*')
+
+# ---- release objects and programs -----------------------------------------
+$(B)/rel/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS_REL) -c $< -o $@
+
+# ---- test objects (sanitized) ----------------------------------------------
+$(B)/san/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS_TEST) -c $< -o $@
+
+san_objs = $(patsubst %.c,$(B)/san/%.o,$(1))
+rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
+
+# Each test names exactly the sources it links.
+TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
+         control/test_controller control/test_profile
+test_risefall_SRC   := control/risefall.c
+test_pd_SRC         := control/pd.c
+test_gait_SRC       := control/gait.c
+test_safety_SRC     := control/safety.c
+test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control/safety.c
+test_controller_SRC := $(CONTROL_SRC)
+
+TEST_BINS := $(addprefix $(B)/tests/,$(TESTS))
+
+define test_rule
+$(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC))
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$(LDLIBS)
+endef
+$(foreach t,$(TESTS),$(eval $(call test_rule,$(t))))
+
+BENCH_BINS := $(B)/bench/bench_control
+$(B)/bench/bench_control: $(call rel_objs,tests/bench/bench_control.c $(CONTROL_SRC))
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
+
+.PHONY: all test check cross bench fuzz format format-check lint deps-run deps-test clean run-tests
+all: deps-run
+
+deps-run:
+	@tools/deps.sh run
+deps-test:
+	@tools/deps.sh test
+
+test: deps-test
+	@$(MAKE) --no-print-directory run-tests
+
+run-tests: $(TEST_BINS)
+	@tools/run-tests.sh $(TEST_BINS) -- tests/purity_test.sh
+
+cross:
+	@tools/check-purity.sh control $(B)/cross
+
+format:
+	clang-format -i $(filter %.c %.h,$(SOURCES))
+format-check:
+	@clang-format --dry-run --Werror $(filter %.c %.h,$(SOURCES)) && echo "format: ok"
+
+lint:
+	@cppcheck --quiet --error-exitcode=1 --enable=warning,portability,performance \
+	  --std=c11 --inline-suppr -I. --suppress=missingIncludeSystem \
+	  $(filter %.c,$(SOURCES)) && echo "cppcheck: ok"
+
+check: deps-test
+	@$(MAKE) --no-print-directory format-check lint cross run-tests
+
+bench: deps-run $(BENCH_BINS)
+	@for b in $(BENCH_BINS); do $$b || exit 1; done
+
+clean:
+	rm -rf $(B)
+
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

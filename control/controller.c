@@ -1,0 +1,72 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "controller.h"
+
+#include <stddef.h>
+
+void ctl_init(ctl_state *s)
+{
+    gait_init(&s->gait);
+    safe_init(&s->safe);
+    s->validated = NULL;
+    s->steps = 0;
+}
+
+/* Limits that reject every angle, for a missing profile. */
+static const safe_limits no_limits = {0};
+
+void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, const ctl_input *in,
+              ctl_output *out)
+{
+    if (prof != s->validated) {
+        int where;
+        const bool ok =
+            prof != NULL && prof_validate(prof, cfg->safety.hw_torque_max_nm, &where) == PROF_OK;
+        s->validated = ok ? prof : NULL;
+    }
+    const bool prof_ok = s->validated != NULL;
+    const safe_limits *lim = prof_ok ? &prof->limits : &no_limits;
+
+    const safe_input si = {.t_us = in->t_us,
+                           .angle_rad = in->angle_rad,
+                           .velocity_rad_s = in->velocity_rad_s,
+                           .load_n = in->load_n,
+                           .temp_c = in->temp_c,
+                           .driver_age_cycles = in->driver_age_cycles,
+                           .load_age_cycles = in->load_age_cycles,
+                           .driver_error = in->driver_error,
+                           .comms_fault = in->comms_fault,
+                           .profile_valid = prof_ok,
+                           .config_valid = gait_params_valid(&cfg->gait)};
+    safe_checked chk;
+    safe_check(&s->safe, &cfg->safety, lim, &si, cfg->dt_nominal_s, &chk);
+
+    gait_out g = {0};
+    if (si.config_valid)
+        gait_step(&s->gait, &cfg->gait, in->t_us, in->load_n, in->load_age_cycles == 0, &g);
+
+    safe_request(&s->safe, &si, &chk, in->enable, in->reset);
+
+    safe_command req = {0};
+    float ff = 0.0f, pd = 0.0f;
+    if (prof_ok) {
+        const pd_segment *seg = g.walking ? pd_lookup(&prof->walk, g.phase) : &prof->stand;
+        ff = g.walking ? prof_ff_torque_nm(prof, g.phase) : 0.0f;
+        pd = pd_torque_nm(seg, chk.angle_rad, chk.velocity_rad_s);
+        req = (safe_command){.torque_nm = ff + pd,
+                             .kp_nm_per_rad = seg->kp_nm_per_rad,
+                             .kd_nm_s_per_rad = seg->kd_nm_s_per_rad,
+                             .theta_ref_rad = seg->theta_ref_rad,
+                             .omega_ref_rad_s = seg->omega_ref_rad_s};
+    }
+    safe_output(&s->safe, &cfg->safety, lim, &chk, &req, &out->cmd);
+
+    out->phase = g.phase;
+    out->period_s = g.period_s;
+    out->walking = g.walking;
+    out->heel_strike = g.heel_strike;
+    out->torque_ff_nm = ff;
+    out->torque_pd_nm = pd;
+    out->faults = s->safe.latched;
+    out->causes = chk.causes;
+    s->steps++;
+}

@@ -1,0 +1,73 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * The ankle controller: one step per control cycle, in a fixed order:
+ *   1. safety check of the inputs (freshness, finiteness, limits, time)
+ *   2. gait phase from the foot load
+ *   3. enable / reset requests
+ *   4. feed-forward torque (11 rise-fall patterns) while walking
+ *   5. PD law from the walk schedule (walking) or the stand segment
+ *   6. safety output stage (clamp, rate limit, soft start, safe state)
+ * Time is an input (t_us, monotonic); nothing here reads a clock.
+ *
+ * The profile is validated when ctl_step first sees its address; a profile
+ * must not change while in use (swap by passing another buffer). A NULL or
+ * invalid profile, or an invalid config, latches a fault.
+ */
+#ifndef CONTROL_CONTROLLER_H
+#define CONTROL_CONTROLLER_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "gait.h"
+#include "profile.h"
+#include "safety.h"
+
+typedef struct {
+    gait_params gait;
+    safe_params safety;
+    float dt_nominal_s; /* the control period, 1/rate */
+} ctl_config;
+
+typedef struct {
+    uint64_t t_us;              /* monotonic time of this cycle */
+    float angle_rad;            /* joint angle, dorsiflexion positive */
+    float velocity_rad_s;
+    float temp_c;               /* driver temperature */
+    float load_n;               /* axial foot load, compression positive */
+    uint16_t driver_age_cycles; /* cycles since the last driver reply (0 = this cycle) */
+    uint16_t load_age_cycles;   /* cycles since the last load sample */
+    bool driver_error;          /* the driver reports a fault */
+    bool comms_fault;           /* the transport reports a fault */
+    bool enable;                /* request torque (ACTIVE); false = damping */
+    bool reset;                 /* request to clear latched faults */
+} ctl_input;
+
+typedef struct {
+    gait_state gait;
+    safe_state safe;
+    const prof_profile *validated; /* last profile that passed validation */
+    uint32_t steps;
+} ctl_state;
+
+typedef struct {
+    safe_command cmd;        /* what goes to the driver; cmd.torque_nm is the total */
+    float phase;             /* gait phase, 0 when not walking */
+    float period_s;          /* stride period estimate, 0 if none */
+    bool walking;
+    bool heel_strike;        /* detected this cycle (profile swaps happen here) */
+    float torque_ff_nm;      /* pattern torque requested */
+    float torque_pd_nm;      /* PD torque requested */
+    uint32_t faults;         /* latched fault mask (safe_fault bits) */
+    uint32_t causes;         /* fault causes seen this cycle */
+} ctl_output;
+
+void ctl_init(ctl_state *s);
+
+/* Run one control cycle. Never fails: a problem latches a fault and the
+ * output is the safe state. out->cmd.torque_nm is always finite and within
+ * min(profile limit, cfg->safety.hw_torque_max_nm). */
+void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, const ctl_input *in,
+              ctl_output *out);
+
+#endif

@@ -1,0 +1,248 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "safety.h"
+
+#include <math.h>
+#include <stddef.h>
+
+#include "timebase.h"
+
+/* Used only when the parameters themselves are invalid (SAFE_F_CONFIG). */
+#define SAFE_FALLBACK_KD_NM_S_PER_RAD 2.0f
+
+static const char *const fault_names[SAFE_NUM_FAULTS] = {
+    "stale_driver", "stale_load", "nonfinite", "angle",   "velocity",  "driver_error",
+    "overtemp",     "time",       "profile",   "load_stuck", "config", "comms",
+};
+
+const char *safe_fault_name(uint32_t bit)
+{
+    for (int i = 0; i < SAFE_NUM_FAULTS; i++)
+        if (bit == (1u << i))
+            return fault_names[i];
+    return "unknown";
+}
+
+static float clampf(float x, float lo, float hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+static bool pos_finite(float x) { return isfinite(x) && x > 0.0f; }
+
+bool safe_params_valid(const safe_params *p)
+{
+    return pos_finite(p->hw_torque_max_nm) && pos_finite(p->velocity_max_rad_s) &&
+           isfinite(p->temp_max_c) && pos_finite(p->kd_safe_nm_s_per_rad) &&
+           pos_finite(p->safe_torque_max_nm) && isfinite(p->soft_start_s) &&
+           p->soft_start_s >= 0.0f && pos_finite(p->max_dt_s) && p->glitch_cycles <= 2;
+}
+
+bool safe_limits_valid(const safe_limits *l, float hw_torque_max_nm)
+{
+    return pos_finite(l->torque_max_nm) && l->torque_max_nm <= hw_torque_max_nm &&
+           pos_finite(l->torque_rate_nm_per_s) && isfinite(l->angle_min_rad) &&
+           isfinite(l->angle_max_rad) && l->angle_max_rad > l->angle_min_rad;
+}
+
+/* Field by field: a struct literal would make the compiler call memset,
+ * which a freestanding build does not have. */
+void safe_init(safe_state *s)
+{
+    s->latched = 0;
+    s->first_fault = 0;
+    s->enabled = false;
+    s->have_t = false;
+    s->t_prev_us = 0;
+    s->t_enable_us = 0;
+    s->last_good_angle_rad = 0.0f;
+    s->last_good_velocity_rad_s = 0.0f;
+    s->angle_bad_cycles = 0;
+    s->velocity_bad_cycles = 0;
+    s->last_load_n = 0.0f;
+    s->load_same_cycles = 0;
+    s->torque_prev_nm = 0.0f;
+    s->glitches = 0;
+    s->clamps = 0;
+}
+
+static void set_command(safe_command *c, float tau_nm, float kp, float kd, float theta_ref_rad,
+                        float omega_ref_rad_s, float ff_nm, bool safe)
+{
+    c->torque_nm = tau_nm;
+    c->kp_nm_per_rad = kp;
+    c->kd_nm_s_per_rad = kd;
+    c->theta_ref_rad = theta_ref_rad;
+    c->omega_ref_rad_s = omega_ref_rad_s;
+    c->torque_ff_nm = ff_nm;
+    c->safe = safe;
+}
+
+/* Tolerate an excursion for `allowed` cycles, replacing it with the last
+ * good value; return the fault bit once it lasts longer. */
+static uint32_t filter_excursion(bool bad, float value, float *last_good, uint16_t *bad_cycles,
+                                 uint16_t allowed, uint32_t *glitches, float *used, uint32_t bit)
+{
+    if (!bad) {
+        *bad_cycles = 0;
+        *last_good = value;
+        *used = value;
+        return 0;
+    }
+    if (*bad_cycles < UINT16_MAX)
+        (*bad_cycles)++;
+    (*glitches)++;
+    *used = *last_good;
+    return *bad_cycles > allowed ? bit : 0;
+}
+
+void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
+                float dt_nominal_s, safe_checked *chk)
+{
+    uint32_t c = 0;
+    const bool params_ok = safe_params_valid(p);
+    if (!params_ok)
+        c |= SAFE_F_CONFIG;
+    if (!in->config_valid)
+        c |= SAFE_F_CONFIG;
+    const bool limits_ok = params_ok && safe_limits_valid(l, p->hw_torque_max_nm);
+    if (!in->profile_valid || !limits_ok)
+        c |= SAFE_F_PROFILE;
+
+    chk->dt_s = dt_nominal_s;
+    if (s->have_t) {
+        if (in->t_us <= s->t_prev_us) {
+            c |= SAFE_F_TIME;
+        } else {
+            const float dt_s = tb_us_to_s(in->t_us - s->t_prev_us);
+            if (params_ok && dt_s > p->max_dt_s)
+                c |= SAFE_F_TIME;
+            else
+                chk->dt_s = dt_s;
+        }
+    }
+    if (!s->have_t || in->t_us > s->t_prev_us)
+        s->t_prev_us = in->t_us;
+    s->have_t = true;
+
+    if (in->driver_age_cycles > p->max_driver_age_cycles)
+        c |= SAFE_F_STALE_DRIVER;
+    if (in->load_age_cycles > p->max_load_age_cycles)
+        c |= SAFE_F_STALE_LOAD;
+    if (in->driver_error)
+        c |= SAFE_F_DRIVER;
+    if (in->comms_fault)
+        c |= SAFE_F_COMMS;
+
+    const bool finite = isfinite(in->angle_rad) && isfinite(in->velocity_rad_s) &&
+                        isfinite(in->load_n) && isfinite(in->temp_c);
+    if (!finite)
+        c |= SAFE_F_NONFINITE;
+    if (isfinite(in->temp_c) && !(in->temp_c <= p->temp_max_c))
+        c |= SAFE_F_OVERTEMP;
+
+    /* Without valid limits the profile fault already holds; do not add an angle one. */
+    const bool angle_bad = !isfinite(in->angle_rad) ||
+                           (limits_ok && (in->angle_rad < l->angle_min_rad ||
+                                          in->angle_rad > l->angle_max_rad));
+    c |= filter_excursion(angle_bad, in->angle_rad, &s->last_good_angle_rad, &s->angle_bad_cycles,
+                          p->glitch_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
+    const bool vel_bad =
+        !isfinite(in->velocity_rad_s) || !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
+    c |= filter_excursion(vel_bad, in->velocity_rad_s, &s->last_good_velocity_rad_s,
+                          &s->velocity_bad_cycles, p->glitch_cycles, &s->glitches,
+                          &chk->velocity_rad_s, SAFE_F_VELOCITY);
+    /* A non-finite value is already a fault of its own; keep only that bit. */
+    if (!isfinite(in->angle_rad))
+        c &= ~(uint32_t)SAFE_F_ANGLE;
+    if (!isfinite(in->velocity_rad_s))
+        c &= ~(uint32_t)SAFE_F_VELOCITY;
+
+    if (in->load_age_cycles == 0 && isfinite(in->load_n)) {
+        if (in->load_n == s->last_load_n) {
+            if (s->load_same_cycles < UINT16_MAX)
+                s->load_same_cycles++;
+        } else {
+            s->load_same_cycles = 0;
+        }
+        s->last_load_n = in->load_n;
+    }
+    if (p->load_stuck_cycles > 0 && s->load_same_cycles >= p->load_stuck_cycles)
+        c |= SAFE_F_LOAD_STUCK;
+
+    if (c != 0 && s->latched == 0)
+        s->first_fault = c;
+    s->latched |= c;
+    chk->causes = c;
+}
+
+void safe_request(safe_state *s, const safe_input *in, const safe_checked *chk, bool enable,
+                  bool reset)
+{
+    if (reset && chk->causes == 0) {
+        s->latched = 0;
+        s->first_fault = 0;
+        s->enabled = false; /* a reset always goes through the soft start again */
+    }
+    if (enable && !s->enabled && s->latched == 0)
+        s->t_enable_us = in->t_us;
+    s->enabled = enable && s->latched == 0;
+}
+
+static void safe_state_command(const safe_params *p, const safe_checked *chk, safe_command *out)
+{
+    const bool ok = safe_params_valid(p);
+    const float kd = ok ? p->kd_safe_nm_s_per_rad : SAFE_FALLBACK_KD_NM_S_PER_RAD;
+    float tau = 0.0f;
+    if (ok && isfinite(chk->velocity_rad_s)) {
+        const float lim = fminf(p->safe_torque_max_nm, p->hw_torque_max_nm);
+        tau = clampf(-kd * chk->velocity_rad_s, -lim, lim);
+    }
+    set_command(out, tau, 0.0f, kd, 0.0f, 0.0f, 0.0f, true);
+}
+
+static void go_safe(safe_state *s, const safe_params *p, const safe_checked *chk, uint32_t cause,
+                    safe_command *out)
+{
+    if (cause != 0 && s->latched == 0)
+        s->first_fault = cause;
+    s->latched |= cause;
+    s->enabled = false;
+    safe_state_command(p, chk, out);
+    s->torque_prev_nm = out->torque_nm;
+}
+
+void safe_output(safe_state *s, const safe_params *p, const safe_limits *l, const safe_checked *chk,
+                 const safe_command *req, safe_command *out)
+{
+    if (!s->enabled || s->latched != 0) {
+        go_safe(s, p, chk, 0, out);
+        return;
+    }
+    const bool req_finite = isfinite(req->torque_nm) && isfinite(req->kp_nm_per_rad) &&
+                            isfinite(req->kd_nm_s_per_rad) && isfinite(req->theta_ref_rad) &&
+                            isfinite(req->omega_ref_rad_s);
+    if (!req_finite) {
+        go_safe(s, p, chk, SAFE_F_NONFINITE, out);
+        return;
+    }
+
+    const float lim = fminf(l->torque_max_nm, p->hw_torque_max_nm);
+    const float since_s = tb_us_to_s(s->t_prev_us - s->t_enable_us);
+    const float ramp =
+        (p->soft_start_s > 0.0f) ? clampf(since_s / p->soft_start_s, 0.0f, 1.0f) : 1.0f;
+    const float target = ramp * clampf(req->torque_nm, -lim, lim);
+    const float step = l->torque_rate_nm_per_s * chk->dt_s;
+    const float tau =
+        clampf(clampf(target, s->torque_prev_nm - step, s->torque_prev_nm + step), -lim, lim);
+
+    const float kp = ramp * req->kp_nm_per_rad;
+    const float kd = ramp * req->kd_nm_s_per_rad;
+    const float pd_part = kp * (req->theta_ref_rad - chk->angle_rad) +
+                          kd * (req->omega_ref_rad_s - chk->velocity_rad_s);
+    if (!isfinite(pd_part)) {
+        /* Gains so large that the split overflows: refuse it. */
+        go_safe(s, p, chk, SAFE_F_NONFINITE, out);
+        return;
+    }
+    if (tau != req->torque_nm)
+        s->clamps++;
+    s->torque_prev_nm = tau;
+    set_command(out, tau, kp, kd, req->theta_ref_rad, req->omega_ref_rad_s, tau - pd_part, false);
+}

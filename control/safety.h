@@ -1,0 +1,156 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * Safety supervisor: the last stage before a torque leaves the controller.
+ *
+ * Each cycle it (1) checks the inputs: freshness of the driver state and of
+ * the load sample (ages in cycles, counted by the caller), finiteness of
+ * every input, the driver's own fault flags and temperature, the joint
+ * angle and velocity limits, time running forward; (2) latches any fault in
+ * a sticky mask; (3) limits the requested torque: finite, clamped to
+ * min(profile limit, hardware limit), rate limited, scaled by a soft-start
+ * ramp after enabling.
+ *
+ * Safe state (any latched fault): joint damping, tau = -kd_safe * omega,
+ * clamped to +-safe_torque_max_nm; for a driver that closes PD itself the
+ * command is kp = 0, kd = kd_safe, t_ff = 0 so the driver damps with its own
+ * fresh velocity. If omega itself is not finite the torque is 0 and only the
+ * driver-side damping remains. It is never the last torque and never
+ * free-wheel (kd is never 0 in the safe state).
+ *
+ * Latency: a fault whose cause is visible in this cycle's inputs gives the
+ * safe output in this same cycle, except an out-of-range angle or velocity,
+ * which is tolerated for glitch_cycles consecutive cycles (a single spike
+ * is counted and replaced by the last good value) and latches on the next
+ * one. So every fault reaches the safe output at most glitch_cycles (0..2)
+ * cycles after its cause is visible in the inputs.
+ *
+ * Reset: only by reset_request in a cycle where no fault cause is present;
+ * the soft start then begins again.
+ */
+#ifndef CONTROL_SAFETY_H
+#define CONTROL_SAFETY_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+/* One bit per fault kind; the order here is the order of safe_fault_name. */
+typedef enum {
+    SAFE_F_STALE_DRIVER = 1u << 0, /* driver state older than max_driver_age_cycles */
+    SAFE_F_STALE_LOAD = 1u << 1,   /* load sample older than max_load_age_cycles */
+    SAFE_F_NONFINITE = 1u << 2,    /* NaN or Inf in an input or the torque request */
+    SAFE_F_ANGLE = 1u << 3,        /* angle outside the profile's range */
+    SAFE_F_VELOCITY = 1u << 4,     /* |omega| above velocity_max_rad_s */
+    SAFE_F_DRIVER = 1u << 5,       /* the driver reports an error */
+    SAFE_F_OVERTEMP = 1u << 6,     /* driver temperature above temp_max_c */
+    SAFE_F_TIME = 1u << 7,         /* time did not advance, or jumped by more than max_dt_s */
+    SAFE_F_PROFILE = 1u << 8,      /* no valid profile */
+    SAFE_F_LOAD_STUCK = 1u << 9,   /* load bit-identical for load_stuck_cycles */
+    SAFE_F_CONFIG = 1u << 10,      /* supervisor parameters invalid */
+    SAFE_F_COMMS = 1u << 11,       /* transport reports a comms fault (bus-off, tx full) */
+} safe_fault;
+
+#define SAFE_NUM_FAULTS 12
+
+typedef struct {
+    float hw_torque_max_nm;     /* actuator limit at the joint, > 0 */
+    float velocity_max_rad_s;   /* > 0 */
+    float temp_max_c;           /* driver temperature limit */
+    float kd_safe_nm_s_per_rad; /* > 0: damping of the safe state */
+    float safe_torque_max_nm;   /* > 0: bound of the safe damping torque */
+    float soft_start_s;         /* >= 0: ramp from 0 to full torque after enabling */
+    float max_dt_s;             /* a time step longer than this is a fault */
+    uint16_t max_driver_age_cycles;
+    uint16_t max_load_age_cycles;
+    uint16_t glitch_cycles;     /* 0..2: cycles an angle/velocity excursion is tolerated */
+    uint16_t load_stuck_cycles; /* 0 disables the check */
+} safe_params;
+
+/* Per-profile limits (from the profile file). */
+typedef struct {
+    float torque_max_nm;         /* > 0 */
+    float torque_rate_nm_per_s;  /* > 0 */
+    float angle_min_rad;
+    float angle_max_rad;         /* > angle_min_rad */
+} safe_limits;
+
+typedef struct {
+    uint64_t t_us;
+    float angle_rad;
+    float velocity_rad_s;
+    float load_n;
+    float temp_c;
+    uint16_t driver_age_cycles; /* 0: a reply arrived this cycle */
+    uint16_t load_age_cycles;
+    bool driver_error;
+    bool comms_fault;
+    bool profile_valid;
+    bool config_valid;          /* the caller's other parameters (e.g. gait) are valid */
+} safe_input;
+
+typedef struct {
+    uint32_t latched;      /* sticky fault mask */
+    uint32_t first_fault;  /* the fault(s) of the first latching cycle */
+    bool enabled;
+    bool have_t;
+    uint64_t t_prev_us;
+    uint64_t t_enable_us;
+    float last_good_angle_rad;
+    float last_good_velocity_rad_s;
+    uint16_t angle_bad_cycles;
+    uint16_t velocity_bad_cycles;
+    float last_load_n;
+    uint16_t load_same_cycles;
+    float torque_prev_nm;  /* last torque output, for the rate limit */
+    uint32_t glitches;     /* tolerated angle/velocity excursions */
+    uint32_t clamps;       /* cycles in which the request was clamped or rate limited */
+} safe_state;
+
+/* Inputs after the check: the values the control law may use. */
+typedef struct {
+    float angle_rad;
+    float velocity_rad_s;
+    float dt_s;            /* time step, nominal on the first call */
+    uint32_t causes;       /* fault causes seen in this cycle */
+} safe_checked;
+
+typedef struct {
+    float torque_nm;
+    float kp_nm_per_rad;
+    float kd_nm_s_per_rad;
+    float theta_ref_rad;
+    float omega_ref_rad_s;
+    float torque_ff_nm;
+    bool safe;             /* the safe state is being output */
+} safe_command;
+
+/* True when every field is finite and in range. */
+bool safe_params_valid(const safe_params *p);
+
+/* True when the limits are finite, in range and torque_max_nm <= hw_torque_max_nm. */
+bool safe_limits_valid(const safe_limits *l, float hw_torque_max_nm);
+
+void safe_init(safe_state *s);
+
+/* Check one cycle's inputs, latch faults, and give the values to control
+ * with. dt_nominal_s is used on the first call. Call once per cycle before
+ * safe_output. */
+void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
+                float dt_nominal_s, safe_checked *chk);
+
+/* Enable (true) or disable the torque path; a rising edge starts the soft
+ * start. reset clears the latched mask only if chk->causes is 0. */
+void safe_request(safe_state *s, const safe_input *in, const safe_checked *chk, bool enable,
+                  bool reset);
+
+/* Turn the control law's request into the command that leaves the
+ * controller. req is the PD split the driver should close (kp, kd, refs)
+ * plus the total torque request at the current state. While disabled or
+ * faulted the output is the safe state. The result is always finite and
+ * |torque_nm| <= min(l->torque_max_nm, p->hw_torque_max_nm). */
+void safe_output(safe_state *s, const safe_params *p, const safe_limits *l, const safe_checked *chk,
+                 const safe_command *req, safe_command *out);
+
+/* Short lower-case name of one fault bit ("stale_driver", ...), or "unknown". */
+const char *safe_fault_name(uint32_t bit);
+
+#endif

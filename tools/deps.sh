@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Check (and, as root with apt-get, install) the Debian packages a make goal needs.
+# Usage: tools/deps.sh run|test
+set -euo pipefail
+
+run_pkgs=(gcc make libc6-dev libyaml-dev)
+test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-eabi
+           clang libclang-rt-14-dev clang-format cppcheck
+           qemu-system-x86 busybox-static cpio gzip)
+
+case "${1:-}" in
+run) pkgs=("${run_pkgs[@]}") ;;
+test) pkgs=("${test_pkgs[@]}") ;;
+*) echo "usage: $0 run|test" >&2; exit 2 ;;
+esac
+
+missing=()
+for p in "${pkgs[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
+    echo "deps: installing ${missing[*]}" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >/dev/null
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+    exit 0
+fi
+echo "deps: missing Debian packages: ${missing[*]}" >&2
+echo "deps: install them with: sudo apt-get install ${missing[*]}" >&2
+exit 1

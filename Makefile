@@ -11,28 +11,32 @@
 B        := build
 CC       ?= cc
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
-            -Wformat=2 -Wvla -Wdouble-promotion -Wundef
+            -Wformat=2 -Wvla -Wundef
 CSTD     := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
 CPPFLAGS := -I. -MMD -MP
 OPT      := -O2 -g
 SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-CFLAGS_REL  := $(CSTD) $(WARN) $(OPT)
-CFLAGS_TEST := $(CSTD) $(WARN) -O1 -g $(SAN)
+CFLAGS_REL   = $(CSTD) $(WARN) $(OPT)
+CFLAGS_TEST  = $(CSTD) $(WARN) -O1 -g $(SAN)
+# control/ runs on a single-precision FPU: no silent double arithmetic there.
+$(B)/rel/control/%.o $(B)/san/control/%.o: WARN += -Wdouble-promotion
 LDLIBS   := -lm
 FUZZ_SECONDS ?= 20
 
 CONTROL_SRC := $(wildcard control/*.c)
-SOURCES     := $(shell git ls-files '*.c' '*.h' 2>/dev/null || find . -name '*.[ch]' -not -path './build/*')
+SOURCES     := $(shell find control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
 
 # ---- release objects and programs -----------------------------------------
 $(B)/rel/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS_REL) -c $< -o $@
+	@echo "CC      $<"
+	@$(CC) $(CPPFLAGS) $(CFLAGS_REL) -c $< -o $@
 
 # ---- test objects (sanitized) ----------------------------------------------
 $(B)/san/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(CFLAGS_TEST) -c $< -o $@
+	@echo "CC san  $<"
+	@$(CC) $(CPPFLAGS) $(CFLAGS_TEST) -c $< -o $@
 
 san_objs = $(patsubst %.c,$(B)/san/%.o,$(1))
 rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
@@ -52,14 +56,16 @@ TEST_BINS := $(addprefix $(B)/tests/,$(TESTS))
 define test_rule
 $(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC))
 	@mkdir -p $$(dir $$@)
-	$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$(LDLIBS)
+	@echo "LD san  $$@"
+	@$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$(LDLIBS)
 endef
 $(foreach t,$(TESTS),$(eval $(call test_rule,$(t))))
 
 BENCH_BINS := $(B)/bench/bench_control
 $(B)/bench/bench_control: $(call rel_objs,tests/bench/bench_control.c $(CONTROL_SRC))
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 
 .PHONY: all test check cross bench fuzz format format-check lint deps-run deps-test clean run-tests
 all: deps-run

@@ -30,8 +30,8 @@ typedef struct {
 } ctl_config;
 
 typedef struct {
-    uint64_t t_us;              /* monotonic time of this cycle */
-    float angle_rad;            /* joint angle, dorsiflexion positive */
+    uint64_t t_us;   /* monotonic time of this cycle */
+    float angle_rad; /* joint angle, dorsiflexion positive */
     float velocity_rad_s;
     float temp_c;               /* driver temperature */
     float load_n;               /* axial foot load, compression positive */
@@ -51,15 +51,15 @@ typedef struct {
 } ctl_state;
 
 typedef struct {
-    safe_command cmd;        /* what goes to the driver; cmd.torque_nm is the total */
-    float phase;             /* gait phase, 0 when not walking */
-    float period_s;          /* stride period estimate, 0 if none */
+    safe_command cmd; /* what goes to the driver; cmd.torque_nm is the total */
+    float phase;      /* gait phase, 0 when not walking */
+    float period_s;   /* stride period estimate, 0 if none */
     bool walking;
-    bool heel_strike;        /* detected this cycle (profile swaps happen here) */
-    float torque_ff_nm;      /* pattern torque requested */
-    float torque_pd_nm;      /* PD torque requested */
-    uint32_t faults;         /* latched fault mask (safe_fault bits) */
-    uint32_t causes;         /* fault causes seen this cycle */
+    bool heel_strike;   /* detected this cycle (profile swaps happen here) */
+    float torque_ff_nm; /* pattern torque requested */
+    float torque_pd_nm; /* PD torque requested */
+    uint32_t faults;    /* latched fault mask (safe_fault bits) */
+    uint32_t causes;    /* fault causes seen this cycle */
 } ctl_output;
 
 void ctl_init(ctl_state *s);

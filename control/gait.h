@@ -39,14 +39,14 @@ typedef struct {
     float min_stride_s; /* no second heel strike within this time */
     float period_min_s; /* plausible stride period range */
     float period_max_s;
-    float outlier_frac; /* e.g. 0.35 */
-    float stop_factor;  /* e.g. 1.5 */
+    float outlier_frac;   /* e.g. 0.35 */
+    float stop_factor;    /* e.g. 1.5 */
     uint8_t walk_strides; /* accepted strides before walking, 1..GAIT_HISTORY */
 } gait_params;
 
 typedef struct {
     bool loaded;
-    bool pending;       /* above load_on, waiting for the debounce */
+    bool pending; /* above load_on, waiting for the debounce */
     bool have_strike;
     bool walking;
     uint64_t t_pending_us;
@@ -54,14 +54,14 @@ typedef struct {
     float hist_s[GAIT_HISTORY];
     uint8_t n_hist;
     uint8_t n_consecutive;
-    float outlier_s;    /* last rejected stride, 0 if none */
-    float period_s;     /* estimate, 0 until one exists */
+    float outlier_s; /* last rejected stride, 0 if none */
+    float period_s;  /* estimate, 0 until one exists */
     uint32_t strikes;
     uint32_t outliers;
 } gait_state;
 
 typedef struct {
-    float phase;      /* [0, GAIT_PHASE_MAX]; 0 while not walking */
+    float phase; /* [0, GAIT_PHASE_MAX]; 0 while not walking */
     bool walking;
     bool heel_strike; /* a heel strike was detected in this call */
     float period_s;   /* current estimate, 0 if none */

@@ -9,7 +9,8 @@ static const char *const error_text[] = {
     [PROF_E_MODE] = "mode must be powered or passive",
     [PROF_E_UNITS] = "torque units must be N*m or N*m/kg",
     [PROF_E_MASS] = "body mass must be in (0, 250] kg with N*m/kg and absent with N*m",
-    [PROF_E_PATTERN] = "pattern out of range (start in [0,1), rise and fall >= 0, rise + fall <= 1)",
+    [PROF_E_PATTERN] =
+        "pattern out of range (start in [0,1), rise and fall >= 0, rise + fall <= 1)",
     [PROF_E_PATTERN_PEAK] = "pattern peak above the profile's torque limit",
     [PROF_E_WALK] = "walk schedule invalid (1 to 8 segments, phase_start increasing in [0,1), "
                     "gains >= 0)",
@@ -20,8 +21,7 @@ static const char *const error_text[] = {
 
 const char *prof_error_text(prof_error e)
 {
-    if ((unsigned)e < sizeof error_text / sizeof error_text[0])
-        return error_text[e];
+    if ((unsigned)e < sizeof error_text / sizeof error_text[0]) return error_text[e];
     return "unknown error";
 }
 
@@ -39,8 +39,7 @@ static bool name_ok(const char *name)
 {
     int n = 0;
     while (n < PROF_NAME_LEN && name[n] != '\0') {
-        if (name[n] < 0x20 || name[n] > 0x7e)
-            return false;
+        if (name[n] < 0x20 || name[n] > 0x7e) return false;
         n++;
     }
     return n >= 1 && n < PROF_NAME_LEN;
@@ -49,12 +48,9 @@ static bool name_ok(const char *name)
 prof_error prof_validate(const prof_profile *p, float hw_torque_max_nm, int *where)
 {
     *where = -1;
-    if (!name_ok(p->name))
-        return PROF_E_NAME;
-    if (p->mode != PROF_MODE_POWERED && p->mode != PROF_MODE_PASSIVE)
-        return PROF_E_MODE;
-    if (p->units != PROF_UNITS_NM && p->units != PROF_UNITS_NM_PER_KG)
-        return PROF_E_UNITS;
+    if (!name_ok(p->name)) return PROF_E_NAME;
+    if (p->mode != PROF_MODE_POWERED && p->mode != PROF_MODE_PASSIVE) return PROF_E_MODE;
+    if (p->units != PROF_UNITS_NM && p->units != PROF_UNITS_NM_PER_KG) return PROF_E_UNITS;
     if (p->units == PROF_UNITS_NM_PER_KG) {
         if (!isfinite(p->body_mass_kg) || !(p->body_mass_kg > 0.0f) ||
             p->body_mass_kg > PROF_MASS_MAX_KG)
@@ -67,19 +63,16 @@ prof_error prof_validate(const prof_profile *p, float hw_torque_max_nm, int *whe
     const float scale = prof_torque_scale(p);
     for (int i = 0; i < RF_NUM_PATTERNS; i++) {
         *where = i;
-        if (!rf_pattern_valid(&p->patterns[i]))
-            return PROF_E_PATTERN;
+        if (!rf_pattern_valid(&p->patterns[i])) return PROF_E_PATTERN;
         if (fabsf(p->patterns[i].peak) * scale > p->limits.torque_max_nm)
             return PROF_E_PATTERN_PEAK;
     }
     *where = -1;
     if (!pd_schedule_valid(&p->walk)) {
         for (int i = 0; i < p->walk.n && i < PD_MAX_SEGMENTS && *where < 0; i++)
-            if (!pd_segment_valid(&p->walk.seg[i]))
-                *where = i;
+            if (!pd_segment_valid(&p->walk.seg[i])) *where = i;
         return PROF_E_WALK;
     }
-    if (!pd_segment_valid(&p->stand) || p->stand.phase_start != 0.0f)
-        return PROF_E_STAND;
+    if (!pd_segment_valid(&p->stand) || p->stand.phase_start != 0.0f) return PROF_E_STAND;
     return PROF_OK;
 }

@@ -34,7 +34,7 @@ typedef struct {
     float body_mass_kg; /* > 0 when units is PROF_UNITS_NM_PER_KG, else 0 */
     rf_pattern patterns[RF_NUM_PATTERNS];
     pd_schedule walk;
-    pd_segment stand;   /* phase_start is 0 */
+    pd_segment stand; /* phase_start is 0 */
     safe_limits limits;
 } prof_profile;
 
@@ -45,11 +45,11 @@ typedef enum {
     PROF_E_MODE,
     PROF_E_UNITS,
     PROF_E_MASS,
-    PROF_E_PATTERN,  /* index in *where */
+    PROF_E_PATTERN,      /* index in *where */
     PROF_E_PATTERN_PEAK, /* |peak| in N*m above the torque limit; index in *where */
-    PROF_E_WALK,     /* index in *where, or -1 for the count/order */
+    PROF_E_WALK,         /* index in *where, or -1 for the count/order */
     PROF_E_STAND,
-    PROF_E_LIMITS,   /* limits invalid or above hw_torque_max_nm */
+    PROF_E_LIMITS, /* limits invalid or above hw_torque_max_nm */
 } prof_error;
 
 /* Check every rule of the schema against the hardware torque limit (N*m).

@@ -67,10 +67,10 @@ typedef struct {
 
 /* Per-profile limits (from the profile file). */
 typedef struct {
-    float torque_max_nm;         /* > 0 */
-    float torque_rate_nm_per_s;  /* > 0 */
+    float torque_max_nm;        /* > 0 */
+    float torque_rate_nm_per_s; /* > 0 */
     float angle_min_rad;
-    float angle_max_rad;         /* > angle_min_rad */
+    float angle_max_rad; /* > angle_min_rad */
 } safe_limits;
 
 typedef struct {
@@ -84,12 +84,12 @@ typedef struct {
     bool driver_error;
     bool comms_fault;
     bool profile_valid;
-    bool config_valid;          /* the caller's other parameters (e.g. gait) are valid */
+    bool config_valid; /* the caller's other parameters (e.g. gait) are valid */
 } safe_input;
 
 typedef struct {
-    uint32_t latched;      /* sticky fault mask */
-    uint32_t first_fault;  /* the fault(s) of the first latching cycle */
+    uint32_t latched;     /* sticky fault mask */
+    uint32_t first_fault; /* the fault(s) of the first latching cycle */
     bool enabled;
     bool have_t;
     uint64_t t_prev_us;
@@ -100,17 +100,17 @@ typedef struct {
     uint16_t velocity_bad_cycles;
     float last_load_n;
     uint16_t load_same_cycles;
-    float torque_prev_nm;  /* last torque output, for the rate limit */
-    uint32_t glitches;     /* tolerated angle/velocity excursions */
-    uint32_t clamps;       /* cycles in which the request was clamped or rate limited */
+    float torque_prev_nm; /* last torque output, for the rate limit */
+    uint32_t glitches;    /* tolerated angle/velocity excursions */
+    uint32_t clamps;      /* cycles in which the request was clamped or rate limited */
 } safe_state;
 
 /* Inputs after the check: the values the control law may use. */
 typedef struct {
     float angle_rad;
     float velocity_rad_s;
-    float dt_s;            /* time step, nominal on the first call */
-    uint32_t causes;       /* fault causes seen in this cycle */
+    float dt_s;      /* time step, nominal on the first call */
+    uint32_t causes; /* fault causes seen in this cycle */
 } safe_checked;
 
 typedef struct {
@@ -120,7 +120,7 @@ typedef struct {
     float theta_ref_rad;
     float omega_ref_rad_s;
     float torque_ff_nm;
-    bool safe;             /* the safe state is being output */
+    bool safe; /* the safe state is being output */
 } safe_command;
 
 /* True when every field is finite and in range. */

@@ -6,23 +6,20 @@
 static double ref_value(double start, double rise, double fall, double peak, double phase)
 {
     double u = fmod(phase - start, 1.0);
-    if (u < 0.0)
-        u += 1.0;
-    if (u < rise)
-        return peak * sin(M_PI / 2.0 * u / rise);
-    if (u < rise + fall)
-        return peak * cos(M_PI / 2.0 * (u - rise) / fall);
+    if (u < 0.0) u += 1.0;
+    if (u < rise) return peak * sin(M_PI / 2.0 * u / rise);
+    if (u < rise + fall) return peak * cos(M_PI / 2.0 * (u - rise) / fall);
     return 0.0;
 }
 
 static const rf_pattern shapes[] = {
-    {0.147f, 0.330f, 0.139f, 1.204f},  /* one-pattern fit to the able-bodied moment */
-    {0.0f, 0.1f, 0.1f, -5.0f},         /* negative peak, from phase 0 */
-    {0.9f, 0.2f, 0.05f, 30.0f},        /* wraps past the end of the stride */
-    {0.5f, 0.5f, 0.5f, 2.0f},          /* rise + fall = 1, wraps */
-    {0.3f, 0.0f, 0.2f, 10.0f},         /* no rise: a step up at onset */
-    {0.3f, 0.2f, 0.0f, 10.0f},         /* no fall: a step down at offset */
-    {0.999f, 0.01f, 0.01f, 100.0f},    /* starts just before the wrap */
+    {0.147f, 0.330f, 0.139f, 1.204f}, /* one-pattern fit to the able-bodied moment */
+    {0.0f, 0.1f, 0.1f, -5.0f},        /* negative peak, from phase 0 */
+    {0.9f, 0.2f, 0.05f, 30.0f},       /* wraps past the end of the stride */
+    {0.5f, 0.5f, 0.5f, 2.0f},         /* rise + fall = 1, wraps */
+    {0.3f, 0.0f, 0.2f, 10.0f},        /* no rise: a step up at onset */
+    {0.3f, 0.2f, 0.0f, 10.0f},        /* no fall: a step down at offset */
+    {0.999f, 0.01f, 0.01f, 100.0f},   /* starts just before the wrap */
 };
 
 static void test_matches_formula_everywhere(void **state)
@@ -43,11 +40,11 @@ static void test_landmarks(void **state)
 {
     (void)state;
     const rf_pattern p = {0.2f, 0.2f, 0.1f, 50.0f};
-    assert_near(rf_value(&p, 0.2f), 0.0, 1e-6);             /* onset */
-    assert_near(rf_value(&p, 0.4f), 50.0, 1e-3);            /* peak */
+    assert_near(rf_value(&p, 0.2f), 0.0, 1e-6);  /* onset */
+    assert_near(rf_value(&p, 0.4f), 50.0, 1e-3); /* peak */
     assert_near(rf_value(&p, 0.3f), 50.0 * sin(M_PI / 4), 1e-3);
     assert_near(rf_value(&p, 0.45f), 50.0 * cos(M_PI / 4), 1e-3);
-    assert_near(rf_value(&p, 0.5f), 0.0, 1e-6);             /* offset */
+    assert_near(rf_value(&p, 0.5f), 0.0, 1e-6); /* offset */
     assert_near(rf_value(&p, 0.1f), 0.0, 0.0);
     assert_near(rf_value(&p, 0.7f), 0.0, 0.0);
 }
@@ -93,9 +90,9 @@ static void test_invalid_patterns_are_zero(void **state)
 {
     (void)state;
     const rf_pattern bad[] = {
-        {NAN, 0.1f, 0.1f, 1.0f},        {0.1f, INFINITY, 0.1f, 1.0f}, {0.1f, 0.1f, 0.1f, NAN},
-        {0.1f, -0.01f, 0.1f, 1.0f},     {0.1f, 0.1f, -0.01f, 1.0f},   {0.1f, 0.6f, 0.5f, 1.0f},
-        {1.0f, 0.1f, 0.1f, 1.0f},       {-0.1f, 0.1f, 0.1f, 1.0f},
+        {NAN, 0.1f, 0.1f, 1.0f},    {0.1f, INFINITY, 0.1f, 1.0f}, {0.1f, 0.1f, 0.1f, NAN},
+        {0.1f, -0.01f, 0.1f, 1.0f}, {0.1f, 0.1f, -0.01f, 1.0f},   {0.1f, 0.6f, 0.5f, 1.0f},
+        {1.0f, 0.1f, 0.1f, 1.0f},   {-0.1f, 0.1f, 0.1f, 1.0f},
     };
     for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
         assert_false(rf_pattern_valid(&bad[k]));
@@ -114,8 +111,9 @@ static void test_sum_of_eleven(void **state)
     test_rng rng = {0x5eed1234u};
     for (int i = 0; i < RF_NUM_PATTERNS; i++) {
         const double rise = rng_uniform(&rng, 0.0, 0.4);
-        pats[i] = (rf_pattern){(float)rng_uniform(&rng, 0.0, 1.0), (float)rise,
-                               (float)rng_uniform(&rng, 0.0, 0.5), (float)rng_uniform(&rng, -20, 40)};
+        pats[i] =
+            (rf_pattern){(float)rng_uniform(&rng, 0.0, 1.0), (float)rise,
+                         (float)rng_uniform(&rng, 0.0, 0.5), (float)rng_uniform(&rng, -20, 40)};
         assert_true(rf_pattern_valid(&pats[i]));
     }
     for (int i = 0; i < 2000; i++) {

@@ -1,0 +1,165 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "tests/control/fixtures.h"
+#include "tests/test_util.h"
+
+typedef struct {
+    ctl_state st;
+    ctl_config cfg;
+    prof_profile prof;
+    ctl_input in;
+    double t_in_stride_s;
+    double stride_s;
+} rig;
+
+static double load_at(double s, double T)
+{
+    const double st = 0.62 * T;
+    if (s < 0.02) return 630.0 * s / 0.02;
+    if (s < st - 0.06) return 700.0;
+    if (s < st) return 630.0 * (st - s) / 0.06;
+    return 0.0;
+}
+
+static void rig_init(rig *r)
+{
+    ctl_init(&r->st);
+    r->cfg = fixture_config();
+    r->prof = fixture_profile();
+    r->in = (ctl_input){.t_us = 1000000u, .temp_c = 35.0f, .enable = true};
+    r->t_in_stride_s = 0.0;
+    r->stride_s = 1.1;
+}
+
+static ctl_output rig_step(rig *r, const prof_profile *prof)
+{
+    r->in.load_n = (float)load_at(r->t_in_stride_s, r->stride_s);
+    ctl_output out;
+    ctl_step(&r->st, &r->cfg, prof, &r->in, &out);
+    const float lim = fminf(r->prof.limits.torque_max_nm, r->cfg.safety.hw_torque_max_nm);
+    assert_true(isfinite(out.cmd.torque_nm) && fabsf(out.cmd.torque_nm) <= lim);
+    r->in.t_us += 1000u;
+    r->t_in_stride_s += 0.001;
+    if (r->t_in_stride_s >= r->stride_s - 1e-9) r->t_in_stride_s = 0.0;
+    return out;
+}
+
+static void test_walking_torque_is_patterns_plus_pd(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.in.angle_rad = 0.05f;
+    r.in.velocity_rad_s = 0.2f;
+    int walking_cycles = 0;
+    float peak_ff = 0.0f;
+    for (int i = 0; i < 11000; i++) {
+        const ctl_output out = rig_step(&r, &r.prof);
+        if (i < 4000 || !out.walking) continue;
+        walking_cycles++;
+        const pd_segment *g = pd_lookup(&r.prof.walk, out.phase);
+        const double pd = g->kp_nm_per_rad * (g->theta_ref_rad - 0.05) +
+                          g->kd_nm_s_per_rad * (g->omega_ref_rad_s - 0.2);
+        const double ff = 72.2 * (double)rf_sum(r.prof.patterns, out.phase);
+        assert_near(out.torque_ff_nm, ff, 1e-3);
+        assert_near(out.cmd.torque_nm, ff + pd, 1e-2);
+        assert_false(out.cmd.safe);
+        /* The PD split sent to a driver gives the same torque at this state. */
+        const double split = out.cmd.torque_ff_nm +
+                             out.cmd.kp_nm_per_rad * (out.cmd.theta_ref_rad - 0.05) +
+                             out.cmd.kd_nm_s_per_rad * (out.cmd.omega_ref_rad_s - 0.2);
+        assert_near(split, out.cmd.torque_nm, 1e-3);
+        peak_ff = fmaxf(peak_ff, out.torque_ff_nm);
+    }
+    assert_true(walking_cycles > 6000);
+    assert_near(peak_ff, 72.2 * 1.204, 0.5);
+    assert_int_equal(r.st.safe.latched, 0);
+}
+
+static void test_standing_has_no_pattern_torque(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.in.angle_rad = 0.1f;
+    r.stride_s = 100.0; /* one very long stance: never walking */
+    for (int i = 0; i < 3000; i++) {
+        const ctl_output out = rig_step(&r, &r.prof);
+        assert_false(out.walking);
+        assert_near(out.torque_ff_nm, 0.0, 0.0);
+        if (i > 1000) /* after the soft start: stand PD only */
+            assert_near(out.cmd.torque_nm, 150.0 * -0.1, 1e-3);
+    }
+}
+
+static void test_heel_strike_reported_once_per_stride(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    int strikes = 0;
+    for (int i = 0; i < 11000; i++)
+        strikes += rig_step(&r, &r.prof).heel_strike;
+    assert_int_equal(strikes, 10);
+}
+
+static void test_missing_or_bad_profile_is_a_fault(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    ctl_output out = rig_step(&r, NULL);
+    assert_true(out.cmd.safe);
+    assert_true(out.faults & SAFE_F_PROFILE);
+
+    rig_init(&r);
+    for (int i = 0; i < 100; i++)
+        assert_false(rig_step(&r, &r.prof).cmd.safe);
+    prof_profile bad = r.prof;
+    bad.patterns[3].fall = -1.0f;
+    out = rig_step(&r, &bad); /* a swap to an invalid profile */
+    assert_true(out.cmd.safe);
+    assert_true(out.faults & SAFE_F_PROFILE);
+}
+
+static void test_bad_gait_config_is_a_fault(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.cfg.gait.load_on_n = NAN;
+    const ctl_output out = rig_step(&r, &r.prof);
+    assert_true(out.cmd.safe);
+    assert_true(out.faults & SAFE_F_CONFIG);
+}
+
+static void test_nan_angle_safe_in_same_cycle(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    for (int i = 0; i < 5000; i++)
+        rig_step(&r, &r.prof);
+    r.in.angle_rad = NAN;
+    const ctl_output out = rig_step(&r, &r.prof);
+    assert_true(out.cmd.safe);
+    assert_true(out.causes & SAFE_F_NONFINITE);
+    r.in.angle_rad = 0.0f;
+    assert_true(rig_step(&r, &r.prof).cmd.safe); /* latched */
+    r.in.reset = true;
+    rig_step(&r, &r.prof);
+    r.in.reset = false;
+    assert_false(rig_step(&r, &r.prof).cmd.safe);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_walking_torque_is_patterns_plus_pd),
+        cmocka_unit_test(test_standing_has_no_pattern_torque),
+        cmocka_unit_test(test_heel_strike_reported_once_per_stride),
+        cmocka_unit_test(test_missing_or_bad_profile_is_a_fault),
+        cmocka_unit_test(test_bad_gait_config_is_a_fault),
+        cmocka_unit_test(test_nan_angle_safe_in_same_cycle),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,392 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "control/safety.h"
+#include "tests/test_util.h"
+
+static const safe_params P = {
+    .hw_torque_max_nm = 120.0f,
+    .velocity_max_rad_s = 15.0f,
+    .temp_max_c = 90.0f,
+    .kd_safe_nm_s_per_rad = 3.0f,
+    .safe_torque_max_nm = 30.0f,
+    .soft_start_s = 0.5f,
+    .max_dt_s = 0.005f,
+    .max_driver_age_cycles = 2,
+    .max_load_age_cycles = 5,
+    .glitch_cycles = 1,
+    .load_stuck_cycles = 500,
+};
+static const safe_limits L = {
+    .torque_max_nm = 110.0f,
+    .torque_rate_nm_per_s = 20000.0f,
+    .angle_min_rad = -0.5f,
+    .angle_max_rad = 0.4f,
+};
+
+typedef struct {
+    safe_state st;
+    safe_input in;
+    int cycle;
+    test_rng rng;
+} rig;
+
+static void rig_init(rig *r)
+{
+    safe_init(&r->st);
+    r->in = (safe_input){.t_us = 5000000u,
+                         .angle_rad = 0.0f,
+                         .velocity_rad_s = 0.0f,
+                         .load_n = 300.0f,
+                         .temp_c = 40.0f,
+                         .profile_valid = true,
+                         .config_valid = true};
+    r->cycle = 0;
+    r->rng.s = 99;
+}
+
+/* One cycle with a request of tau_nm; the normal inputs advance (time, a little load noise). */
+static safe_command rig_cycle(rig *r, float tau_nm, bool enable, bool reset)
+{
+    safe_checked chk;
+    safe_check(&r->st, &P, &L, &r->in, 0.001f, &chk);
+    safe_request(&r->st, &r->in, &chk, enable, reset);
+    const safe_command req = {.torque_nm = tau_nm};
+    safe_command out;
+    safe_output(&r->st, &P, &L, &chk, &req, &out);
+    assert_true(isfinite(out.torque_nm) && isfinite(out.kp_nm_per_rad) &&
+                isfinite(out.kd_nm_s_per_rad) && isfinite(out.torque_ff_nm));
+    assert_true(fabsf(out.torque_nm) <= fminf(L.torque_max_nm, P.hw_torque_max_nm));
+    r->in.t_us += 1000u;
+    r->in.load_n = 300.0f + (float)rng_uniform(&r->rng, -5, 5);
+    r->cycle++;
+    return out;
+}
+
+/* Enable and run past the soft start with a steady 60 N*m request. */
+static void rig_run_active(rig *r)
+{
+    for (int i = 0; i < 700; i++)
+        rig_cycle(r, 60.0f, true, false);
+    const safe_command out = rig_cycle(r, 60.0f, true, false);
+    assert_false(out.safe);
+    assert_near(out.torque_nm, 60.0, 1e-4);
+}
+
+static void test_names(void **state)
+{
+    (void)state;
+    assert_string_equal(safe_fault_name(SAFE_F_STALE_DRIVER), "stale_driver");
+    assert_string_equal(safe_fault_name(SAFE_F_COMMS), "comms");
+    assert_string_equal(safe_fault_name(1u << SAFE_NUM_FAULTS), "unknown");
+    assert_string_equal(safe_fault_name(3u), "unknown");
+}
+
+static void test_disabled_is_damping(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.in.velocity_rad_s = 2.0f;
+    const safe_command out = rig_cycle(&r, 50.0f, false, false);
+    assert_true(out.safe);
+    assert_near(out.torque_nm, -3.0 * 2.0, 1e-5);
+    assert_near(out.kp_nm_per_rad, 0.0, 0.0);
+    assert_near(out.kd_nm_s_per_rad, 3.0, 0.0);
+    r.in.velocity_rad_s = 14.0f; /* bounded damping torque */
+    assert_near(rig_cycle(&r, 50.0f, false, false).torque_nm, -30.0, 1e-5);
+}
+
+static void test_soft_start_and_rate_limit(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    float prev = 0.0f;
+    for (int i = 0; i < 600; i++) {
+        const safe_command out = rig_cycle(&r, 100.0f, true, false);
+        /* ramp: at most 100 N*m * t / 0.5 s, rate at most 20 N*m per cycle */
+        assert_true(out.torque_nm <= 100.0f * (float)i * 0.001f / 0.5f + 1e-3f);
+        assert_true(fabsf(out.torque_nm - prev) <= 20.0f + 1e-3f);
+        prev = out.torque_nm;
+    }
+    assert_near(prev, 100.0, 1e-3);
+    /* A step in the request is rate limited: 20 N*m per 1 ms cycle. */
+    assert_near(rig_cycle(&r, -100.0f, true, false).torque_nm, 80.0, 1e-3);
+    assert_near(rig_cycle(&r, -100.0f, true, false).torque_nm, 60.0, 1e-3);
+}
+
+static void test_clamp_to_limit(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    safe_command out = {0};
+    for (int i = 0; i < 50; i++)
+        out = rig_cycle(&r, 5000.0f, true, false);
+    assert_near(out.torque_nm, 110.0, 1e-4);
+    for (int i = 0; i < 50; i++)
+        out = rig_cycle(&r, -5000.0f, true, false);
+    assert_near(out.torque_nm, -110.0, 1e-4);
+    assert_true(r.st.clamps > 0);
+    assert_int_equal(r.st.latched, 0);
+}
+
+/* How to cause each fault, and within how many cycles the output must be safe. */
+typedef struct {
+    const char *name;
+    uint32_t bit;
+    int bound_cycles;
+    void (*inject)(safe_input *in);
+} fault_case;
+
+static void inj_stale_driver(safe_input *in)
+{
+    in->driver_age_cycles = 3;
+}
+static void inj_stale_load(safe_input *in)
+{
+    in->load_age_cycles = 6;
+}
+static void inj_nan_angle(safe_input *in)
+{
+    in->angle_rad = NAN;
+}
+static void inj_inf_velocity(safe_input *in)
+{
+    in->velocity_rad_s = -INFINITY;
+}
+static void inj_nan_load(safe_input *in)
+{
+    in->load_n = NAN;
+}
+static void inj_angle_range(safe_input *in)
+{
+    in->angle_rad = 0.6f;
+}
+static void inj_velocity(safe_input *in)
+{
+    in->velocity_rad_s = 20.0f;
+}
+static void inj_driver_error(safe_input *in)
+{
+    in->driver_error = true;
+}
+static void inj_overtemp(safe_input *in)
+{
+    in->temp_c = 95.0f;
+}
+static void inj_time_back(safe_input *in)
+{
+    in->t_us -= 5000u;
+}
+static void inj_time_jump(safe_input *in)
+{
+    in->t_us += 100000u;
+}
+static void inj_profile(safe_input *in)
+{
+    in->profile_valid = false;
+}
+static void inj_config(safe_input *in)
+{
+    in->config_valid = false;
+}
+static void inj_comms(safe_input *in)
+{
+    in->comms_fault = true;
+}
+
+static const fault_case faults[] = {
+    {"stale driver", SAFE_F_STALE_DRIVER, 0, inj_stale_driver},
+    {"stale load", SAFE_F_STALE_LOAD, 0, inj_stale_load},
+    {"nan angle", SAFE_F_NONFINITE, 0, inj_nan_angle},
+    {"inf velocity", SAFE_F_NONFINITE, 0, inj_inf_velocity},
+    {"nan load", SAFE_F_NONFINITE, 0, inj_nan_load},
+    {"angle out of range", SAFE_F_ANGLE, 1, inj_angle_range},
+    {"velocity too high", SAFE_F_VELOCITY, 1, inj_velocity},
+    {"driver error", SAFE_F_DRIVER, 0, inj_driver_error},
+    {"over temperature", SAFE_F_OVERTEMP, 0, inj_overtemp},
+    {"time backwards", SAFE_F_TIME, 0, inj_time_back},
+    {"time jump", SAFE_F_TIME, 0, inj_time_jump},
+    {"profile invalid", SAFE_F_PROFILE, 0, inj_profile},
+    {"config invalid", SAFE_F_CONFIG, 0, inj_config},
+    {"comms fault", SAFE_F_COMMS, 0, inj_comms},
+};
+
+static void test_each_fault_reaches_safe_state_within_bound(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < sizeof faults / sizeof faults[0]; k++) {
+        const fault_case *f = &faults[k];
+        rig r;
+        rig_init(&r);
+        rig_run_active(&r);
+        r.in.velocity_rad_s = 1.0f; /* so the damping torque is visible */
+        int safe_after = -1;
+        for (int c = 0; c < 10; c++) {
+            const safe_input saved = r.in;
+            f->inject(&r.in);
+            const safe_command out = rig_cycle(&r, 60.0f, true, false);
+            /* keep the cause present; restore the rest (time keeps advancing) */
+            const uint64_t t = r.in.t_us;
+            r.in = saved;
+            r.in.t_us =
+                (f->inject == inj_time_back || f->inject == inj_time_jump) ? saved.t_us + 1000u : t;
+            if (out.safe && safe_after < 0) {
+                safe_after = c;
+                /* the safe state: damping on the last good velocity, never the last torque */
+                assert_near(out.kd_nm_s_per_rad, 3.0, 0.0);
+                assert_near(out.kp_nm_per_rad, 0.0, 0.0);
+                assert_true(fabsf(out.torque_nm) <= 30.0f);
+                assert_true(fabsf(out.torque_nm - 60.0f) > 1.0f);
+            }
+        }
+        if (safe_after < 0 || safe_after > f->bound_cycles)
+            fail_msg("%s: safe after %d cycles, bound %d", f->name, safe_after, f->bound_cycles);
+        if ((r.st.latched & f->bit) == 0)
+            fail_msg("%s: bit %s not latched (mask 0x%x)", f->name, safe_fault_name(f->bit),
+                     r.st.latched);
+    }
+}
+
+static void test_faults_latch_until_reset_when_clear(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    r.in.driver_error = true;
+    assert_true(rig_cycle(&r, 60.0f, true, false).safe);
+    r.in.driver_error = false;
+    for (int i = 0; i < 100; i++)
+        assert_true(rig_cycle(&r, 60.0f, true, false).safe); /* sticky */
+    r.in.temp_c = 99.0f;
+    assert_true(rig_cycle(&r, 60.0f, true, true).safe); /* reset refused: a cause is present */
+    assert_true(r.st.latched & SAFE_F_OVERTEMP);
+    assert_int_equal(r.st.first_fault, SAFE_F_DRIVER);
+    r.in.temp_c = 40.0f;
+    rig_cycle(&r, 60.0f, true, true); /* reset accepted */
+    assert_int_equal(r.st.latched, 0);
+    /* after a reset the torque comes back through the soft start */
+    const safe_command out = rig_cycle(&r, 60.0f, true, false);
+    assert_false(out.safe);
+    assert_true(out.torque_nm < 1.0f);
+}
+
+static void test_single_spike_tolerated(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    r.in.angle_rad = 0.1f;
+    rig_cycle(&r, 60.0f, true, false);
+    r.in.angle_rad = 3.0f; /* one-cycle spike */
+    safe_checked chk;
+    safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+    assert_int_equal(chk.causes, 0);
+    assert_near(chk.angle_rad, 0.1, 1e-6); /* replaced by the last good value */
+    assert_int_equal(r.st.glitches, 1);
+    r.in.t_us += 1000u;
+    r.in.angle_rad = 0.1f;
+    assert_false(rig_cycle(&r, 60.0f, true, false).safe);
+    assert_int_equal(r.st.latched, 0);
+}
+
+static void test_load_stuck_detected(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    int safe_at = -1;
+    for (int i = 0; i < 600 && safe_at < 0; i++) {
+        safe_checked chk;
+        r.in.load_n = 512.0f;
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        r.in.t_us += 1000u;
+        if (chk.causes & SAFE_F_LOAD_STUCK) safe_at = i;
+    }
+    assert_int_equal(safe_at, 500);
+}
+
+static void test_nonfinite_request_latches(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    const safe_command out = rig_cycle(&r, NAN, true, false);
+    assert_true(out.safe);
+    assert_true(r.st.latched & SAFE_F_NONFINITE);
+}
+
+static void test_invalid_params_still_finite_and_damped(void **state)
+{
+    (void)state;
+    safe_params bad = P;
+    bad.kd_safe_nm_s_per_rad = NAN;
+    bad.hw_torque_max_nm = -1.0f;
+    safe_state st;
+    safe_init(&st);
+    safe_input in = {.t_us = 1000, .profile_valid = true, .config_valid = true, .temp_c = 20};
+    safe_checked chk;
+    safe_check(&st, &bad, &L, &in, 0.001f, &chk);
+    assert_true(chk.causes & SAFE_F_CONFIG);
+    safe_request(&st, &in, &chk, true, false);
+    const safe_command req = {.torque_nm = 50.0f};
+    safe_command out;
+    safe_output(&st, &bad, &L, &chk, &req, &out);
+    assert_true(out.safe);
+    assert_near(out.torque_nm, 0.0, 0.0);
+    assert_true(out.kd_nm_s_per_rad > 0.0f);
+}
+
+/* Thousands of random input vectors: whatever arrives, the output is finite and within limits. */
+static void test_random_inputs_never_escape_limits(void **state)
+{
+    (void)state;
+    test_rng rng = {0xC0FFEEu};
+    static const float specials[] = {NAN, INFINITY, -INFINITY, 1e30f, -1e30f, 0.0f, -0.0f, 1e-40f};
+    const int n_specials = (int)(sizeof specials / sizeof specials[0]);
+    rig r;
+    rig_init(&r);
+    for (int i = 0; i < 200000; i++) {
+        if (i % 5000 == 0) rig_init(&r);
+        const uint64_t kind = rng_next(&rng) % 16;
+        r.in.angle_rad =
+            kind == 0 ? specials[rng_next(&rng) % n_specials] : (float)rng_uniform(&rng, -0.6, 0.5);
+        r.in.velocity_rad_s =
+            kind == 1 ? specials[rng_next(&rng) % n_specials] : (float)rng_uniform(&rng, -16, 16);
+        r.in.temp_c =
+            kind == 2 ? specials[rng_next(&rng) % n_specials] : (float)rng_uniform(&rng, 20, 91);
+        r.in.driver_age_cycles = (uint16_t)(rng_next(&rng) % 4);
+        r.in.load_age_cycles = (uint16_t)(rng_next(&rng) % 7);
+        r.in.driver_error = (rng_next(&rng) % 200) == 0;
+        r.in.comms_fault = (rng_next(&rng) % 300) == 0;
+        if (rng_next(&rng) % 500 == 0) r.in.t_us -= 2000u;
+        const float req =
+            kind == 3 ? specials[rng_next(&rng) % n_specials] : (float)rng_uniform(&rng, -500, 500);
+        const bool reset = (rng_next(&rng) % 50) == 0;
+        const safe_command out = rig_cycle(&r, req, true, reset); /* asserts the bounds */
+        if (r.st.latched) assert_true(out.safe && fabsf(out.torque_nm) <= 30.0f);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_names),
+        cmocka_unit_test(test_disabled_is_damping),
+        cmocka_unit_test(test_soft_start_and_rate_limit),
+        cmocka_unit_test(test_clamp_to_limit),
+        cmocka_unit_test(test_each_fault_reaches_safe_state_within_bound),
+        cmocka_unit_test(test_faults_latch_until_reset_when_clear),
+        cmocka_unit_test(test_single_spike_tolerated),
+        cmocka_unit_test(test_load_stuck_detected),
+        cmocka_unit_test(test_nonfinite_request_latches),
+        cmocka_unit_test(test_invalid_params_still_finite_and_damped),
+        cmocka_unit_test(test_random_inputs_never_escape_limits),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -43,13 +43,15 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 
 # Each test names exactly the sources it links.
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
-         control/test_controller control/test_profile
+         control/test_controller control/test_profile firmware/test_profile_yaml
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
 test_safety_SRC     := control/safety.c
 test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control/safety.c
 test_controller_SRC := $(CONTROL_SRC)
+test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
+test_profile_yaml_LIBS := -lyaml
 
 TEST_BINS := $(addprefix $(B)/tests/,$(TESTS))
 
@@ -57,7 +59,7 @@ define test_rule
 $(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC))
 	@mkdir -p $$(dir $$@)
 	@echo "LD san  $$@"
-	@$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$(LDLIBS)
+	@$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$($(notdir $(1))_LIBS) $$(LDLIBS)
 endef
 $(foreach t,$(TESTS),$(eval $(call test_rule,$(t))))
 
@@ -104,3 +106,34 @@ clean:
 	rm -rf $(B)
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)
+
+# ---- generated data, tools ---------------------------------------------------
+$(B)/gen/refdata_bovi.c: sim_plant/data/bovi2011_adult_natural.csv tools/csv2c.awk
+	@mkdir -p $(dir $@)
+	@awk -f tools/csv2c.awk $< >$@.tmp && mv $@.tmp $@
+
+$(B)/rel/gen/%.o: $(B)/gen/%.c
+	@mkdir -p $(dir $@)
+	@echo "CC      $<"
+	@$(CC) $(CPPFLAGS) $(CFLAGS_REL) -c $< -o $@
+$(B)/san/gen/%.o: $(B)/gen/%.c
+	@mkdir -p $(dir $@)
+	@echo "CC san  $<"
+	@$(CC) $(CPPFLAGS) $(CFLAGS_TEST) -c $< -o $@
+
+REFDATA_SRC := sim_plant/refdata.c
+REFDATA_REL := $(call rel_objs,$(REFDATA_SRC)) $(B)/rel/gen/refdata_bovi.o
+REFDATA_SAN := $(call san_objs,$(REFDATA_SRC)) $(B)/san/gen/refdata_bovi.o
+PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c
+
+$(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
+
+.PHONY: profiles
+profiles: $(B)/ankle-fit
+	$(B)/ankle-fit profiles
+
+$(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.c tools/svg.c firmware/device.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)

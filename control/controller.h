@@ -31,7 +31,7 @@ typedef struct {
 
 typedef struct {
     uint64_t t_us;   /* monotonic time of this cycle */
-    float angle_rad; /* joint angle, dorsiflexion positive */
+    float angle_rad; /* joint angle, plantarflexion positive */
     float velocity_rad_s;
     float temp_c;               /* driver temperature */
     float load_n;               /* axial foot load, compression positive */

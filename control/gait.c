@@ -11,7 +11,8 @@ bool gait_params_valid(const gait_params *p)
     const float f[] = {p->load_on_n,    p->load_off_n,   p->debounce_s,   p->min_stride_s,
                        p->period_min_s, p->period_max_s, p->outlier_frac, p->stop_factor};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
-        if (!isfinite(f[i]) || f[i] < 0.0f) return false;
+        if (!isfinite(f[i]) || f[i] < 0.0f)
+            return false;
     return p->load_on_n > p->load_off_n && p->period_min_s > 0.0f &&
            p->period_max_s > p->period_min_s && p->outlier_frac > 0.0f && p->stop_factor > 1.0f &&
            p->walk_strides >= 1 && p->walk_strides <= GAIT_HISTORY;
@@ -79,7 +80,8 @@ static void on_stride(gait_state *s, const gait_params *p, float stride_s)
     if (s->n_hist == 0 || fabsf(stride_s - s->period_s) <= p->outlier_frac * s->period_s) {
         accept_stride(s, stride_s);
         s->outlier_s = 0.0f;
-        if (s->n_consecutive < GAIT_HISTORY) s->n_consecutive++;
+        if (s->n_consecutive < GAIT_HISTORY)
+            s->n_consecutive++;
         return;
     }
     s->outliers++;
@@ -103,15 +105,18 @@ void gait_step(gait_state *s, const gait_params *p, uint64_t t_us, float load_n,
             s->pending = true;
             s->t_pending_us = t_us;
         }
-        if (s->pending && load_n < p->load_off_n) s->pending = false;
-        if (s->loaded && load_n < p->load_off_n) s->loaded = false;
+        if (s->pending && load_n < p->load_off_n)
+            s->pending = false;
+        if (s->loaded && load_n < p->load_off_n)
+            s->loaded = false;
         if (s->pending && tb_us_to_s(t_us - s->t_pending_us) >= p->debounce_s) {
             s->pending = false;
             s->loaded = true;
             const bool too_soon =
                 s->have_strike && tb_us_to_s(s->t_pending_us - s->t_strike_us) < p->min_stride_s;
             if (!too_soon) {
-                if (s->have_strike) on_stride(s, p, tb_us_to_s(s->t_pending_us - s->t_strike_us));
+                if (s->have_strike)
+                    on_stride(s, p, tb_us_to_s(s->t_pending_us - s->t_strike_us));
                 s->have_strike = true;
                 s->t_strike_us = s->t_pending_us;
                 s->strikes++;
@@ -121,7 +126,8 @@ void gait_step(gait_state *s, const gait_params *p, uint64_t t_us, float load_n,
     }
 
     const float since_s = s->have_strike ? tb_us_to_s(t_us - s->t_strike_us) : 0.0f;
-    if (s->n_hist > 0 && since_s > p->stop_factor * s->period_s) stop_walking(s);
+    if (s->n_hist > 0 && since_s > p->stop_factor * s->period_s)
+        stop_walking(s);
     s->walking = s->n_hist > 0 && s->n_consecutive >= p->walk_strides;
 
     out->walking = s->walking;

@@ -8,28 +8,34 @@ bool pd_segment_valid(const pd_segment *s)
     if (!isfinite(s->phase_start) || !isfinite(s->kp_nm_per_rad) || !isfinite(s->kd_nm_s_per_rad) ||
         !isfinite(s->theta_ref_rad) || !isfinite(s->omega_ref_rad_s))
         return false;
-    if (s->phase_start < 0.0f || s->phase_start >= 1.0f) return false;
+    if (s->phase_start < 0.0f || s->phase_start >= 1.0f)
+        return false;
     return s->kp_nm_per_rad >= 0.0f && s->kd_nm_s_per_rad >= 0.0f;
 }
 
 bool pd_schedule_valid(const pd_schedule *s)
 {
-    if (s->n < 1 || s->n > PD_MAX_SEGMENTS) return false;
+    if (s->n < 1 || s->n > PD_MAX_SEGMENTS)
+        return false;
     for (int i = 0; i < s->n; i++) {
-        if (!pd_segment_valid(&s->seg[i])) return false;
-        if (i > 0 && !(s->seg[i].phase_start > s->seg[i - 1].phase_start)) return false;
+        if (!pd_segment_valid(&s->seg[i]))
+            return false;
+        if (i > 0 && !(s->seg[i].phase_start > s->seg[i - 1].phase_start))
+            return false;
     }
     return true;
 }
 
 const pd_segment *pd_lookup(const pd_schedule *s, float phase)
 {
-    if (!isfinite(phase)) return &s->seg[0];
+    if (!isfinite(phase))
+        return &s->seg[0];
     float p = phase - floorf(phase);
     /* Before the first start the last segment is still in force (wrap). */
     int idx = s->n - 1;
     for (int i = 0; i < s->n; i++) {
-        if (p >= s->seg[i].phase_start) idx = i;
+        if (p >= s->seg[i].phase_start)
+            idx = i;
     }
     return &s->seg[idx];
 }

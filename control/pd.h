@@ -22,7 +22,7 @@ typedef struct {
     float phase_start;     /* [0, 1) */
     float kp_nm_per_rad;   /* >= 0 */
     float kd_nm_s_per_rad; /* >= 0 */
-    float theta_ref_rad;   /* ankle angle, dorsiflexion positive */
+    float theta_ref_rad;   /* ankle angle, plantarflexion positive */
     float omega_ref_rad_s; /* usually 0 */
 } pd_segment;
 

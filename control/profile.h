@@ -7,6 +7,12 @@
  * N*m/kg times body_mass_kg when units is PROF_UNITS_NM_PER_KG. The PD
  * schedule `walk` applies while walking, the single segment `stand` while
  * standing (no pattern torque then).
+ *
+ * A passive profile must be unable to add net work: every pattern peak is 0
+ * and the spring is one spring (the same kp and theta_ref in every walk
+ * segment and in stand, omega_ref 0); only the damping kd may vary over the
+ * phase. Then tau = kp*(theta_ref - theta) - kd(phase)*omega is a
+ * conservative spring plus a dissipative damper.
  */
 #ifndef CONTROL_PROFILE_H
 #define CONTROL_PROFILE_H
@@ -49,7 +55,8 @@ typedef enum {
     PROF_E_PATTERN_PEAK, /* |peak| in N*m above the torque limit; index in *where */
     PROF_E_WALK,         /* index in *where, or -1 for the count/order */
     PROF_E_STAND,
-    PROF_E_LIMITS, /* limits invalid or above hw_torque_max_nm */
+    PROF_E_LIMITS,  /* limits invalid or above hw_torque_max_nm */
+    PROF_E_PASSIVE, /* passive profile that could add energy; pattern index in *where or -1 */
 } prof_error;
 
 /* Check every rule of the schema against the hardware torque limit (N*m).

@@ -16,18 +16,23 @@ bool rf_pattern_valid(const rf_pattern *p)
 {
     if (!isfinite(p->start) || !isfinite(p->rise) || !isfinite(p->fall) || !isfinite(p->peak))
         return false;
-    if (p->start < 0.0f || p->start >= 1.0f) return false;
-    if (p->rise < 0.0f || p->fall < 0.0f) return false;
+    if (p->start < 0.0f || p->start >= 1.0f)
+        return false;
+    if (p->rise < 0.0f || p->fall < 0.0f)
+        return false;
     return p->rise + p->fall <= 1.0f;
 }
 
 float rf_value(const rf_pattern *p, float phase)
 {
-    if (!isfinite(phase) || !rf_pattern_valid(p)) return 0.0f;
+    if (!isfinite(phase) || !rf_pattern_valid(p))
+        return 0.0f;
     const float u = wrap_unit(phase - p->start);
-    if (u < p->rise) return p->peak * sinf(RF_HALF_PI * u / p->rise);
+    if (u < p->rise)
+        return p->peak * sinf(RF_HALF_PI * u / p->rise);
     const float v = u - p->rise;
-    if (v < p->fall) return p->peak * cosf(RF_HALF_PI * v / p->fall);
+    if (v < p->fall)
+        return p->peak * cosf(RF_HALF_PI * v / p->fall);
     return 0.0f;
 }
 

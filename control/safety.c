@@ -17,7 +17,8 @@ static const char *const fault_names[SAFE_NUM_FAULTS] = {
 const char *safe_fault_name(uint32_t bit)
 {
     for (int i = 0; i < SAFE_NUM_FAULTS; i++)
-        if (bit == (1u << i)) return fault_names[i];
+        if (bit == (1u << i))
+            return fault_names[i];
     return "unknown";
 }
 
@@ -90,7 +91,8 @@ static uint32_t filter_excursion(bool bad, float value, float *last_good, uint16
         *used = value;
         return 0;
     }
-    if (*bad_cycles < UINT16_MAX) (*bad_cycles)++;
+    if (*bad_cycles < UINT16_MAX)
+        (*bad_cycles)++;
     (*glitches)++;
     *used = *last_good;
     return *bad_cycles > allowed ? bit : 0;
@@ -101,10 +103,13 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
 {
     uint32_t c = 0;
     const bool params_ok = safe_params_valid(p);
-    if (!params_ok) c |= SAFE_F_CONFIG;
-    if (!in->config_valid) c |= SAFE_F_CONFIG;
+    if (!params_ok)
+        c |= SAFE_F_CONFIG;
+    if (!in->config_valid)
+        c |= SAFE_F_CONFIG;
     const bool limits_ok = params_ok && safe_limits_valid(l, p->hw_torque_max_nm);
-    if (!in->profile_valid || !limits_ok) c |= SAFE_F_PROFILE;
+    if (!in->profile_valid || !limits_ok)
+        c |= SAFE_F_PROFILE;
 
     chk->dt_s = dt_nominal_s;
     if (s->have_t) {
@@ -118,18 +123,25 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
                 chk->dt_s = dt_s;
         }
     }
-    if (!s->have_t || in->t_us > s->t_prev_us) s->t_prev_us = in->t_us;
+    if (!s->have_t || in->t_us > s->t_prev_us)
+        s->t_prev_us = in->t_us;
     s->have_t = true;
 
-    if (in->driver_age_cycles > p->max_driver_age_cycles) c |= SAFE_F_STALE_DRIVER;
-    if (in->load_age_cycles > p->max_load_age_cycles) c |= SAFE_F_STALE_LOAD;
-    if (in->driver_error) c |= SAFE_F_DRIVER;
-    if (in->comms_fault) c |= SAFE_F_COMMS;
+    if (in->driver_age_cycles > p->max_driver_age_cycles)
+        c |= SAFE_F_STALE_DRIVER;
+    if (in->load_age_cycles > p->max_load_age_cycles)
+        c |= SAFE_F_STALE_LOAD;
+    if (in->driver_error)
+        c |= SAFE_F_DRIVER;
+    if (in->comms_fault)
+        c |= SAFE_F_COMMS;
 
     const bool finite = isfinite(in->angle_rad) && isfinite(in->velocity_rad_s) &&
                         isfinite(in->load_n) && isfinite(in->temp_c);
-    if (!finite) c |= SAFE_F_NONFINITE;
-    if (isfinite(in->temp_c) && !(in->temp_c <= p->temp_max_c)) c |= SAFE_F_OVERTEMP;
+    if (!finite)
+        c |= SAFE_F_NONFINITE;
+    if (isfinite(in->temp_c) && !(in->temp_c <= p->temp_max_c))
+        c |= SAFE_F_OVERTEMP;
 
     /* Without valid limits the profile fault already holds; do not add an angle one. */
     const bool angle_bad =
@@ -143,12 +155,15 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
                           &s->velocity_bad_cycles, p->glitch_cycles, &s->glitches,
                           &chk->velocity_rad_s, SAFE_F_VELOCITY);
     /* A non-finite value is already a fault of its own; keep only that bit. */
-    if (!isfinite(in->angle_rad)) c &= ~(uint32_t)SAFE_F_ANGLE;
-    if (!isfinite(in->velocity_rad_s)) c &= ~(uint32_t)SAFE_F_VELOCITY;
+    if (!isfinite(in->angle_rad))
+        c &= ~(uint32_t)SAFE_F_ANGLE;
+    if (!isfinite(in->velocity_rad_s))
+        c &= ~(uint32_t)SAFE_F_VELOCITY;
 
     if (in->load_age_cycles == 0 && isfinite(in->load_n)) {
         if (in->load_n == s->last_load_n) {
-            if (s->load_same_cycles < UINT16_MAX) s->load_same_cycles++;
+            if (s->load_same_cycles < UINT16_MAX)
+                s->load_same_cycles++;
         } else {
             s->load_same_cycles = 0;
         }
@@ -157,7 +172,8 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
     if (p->load_stuck_cycles > 0 && s->load_same_cycles >= p->load_stuck_cycles)
         c |= SAFE_F_LOAD_STUCK;
 
-    if (c != 0 && s->latched == 0) s->first_fault = c;
+    if (c != 0 && s->latched == 0)
+        s->first_fault = c;
     s->latched |= c;
     chk->causes = c;
 }
@@ -170,7 +186,8 @@ void safe_request(safe_state *s, const safe_input *in, const safe_checked *chk, 
         s->first_fault = 0;
         s->enabled = false; /* a reset always goes through the soft start again */
     }
-    if (enable && !s->enabled && s->latched == 0) s->t_enable_us = in->t_us;
+    if (enable && !s->enabled && s->latched == 0)
+        s->t_enable_us = in->t_us;
     s->enabled = enable && s->latched == 0;
 }
 
@@ -189,7 +206,8 @@ static void safe_state_command(const safe_params *p, const safe_checked *chk, sa
 static void go_safe(safe_state *s, const safe_params *p, const safe_checked *chk, uint32_t cause,
                     safe_command *out)
 {
-    if (cause != 0 && s->latched == 0) s->first_fault = cause;
+    if (cause != 0 && s->latched == 0)
+        s->first_fault = cause;
     s->latched |= cause;
     s->enabled = false;
     safe_state_command(p, chk, out);
@@ -229,7 +247,8 @@ void safe_output(safe_state *s, const safe_params *p, const safe_limits *l, cons
         go_safe(s, p, chk, SAFE_F_NONFINITE, out);
         return;
     }
-    if (tau != req->torque_nm) s->clamps++;
+    if (tau != req->torque_nm)
+        s->clamps++;
     s->torque_prev_nm = tau;
     set_command(out, tau, kp, kd, req->theta_ref_rad, req->omega_ref_rad_s, tau - pd_part, false);
 }

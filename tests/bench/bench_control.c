@@ -52,7 +52,8 @@ int main(void)
             walking += out.walking;
             in.t_us += 1000u;
         }
-        if (b >= 0) per_step_ns[b] = (now_ns() - t0) / BATCH;
+        if (b >= 0)
+            per_step_ns[b] = (now_ns() - t0) / BATCH;
     }
     qsort(per_step_ns, BATCHES, sizeof per_step_ns[0], cmp_double);
     printf("bench_control: ctl_step median %.1f ns, p99 %.1f ns, min %.1f ns "

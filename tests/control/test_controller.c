@@ -14,9 +14,12 @@ typedef struct {
 static double load_at(double s, double T)
 {
     const double st = 0.62 * T;
-    if (s < 0.02) return 630.0 * s / 0.02;
-    if (s < st - 0.06) return 700.0;
-    if (s < st) return 630.0 * (st - s) / 0.06;
+    if (s < 0.02)
+        return 630.0 * s / 0.02;
+    if (s < st - 0.06)
+        return 700.0;
+    if (s < st)
+        return 630.0 * (st - s) / 0.06;
     return 0.0;
 }
 
@@ -39,7 +42,8 @@ static ctl_output rig_step(rig *r, const prof_profile *prof)
     assert_true(isfinite(out.cmd.torque_nm) && fabsf(out.cmd.torque_nm) <= lim);
     r->in.t_us += 1000u;
     r->t_in_stride_s += 0.001;
-    if (r->t_in_stride_s >= r->stride_s - 1e-9) r->t_in_stride_s = 0.0;
+    if (r->t_in_stride_s >= r->stride_s - 1e-9)
+        r->t_in_stride_s = 0.0;
     return out;
 }
 
@@ -54,7 +58,8 @@ static void test_walking_torque_is_patterns_plus_pd(void **state)
     float peak_ff = 0.0f;
     for (int i = 0; i < 11000; i++) {
         const ctl_output out = rig_step(&r, &r.prof);
-        if (i < 4000 || !out.walking) continue;
+        if (i < 4000 || !out.walking)
+            continue;
         walking_cycles++;
         const pd_segment *g = pd_lookup(&r.prof.walk, out.phase);
         const double pd = g->kp_nm_per_rad * (g->theta_ref_rad - 0.05) +

@@ -23,9 +23,12 @@ static const gait_params P = {
 static double stride_load(double s, double T)
 {
     const double st = STANCE * T;
-    if (s < 0.020) return 0.9 * BW_N * s / 0.020;
-    if (s < st - 0.060) return BW_N * (0.9 + 0.2 * sin(M_PI * s / st));
-    if (s < st) return 0.9 * BW_N * (st - s) / 0.060;
+    if (s < 0.020)
+        return 0.9 * BW_N * s / 0.020;
+    if (s < st - 0.060)
+        return BW_N * (0.9 + 0.2 * sin(M_PI * s / st));
+    if (s < st)
+        return 0.9 * BW_N * (st - s) / 0.060;
     return 0.0;
 }
 
@@ -48,13 +51,16 @@ static void sim_init(sim *s)
 /* One sample; returns the output. */
 static gait_out sim_sample(sim *s, double load, bool valid)
 {
-    if (s->noise_n > 0) load += rng_uniform(&s->rng, -s->noise_n, s->noise_n);
-    if (s->drop_prob > 0 && rng_uniform(&s->rng, 0, 1) < s->drop_prob) valid = false;
+    if (s->noise_n > 0)
+        load += rng_uniform(&s->rng, -s->noise_n, s->noise_n);
+    if (s->drop_prob > 0 && rng_uniform(&s->rng, 0, 1) < s->drop_prob)
+        valid = false;
     gait_out o;
     gait_step(&s->st, &P, s->t_us, (float)load, valid, &o);
     assert_true(o.phase >= 0.0f && o.phase <= GAIT_PHASE_MAX);
     assert_true(isfinite(o.phase));
-    if (o.heel_strike) s->strikes++;
+    if (o.heel_strike)
+        s->strikes++;
     s->t_us += DT_US;
     s->last = o;
     return o;
@@ -194,7 +200,8 @@ static void test_stop_while_standing(void **state)
     int i;
     for (i = 0; i < 3000; i++) {
         const gait_out o = sim_sample(&s, i < 20 ? stride_load(i * 1e-3, 1.1) : 0.95 * BW_N, true);
-        if (!o.walking) break;
+        if (!o.walking)
+            break;
     }
     /* Stops 1.5 periods after the last strike, which was timed at the load
      * crossing 150 N about 5 ms into the stride. */
@@ -225,7 +232,8 @@ static void test_noise_and_spikes_make_no_false_strikes(void **state)
         for (int i = 0; i < n; i++) {
             double load = stride_load(i * 1e-3, 1.1);
             /* one-sample spikes during swing */
-            if (i == 800 || i == 950) load = 400.0;
+            if (i == 800 || i == 950)
+                load = 400.0;
             sim_sample(&s, load, true);
         }
     }
@@ -241,7 +249,8 @@ static void test_heel_bounce_is_one_strike(void **state)
     for (int k = 0; k < 4; k++) {
         for (int i = 0; i < 1100; i++) {
             double load = stride_load(i * 1e-3, 1.1);
-            if (i >= 40 && i < 70) load = 0.0; /* the heel bounces off for 30 ms */
+            if (i >= 40 && i < 70)
+                load = 0.0; /* the heel bounces off for 30 ms */
             sim_sample(&s, load, true);
         }
     }

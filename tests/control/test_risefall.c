@@ -6,9 +6,12 @@
 static double ref_value(double start, double rise, double fall, double peak, double phase)
 {
     double u = fmod(phase - start, 1.0);
-    if (u < 0.0) u += 1.0;
-    if (u < rise) return peak * sin(M_PI / 2.0 * u / rise);
-    if (u < rise + fall) return peak * cos(M_PI / 2.0 * (u - rise) / fall);
+    if (u < 0.0)
+        u += 1.0;
+    if (u < rise)
+        return peak * sin(M_PI / 2.0 * u / rise);
+    if (u < rise + fall)
+        return peak * cos(M_PI / 2.0 * (u - rise) / fall);
     return 0.0;
 }
 

@@ -305,7 +305,8 @@ static void test_load_stuck_detected(void **state)
         r.in.load_n = 512.0f;
         safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
         r.in.t_us += 1000u;
-        if (chk.causes & SAFE_F_LOAD_STUCK) safe_at = i;
+        if (chk.causes & SAFE_F_LOAD_STUCK)
+            safe_at = i;
     }
     assert_int_equal(safe_at, 500);
 }
@@ -352,7 +353,8 @@ static void test_random_inputs_never_escape_limits(void **state)
     rig r;
     rig_init(&r);
     for (int i = 0; i < 200000; i++) {
-        if (i % 5000 == 0) rig_init(&r);
+        if (i % 5000 == 0)
+            rig_init(&r);
         const uint64_t kind = rng_next(&rng) % 16;
         r.in.angle_rad =
             kind == 0 ? specials[rng_next(&rng) % n_specials] : (float)rng_uniform(&rng, -0.6, 0.5);
@@ -364,12 +366,14 @@ static void test_random_inputs_never_escape_limits(void **state)
         r.in.load_age_cycles = (uint16_t)(rng_next(&rng) % 7);
         r.in.driver_error = (rng_next(&rng) % 200) == 0;
         r.in.comms_fault = (rng_next(&rng) % 300) == 0;
-        if (rng_next(&rng) % 500 == 0) r.in.t_us -= 2000u;
+        if (rng_next(&rng) % 500 == 0)
+            r.in.t_us -= 2000u;
         const float req =
             kind == 3 ? specials[rng_next(&rng) % n_specials] : (float)rng_uniform(&rng, -500, 500);
         const bool reset = (rng_next(&rng) % 50) == 0;
         const safe_command out = rig_cycle(&r, req, true, reset); /* asserts the bounds */
-        if (r.st.latched) assert_true(out.safe && fabsf(out.torque_nm) <= 30.0f);
+        if (r.st.latched)
+            assert_true(out.safe && fabsf(out.torque_nm) <= 30.0f);
     }
 }
 

@@ -1,0 +1,35 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "firmware/device.h"
+
+void device_default_config(ctl_config *cfg, float rate_hz)
+{
+    *cfg = (ctl_config){
+        .gait =
+            {
+                .load_on_n = 150.0f,  /* about 0.2 BW for a 72 kg user */
+                .load_off_n = 80.0f,
+                .debounce_s = 0.010f,
+                .min_stride_s = 0.40f,
+                .period_min_s = 0.60f,
+                .period_max_s = 2.50f,
+                .outlier_frac = 0.35f,
+                .stop_factor = 1.5f,
+                .walk_strides = 2,
+            },
+        .safety =
+            {
+                .hw_torque_max_nm = DEVICE_HW_TORQUE_MAX_NM,
+                .velocity_max_rad_s = 15.0f,
+                .temp_max_c = 85.0f,
+                .kd_safe_nm_s_per_rad = 4.0f,
+                .safe_torque_max_nm = 40.0f,
+                .soft_start_s = 0.5f,
+                .max_dt_s = 5.0f / rate_hz,
+                .max_driver_age_cycles = 2, /* 3 cycles without a reply is a fault */
+                .max_load_age_cycles = 5,
+                .glitch_cycles = 1,
+                .load_stuck_cycles = (uint16_t)(2.0f * rate_hz), /* 2 s bit-identical */
+            },
+        .dt_nominal_s = 1.0f / rate_hz,
+    };
+}

@@ -1,0 +1,315 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "firmware/profile_bin.h"
+#include "firmware/profile_yaml.h"
+#include "tests/test_util.h"
+
+#define HW 150.0f
+
+static const char base[] =
+    "format: 1\n"
+    "name: \"T\"\n"
+    "mode: powered\n"
+    "torque_units: N*m/kg\n"
+    "body_mass_kg: 70\n"
+    "patterns:\n"
+    "  - {start_pct: 10, rise_pct: 20, fall_pct: 10, peak: 1}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n"
+    "  - {start_pct: 90, rise_pct: 20, fall_pct: 0, peak: 0}\n"
+    "walk_pd:\n"
+    "  - {phase_start_pct: 0, kp_nm_per_rad: 10, kd_nm_s_per_rad: 1, theta_ref_deg: 0}\n"
+    "stand_pd: {kp_nm_per_rad: 100, kd_nm_s_per_rad: 2, theta_ref_deg: 0}\n"
+    "limits:\n"
+    "  peak_torque_nm: 120\n"
+    "  torque_rate_nm_per_s: 3000\n"
+    "  angle_min_deg: -30\n"
+    "  angle_max_deg: 30\n";
+
+/* base with the first occurrence of `find` replaced by `repl` (caller frees) */
+static char *edit(const char *find, const char *repl)
+{
+    const char *at = strstr(base, find);
+    assert_non_null(at);
+    const size_t pre = (size_t)(at - base), flen = strlen(find), rlen = strlen(repl);
+    char *out = malloc(sizeof base + rlen);
+    memcpy(out, base, pre);
+    memcpy(out + pre, repl, rlen);
+    strcpy(out + pre + rlen, at + flen);
+    return out;
+}
+
+static void test_base_loads(void **state)
+{
+    (void)state;
+    prof_profile p;
+    prof_yaml_error err;
+    if (prof_yaml_load_buffer("base.yaml", base, strlen(base), HW, &p, &err) != 0)
+        fail_msg("%d:%d: %s", err.line, err.col, err.msg);
+    assert_string_equal(p.name, "T");
+    assert_near(p.body_mass_kg, 70.0, 0.0);
+    assert_near(p.patterns[0].start, 0.10, 1e-7);
+    assert_near(p.patterns[0].rise, 0.20, 1e-7);
+    assert_near(p.patterns[10].start, 0.90, 1e-7);
+    assert_near(p.limits.angle_min_rad, -30.0 * M_PI / 180.0, 1e-7);
+    assert_int_equal(p.walk.n, 1);
+    assert_near(p.stand.kp_nm_per_rad, 100.0, 0.0);
+}
+
+typedef struct {
+    const char *what, *find, *repl;
+    int line, col;
+    const char *msg; /* must appear in the message */
+} bad_case;
+
+static const bad_case bad[] = {
+    {"unknown key", "mode: powered\n", "mode: powered\ncolour: red\n", 4, 1, "unknown key 'colour'"},
+    {"duplicate key", "mode: powered\n", "mode: powered\nmode: passive\n", 4, 1,
+     "duplicate key 'mode'"},
+    {"missing key", "mode: powered\n", "", 1, 1, "missing required key 'mode'"},
+    {"missing key in a pattern", "fall_pct: 10, peak: 1}", "fall_pct: 10}", 7, 5,
+     "missing required key 'peak'"},
+    {"wrong type", "body_mass_kg: 70", "body_mass_kg: [70]", 5, 15, "found a sequence"},
+    {"wrong type, mapping for a list", "walk_pd:\n  - {", "walk_pd:\n  x: {", 19, 3,
+     "walk_pd must be a sequence"},
+    {"number with junk", "body_mass_kg: 70", "body_mass_kg: 70kg", 5, 15, "decimal number"},
+    {"hex number", "body_mass_kg: 70", "body_mass_kg: 0x46", 5, 15, "decimal number"},
+    {"quoted number", "body_mass_kg: 70", "body_mass_kg: \"70\"", 5, 15, "quoted string"},
+    {"nan", "peak: 1}", "peak: .nan}", 7, 55, "NaN and Inf"},
+    {"inf", "body_mass_kg: 70", "body_mass_kg: .inf", 5, 15, "NaN and Inf"},
+    {"overflow", "body_mass_kg: 70", "body_mass_kg: 1e999", 5, 15, "representable"},
+    {"negative rise", "rise_pct: 20", "rise_pct: -5", 7, 31, "rise_pct must be in [0, 100]"},
+    {"longer than a stride", "rise_pct: 20, fall_pct: 10", "rise_pct: 80, fall_pct: 30", 7, 5,
+     "longer than a stride"},
+    {"start at 100", "start_pct: 10,", "start_pct: 100,", 7, 17, "start_pct must be in [0, 100)"},
+    {"negative gain", "kp_nm_per_rad: 10", "kp_nm_per_rad: -1", 19, 41, "kp_nm_per_rad"},
+    {"limit above hardware", "peak_torque_nm: 120", "peak_torque_nm: 200", 22, 19, "(0, 150]"},
+    {"peak above limit", "peak: 1}", "peak: 2}", 7, 55, "above limits.peak_torque_nm"},
+    {"12 patterns", "walk_pd:\n", "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\nwalk_pd:\n",
+     18, 5, "more than 11 patterns"},
+    {"10 patterns", "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n", "", 7, 3,
+     "exactly 11 patterns"},
+    {"anchor", "body_mass_kg: 70", "body_mass_kg: &m 70", 5, 15, "anchors are not allowed"},
+    {"alias", "angle_max_deg: 30", "angle_max_deg: *m", 25, 18, "aliases are not allowed"},
+    {"tag", "body_mass_kg: 70", "body_mass_kg: !!float 70", 5, 15, "tags are not allowed"},
+    {"syntax error", "mode: powered\n", "mode: [powered\n", 4, 13, "syntax"},
+    {"tab indentation", "  angle_min_deg: -30\n", "\tangle_min_deg: -30\n", 24, 1, "syntax"},
+    {"too deep", "body_mass_kg: 70", "body_mass_kg: [[[[[[[1]]]]]]]", 5, 20, "nesting deeper"},
+    {"format 2", "format: 1", "format: 2", 1, 9, "not supported"},
+    {"mass with N*m", "torque_units: N*m/kg", "torque_units: N*m", 5, 15, "only allowed"},
+    {"mass missing", "body_mass_kg: 70\n", "", 4, 15, "needs body_mass_kg"},
+    {"walk order", "walk_pd:\n",
+     "walk_pd:\n  - {phase_start_pct: 50, kp_nm_per_rad: 1, kd_nm_s_per_rad: 1, theta_ref_deg: 0}\n",
+     20, 23, "must be greater"},
+    {"unknown key in a pattern", "peak: 1}", "peak: 1, width: 3}", 7, 58, "unknown key 'width'"},
+    {"bad mode", "mode: powered", "mode: turbo", 3, 7, "powered or passive"},
+    {"passive with pattern torque", "mode: powered", "mode: passive", 7, 55, "passive"},
+    {"empty name", "name: \"T\"", "name: \"\"", 2, 7, "must not be empty"},
+    {"name too long", "name: \"T\"", "name: \"0123456789012345678901234567890123\"", 2, 7,
+     "too long"},
+    {"angle range empty", "angle_max_deg: 30", "angle_max_deg: -40", 25, 18, "greater than"},
+};
+
+static int check_error_soft(const char *what, const char *text, size_t len, int line, int col,
+                            const char *msg)
+{
+    prof_profile p;
+    prof_yaml_error err;
+    if (prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err) == 0) {
+        print_error("%s: accepted\n", what);
+        return 1;
+    }
+    if (err.line != line || err.col != col || !strstr(err.msg, msg)) {
+        print_error("%s: got %d:%d '%s', want %d:%d '...%s...'\n", what, err.line, err.col,
+                    err.msg, line, col, msg);
+        return 1;
+    }
+    return 0;
+}
+
+static void check_error(const char *what, const char *text, size_t len, int line, int col,
+                        const char *msg)
+{
+    prof_profile p, before;
+    memset(&p, 0x5a, sizeof p);
+    memcpy(&before, &p, sizeof p);
+    prof_yaml_error err;
+    const int rc = prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err);
+    if (rc == 0)
+        fail_msg("%s: accepted", what);
+    if (err.line != line || err.col != col || !strstr(err.msg, msg))
+        fail_msg("%s: got %d:%d '%s', want %d:%d '...%s...'", what, err.line, err.col, err.msg,
+                 line, col, msg);
+    /* a failed load leaves the caller's profile untouched */
+    assert_memory_equal(&p, &before, sizeof p);
+    char formatted[600];
+    prof_yaml_format_error(&err, formatted, sizeof formatted);
+    char want_prefix[64];
+    if (line > 0)
+        snprintf(want_prefix, sizeof want_prefix, "t.yaml:%d:%d: error: ", line, col);
+    else
+        snprintf(want_prefix, sizeof want_prefix, "t.yaml: error: ");
+    assert_memory_equal(formatted, want_prefix, strlen(want_prefix));
+}
+
+static void test_each_bad_input_names_line_and_column(void **state)
+{
+    (void)state;
+    int failures = 0;
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char *text = edit(bad[i].find, bad[i].repl);
+        failures += check_error_soft(bad[i].what, text, strlen(text), bad[i].line, bad[i].col,
+                                     bad[i].msg);
+        free(text);
+    }
+    assert_int_equal(failures, 0);
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char *text = edit(bad[i].find, bad[i].repl);
+        check_error(bad[i].what, text, strlen(text), bad[i].line, bad[i].col, bad[i].msg);
+        free(text);
+    }
+}
+
+static void test_whole_file_errors(void **state)
+{
+    (void)state;
+    /* a second document */
+    char two[sizeof base + 32];
+    snprintf(two, sizeof two, "%s---\nformat: 1\n", base);
+    check_error("two documents", two, strlen(two), 26, 1, "only one document");
+    check_error("empty", "", 0, 1, 1, "empty file");
+    check_error("comment only", "# nothing\n", 10, 1, 1, "empty file");
+    check_error("scalar root", "42\n", 3, 1, 1, "a profile must be a mapping");
+    /* too large: the size limit is checked before parsing */
+    const size_t big = PROF_YAML_MAX_BYTES + 1;
+    char *huge = malloc(big);
+    memset(huge, '#', big);
+    check_error("too large", huge, big, 0, 0, "too large");
+    free(huge);
+    /* a NUL byte inside a scalar */
+    char nul[] = "format: 1\nname: \"a\\0b\"\n";
+    check_error("NUL", nul, strlen(nul), 2, 7, "NUL");
+    prof_yaml_error err;
+    prof_profile p;
+    assert_int_equal(prof_yaml_load_file("/nonexistent/x.yaml", HW, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "cannot open"));
+    assert_string_equal(err.file, "/nonexistent/x.yaml");
+}
+
+static const char *const shipped[] = {"profiles/pass.yaml", "profiles/pow.yaml",
+                                      "profiles/mc.yaml",   "profiles/ijl.yaml",
+                                      "profiles/rjl.yaml",  "profiles/irjl.yaml",
+                                      "profiles/dynbal.yaml"};
+
+static void assert_same(const prof_profile *a, const prof_profile *b)
+{
+    uint8_t ea[PROF_BIN_SIZE], eb[PROF_BIN_SIZE];
+    prof_bin_encode(a, ea);
+    prof_bin_encode(b, eb);
+    assert_memory_equal(ea, eb, PROF_BIN_SIZE);
+}
+
+static void roundtrip(const prof_profile *p)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    assert_int_equal(prof_yaml_write(f, p), 0);
+    fclose(f);
+    prof_profile q;
+    prof_yaml_error err;
+    if (prof_yaml_load_buffer("rt.yaml", buf, len, HW, &q, &err) != 0)
+        fail_msg("reload: %d:%d %s\n%s", err.line, err.col, err.msg, buf);
+    assert_same(p, &q);
+    free(buf);
+}
+
+static void test_shipped_profiles_roundtrip(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
+        prof_profile p;
+        prof_yaml_error err;
+        if (prof_yaml_load_file(shipped[i], HW, &p, &err) != 0)
+            fail_msg("%s:%d:%d: %s", shipped[i], err.line, err.col, err.msg);
+        roundtrip(&p);
+    }
+}
+
+static void test_random_values_roundtrip(void **state)
+{
+    (void)state;
+    test_rng rng = {7};
+    prof_profile p;
+    prof_yaml_error err;
+    assert_int_equal(prof_yaml_load_buffer("base", base, strlen(base), HW, &p, &err), 0);
+    for (int n = 0; n < 300; n++) {
+        for (int i = 0; i < RF_NUM_PATTERNS; i++) {
+            const double rise = rng_uniform(&rng, 0, 0.5);
+            p.patterns[i] = (rf_pattern){(float)rng_uniform(&rng, 0, 0.99), (float)rise,
+                                         (float)rng_uniform(&rng, 0, 0.5),
+                                         (float)rng_uniform(&rng, -1.2, 1.2)};
+        }
+        p.walk.seg[0].theta_ref_rad = (float)rng_uniform(&rng, -1, 1);
+        p.walk.seg[0].kd_nm_s_per_rad = (float)rng_uniform(&rng, 0, 20);
+        p.walk.seg[0].omega_ref_rad_s = (float)rng_uniform(&rng, -1, 1);
+        p.limits.angle_max_rad = (float)rng_uniform(&rng, 0.1, 1.5);
+        p.body_mass_kg = (float)rng_uniform(&rng, 40, 120);
+        p.limits.torque_max_nm = 150.0f;
+        int where;
+        assert_int_equal(prof_validate(&p, HW, &where), PROF_OK);
+        roundtrip(&p);
+    }
+}
+
+static void test_binary_roundtrip_and_bit_flips(void **state)
+{
+    (void)state;
+    assert_int_equal(prof_crc32((const uint8_t *)"123456789", 9), 0xCBF43926u);
+    prof_profile p, q;
+    prof_yaml_error err;
+    assert_int_equal(prof_yaml_load_file("profiles/pow.yaml", HW, &p, &err), 0);
+    uint8_t buf[PROF_BIN_SIZE];
+    assert_int_equal(prof_bin_encode(&p, buf), PROF_BIN_SIZE);
+    assert_int_equal(prof_bin_decode(buf, sizeof buf, HW, &q), PROF_BIN_OK);
+    assert_same(&p, &q);
+    for (size_t bit = 0; bit < 8 * sizeof buf; bit++) {
+        buf[bit / 8] ^= (uint8_t)(1u << (bit % 8));
+        memset(&q, 0x33, sizeof q);
+        prof_profile before = q;
+        const prof_bin_error e = prof_bin_decode(buf, sizeof buf, HW, &q);
+        if (e == PROF_BIN_OK)
+            fail_msg("bit %zu flipped and accepted", bit);
+        assert_memory_equal(&q, &before, sizeof q);
+        buf[bit / 8] ^= (uint8_t)(1u << (bit % 8));
+    }
+    assert_int_equal(prof_bin_decode(buf, sizeof buf - 1, HW, &q), PROF_BIN_E_SIZE);
+    /* a valid CRC over an invalid profile is still refused */
+    p.patterns[0].rise = -1.0f;
+    prof_bin_encode(&p, buf);
+    assert_int_equal(prof_bin_decode(buf, sizeof buf, HW, &q), PROF_BIN_E_INVALID);
+    assert_string_equal(prof_bin_error_text(PROF_BIN_E_CRC), "CRC mismatch (corrupt)");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_base_loads),
+        cmocka_unit_test(test_each_bad_input_names_line_and_column),
+        cmocka_unit_test(test_whole_file_errors),
+        cmocka_unit_test(test_shipped_profiles_roundtrip),
+        cmocka_unit_test(test_random_values_roundtrip),
+        cmocka_unit_test(test_binary_roundtrip_and_bit_flips),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,347 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* ankle-profile: check, show, tabulate, plot and format torque profiles. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "firmware/device.h"
+#include "firmware/profile_yaml.h"
+#include "sim_plant/refdata.h"
+#include "tools/profile_metrics.h"
+#include "tools/svg.h"
+
+#define DEFAULT_MASS_KG  72.2
+#define DEFAULT_STRIDE_S 1.1
+#define MAX_PLOT         16
+
+static const char usage[] =
+    "usage: ankle-profile [--hw-max NM] COMMAND ...\n"
+    "  check FILE...                 validate; exit 0 only if all are valid\n"
+    "  show FILE                     print the profile as a table with units\n"
+    "  table FILE [--step S] [--mass KG]\n"
+    "                                CSV: phase,torque_ff_nm,kp_nm_per_rad,kd_nm_s_per_rad,"
+    "theta_ref_rad\n"
+    "  plot FILE... -o OUT.svg [--mass KG] [--ff]\n"
+    "                                torque vs %% gait cycle with the able-bodied band\n"
+    "  fmt FILE [--stdout]           rewrite FILE in canonical form\n"
+    "--hw-max NM: hardware torque limit to validate against (default %.0f N*m).\n"
+    "Exit status: 0 ok, 1 invalid profile or I/O error, 2 usage error.\n";
+
+static float hw_max_nm = DEVICE_HW_TORQUE_MAX_NM;
+
+static int usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+static int usage_error(const char *fmt, ...)
+{
+    fputs("ankle-profile: ", stderr);
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputs("\n(run 'ankle-profile --help')\n", stderr);
+    return 2;
+}
+
+static int parse_num(const char *opt, const char *s, double lo, double hi, double *out)
+{
+    char *end = NULL;
+    errno = 0;
+    const double v = s ? strtod(s, &end) : NAN;
+    if (!s || errno || end == s || *end || !isfinite(v) || v <= lo || v > hi) {
+        fprintf(stderr, "ankle-profile: %s needs a number in (%g, %g], got '%s'\n", opt, lo, hi,
+                s ? s : "");
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static int load(const char *path, prof_profile *p)
+{
+    prof_yaml_error err;
+    if (prof_yaml_load_file(path, hw_max_nm, p, &err) == 0)
+        return 0;
+    char msg[600];
+    prof_yaml_format_error(&err, msg, sizeof msg);
+    fprintf(stderr, "%s\n", msg);
+    return -1;
+}
+
+static int cmd_check(int argc, char **argv)
+{
+    if (argc < 1)
+        return usage_error("check needs at least one FILE");
+    int bad = 0;
+    for (int i = 0; i < argc; i++) {
+        prof_profile p;
+        if (load(argv[i], &p) == 0)
+            printf("%s: ok (%s)\n", argv[i], p.name);
+        else
+            bad++;
+    }
+    return bad ? 1 : 0;
+}
+
+static double mass_of(const prof_profile *p, double override_kg)
+{
+    if (override_kg > 0)
+        return override_kg;
+    return p->units == PROF_UNITS_NM_PER_KG ? (double)p->body_mass_kg : DEFAULT_MASS_KG;
+}
+
+static void print_gains(const pd_segment *s)
+{
+    printf("%10.1f %12.3f %12.2f %14.2f\n", (double)s->kp_nm_per_rad, (double)s->kd_nm_s_per_rad,
+           (double)s->theta_ref_rad * 180.0 / M_PI, (double)s->omega_ref_rad_s * 180.0 / M_PI);
+}
+
+static int cmd_show(int argc, char **argv)
+{
+    if (argc != 1)
+        return usage_error("show takes one FILE");
+    prof_profile p;
+    if (load(argv[0], &p))
+        return 1;
+    const bool per_kg = p.units == PROF_UNITS_NM_PER_KG;
+    printf("%s (%s)\n  %s\n", p.name, argv[0], p.description);
+    printf("  mode %s, torque units %s", p.mode == PROF_MODE_POWERED ? "powered" : "passive",
+           per_kg ? "N*m/kg" : "N*m");
+    if (per_kg)
+        printf(", body mass %.1f kg", (double)p.body_mass_kg);
+    printf("\n  angle and torque are positive in plantarflexion\n\n");
+    printf("  pattern  start_%%GC  rise_%%GC  fall_%%GC %12s %10s\n", per_kg ? "peak_N*m/kg" : "peak",
+           "peak_N*m");
+    for (int i = 0; i < RF_NUM_PATTERNS; i++) {
+        const rf_pattern *r = &p.patterns[i];
+        printf("  %7d %10.2f %9.2f %9.2f %12.4f %10.2f\n", i + 1, (double)r->start * 100,
+               (double)r->rise * 100, (double)r->fall * 100, (double)r->peak,
+               (double)(r->peak * prof_torque_scale(&p)));
+    }
+    printf("\n  walk PD   from_%%GC  kp_N*m/rad  kd_N*m*s/rad  theta_ref_deg  omega_ref_deg/s\n");
+    for (int i = 0; i < p.walk.n; i++) {
+        printf("  %18.2f", (double)p.walk.seg[i].phase_start * 100);
+        print_gains(&p.walk.seg[i]);
+    }
+    printf("  stand PD %9s", "");
+    print_gains(&p.stand);
+    printf("\n  limits: peak torque %.1f N*m, rate %.0f N*m/s, angle %.1f..%.1f deg\n",
+           (double)p.limits.torque_max_nm, (double)p.limits.torque_rate_nm_per_s,
+           (double)p.limits.angle_min_rad * 180.0 / M_PI,
+           (double)p.limits.angle_max_rad * 180.0 / M_PI);
+    prof_metrics m;
+    metrics_compute(&p, DEFAULT_STRIDE_S, mass_of(&p, 0), &m);
+    printf("  estimate on the able-bodied ankle trajectory, stride %.1f s:\n"
+           "    peak torque %.1f N*m at %.1f %%GC; net work %+.2f J per stride "
+           "(positive %.2f, negative %.2f); RMSE vs the able-bodied moment %.2f N*m\n",
+           DEFAULT_STRIDE_S, m.peak_torque_nm, m.peak_phase * 100, m.net_work_j,
+           m.positive_work_j, m.negative_work_j, m.rmse_vs_reference_nm);
+    return 0;
+}
+
+static int cmd_table(int argc, char **argv)
+{
+    const char *file = NULL;
+    double step = 0.01, mass = 0;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--step") == 0) {
+            if (parse_num("--step", i + 1 < argc ? argv[++i] : NULL, 0, 0.5, &step))
+                return 2;
+        } else if (strcmp(argv[i], "--mass") == 0) {
+            if (parse_num("--mass", i + 1 < argc ? argv[++i] : NULL, 0, PROF_MASS_MAX_KG, &mass))
+                return 2;
+        } else if (argv[i][0] == '-') {
+            return usage_error("table: unknown option %s", argv[i]);
+        } else if (!file) {
+            file = argv[i];
+        } else {
+            return usage_error("table takes one FILE, got also %s", argv[i]);
+        }
+    }
+    if (!file)
+        return usage_error("table needs a FILE");
+    prof_profile p;
+    if (load(file, &p))
+        return 1;
+    if (mass > 0) {
+        if (p.units != PROF_UNITS_NM_PER_KG) {
+            fprintf(stderr, "ankle-profile: %s is in N*m; --mass applies to N*m/kg profiles\n",
+                    file);
+            return 2;
+        }
+        p.body_mass_kg = (float)mass;
+    }
+    printf("phase,torque_ff_nm,kp_nm_per_rad,kd_nm_s_per_rad,theta_ref_rad\n");
+    const long n = lround(floor(1.0 / step + 1e-9));
+    for (long i = 0; i <= n; i++) {
+        const double ph = (double)i * step;
+        const pd_segment *g = pd_lookup(&p.walk, (float)ph);
+        printf("%.6f,%.6f,%.6g,%.6g,%.9g\n", ph, (double)prof_ff_torque_nm(&p, (float)ph),
+               (double)g->kp_nm_per_rad, (double)g->kd_nm_s_per_rad, (double)g->theta_ref_rad);
+    }
+    return 0;
+}
+
+#define PLOT_N 201
+
+static int cmd_plot(int argc, char **argv)
+{
+    const char *files[MAX_PLOT], *out = NULL;
+    int nf = 0;
+    double mass = 0;
+    bool ff_only = false;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "-o") == 0) {
+            if (i + 1 >= argc)
+                return usage_error("plot: -o needs a file");
+            out = argv[++i];
+        } else if (strcmp(argv[i], "--mass") == 0) {
+            if (parse_num("--mass", i + 1 < argc ? argv[++i] : NULL, 0, PROF_MASS_MAX_KG, &mass))
+                return 2;
+        } else if (strcmp(argv[i], "--ff") == 0) {
+            ff_only = true;
+        } else if (argv[i][0] == '-') {
+            return usage_error("plot: unknown option %s", argv[i]);
+        } else if (nf < MAX_PLOT) {
+            files[nf++] = argv[i];
+        } else {
+            return usage_error("plot: at most 16 files");
+        }
+    }
+    if (nf == 0 || !out)
+        return usage_error("plot needs FILE... and -o OUT.svg");
+    static prof_profile profs[MAX_PLOT];
+    for (int i = 0; i < nf; i++)
+        if (load(files[i], &profs[i]))
+            return 1;
+    const double m_kg = mass_of(&profs[0], mass);
+
+    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N];
+    double ymin = 0, ymax = 0;
+    for (int k = 0; k < PLOT_N; k++) {
+        const double ph = k / (PLOT_N - 1.0);
+        x[k] = 100.0 * ph;
+        mean[k] = m_kg * ref_ankle_moment_nm_kg(ph);
+        const double sd = m_kg * ref_ankle_moment_sd_nm_kg(ph);
+        lo[k] = mean[k] - sd;
+        hi[k] = mean[k] + sd;
+        ymin = fmin(ymin, lo[k]);
+        ymax = fmax(ymax, hi[k]);
+        for (int i = 0; i < nf; i++) {
+            prof_profile q = profs[i];
+            if (mass > 0 && q.units == PROF_UNITS_NM_PER_KG)
+                q.body_mass_kg = (float)mass;
+            y[i][k] = ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
+                              : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
+            ymin = fmin(ymin, y[i][k]);
+            ymax = fmax(ymax, y[i][k]);
+        }
+    }
+    svg_nice_range(&ymin, &ymax);
+    FILE *f = fopen(out, "w");
+    if (!f) {
+        fprintf(stderr, "ankle-profile: %s: %s\n", out, strerror(errno));
+        return 1;
+    }
+    char title[160];
+    snprintf(title, sizeof title, "Ankle torque over the gait cycle (%s, %.1f kg)",
+             ff_only ? "rise-fall patterns only" : "patterns + PD on the able-bodied trajectory",
+             m_kg);
+    svg_begin(f, 900, 520, title);
+    svg_panel panel;
+    svg_panel_begin(&panel, f, 10, 35, 880, 480, 0, 100, ymin, ymax, "gait cycle (%)",
+                    "ankle torque, plantarflexion + (N*m)");
+    svg_band(&panel, x, lo, hi, PLOT_N, "#888888", 0.3);
+    svg_line(&panel, x, mean, PLOT_N, "#555555", 1.0, "4 3");
+    svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
+    for (int i = 0; i < nf; i++) {
+        svg_line(&panel, x, y[i], PLOT_N, svg_color(i), 2.0, NULL);
+        svg_legend(&panel, profs[i].name, svg_color(i), false);
+    }
+    svg_end(f);
+    if (fclose(f) != 0) {
+        fprintf(stderr, "ankle-profile: %s: write error\n", out);
+        return 1;
+    }
+    return 0;
+}
+
+static int cmd_fmt(int argc, char **argv)
+{
+    const char *file = NULL;
+    bool to_stdout = false;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--stdout") == 0)
+            to_stdout = true;
+        else if (!file && argv[i][0] != '-')
+            file = argv[i];
+        else
+            return usage_error("fmt: unexpected argument %s", argv[i]);
+    }
+    if (!file)
+        return usage_error("fmt needs a FILE");
+    prof_profile p;
+    if (load(file, &p))
+        return 1;
+    /* Keep the comment lines at the top of the file (licence, provenance). */
+    char header[4096] = "";
+    FILE *in = fopen(file, "r");
+    if (in) {
+        char line[512];
+        while (fgets(line, sizeof line, in) && line[0] == '#')
+            strncat(header, line, sizeof header - strlen(header) - 1);
+        fclose(in);
+    }
+    if (to_stdout) {
+        fputs(header, stdout);
+        return prof_yaml_write(stdout, &p) ? 1 : 0;
+    }
+    char tmp[1024];
+    snprintf(tmp, sizeof tmp, "%s.tmp", file);
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "ankle-profile: %s: %s\n", tmp, strerror(errno));
+        return 1;
+    }
+    fputs(header, f);
+    const int rc = prof_yaml_write(f, &p);
+    if (fclose(f) != 0 || rc != 0 || rename(tmp, file) != 0) {
+        fprintf(stderr, "ankle-profile: could not rewrite %s\n", file);
+        remove(tmp);
+        return 1;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    int i = 1;
+    while (i < argc && argv[i][0] == '-') {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            printf(usage, (double)DEVICE_HW_TORQUE_MAX_NM);
+            return 0;
+        }
+        if (strcmp(argv[i], "--hw-max") == 0) {
+            double v;
+            if (parse_num("--hw-max", i + 1 < argc ? argv[i + 1] : NULL, 0, 1000, &v))
+                return 2;
+            hw_max_nm = (float)v;
+            i += 2;
+            continue;
+        }
+        return usage_error("unknown option %s", argv[i]);
+    }
+    if (i >= argc)
+        return usage_error("missing COMMAND");
+    static const struct {
+        const char *name;
+        int (*fn)(int, char **);
+    } cmds[] = {{"check", cmd_check}, {"show", cmd_show}, {"table", cmd_table},
+                {"plot", cmd_plot},   {"fmt", cmd_fmt}};
+    for (size_t c = 0; c < sizeof cmds / sizeof cmds[0]; c++)
+        if (strcmp(argv[i], cmds[c].name) == 0)
+            return cmds[c].fn(argc - i - 1, argv + i + 1);
+    return usage_error("unknown command %s", argv[i]);
+}

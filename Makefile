@@ -24,6 +24,7 @@ LDLIBS   := -lm
 FUZZ_SECONDS ?= 20
 
 CONTROL_SRC := $(wildcard control/*.c)
+REFDATA_SRC := sim_plant/refdata.c
 SOURCES     := $(shell find control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
 
 # ---- release objects and programs -----------------------------------------
@@ -43,7 +44,8 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 
 # Each test names exactly the sources it links.
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
-         control/test_controller control/test_profile firmware/test_profile_yaml
+         control/test_controller control/test_profile firmware/test_profile_yaml \
+         tools/test_table tools/test_profile_directions
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -52,11 +54,16 @@ test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control
 test_controller_SRC := $(CONTROL_SRC)
 test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
 test_profile_yaml_LIBS := -lyaml
+test_table_SRC :=
+test_table_LIBS := -lyaml
+test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
+test_profile_directions_LIBS := -lyaml
+test_profile_directions_OBJS := $(B)/san/gen/refdata_bovi.o
 
 TEST_BINS := $(addprefix $(B)/tests/,$(TESTS))
 
 define test_rule
-$(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC))
+$(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC)) $($(notdir $(1))_OBJS)
 	@mkdir -p $$(dir $$@)
 	@echo "LD san  $$@"
 	@$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$($(notdir $(1))_LIBS) $$(LDLIBS)
@@ -69,8 +76,9 @@ $(B)/bench/bench_control: $(call rel_objs,tests/bench/bench_control.c $(CONTROL_
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 
-.PHONY: all test check cross bench fuzz format format-check lint deps-run deps-test clean run-tests
+.PHONY: all test check cross bench fuzz fuzz-run fuzz-smoke format format-check lint deps-run deps-test clean run-tests
 all: deps-run
+	@$(MAKE) --no-print-directory $(TOOLS)
 
 deps-run:
 	@tools/deps.sh run
@@ -80,8 +88,10 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-run-tests: $(TEST_BINS)
-	@tools/run-tests.sh $(TEST_BINS) -- tests/purity_test.sh
+TOOLS := $(B)/ankle-profile $(B)/ankle-fit
+
+run-tests: $(TEST_BINS) $(TOOLS)
+	@tools/run-tests.sh $(TEST_BINS) -- tests/purity_test.sh tests/tools/test_ankle_profile.sh
 
 cross:
 	@tools/check-purity.sh control $(B)/cross
@@ -97,7 +107,7 @@ lint:
 	  $(filter %.c,$(SOURCES)) && echo "cppcheck: ok"
 
 check: deps-test
-	@$(MAKE) --no-print-directory format-check lint cross run-tests
+	@$(MAKE) --no-print-directory format-check lint cross run-tests fuzz-smoke
 
 bench: deps-run $(BENCH_BINS)
 	@for b in $(BENCH_BINS); do $$b || exit 1; done
@@ -121,7 +131,6 @@ $(B)/san/gen/%.o: $(B)/gen/%.c
 	@echo "CC san  $<"
 	@$(CC) $(CPPFLAGS) $(CFLAGS_TEST) -c $< -o $@
 
-REFDATA_SRC := sim_plant/refdata.c
 REFDATA_REL := $(call rel_objs,$(REFDATA_SRC)) $(B)/rel/gen/refdata_bovi.o
 REFDATA_SAN := $(call san_objs,$(REFDATA_SRC)) $(B)/san/gen/refdata_bovi.o
 PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c
@@ -137,3 +146,42 @@ profiles: $(B)/ankle-fit
 $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.c tools/svg.c firmware/device.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
+
+# ---- fuzzing (clang libFuzzer + ASan + UBSan) ---------------------------------
+FUZZ_CC      := clang
+FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+FUZZ_SMOKE_SECONDS ?= 10
+FUZZERS := fuzz_profile_yaml
+fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
+fuzz_profile_yaml_LIBS := -lyaml
+fuzz_profile_yaml_SEEDS := profiles/*.yaml
+
+define fuzz_rule
+$(B)/fuzz/$(1): tests/fuzz/$(1).c $($(1)_SRC)
+	@mkdir -p $$(dir $$@)
+	@echo "FUZZ LD $$@"
+	@$$(FUZZ_CC) $$(FUZZ_CFLAGS) $$^ -o $$@ $$($(1)_LIBS) -lm
+endef
+$(foreach f,$(FUZZERS),$(eval $(call fuzz_rule,$(f))))
+
+FUZZ_BINS := $(addprefix $(B)/fuzz/,$(FUZZERS))
+
+# Run every fuzzer for SECONDS, starting from its seeds and its saved corpus.
+fuzz-run: $(FUZZ_BINS)
+	@for f in $(FUZZERS); do \
+	  corpus=$(B)/fuzz/corpus/$$f; mkdir -p $$corpus; \
+	  eval "seeds=\"$$(make -s --no-print-directory print-seeds-$$f)\""; \
+	  cp $$seeds $$corpus/ 2>/dev/null || true; \
+	  echo "fuzz: $$f for $(SECONDS) s"; \
+	  $(B)/fuzz/$$f -max_total_time=$(SECONDS) -max_len=70000 -print_final_stats=1 \
+	    -artifact_prefix=$(B)/fuzz/ $$corpus >$(B)/fuzz/$$f.log 2>&1 \
+	    || { tail -n 40 $(B)/fuzz/$$f.log; exit 1; }; \
+	  grep -E 'stat::number_of_executed_units|Done' $(B)/fuzz/$$f.log | tr '\n' ' '; echo; \
+	done
+print-seeds-%:
+	@echo $($*_SEEDS)
+
+fuzz:
+	@$(MAKE) --no-print-directory fuzz-run SECONDS=$(FUZZ_SECONDS)
+fuzz-smoke:
+	@$(MAKE) --no-print-directory fuzz-run SECONDS=$(FUZZ_SMOKE_SECONDS)

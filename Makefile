@@ -45,7 +45,8 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 # Each test names exactly the sources it links.
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
          control/test_controller control/test_profile firmware/test_profile_yaml \
-         tools/test_table tools/test_profile_directions
+         tools/test_table tools/test_profile_directions hal/test_motor_mit \
+         hal/test_can_loopback
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -54,6 +55,8 @@ test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control
 test_controller_SRC := $(CONTROL_SRC)
 test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
 test_profile_yaml_LIBS := -lyaml
+test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
+test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_table_SRC :=
 test_table_LIBS := -lyaml
 test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)

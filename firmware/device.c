@@ -6,7 +6,7 @@ void device_default_config(ctl_config *cfg, float rate_hz)
     *cfg = (ctl_config){
         .gait =
             {
-                .load_on_n = 150.0f,  /* about 0.2 BW for a 72 kg user */
+                .load_on_n = 150.0f, /* about 0.2 BW for a 72 kg user */
                 .load_off_n = 80.0f,
                 .debounce_s = 0.010f,
                 .min_stride_s = 0.40f,

@@ -112,8 +112,8 @@ static int cmd_show(int argc, char **argv)
     if (per_kg)
         printf(", body mass %.1f kg", (double)p.body_mass_kg);
     printf("\n  angle and torque are positive in plantarflexion\n\n");
-    printf("  pattern  start_%%GC  rise_%%GC  fall_%%GC %12s %10s\n", per_kg ? "peak_N*m/kg" : "peak",
-           "peak_N*m");
+    printf("  pattern  start_%%GC  rise_%%GC  fall_%%GC %12s %10s\n",
+           per_kg ? "peak_N*m/kg" : "peak", "peak_N*m");
     for (int i = 0; i < RF_NUM_PATTERNS; i++) {
         const rf_pattern *r = &p.patterns[i];
         printf("  %7d %10.2f %9.2f %9.2f %12.4f %10.2f\n", i + 1, (double)r->start * 100,
@@ -136,8 +136,8 @@ static int cmd_show(int argc, char **argv)
     printf("  estimate on the able-bodied ankle trajectory, stride %.1f s:\n"
            "    peak torque %.1f N*m at %.1f %%GC; net work %+.2f J per stride "
            "(positive %.2f, negative %.2f); RMSE vs the able-bodied moment %.2f N*m\n",
-           DEFAULT_STRIDE_S, m.peak_torque_nm, m.peak_phase * 100, m.net_work_j,
-           m.positive_work_j, m.negative_work_j, m.rmse_vs_reference_nm);
+           DEFAULT_STRIDE_S, m.peak_torque_nm, m.peak_phase * 100, m.net_work_j, m.positive_work_j,
+           m.negative_work_j, m.rmse_vs_reference_nm);
     return 0;
 }
 
@@ -338,8 +338,11 @@ int main(int argc, char **argv)
     static const struct {
         const char *name;
         int (*fn)(int, char **);
-    } cmds[] = {{"check", cmd_check}, {"show", cmd_show}, {"table", cmd_table},
-                {"plot", cmd_plot},   {"fmt", cmd_fmt}};
+    } cmds[] = {{"check", cmd_check},
+                {"show", cmd_show},
+                {"table", cmd_table},
+                {"plot", cmd_plot},
+                {"fmt", cmd_fmt}};
     for (size_t c = 0; c < sizeof cmds / sizeof cmds[0]; c++)
         if (strcmp(argv[i], cmds[c].name) == 0)
             return cmds[c].fn(argc - i - 1, argv + i + 1);

@@ -7,11 +7,20 @@ static void text_escaped(FILE *f, const char *s)
 {
     for (; *s; s++) {
         switch (*s) {
-        case '<': fputs("&lt;", f); break;
-        case '>': fputs("&gt;", f); break;
-        case '&': fputs("&amp;", f); break;
-        case '"': fputs("&quot;", f); break;
-        default: fputc(*s, f);
+        case '<':
+            fputs("&lt;", f);
+            break;
+        case '>':
+            fputs("&gt;", f);
+            break;
+        case '&':
+            fputs("&amp;", f);
+            break;
+        case '"':
+            fputs("&quot;", f);
+            break;
+        default:
+            fputc(*s, f);
         }
     }
 }
@@ -31,7 +40,10 @@ void svg_begin(FILE *f, int width, int height, const char *title)
     }
 }
 
-void svg_end(FILE *f) { fputs("</svg>\n", f); }
+void svg_end(FILE *f)
+{
+    fputs("</svg>\n", f);
+}
 
 static double tick_step(double span)
 {
@@ -52,8 +64,14 @@ void svg_nice_range(double *lo, double *hi)
     *hi = ceil(*hi / s) * s;
 }
 
-static double X(const svg_panel *p, double x) { return p->px + (x - p->x0) / (p->x1 - p->x0) * p->pw; }
-static double Y(const svg_panel *p, double y) { return p->py + (p->y1 - y) / (p->y1 - p->y0) * p->ph; }
+static double X(const svg_panel *p, double x)
+{
+    return p->px + (x - p->x0) / (p->x1 - p->x0) * p->pw;
+}
+static double Y(const svg_panel *p, double y)
+{
+    return p->py + (p->y1 - y) / (p->y1 - p->y0) * p->ph;
+}
 
 void svg_panel_begin(svg_panel *p, FILE *f, double left, double top, double width, double height,
                      double x0, double x1, double y0, double y1, const char *xlabel,
@@ -64,8 +82,9 @@ void svg_panel_begin(svg_panel *p, FILE *f, double left, double top, double widt
     p->py = top + 10;
     p->pw = width - 65 - 200;
     p->ph = height - 10 - 45;
-    fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
-               "stroke=\"#444\"/>\n",
+    fprintf(f,
+            "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" "
+            "stroke=\"#444\"/>\n",
             p->px, p->py, p->pw, p->ph);
     const double sx = tick_step(x1 - x0), sy = tick_step(y1 - y0);
     for (double t = ceil(x0 / sx) * sx; t <= x1 + 1e-9; t += sx) {
@@ -86,8 +105,9 @@ void svg_panel_begin(svg_panel *p, FILE *f, double left, double top, double widt
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", p->px + p->pw / 2,
             p->py + p->ph + 36);
     text_escaped(f, xlabel);
-    fprintf(f, "</text>\n<text transform=\"translate(%.1f,%.1f) rotate(-90)\" "
-               "text-anchor=\"middle\">",
+    fprintf(f,
+            "</text>\n<text transform=\"translate(%.1f,%.1f) rotate(-90)\" "
+            "text-anchor=\"middle\">",
             left + 16, p->py + p->ph / 2);
     text_escaped(f, ylabel);
     fputs("</text>\n", f);
@@ -120,12 +140,14 @@ void svg_legend(svg_panel *p, const char *label, const char *color, bool band)
 {
     const double lx = p->px + p->pw + 12, ly = p->py + 12 + 18 * p->legend_items++;
     if (band)
-        fprintf(p->f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"22\" height=\"10\" fill=\"%s\" "
-                      "fill-opacity=\"0.3\"/>\n",
+        fprintf(p->f,
+                "<rect x=\"%.1f\" y=\"%.1f\" width=\"22\" height=\"10\" fill=\"%s\" "
+                "fill-opacity=\"0.3\"/>\n",
                 lx, ly - 8, color);
     else
-        fprintf(p->f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-                      "stroke-width=\"2\"/>\n",
+        fprintf(p->f,
+                "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                "stroke-width=\"2\"/>\n",
                 lx, ly - 3, lx + 22, ly - 3, color);
     fprintf(p->f, "<text x=\"%.1f\" y=\"%.1f\">", lx + 28, ly + 1);
     text_escaped(p->f, label);

@@ -9,8 +9,8 @@
 
 typedef struct {
     FILE *f;
-    double x0, x1, y0, y1;    /* data range */
-    double px, py, pw, ph;    /* plot area in pixels */
+    double x0, x1, y0, y1; /* data range */
+    double px, py, pw, ph; /* plot area in pixels */
     int legend_items;
 } svg_panel;
 

@@ -73,7 +73,8 @@ typedef struct {
 } bad_case;
 
 static const bad_case bad[] = {
-    {"unknown key", "mode: powered\n", "mode: powered\ncolour: red\n", 4, 1, "unknown key 'colour'"},
+    {"unknown key", "mode: powered\n", "mode: powered\ncolour: red\n", 4, 1,
+     "unknown key 'colour'"},
     {"duplicate key", "mode: powered\n", "mode: powered\nmode: passive\n", 4, 1,
      "duplicate key 'mode'"},
     {"missing key", "mode: powered\n", "", 1, 1, "missing required key 'mode'"},
@@ -95,8 +96,9 @@ static const bad_case bad[] = {
     {"negative gain", "kp_nm_per_rad: 10", "kp_nm_per_rad: -1", 19, 41, "kp_nm_per_rad"},
     {"limit above hardware", "peak_torque_nm: 120", "peak_torque_nm: 200", 22, 19, "(0, 150]"},
     {"peak above limit", "peak: 1}", "peak: 2}", 7, 55, "above limits.peak_torque_nm"},
-    {"12 patterns", "walk_pd:\n", "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\nwalk_pd:\n",
-     18, 5, "more than 11 patterns"},
+    {"12 patterns", "walk_pd:\n",
+     "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\nwalk_pd:\n", 18, 5,
+     "more than 11 patterns"},
     {"10 patterns", "  - {start_pct: 0, rise_pct: 0, fall_pct: 0, peak: 0}\n", "", 7, 3,
      "exactly 11 patterns"},
     {"anchor", "body_mass_kg: 70", "body_mass_kg: &m 70", 5, 15, "anchors are not allowed"},
@@ -109,7 +111,8 @@ static const bad_case bad[] = {
     {"mass with N*m", "torque_units: N*m/kg", "torque_units: N*m", 5, 15, "only allowed"},
     {"mass missing", "body_mass_kg: 70\n", "", 4, 15, "needs body_mass_kg"},
     {"walk order", "walk_pd:\n",
-     "walk_pd:\n  - {phase_start_pct: 50, kp_nm_per_rad: 1, kd_nm_s_per_rad: 1, theta_ref_deg: 0}\n",
+     "walk_pd:\n  - {phase_start_pct: 50, kp_nm_per_rad: 1, kd_nm_s_per_rad: 1, theta_ref_deg: "
+     "0}\n",
      20, 23, "must be greater"},
     {"unknown key in a pattern", "peak: 1}", "peak: 1, width: 3}", 7, 58, "unknown key 'width'"},
     {"bad mode", "mode: powered", "mode: turbo", 3, 7, "powered or passive"},
@@ -130,8 +133,8 @@ static int check_error_soft(const char *what, const char *text, size_t len, int 
         return 1;
     }
     if (err.line != line || err.col != col || !strstr(err.msg, msg)) {
-        print_error("%s: got %d:%d '%s', want %d:%d '...%s...'\n", what, err.line, err.col,
-                    err.msg, line, col, msg);
+        print_error("%s: got %d:%d '%s', want %d:%d '...%s...'\n", what, err.line, err.col, err.msg,
+                    line, col, msg);
         return 1;
     }
     return 0;
@@ -168,8 +171,8 @@ static void test_each_bad_input_names_line_and_column(void **state)
     int failures = 0;
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char *text = edit(bad[i].find, bad[i].repl);
-        failures += check_error_soft(bad[i].what, text, strlen(text), bad[i].line, bad[i].col,
-                                     bad[i].msg);
+        failures +=
+            check_error_soft(bad[i].what, text, strlen(text), bad[i].line, bad[i].col, bad[i].msg);
         free(text);
     }
     assert_int_equal(failures, 0);
@@ -206,10 +209,9 @@ static void test_whole_file_errors(void **state)
     assert_string_equal(err.file, "/nonexistent/x.yaml");
 }
 
-static const char *const shipped[] = {"profiles/pass.yaml", "profiles/pow.yaml",
-                                      "profiles/mc.yaml",   "profiles/ijl.yaml",
-                                      "profiles/rjl.yaml",  "profiles/irjl.yaml",
-                                      "profiles/dynbal.yaml"};
+static const char *const shipped[] = {
+    "profiles/pass.yaml", "profiles/pow.yaml",  "profiles/mc.yaml",    "profiles/ijl.yaml",
+    "profiles/rjl.yaml",  "profiles/irjl.yaml", "profiles/dynbal.yaml"};
 
 static void assert_same(const prof_profile *a, const prof_profile *b)
 {
@@ -256,9 +258,9 @@ static void test_random_values_roundtrip(void **state)
     for (int n = 0; n < 300; n++) {
         for (int i = 0; i < RF_NUM_PATTERNS; i++) {
             const double rise = rng_uniform(&rng, 0, 0.5);
-            p.patterns[i] = (rf_pattern){(float)rng_uniform(&rng, 0, 0.99), (float)rise,
-                                         (float)rng_uniform(&rng, 0, 0.5),
-                                         (float)rng_uniform(&rng, -1.2, 1.2)};
+            p.patterns[i] =
+                (rf_pattern){(float)rng_uniform(&rng, 0, 0.99), (float)rise,
+                             (float)rng_uniform(&rng, 0, 0.5), (float)rng_uniform(&rng, -1.2, 1.2)};
         }
         p.walk.seg[0].theta_ref_rad = (float)rng_uniform(&rng, -1, 1);
         p.walk.seg[0].kd_nm_s_per_rad = (float)rng_uniform(&rng, 0, 20);

@@ -108,7 +108,7 @@ static void check_file(const char *path, const char *extra, double mass_override
 static void test_shipped_profiles_default_step(void **state)
 {
     (void)state;
-    const char *files[] = {"profiles/pow.yaml", "profiles/mc.yaml", "profiles/ijl.yaml",
+    const char *files[] = {"profiles/pow.yaml", "profiles/mc.yaml",   "profiles/ijl.yaml",
                            "profiles/rjl.yaml", "profiles/irjl.yaml", "profiles/dynbal.yaml",
                            "profiles/pass.yaml"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++)

@@ -1,0 +1,22 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "hal/can.h"
+
+bool can_frame_valid(const can_frame *f)
+{
+    if (f->len > CAN_MAX_DLEN)
+        return false;
+    return f->extended ? f->id <= CAN_EFF_MASK : f->id <= CAN_SFF_MASK;
+}
+
+const char *can_status_text(can_status s)
+{
+    static const char *const text[] = {
+        [CAN_OK] = "ok",
+        [CAN_E_AGAIN] = "no frame",
+        [CAN_E_FULL] = "transmit queue full",
+        [CAN_E_DOWN] = "bus off or interface down",
+        [CAN_E_IO] = "I/O error",
+        [CAN_E_ARG] = "invalid argument",
+    };
+    return (unsigned)s < sizeof text / sizeof text[0] ? text[s] : "unknown";
+}

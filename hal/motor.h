@@ -1,0 +1,90 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * Driver-neutral actuator interface. control/ sees only joint quantities
+ * (angle and torque positive in plantarflexion); the transmission (ratio,
+ * direction, zero offset) is applied here, in motor_send and motor_receive,
+ * and nowhere else.
+ */
+#ifndef HAL_MOTOR_H
+#define HAL_MOTOR_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "hal/can.h"
+
+typedef struct {
+    float torque_nm; /* feed-forward torque */
+    bool pd;         /* the driver also closes kp/kd on the targets below */
+    float position_rad;
+    float velocity_rad_s;
+    float kp_nm_per_rad;
+    float kd_nm_s_per_rad;
+} motor_command;
+
+/* Driver-neutral error bits. */
+enum {
+    MOTOR_ERR_OVERTEMP = 1u << 0,
+    MOTOR_ERR_OVERCURRENT = 1u << 1,
+    MOTOR_ERR_OVERVOLTAGE = 1u << 2,
+    MOTOR_ERR_UNDERVOLTAGE = 1u << 3,
+    MOTOR_ERR_ENCODER = 1u << 4,
+    MOTOR_ERR_PHASE = 1u << 5,
+    MOTOR_ERR_OTHER = 1u << 6,
+    MOTOR_ERR_FAULT_STATE = 1u << 7, /* CiA 402 drive in FAULT */
+    MOTOR_ERR_NOT_ENABLED = 1u << 8, /* drive left operation enabled */
+    MOTOR_ERR_HEARTBEAT = 1u << 9,   /* the drive's heartbeat stopped */
+};
+
+typedef struct {
+    float angle_rad;
+    float velocity_rad_s;
+    float torque_nm;
+    float temp_c;
+    uint32_t error;   /* MOTOR_ERR_* bits */
+    uint64_t t_us;    /* time of the reply that set this state */
+    uint32_t replies; /* accepted replies so far: a change means fresh data */
+} motor_state;
+
+typedef struct {
+    float ratio; /* > 0: driver output angle = ratio * joint angle; joint torque = ratio * driver
+                    torque */
+    float direction; /* +1 or -1: driver output positive = joint plantarflexion (+1) or dorsiflexion
+                        (-1) */
+    float zero_rad;  /* driver output angle at joint angle 0 */
+} motor_transmission;
+
+typedef struct motor_driver motor_driver;
+
+typedef struct {
+    /* One step of bringing the drive to torque mode: frames to send (<= max), *ready once done. */
+    int (*start)(motor_driver *d, uint64_t t_us, can_frame *out, int max, bool *ready);
+    /* Frames for one cycle's command, in driver units. <0: command refused (not finite). */
+    int (*command)(motor_driver *d, const motor_command *cmd, uint64_t t_us, can_frame *out,
+                   int max);
+    /* Frames that leave the drive in its own safe state (exit motor mode, disable). */
+    int (*stop)(motor_driver *d, uint64_t t_us, can_frame *out, int max);
+    /* A received frame: true if it was this drive's and updated d->state (driver units). */
+    bool (*receive)(motor_driver *d, const can_frame *f);
+} motor_driver_ops;
+
+struct motor_driver {
+    const motor_driver_ops *ops;
+    motor_transmission tx;
+    motor_state state; /* last decoded state, driver units */
+};
+
+bool motor_transmission_valid(const motor_transmission *t);
+
+/* Joint-side command to driver-side frames (transmission applied). */
+int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_frame *out, int max);
+
+/* Offer a frame; on true, *joint holds the joint-side state (transmission applied). */
+bool motor_receive(motor_driver *d, const can_frame *f, motor_state *joint);
+
+/* The conversions themselves, exposed for tests and the emulator. */
+void motor_cmd_to_driver(const motor_transmission *t, const motor_command *joint,
+                         motor_command *drv);
+void motor_state_to_joint(const motor_transmission *t, const motor_state *drv, motor_state *joint);
+
+#endif

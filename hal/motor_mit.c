@@ -1,0 +1,301 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "hal/motor_mit.h"
+
+#include <math.h>
+#include <string.h>
+
+#define KP_MAX 500.0f
+#define KD_MAX 5.0f
+
+static const struct {
+    const char *name;
+    mit_ranges r;
+} models[MIT_NUM_MODELS] = {
+    [MIT_AK80_9] = {"ak80-9",
+                    {-12.5f, 12.5f, -50.0f, 50.0f, 0, KP_MAX, 0, KD_MAX, -18.0f, 18.0f, 0}},
+    [MIT_AK70_10] = {"ak70-10",
+                     {-12.5f, 12.5f, -50.0f, 50.0f, 0, KP_MAX, 0, KD_MAX, -25.0f, 25.0f, 0}},
+    [MIT_AK10_9] = {"ak10-9",
+                    {-12.5f, 12.5f, -50.0f, 50.0f, 0, KP_MAX, 0, KD_MAX, -65.0f, 65.0f, 0}},
+    [MIT_AK60_6] = {"ak60-6",
+                    {-12.5f, 12.5f, -45.0f, 45.0f, 0, KP_MAX, 0, KD_MAX, -15.0f, 15.0f, 0}},
+    [MIT_AK80_6] = {"ak80-6",
+                    {-12.5f, 12.5f, -76.0f, 76.0f, 0, KP_MAX, 0, KD_MAX, -12.0f, 12.0f, 0}},
+    [MIT_AK80_64] = {"ak80-64",
+                     {-12.5f, 12.5f, -8.0f, 8.0f, 0, KP_MAX, 0, KD_MAX, -144.0f, 144.0f, 0}},
+};
+
+const mit_ranges *mit_model_ranges(mit_model m)
+{
+    return (unsigned)m < MIT_NUM_MODELS ? &models[m].r : NULL;
+}
+
+const char *mit_model_name(mit_model m)
+{
+    return (unsigned)m < MIT_NUM_MODELS ? models[m].name : "unknown";
+}
+
+bool mit_model_from_name(const char *name, mit_model *m)
+{
+    for (int i = 0; i < MIT_NUM_MODELS; i++)
+        if (strcmp(name, models[i].name) == 0) {
+            *m = (mit_model)i;
+            return true;
+        }
+    return false;
+}
+
+static bool range_ok(float lo, float hi)
+{
+    return isfinite(lo) && isfinite(hi) && hi > lo;
+}
+
+bool mit_ranges_valid(const mit_ranges *r)
+{
+    return range_ok(r->p_min_rad, r->p_max_rad) && range_ok(r->v_min_rad_s, r->v_max_rad_s) &&
+           range_ok(r->kp_min, r->kp_max) && range_ok(r->kd_min, r->kd_max) &&
+           range_ok(r->t_min_nm, r->t_max_nm) && isfinite(r->temp_offset_c);
+}
+
+uint32_t mit_float_to_uint(float x, float min, float max, int bits)
+{
+    const double span = (double)max - (double)min;
+    const double top = (double)((1u << bits) - 1u);
+    double v = (double)x;
+    v = v < (double)min ? (double)min : (v > (double)max ? (double)max : v);
+    /* (v - min) / span is exactly 1 at v == max, so max encodes as 2^n - 1. */
+    const double u = floor((v - (double)min) / span * top);
+    return u < 0 ? 0u : (u > top ? (uint32_t)top : (uint32_t)u);
+}
+
+float mit_uint_to_float(uint32_t u, float min, float max, int bits)
+{
+    const double span = (double)max - (double)min;
+    return (float)((double)u * span / (double)((1u << bits) - 1u) + (double)min);
+}
+
+static uint32_t field(float x, float lo, float hi, int bits, uint32_t bit, uint32_t *clamped)
+{
+    if (x < lo || x > hi)
+        *clamped |= bit;
+    return mit_float_to_uint(x, lo, hi, bits);
+}
+
+bool mit_encode_command(const mit_ranges *r, const mit_command *c, uint8_t out[8],
+                        uint32_t *clamped)
+{
+    if (!isfinite(c->p_des_rad) || !isfinite(c->v_des_rad_s) || !isfinite(c->kp) ||
+        !isfinite(c->kd) || !isfinite(c->t_ff_nm))
+        return false;
+    uint32_t cl = 0;
+    const uint32_t p = field(c->p_des_rad, r->p_min_rad, r->p_max_rad, 16, MIT_CLAMP_P, &cl);
+    const uint32_t v = field(c->v_des_rad_s, r->v_min_rad_s, r->v_max_rad_s, 12, MIT_CLAMP_V, &cl);
+    const uint32_t kp = field(c->kp, r->kp_min, r->kp_max, 12, MIT_CLAMP_KP, &cl);
+    const uint32_t kd = field(c->kd, r->kd_min, r->kd_max, 12, MIT_CLAMP_KD, &cl);
+    const uint32_t t = field(c->t_ff_nm, r->t_min_nm, r->t_max_nm, 12, MIT_CLAMP_T, &cl);
+    out[0] = (uint8_t)(p >> 8);
+    out[1] = (uint8_t)p;
+    out[2] = (uint8_t)(v >> 4);
+    out[3] = (uint8_t)(((v & 0xFu) << 4) | (kp >> 8));
+    out[4] = (uint8_t)kp;
+    out[5] = (uint8_t)(kd >> 4);
+    out[6] = (uint8_t)(((kd & 0xFu) << 4) | (t >> 8));
+    out[7] = (uint8_t)t;
+    if (clamped)
+        *clamped = cl;
+    return true;
+}
+
+bool mit_is_special(const uint8_t *data, size_t len, mit_special *kind)
+{
+    if (len != 8)
+        return false;
+    for (int i = 0; i < 7; i++)
+        if (data[i] != 0xFF)
+            return false;
+    if (data[7] < 0xFC || data[7] > 0xFE)
+        return false;
+    if (kind)
+        *kind = (mit_special)data[7];
+    return true;
+}
+
+bool mit_decode_command(const mit_ranges *r, const uint8_t *data, size_t len, mit_command *c)
+{
+    if (len != 8 || mit_is_special(data, len, NULL))
+        return false;
+    const uint32_t p = ((uint32_t)data[0] << 8) | data[1];
+    const uint32_t v = ((uint32_t)data[2] << 4) | (data[3] >> 4);
+    const uint32_t kp = ((uint32_t)(data[3] & 0xFu) << 8) | data[4];
+    const uint32_t kd = ((uint32_t)data[5] << 4) | (data[6] >> 4);
+    const uint32_t t = ((uint32_t)(data[6] & 0xFu) << 8) | data[7];
+    c->p_des_rad = mit_uint_to_float(p, r->p_min_rad, r->p_max_rad, 16);
+    c->v_des_rad_s = mit_uint_to_float(v, r->v_min_rad_s, r->v_max_rad_s, 12);
+    c->kp = mit_uint_to_float(kp, r->kp_min, r->kp_max, 12);
+    c->kd = mit_uint_to_float(kd, r->kd_min, r->kd_max, 12);
+    c->t_ff_nm = mit_uint_to_float(t, r->t_min_nm, r->t_max_nm, 12);
+    return true;
+}
+
+bool mit_decode_reply(const mit_ranges *r, const uint8_t *data, size_t len, mit_reply *out)
+{
+    if (len < 6 || len > 8)
+        return false;
+    const uint32_t p = ((uint32_t)data[1] << 8) | data[2];
+    const uint32_t v = ((uint32_t)data[3] << 4) | (data[4] >> 4);
+    const uint32_t t = ((uint32_t)(data[4] & 0xFu) << 8) | data[5];
+    out->id = data[0];
+    out->p_rad = mit_uint_to_float(p, r->p_min_rad, r->p_max_rad, 16);
+    out->v_rad_s = mit_uint_to_float(v, r->v_min_rad_s, r->v_max_rad_s, 12);
+    out->t_nm = mit_uint_to_float(t, r->t_min_nm, r->t_max_nm, 12);
+    out->has_temp = len >= 7;
+    out->temp_c = out->has_temp ? (float)data[6] + r->temp_offset_c : 0.0f;
+    out->has_error = len >= 8;
+    out->error = out->has_error ? data[7] : 0;
+    return true;
+}
+
+void mit_encode_reply(const mit_ranges *r, const mit_reply *rep, uint8_t out[8])
+{
+    const uint32_t p = mit_float_to_uint(rep->p_rad, r->p_min_rad, r->p_max_rad, 16);
+    const uint32_t v = mit_float_to_uint(rep->v_rad_s, r->v_min_rad_s, r->v_max_rad_s, 12);
+    const uint32_t t = mit_float_to_uint(rep->t_nm, r->t_min_nm, r->t_max_nm, 12);
+    double temp = floor((double)rep->temp_c - (double)r->temp_offset_c + 0.5);
+    temp = temp < 0 ? 0 : (temp > 255 ? 255 : temp);
+    out[0] = rep->id;
+    out[1] = (uint8_t)(p >> 8);
+    out[2] = (uint8_t)p;
+    out[3] = (uint8_t)(v >> 4);
+    out[4] = (uint8_t)(((v & 0xFu) << 4) | (t >> 8));
+    out[5] = (uint8_t)t;
+    out[6] = isfinite(temp) ? (uint8_t)temp : 255;
+    out[7] = rep->error;
+}
+
+void mit_special_frame(mit_special kind, uint8_t out[8])
+{
+    memset(out, 0xFF, 7);
+    out[7] = (uint8_t)kind;
+}
+
+const char *mit_error_name(uint8_t code)
+{
+    static const char *const names[] = {
+        "none",          "over_temperature", "over_current",           "over_voltage",
+        "under_voltage", "encoder",          "phase_current_imbalance"};
+    return code < sizeof names / sizeof names[0] ? names[code] : "unknown";
+}
+
+/* ---- driver ------------------------------------------------------------------ */
+
+static const uint32_t error_bits[] = {0,
+                                      MOTOR_ERR_OVERTEMP,
+                                      MOTOR_ERR_OVERCURRENT,
+                                      MOTOR_ERR_OVERVOLTAGE,
+                                      MOTOR_ERR_UNDERVOLTAGE,
+                                      MOTOR_ERR_ENCODER,
+                                      MOTOR_ERR_PHASE};
+
+static void std_frame(can_frame *f, uint32_t id, const uint8_t data[8], uint64_t t_us)
+{
+    f->id = id;
+    f->extended = false;
+    f->error = false;
+    f->len = 8;
+    memcpy(f->data, data, 8);
+    f->t_us = t_us;
+}
+
+static int mit_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, bool *ready)
+{
+    mit_driver *d = (mit_driver *)base;
+    if (max < 1)
+        return 0;
+    uint8_t data[8];
+    mit_special_frame(MIT_SPECIAL_ENTER, data);
+    std_frame(&out[0], d->id, data, t_us);
+    d->entered = true;
+    *ready = true;
+    return 1;
+}
+
+static int mit_command_frames(motor_driver *base, const motor_command *cmd, uint64_t t_us,
+                              can_frame *out, int max)
+{
+    mit_driver *d = (mit_driver *)base;
+    if (max < 1)
+        return 0;
+    const mit_command c = {
+        .p_des_rad = cmd->pd ? cmd->position_rad : 0.0f,
+        .v_des_rad_s = cmd->pd ? cmd->velocity_rad_s : 0.0f,
+        .kp = cmd->pd ? cmd->kp_nm_per_rad : 0.0f,
+        .kd = cmd->pd ? cmd->kd_nm_s_per_rad : 0.0f,
+        .t_ff_nm = cmd->torque_nm,
+    };
+    uint8_t data[8];
+    uint32_t clamped = 0;
+    if (!mit_encode_command(&d->ranges, &c, data, &clamped)) {
+        d->refused_commands++;
+        return -1;
+    }
+    if (clamped)
+        d->clamped_commands++;
+    std_frame(&out[0], d->id, data, t_us);
+    return 1;
+}
+
+static int mit_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
+{
+    mit_driver *d = (mit_driver *)base;
+    if (max < 1)
+        return 0;
+    uint8_t data[8];
+    mit_special_frame(MIT_SPECIAL_EXIT, data);
+    std_frame(&out[0], d->id, data, t_us);
+    d->entered = false;
+    return 1;
+}
+
+static bool mit_receive(motor_driver *base, const can_frame *f)
+{
+    mit_driver *d = (mit_driver *)base;
+    if (f->error || f->extended)
+        return false;
+    mit_reply rep;
+    if (!mit_decode_reply(&d->ranges, f->data, f->len, &rep)) {
+        d->bad_replies++;
+        return false;
+    }
+    if (rep.id != d->id) {
+        d->foreign_replies++;
+        return false;
+    }
+    motor_state *st = &d->base.state;
+    st->angle_rad = rep.p_rad;
+    st->velocity_rad_s = rep.v_rad_s;
+    st->torque_nm = rep.t_nm;
+    if (rep.has_temp)
+        st->temp_c = rep.temp_c;
+    if (rep.has_error)
+        st->error = rep.error < sizeof error_bits / sizeof error_bits[0] ? error_bits[rep.error]
+                                                                         : MOTOR_ERR_OTHER;
+    st->t_us = f->t_us;
+    st->replies++;
+    return true;
+}
+
+static const motor_driver_ops mit_ops = {
+    .start = mit_start,
+    .command = mit_command_frames,
+    .stop = mit_stop,
+    .receive = mit_receive,
+};
+
+void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, const motor_transmission *tx)
+{
+    memset(d, 0, sizeof *d);
+    d->base.ops = &mit_ops;
+    d->base.tx = *tx;
+    d->ranges = *r;
+    d->id = id;
+}

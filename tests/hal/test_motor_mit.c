@@ -1,0 +1,298 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include <string.h>
+
+#include "hal/motor_mit.h"
+#include "tests/test_util.h"
+
+static void test_known_vector_all_zero_ak80_9(void **state)
+{
+    (void)state;
+    const mit_command c = {0};
+    uint8_t out[8];
+    uint32_t cl = 99;
+    assert_true(mit_encode_command(mit_model_ranges(MIT_AK80_9), &c, out, &cl));
+    const uint8_t want[8] = {0x7F, 0xFF, 0x7F, 0xF0, 0x00, 0x00, 0x07, 0xFF};
+    assert_memory_equal(out, want, 8);
+    assert_int_equal(cl, 0);
+}
+
+typedef struct {
+    const char *name;
+    size_t lo, hi; /* offsets of the range in mit_ranges */
+    int bits;
+} field_desc;
+
+static const field_desc fields[] = {
+    {"p", offsetof(mit_ranges, p_min_rad), offsetof(mit_ranges, p_max_rad), 16},
+    {"v", offsetof(mit_ranges, v_min_rad_s), offsetof(mit_ranges, v_max_rad_s), 12},
+    {"kp", offsetof(mit_ranges, kp_min), offsetof(mit_ranges, kp_max), 12},
+    {"kd", offsetof(mit_ranges, kd_min), offsetof(mit_ranges, kd_max), 12},
+    {"t", offsetof(mit_ranges, t_min_nm), offsetof(mit_ranges, t_max_nm), 12},
+};
+
+static float rget(const mit_ranges *r, size_t off)
+{
+    float v;
+    memcpy(&v, (const char *)r + off, sizeof v);
+    return v;
+}
+
+static void cmd_set(mit_command *c, int field, float v)
+{
+    float *f[] = {&c->p_des_rad, &c->v_des_rad_s, &c->kp, &c->kd, &c->t_ff_nm};
+    *f[field] = v;
+}
+
+static float cmd_get(const mit_command *c, int field)
+{
+    const float f[] = {c->p_des_rad, c->v_des_rad_s, c->kp, c->kd, c->t_ff_nm};
+    return f[field];
+}
+
+static void test_exact_min_and_max_every_field_every_model(void **state)
+{
+    (void)state;
+    for (int m = 0; m < MIT_NUM_MODELS; m++) {
+        const mit_ranges *r = mit_model_ranges((mit_model)m);
+        assert_true(mit_ranges_valid(r));
+        for (int k = 0; k < 5; k++) {
+            const float lo = rget(r, fields[k].lo), hi = rget(r, fields[k].hi);
+            const uint32_t top = (1u << fields[k].bits) - 1u;
+            assert_int_equal(mit_float_to_uint(lo, lo, hi, fields[k].bits), 0);
+            assert_int_equal(mit_float_to_uint(hi, lo, hi, fields[k].bits), top);
+            /* through the packed frame: max and min come back exactly, nothing wraps */
+            for (int end = 0; end < 2; end++) {
+                mit_command c = {0, 0, r->kp_min, r->kd_min, 0};
+                cmd_set(&c, k, end ? hi : lo);
+                uint8_t out[8];
+                uint32_t cl = 0;
+                assert_true(mit_encode_command(r, &c, out, &cl));
+                assert_int_equal(cl, 0);
+                mit_command back;
+                assert_true(mit_decode_command(r, out, 8, &back));
+                if (cmd_get(&back, k) != (end ? hi : lo))
+                    fail_msg("%s %s %s: decoded %.9g", mit_model_name((mit_model)m), fields[k].name,
+                             end ? "max" : "min", (double)cmd_get(&back, k));
+                /* the other fields were not disturbed by this one's extreme */
+                for (int j = 0; j < 5; j++)
+                    if (j != k)
+                        assert_near(cmd_get(&back, j), cmd_get(&c, j),
+                                    (rget(r, fields[j].hi) - rget(r, fields[j].lo)) /
+                                        (double)((1u << fields[j].bits) - 1u));
+            }
+        }
+    }
+}
+
+static void test_beyond_range_clamps_not_wraps(void **state)
+{
+    (void)state;
+    const mit_ranges *r = mit_model_ranges(MIT_AK80_9);
+    for (int k = 0; k < 5; k++) {
+        const float lo = rget(r, fields[k].lo), hi = rget(r, fields[k].hi);
+        const float outside[] = {hi + 1e-3f, hi * 10.0f + 10.0f, 1e30f, lo - 1e-3f, -1e30f};
+        for (size_t i = 0; i < sizeof outside / sizeof outside[0]; i++) {
+            mit_command c = {0};
+            cmd_set(&c, k, outside[i]);
+            uint8_t out[8];
+            uint32_t cl = 0;
+            assert_true(mit_encode_command(r, &c, out, &cl));
+            assert_int_equal(cl, 1u << k);
+            mit_command back;
+            mit_decode_command(r, out, 8, &back);
+            assert_near(cmd_get(&back, k), outside[i] > hi ? hi : lo, 0.0);
+        }
+    }
+}
+
+static void test_nonfinite_refused(void **state)
+{
+    (void)state;
+    const mit_ranges *r = mit_model_ranges(MIT_AK10_9);
+    const float bad[] = {NAN, INFINITY, -INFINITY};
+    for (int k = 0; k < 5; k++)
+        for (int i = 0; i < 3; i++) {
+            mit_command c = {0};
+            cmd_set(&c, k, bad[i]);
+            uint8_t out[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+            const uint8_t before[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+            assert_false(mit_encode_command(r, &c, out, NULL));
+            assert_memory_equal(out, before, 8);
+        }
+}
+
+static void test_round_trip_many_values(void **state)
+{
+    (void)state;
+    test_rng rng = {1234};
+    for (int m = 0; m < MIT_NUM_MODELS; m++) {
+        const mit_ranges *r = mit_model_ranges((mit_model)m);
+        for (int n = 0; n < 20000; n++) {
+            mit_command c;
+            for (int k = 0; k < 5; k++)
+                cmd_set(&c, k,
+                        (float)rng_uniform(&rng, rget(r, fields[k].lo), rget(r, fields[k].hi)));
+            uint8_t out[8];
+            assert_true(mit_encode_command(r, &c, out, NULL));
+            mit_command back;
+            assert_true(mit_decode_command(r, out, 8, &back));
+            for (int k = 0; k < 5; k++) {
+                const double lsb = (rget(r, fields[k].hi) - rget(r, fields[k].lo)) /
+                                   (double)((1u << fields[k].bits) - 1u);
+                /* floor encoding: the decoded value is at most one LSB below */
+                const double d = (double)cmd_get(&c, k) - (double)cmd_get(&back, k);
+                const double eps = 1e-6 * (double)(rget(r, fields[k].hi) - rget(r, fields[k].lo));
+                if (!(d > -eps && d < lsb + eps))
+                    fail_msg("%s %s: %.9g -> %.9g", mit_model_name((mit_model)m), fields[k].name,
+                             (double)cmd_get(&c, k), (double)cmd_get(&back, k));
+            }
+        }
+    }
+}
+
+static void test_reply_lengths_and_fields(void **state)
+{
+    (void)state;
+    const mit_ranges *r = mit_model_ranges(MIT_AK80_9);
+    const mit_reply rep = {
+        .id = 3, .p_rad = 1.25f, .v_rad_s = -4.0f, .t_nm = 9.0f, .temp_c = 41.0f, .error = 1};
+    uint8_t data[8];
+    mit_encode_reply(r, &rep, data);
+    for (size_t len = 0; len <= 8; len++) {
+        mit_reply out;
+        const bool ok = mit_decode_reply(r, data, len, &out);
+        assert_int_equal(ok, len >= 6);
+        if (!ok)
+            continue;
+        assert_int_equal(out.id, 3);
+        assert_near(out.p_rad, 1.25, 25.0 / 65535);
+        assert_near(out.v_rad_s, -4.0, 100.0 / 4095);
+        assert_near(out.t_nm, 9.0, 36.0 / 4095);
+        assert_int_equal(out.has_temp, len >= 7);
+        assert_int_equal(out.has_error, len == 8);
+        if (len >= 7)
+            assert_near(out.temp_c, 41.0, 0.0);
+        if (len == 8)
+            assert_int_equal(out.error, 1);
+    }
+    uint8_t long9[9] = {0};
+    mit_reply out;
+    assert_false(mit_decode_reply(r, long9, 9, &out));
+    assert_string_equal(mit_error_name(1), "over_temperature");
+    assert_string_equal(mit_error_name(6), "phase_current_imbalance");
+    assert_string_equal(mit_error_name(7), "unknown");
+}
+
+static void test_special_frames(void **state)
+{
+    (void)state;
+    uint8_t f[8];
+    mit_special k;
+    mit_special_frame(MIT_SPECIAL_ENTER, f);
+    const uint8_t enter[8] = {0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFC};
+    assert_memory_equal(f, enter, 8);
+    assert_true(mit_is_special(f, 8, &k));
+    assert_int_equal(k, MIT_SPECIAL_ENTER);
+    mit_special_frame(MIT_SPECIAL_ZERO, f);
+    assert_true(mit_is_special(f, 8, &k));
+    assert_int_equal(k, MIT_SPECIAL_ZERO);
+    mit_command c;
+    assert_false(mit_decode_command(mit_model_ranges(MIT_AK80_9), f, 8, &c));
+    f[3] = 0xFE;
+    assert_false(mit_is_special(f, 8, &k));
+}
+
+static void test_models_by_name(void **state)
+{
+    (void)state;
+    mit_model m;
+    assert_true(mit_model_from_name("ak80-64", &m));
+    assert_int_equal(m, MIT_AK80_64);
+    assert_near(mit_model_ranges(m)->t_max_nm, 144.0, 0.0);
+    assert_false(mit_model_from_name("ak99-1", &m));
+    assert_null(mit_model_ranges(MIT_NUM_MODELS));
+}
+
+static void test_driver_ignores_and_counts_foreign_ids(void **state)
+{
+    (void)state;
+    mit_driver d;
+    const motor_transmission tx = {.ratio = 8.0f, .direction = -1.0f, .zero_rad = 0.5f};
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 1, &tx);
+    const mit_reply mine = {.id = 1,
+                            .p_rad = 0.5f - 8.0f * 0.1f,
+                            .v_rad_s = -8.0f * 0.5f,
+                            .t_nm = -2.0f,
+                            .temp_c = 50,
+                            .error = 0};
+    const mit_reply other = {.id = 2, .p_rad = 3.0f};
+    can_frame f = {.id = 0, .len = 8, .t_us = 777};
+    motor_state joint = {0};
+    mit_encode_reply(&d.ranges, &other, f.data);
+    assert_false(motor_receive(&d.base, &f, &joint));
+    assert_int_equal(d.foreign_replies, 1);
+    assert_int_equal(joint.replies, 0);
+    f.len = 5;
+    assert_false(motor_receive(&d.base, &f, &joint));
+    assert_int_equal(d.bad_replies, 1);
+    f.len = 8;
+    mit_encode_reply(&d.ranges, &mine, f.data);
+    assert_true(motor_receive(&d.base, &f, &joint));
+    /* the transmission is applied: angle = dir * (p - zero) / ratio, torque = dir * ratio * t */
+    assert_near(joint.angle_rad, 0.1, 25.0 / 65535 / 8);
+    assert_near(joint.velocity_rad_s, 0.5, 100.0 / 4095 / 8);
+    assert_near(joint.torque_nm, 16.0, 8 * 36.0 / 4095);
+    assert_near(joint.temp_c, 50.0, 0.0);
+    assert_int_equal(joint.t_us, 777);
+    assert_int_equal(joint.replies, 1);
+}
+
+static void test_driver_command_transmission_and_refusal(void **state)
+{
+    (void)state;
+    mit_driver d;
+    const motor_transmission tx = {.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 7, &tx);
+    can_frame f;
+    const motor_command joint = {.torque_nm = 80.0f,
+                                 .pd = true,
+                                 .position_rad = 0.2f,
+                                 .kp_nm_per_rad = 640.0f,
+                                 .kd_nm_s_per_rad = 64.0f};
+    assert_int_equal(motor_send(&d.base, &joint, 5, &f, 1), 1);
+    assert_int_equal(f.id, 7);
+    mit_command c;
+    assert_true(mit_decode_command(&d.ranges, f.data, 8, &c));
+    assert_near(c.t_ff_nm, 10.0, 36.0 / 4095);   /* 80 / 8 */
+    assert_near(c.p_des_rad, 1.6, 25.0 / 65535); /* 0.2 * 8 */
+    assert_near(c.kp, 10.0, 500.0 / 4095);       /* 640 / 64 */
+    assert_near(c.kd, 1.0, 5.0 / 4095);
+    const motor_command too_much = {.torque_nm = 1000.0f};
+    assert_int_equal(motor_send(&d.base, &too_much, 5, &f, 1), 1);
+    assert_int_equal(d.clamped_commands, 1);
+    const motor_command nan = {.torque_nm = NAN};
+    assert_int_equal(motor_send(&d.base, &nan, 5, &f, 1), -1);
+    assert_int_equal(d.refused_commands, 1);
+    bool ready = false;
+    assert_int_equal(d.base.ops->start(&d.base, 0, &f, 1, &ready), 1);
+    assert_true(ready && f.data[7] == 0xFC);
+    assert_int_equal(d.base.ops->stop(&d.base, 0, &f, 1), 1);
+    assert_int_equal(f.data[7], 0xFD);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_known_vector_all_zero_ak80_9),
+        cmocka_unit_test(test_exact_min_and_max_every_field_every_model),
+        cmocka_unit_test(test_beyond_range_clamps_not_wraps),
+        cmocka_unit_test(test_nonfinite_refused),
+        cmocka_unit_test(test_round_trip_many_values),
+        cmocka_unit_test(test_reply_lengths_and_fields),
+        cmocka_unit_test(test_special_frames),
+        cmocka_unit_test(test_models_by_name),
+        cmocka_unit_test(test_driver_ignores_and_counts_foreign_ids),
+        cmocka_unit_test(test_driver_command_transmission_and_refusal),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -46,7 +46,7 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
          control/test_controller control/test_profile firmware/test_profile_yaml \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
-         hal/test_can_loopback
+         hal/test_can_loopback hal/test_can_socketcan
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -57,6 +57,7 @@ test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTRO
 test_profile_yaml_LIBS := -lyaml
 test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 test_can_loopback_SRC := hal/can_loopback.c hal/can.c
+test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
 test_table_SRC :=
 test_table_LIBS := -lyaml
 test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
@@ -79,7 +80,7 @@ $(B)/bench/bench_control: $(call rel_objs,tests/bench/bench_control.c $(CONTROL_
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 
-.PHONY: all test check cross bench fuzz fuzz-run fuzz-smoke format format-check lint deps-run deps-test clean run-tests
+.PHONY: all test test-socketcan check cross bench fuzz fuzz-run fuzz-smoke format format-check lint deps-run deps-test clean run-tests
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS)
 
@@ -93,8 +94,21 @@ test: deps-test
 
 TOOLS := $(B)/ankle-profile $(B)/ankle-fit
 
-run-tests: $(TEST_BINS) $(TOOLS)
-	@tools/run-tests.sh $(TEST_BINS) -- tests/purity_test.sh tests/tools/test_ankle_profile.sh
+# Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
+VM_BINS := $(B)/vm/bin/vmtest
+$(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mit.c hal/motor.c sim_plant/motor_emulator.c
+	@mkdir -p $(dir $@)
+	@echo "LD vm   $@"
+	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
+
+TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/vm/test_socketcan.sh \
+                tests/vm/test_vm_harness.sh
+
+run-tests: $(TEST_BINS) $(TOOLS) $(VM_BINS)
+	@tools/run-tests.sh $(TEST_BINS) -- $(TEST_SCRIPTS)
+
+test-socketcan: deps-test $(VM_BINS)
+	@tests/vm/test_socketcan.sh
 
 cross:
 	@tools/check-purity.sh control $(B)/cross

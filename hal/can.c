@@ -3,9 +3,9 @@
 
 bool can_frame_valid(const can_frame *f)
 {
-    if (f->len > CAN_MAX_DLEN)
+    if (f->len > HAL_CAN_MAX_DLEN)
         return false;
-    return f->extended ? f->id <= CAN_EFF_MASK : f->id <= CAN_SFF_MASK;
+    return f->extended ? f->id <= HAL_CAN_EFF_MASK : f->id <= HAL_CAN_SFF_MASK;
 }
 
 const char *can_status_text(can_status s)

@@ -12,16 +12,16 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define CAN_MAX_DLEN 8
-#define CAN_SFF_MASK 0x7FFu
-#define CAN_EFF_MASK 0x1FFFFFFFu
+#define HAL_CAN_MAX_DLEN 8
+#define HAL_CAN_SFF_MASK 0x7FFu
+#define HAL_CAN_EFF_MASK 0x1FFFFFFFu
 
 typedef struct {
     uint32_t id; /* 11-bit, or 29-bit when extended */
     bool extended;
     bool error;  /* a controller error frame (SocketCAN CAN_ERR_FLAG); id holds the class */
     uint8_t len; /* 0..8 */
-    uint8_t data[CAN_MAX_DLEN];
+    uint8_t data[HAL_CAN_MAX_DLEN];
     uint64_t t_us;
 } can_frame;
 

@@ -1,0 +1,72 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * CAN-level emulator of an MIT-mode drive (AK series). It decodes the real
+ * command frames, closes the drive's own law
+ *   tau_m = kp*(p_des - p) + kd*(v_des - v) + t_ff      (driver output side)
+ * and simulates the actuator: torque limit (the model's range), thermal
+ * derating and an over-temperature fault, a first-order current-loop lag,
+ * rotor inertia and friction reflected through the transmission, and the
+ * reference driver's watchdog, which zeroes kp, kd and t_ff after
+ * timeout_s without a command. It answers every frame addressed to it
+ * (special frames included) with a real reply frame.
+ * Pure: time comes in, frames come in and go out.
+ */
+#ifndef SIM_PLANT_MOTOR_EMULATOR_H
+#define SIM_PLANT_MOTOR_EMULATOR_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "hal/can.h"
+#include "hal/motor.h"
+#include "hal/motor_mit.h"
+
+typedef struct {
+    mit_ranges ranges;
+    uint8_t id;
+    uint32_t reply_can_id;      /* arbitration ID of replies (the host listens to it) */
+    motor_transmission tx;      /* the physical transmission to the joint */
+    float rotor_inertia_kgm2;   /* at the driver output */
+    float friction_nm;          /* Coulomb friction at the driver output */
+    float viscous_nm_s_per_rad; /* at the driver output */
+    float current_tau_s;        /* current-loop lag */
+    float loss_w_per_nm2;       /* copper loss = k * tau^2 */
+    float thermal_r_c_per_w;
+    float thermal_c_j_per_c;
+    float ambient_c;
+    float derate_start_c; /* torque limit falls linearly from here ... */
+    float fault_c;        /* ... to 0 here, where the drive faults (error 1) */
+    float timeout_s;      /* watchdog, about 0.025 s */
+} mitemu_params;
+
+typedef struct {
+    bool enabled;
+    mit_command cmd;
+    bool have_cmd;
+    uint64_t t_cmd_us;
+    float tau_m_nm; /* delivered driver-output torque (after the lag) */
+    float temp_c;
+    uint8_t error; /* 0 or an MIT error code; latched until exit */
+    uint8_t forced_error;
+    float p_offset_rad;   /* set by the zero command */
+    float p_rad, v_rad_s; /* driver-side position and velocity, last step */
+    uint32_t commands, specials, timeouts;
+} mitemu_state;
+
+void mitemu_default_params(mitemu_params *p, mit_model model, uint8_t id);
+void mitemu_init(mitemu_state *s, const mitemu_params *p);
+
+/* A frame seen on the bus. Returns true and fills *reply when it answers. */
+bool mitemu_receive(mitemu_state *s, const mitemu_params *p, const can_frame *in, uint64_t t_us,
+                    can_frame *reply);
+
+/* Advance dt_s with the joint at angle_rad / velocity_rad_s (from the plant).
+ * Returns the joint torque the actuator applies (N*m, plantarflexion +),
+ * friction included. */
+float mitemu_step(mitemu_state *s, const mitemu_params *p, float joint_angle_rad,
+                  float joint_velocity_rad_s, float dt_s, uint64_t t_us);
+
+/* Rotor inertia seen at the joint (kg*m^2): the plant adds it to the foot. */
+float mitemu_reflected_inertia(const mitemu_params *p);
+
+#endif

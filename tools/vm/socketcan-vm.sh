@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Run commands inside a small QEMU VM with a Debian kernel and vcan0, and fail
+# unless every one of them reports success. This machine's kernel has no CAN.
+#
+# Usage: tools/vm/socketcan-vm.sh OUT_DIR BIN... -- 'CMD' ['CMD'...]
+#   BIN   static binaries copied to /bin in the VM
+#   CMD   shell commands run in order inside the VM; each must exit 0
+# The kernel package and the unpacked kernel are cached in $VM_CACHE
+# (default OUT_DIR/cache).
+set -euo pipefail
+out=${1:?output dir}; shift
+bins=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do bins+=("$1"); shift; done
+[ "${1:-}" = "--" ] && shift
+[ $# -gt 0 ] || { echo "socketcan-vm: no commands" >&2; exit 2; }
+
+mkdir -p "$out" "${VM_CACHE:-$out/cache}"
+cache=$(cd "${VM_CACHE:-$out/cache}" && pwd)
+
+# ---- kernel (cached) ---------------------------------------------------------
+if ! ls "$cache"/kernel/boot/vmlinuz-* >/dev/null 2>&1; then
+    pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')
+    if [ -z "$pkg" ] && [ "$(id -u)" -eq 0 ]; then
+        apt-get update -qq >/dev/null
+        pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')
+    fi
+    [ -n "$pkg" ] || { echo "socketcan-vm: cannot find the Debian kernel package (apt-get update?)" >&2; exit 1; }
+    echo "socketcan-vm: downloading $pkg (once; cached in $cache)"
+    (cd "$cache" && rm -f ./*.deb && apt-get download "$pkg" >/dev/null)
+    rm -rf "$cache/kernel"
+    dpkg -x "$cache"/*.deb "$cache/kernel"
+fi
+vmlinuz=$(ls "$cache"/kernel/boot/vmlinuz-* | head -n 1)
+moddir=$(ls -d "$cache"/kernel/lib/modules/* | head -n 1)
+
+# ---- initramfs ---------------------------------------------------------------
+root="$out/initramfs"
+rm -rf "$root"
+mkdir -p "$root"/{bin,proc,sys,dev,tmp,mods}
+cp /bin/busybox "$root/bin/busybox"
+for app in sh mount insmod ip poweroff echo cat sleep ls; do ln -s busybox "$root/bin/$app"; done
+for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
+    src="$moddir/kernel/$m"
+    if [ -f "$src" ]; then cp "$src" "$root/mods/"
+    elif [ -f "$src.xz" ]; then xz -dc "$src.xz" >"$root/mods/$(basename "$m")"
+    else echo "socketcan-vm: kernel module $m not found" >&2; exit 1; fi
+done
+for b in "${bins[@]}"; do cp "$b" "$root/bin/"; done
+{
+    echo '#!/bin/sh'
+    echo 'mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev'
+    echo 'for m in can can-raw can-dev vcan; do insmod /mods/$m.ko || echo "VMTEST FAIL insmod-$m: insmod failed"; done'
+    echo 'ip link add dev vcan0 type vcan && ip link set vcan0 up || echo "VMTEST FAIL vcan0: could not create"'
+    echo 'fails=0'
+    i=0
+    for c in "$@"; do
+        i=$((i + 1))
+        printf 'echo "VMTEST RUN %d: %s"\n' "$i" "${c//\"/\\\"}"
+        printf '( %s ) || { echo "VMTEST FAIL command-%d: exit $?"; fails=$((fails + 1)); }\n' "$c" "$i"
+    done
+    echo 'echo "VMTEST DONE failures=$fails"'
+    echo 'poweroff -f'
+} >"$root/init"
+chmod +x "$root/init"
+(cd "$root" && find . | cpio -o -H newc --quiet | gzip -1) >"$out/initramfs.gz"
+
+# ---- boot --------------------------------------------------------------------
+log="$out/console.log"
+set +e
+timeout "${VM_TIMEOUT:-600}" qemu-system-x86_64 -m 512 -smp 1 -nographic -no-reboot \
+    -kernel "$vmlinuz" -initrd "$out/initramfs.gz" \
+    -append "console=ttyS0 quiet panic=-1 oops=panic" </dev/null >"$log" 2>&1
+qrc=$?
+set -e
+tr -d '\r' <"$log" | grep -E '^VMTEST' || true
+pass=$(tr -d '\r' <"$log" | grep -c '^VMTEST PASS' || true)
+fail=$(tr -d '\r' <"$log" | grep -c '^VMTEST FAIL' || true)
+if [ $qrc -eq 124 ]; then
+    echo "socketcan-vm: the VM hung (timeout); console in $log" >&2; exit 1
+fi
+if grep -q 'Kernel panic' "$log"; then
+    echo "socketcan-vm: kernel panic; console in $log" >&2; exit 1
+fi
+if ! tr -d '\r' <"$log" | grep -q '^VMTEST DONE failures=0$'; then
+    echo "socketcan-vm: a command failed or the run did not finish; console in $log" >&2
+    echo "socketcan-vm: $pass passed, $((fail > 0 ? fail : 1)) failed"
+    exit 1
+fi
+[ "$fail" -eq 0 ] || { echo "socketcan-vm: $pass passed, $fail failed"; exit 1; }
+echo "socketcan-vm: $pass passed, 0 failed"

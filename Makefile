@@ -46,7 +46,7 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
          control/test_controller control/test_profile firmware/test_profile_yaml \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
-         hal/test_can_loopback hal/test_can_socketcan
+         hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -58,6 +58,8 @@ test_profile_yaml_LIBS := -lyaml
 test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
+test_motor_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
+test_candump_SRC := hal/candump.c hal/can.c
 test_table_SRC :=
 test_table_LIBS := -lyaml
 test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
@@ -74,7 +76,11 @@ $(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC)) $($(notdir 
 endef
 $(foreach t,$(TESTS),$(eval $(call test_rule,$(t))))
 
-BENCH_BINS := $(B)/bench/bench_control
+BENCH_BINS := $(B)/bench/bench_control $(B)/bench/bench_codec
+$(B)/bench/bench_codec: $(call rel_objs,tests/bench/bench_codec.c hal/motor_mit.c hal/motor.c hal/can.c)
+	@mkdir -p $(dir $@)
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 $(B)/bench/bench_control: $(call rel_objs,tests/bench/bench_control.c $(CONTROL_SRC))
 	@mkdir -p $(dir $@)
 	@echo "LD      $@"
@@ -92,7 +98,12 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-TOOLS := $(B)/ankle-profile $(B)/ankle-fit
+TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode
+HAL_CODEC_SRC := hal/can.c hal/candump.c hal/motor.c hal/motor_mit.c hal/motor_cia402.c
+
+$(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(HAL_CODEC_SRC))
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
 VM_BINS := $(B)/vm/bin/vmtest
@@ -101,7 +112,8 @@ $(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mi
 	@echo "LD vm   $@"
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
 
-TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/vm/test_socketcan.sh \
+TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/tools/test_candecode.sh \
+                tests/vm/test_socketcan.sh \
                 tests/vm/test_vm_harness.sh
 
 run-tests: $(TEST_BINS) $(TOOLS) $(VM_BINS)
@@ -118,13 +130,14 @@ format:
 format-check:
 	@clang-format --dry-run --Werror $(filter %.c %.h,$(SOURCES)) && echo "format: ok"
 
+# ctuuninitvar: cppcheck 2.10 reports out-parameters that a callee fills as uninitialised reads.
 lint:
 	@cppcheck --quiet --error-exitcode=1 --enable=warning,portability,performance \
-	  --std=c11 --inline-suppr -I. --suppress=missingIncludeSystem \
+	  --std=c11 --inline-suppr -I. --suppress=missingIncludeSystem --suppress=ctuuninitvar \
 	  $(filter %.c,$(SOURCES)) && echo "cppcheck: ok"
 
 check: deps-test
-	@$(MAKE) --no-print-directory format-check lint cross run-tests fuzz-smoke
+	@$(MAKE) --no-print-directory format-check lint cross fuzz-smoke run-tests
 
 bench: deps-run $(BENCH_BINS)
 	@for b in $(BENCH_BINS); do $$b || exit 1; done
@@ -167,11 +180,17 @@ $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.
 # ---- fuzzing (clang libFuzzer + ASan + UBSan) ---------------------------------
 FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-FUZZ_SMOKE_SECONDS ?= 10
-FUZZERS := fuzz_profile_yaml
+FUZZ_SMOKE_SECONDS ?= 8
+FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump
 fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml
+fuzz_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
+fuzz_mit_SEEDS := tests/fuzz/seeds/mit/*
+fuzz_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
+fuzz_cia402_SEEDS := tests/fuzz/seeds/cia402/*
+fuzz_candump_SRC := hal/candump.c hal/can.c
+fuzz_candump_SEEDS := tests/fuzz/seeds/candump/*
 
 define fuzz_rule
 $(B)/fuzz/$(1): tests/fuzz/$(1).c $($(1)_SRC)

@@ -5,7 +5,8 @@ bool can_frame_valid(const can_frame *f)
 {
     if (f->len > HAL_CAN_MAX_DLEN)
         return false;
-    return f->extended ? f->id <= HAL_CAN_EFF_MASK : f->id <= HAL_CAN_SFF_MASK;
+    /* an error frame's id is its error class, up to 29 bits */
+    return (f->extended || f->error) ? f->id <= HAL_CAN_EFF_MASK : f->id <= HAL_CAN_SFF_MASK;
 }
 
 const char *can_status_text(can_status s)

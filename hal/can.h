@@ -79,7 +79,8 @@ static inline void can_close(can_port *p)
     p->ops->close(p);
 }
 
-/* True when the frame is well formed (id within its width, len <= 8). */
+/* True when the frame is well formed (id within its width, len <= 8; an
+ * error frame's id is a 29-bit error class). */
 bool can_frame_valid(const can_frame *f);
 
 const char *can_status_text(can_status s);

@@ -1,0 +1,307 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "hal/motor_cia402.h"
+
+#include <math.h>
+#include <string.h>
+
+#define COB_NMT       0x000u
+#define COB_SYNC      0x080u
+#define COB_EMCY      0x080u
+#define COB_TPDO1     0x180u
+#define COB_RPDO1     0x200u
+#define COB_TPDO2     0x280u
+#define COB_SDO_RX    0x600u
+#define COB_HEARTBEAT 0x700u
+
+/* Statusword patterns (mask, value), in the order they are tested. */
+static const struct {
+    uint16_t mask, value;
+    cia402_state state;
+} sw_table[] = {
+    {0x004F, 0x0000, CIA402_NOT_READY},
+    {0x004F, 0x0040, CIA402_SWITCH_ON_DISABLED},
+    {0x006F, 0x0021, CIA402_READY_TO_SWITCH_ON},
+    {0x006F, 0x0023, CIA402_SWITCHED_ON},
+    {0x006F, 0x0027, CIA402_OPERATION_ENABLED},
+    {0x006F, 0x0007, CIA402_QUICK_STOP_ACTIVE},
+    {0x004F, 0x000F, CIA402_FAULT_REACTION_ACTIVE},
+    {0x004F, 0x0008, CIA402_FAULT},
+};
+
+cia402_state cia402_decode_statusword(uint16_t sw)
+{
+    for (size_t i = 0; i < sizeof sw_table / sizeof sw_table[0]; i++)
+        if ((sw & sw_table[i].mask) == sw_table[i].value)
+            return sw_table[i].state;
+    return CIA402_UNKNOWN;
+}
+
+const char *cia402_state_name(cia402_state s)
+{
+    static const char *const names[] = {"not_ready_to_switch_on",
+                                        "switch_on_disabled",
+                                        "ready_to_switch_on",
+                                        "switched_on",
+                                        "operation_enabled",
+                                        "quick_stop_active",
+                                        "fault_reaction_active",
+                                        "fault",
+                                        "unknown"};
+    return (unsigned)s <= CIA402_UNKNOWN ? names[s] : "unknown";
+}
+
+uint16_t cia402_next_controlword(cia402_state s, bool *fault_phase)
+{
+    switch (s) {
+    case CIA402_SWITCH_ON_DISABLED:
+    case CIA402_QUICK_STOP_ACTIVE:
+        return 0x0006; /* shutdown */
+    case CIA402_READY_TO_SWITCH_ON:
+        return 0x0007; /* switch on */
+    case CIA402_SWITCHED_ON:
+    case CIA402_OPERATION_ENABLED:
+        return 0x000F; /* enable operation */
+    case CIA402_FAULT:
+        *fault_phase = !*fault_phase;
+        return *fault_phase ? 0x0000 : 0x0080; /* bit 7 rising edge */
+    default:
+        return 0x0000;
+    }
+}
+
+static uint16_t u16le(const uint8_t *d)
+{
+    return (uint16_t)(d[0] | (d[1] << 8));
+}
+
+static int32_t i32le(const uint8_t *d)
+{
+    return (int32_t)((uint32_t)d[0] | ((uint32_t)d[1] << 8) | ((uint32_t)d[2] << 16) |
+                     ((uint32_t)d[3] << 24));
+}
+
+bool cia402_decode_emcy(const uint8_t *d, uint8_t len, cia402_emcy *out)
+{
+    if (len != 8)
+        return false;
+    out->code = u16le(d);
+    out->error_register = d[2];
+    memcpy(out->vendor, d + 3, 5);
+    return true;
+}
+
+bool cia402_decode_tpdo1(const uint8_t *d, uint8_t len, uint16_t *statusword, int16_t *torque_pm)
+{
+    if (len != 4)
+        return false;
+    *statusword = u16le(d);
+    *torque_pm = (int16_t)u16le(d + 2);
+    return true;
+}
+
+bool cia402_decode_tpdo2(const uint8_t *d, uint8_t len, int32_t *position, int32_t *velocity)
+{
+    if (len != 8)
+        return false;
+    *position = i32le(d);
+    *velocity = i32le(d + 4);
+    return true;
+}
+
+bool cia402_decode_heartbeat(const uint8_t *d, uint8_t len, uint8_t *nmt_state)
+{
+    if (len != 1)
+        return false;
+    *nmt_state = d[0] & 0x7F;
+    return true;
+}
+
+void cia402_encode_rpdo1(uint16_t controlword, int16_t torque_pm, uint8_t out[4])
+{
+    out[0] = (uint8_t)controlword;
+    out[1] = (uint8_t)(controlword >> 8);
+    out[2] = (uint8_t)((uint16_t)torque_pm);
+    out[3] = (uint8_t)((uint16_t)torque_pm >> 8);
+}
+
+bool cia402_decode_rpdo1(const uint8_t *d, uint8_t len, uint16_t *controlword, int16_t *torque_pm)
+{
+    if (len != 4)
+        return false;
+    *controlword = u16le(d);
+    *torque_pm = (int16_t)u16le(d + 2);
+    return true;
+}
+
+bool cia402_torque_to_pm(float torque_nm, float rated_nm, int16_t max_pm, int16_t *out)
+{
+    if (!isfinite(torque_nm) || !(rated_nm > 0.0f) || max_pm <= 0)
+        return false;
+    double pm = round((double)torque_nm / (double)rated_nm * 1000.0);
+    pm = pm > max_pm ? max_pm : (pm < -max_pm ? -max_pm : pm);
+    *out = (int16_t)pm;
+    return true;
+}
+
+/* ---- driver ------------------------------------------------------------------ */
+
+static void frame(can_frame *f, uint32_t id, const uint8_t *data, uint8_t len, uint64_t t_us)
+{
+    memset(f, 0, sizeof *f);
+    f->id = id;
+    f->len = len;
+    if (len)
+        memcpy(f->data, data, len);
+    f->t_us = t_us;
+}
+
+static int heartbeat_frame(cia402_driver *d, uint64_t t_us, can_frame *out)
+{
+    if (d->t_heartbeat_tx_us != 0 && t_us - d->t_heartbeat_tx_us < d->cfg.heartbeat_period_us)
+        return 0;
+    d->t_heartbeat_tx_us = t_us;
+    const uint8_t operational = 5;
+    frame(out, COB_HEARTBEAT + d->cfg.host_node, &operational, 1, t_us);
+    return 1;
+}
+
+static int c4_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, bool *ready)
+{
+    cia402_driver *d = (cia402_driver *)base;
+    *ready = false;
+    if (max < 3)
+        return 0;
+    int n = 0;
+    if (d->start_step == 0) {
+        /* expedited SDO download, 1 byte: 0x6060 sub 0 = 10 (CST) */
+        const uint8_t sdo[8] = {0x2F, 0x60, 0x60, 0x00, 10, 0, 0, 0};
+        frame(&out[n++], COB_SDO_RX + d->cfg.node, sdo, 8, t_us);
+        d->start_step = 1;
+        return n;
+    }
+    if (d->start_step == 1) {
+        const uint8_t nmt[2] = {CIA402_NMT_START, d->cfg.node};
+        frame(&out[n++], COB_NMT, nmt, 2, t_us);
+        d->start_step = 2;
+        return n;
+    }
+    if (d->state == CIA402_OPERATION_ENABLED) {
+        *ready = true;
+        return 0;
+    }
+    uint8_t pdo[4];
+    cia402_encode_rpdo1(cia402_next_controlword(d->state, &d->fault_phase), 0, pdo);
+    frame(&out[n++], COB_RPDO1 + d->cfg.node, pdo, 4, t_us);
+    frame(&out[n++], COB_SYNC, NULL, 0, t_us);
+    n += heartbeat_frame(d, t_us, &out[n]);
+    return n;
+}
+
+static int c4_command(motor_driver *base, const motor_command *cmd, uint64_t t_us, can_frame *out,
+                      int max)
+{
+    cia402_driver *d = (cia402_driver *)base;
+    if (max < 3)
+        return 0;
+    int16_t pm;
+    if (!cia402_torque_to_pm(cmd->torque_nm, d->cfg.rated_torque_nm, d->cfg.max_torque_pm, &pm)) {
+        d->refused_commands++;
+        return -1;
+    }
+    if (pm == d->cfg.max_torque_pm || pm == -d->cfg.max_torque_pm)
+        d->clamped_commands++;
+    if (d->heartbeat_seen && t_us - d->t_heartbeat_rx_us > d->cfg.heartbeat_timeout_us)
+        d->base.state.error |= MOTOR_ERR_HEARTBEAT;
+    uint8_t pdo[4];
+    cia402_encode_rpdo1(0x000F, pm, pdo);
+    int n = 0;
+    frame(&out[n++], COB_RPDO1 + d->cfg.node, pdo, 4, t_us);
+    frame(&out[n++], COB_SYNC, NULL, 0, t_us);
+    n += heartbeat_frame(d, t_us, &out[n]);
+    return n;
+}
+
+static int c4_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
+{
+    cia402_driver *d = (cia402_driver *)base;
+    if (max < 2)
+        return 0;
+    uint8_t pdo[4];
+    cia402_encode_rpdo1(0x0002, 0, pdo); /* quick stop (bit 2 low) */
+    frame(&out[0], COB_RPDO1 + d->cfg.node, pdo, 4, t_us);
+    frame(&out[1], COB_SYNC, NULL, 0, t_us);
+    d->start_step = 2;
+    return 2;
+}
+
+static bool c4_receive(motor_driver *base, const can_frame *f)
+{
+    cia402_driver *d = (cia402_driver *)base;
+    if (f->error || f->extended)
+        return false;
+    const uint32_t node = d->cfg.node;
+    motor_state *st = &d->base.state;
+    if (f->id == COB_TPDO1 + node) {
+        uint16_t sw;
+        int16_t pm;
+        if (!cia402_decode_tpdo1(f->data, f->len, &sw, &pm)) {
+            d->bad_frames++;
+            return false;
+        }
+        d->statusword = sw;
+        d->state = cia402_decode_statusword(sw);
+        st->torque_nm = (float)pm * d->cfg.rated_torque_nm / 1000.0f;
+        st->error &= ~(uint32_t)(MOTOR_ERR_FAULT_STATE | MOTOR_ERR_NOT_ENABLED);
+        if (d->state == CIA402_FAULT || d->state == CIA402_FAULT_REACTION_ACTIVE)
+            st->error |= MOTOR_ERR_FAULT_STATE;
+        else if (d->start_step >= 2 && d->state != CIA402_OPERATION_ENABLED)
+            st->error |= MOTOR_ERR_NOT_ENABLED;
+        return false; /* a fresh state needs the position too: TPDO2 completes it */
+    }
+    if (f->id == COB_TPDO2 + node) {
+        int32_t pos, vel;
+        if (!cia402_decode_tpdo2(f->data, f->len, &pos, &vel)) {
+            d->bad_frames++;
+            return false;
+        }
+        st->angle_rad = (float)pos / d->cfg.counts_per_rad;
+        st->velocity_rad_s = (float)vel / d->cfg.velocity_units_per_rad_s;
+        st->t_us = f->t_us;
+        st->replies++;
+        return true;
+    }
+    if (f->id == COB_EMCY + node && f->len > 0) {
+        if (cia402_decode_emcy(f->data, f->len, &d->last_emcy)) {
+            d->emcy_count++;
+            if (d->last_emcy.code != 0)
+                st->error |= MOTOR_ERR_OTHER;
+        } else {
+            d->bad_frames++;
+        }
+        return false;
+    }
+    if (f->id == COB_HEARTBEAT + node) {
+        uint8_t s;
+        if (!cia402_decode_heartbeat(f->data, f->len, &s)) {
+            d->bad_frames++;
+            return false;
+        }
+        d->nmt_state = s;
+        d->heartbeat_seen = true;
+        d->t_heartbeat_rx_us = f->t_us;
+        st->error &= ~(uint32_t)MOTOR_ERR_HEARTBEAT;
+        return false;
+    }
+    return false;
+}
+
+static const motor_driver_ops c4_ops = {c4_start, c4_command, c4_stop, c4_receive};
+
+void cia402_driver_init(cia402_driver *d, const cia402_config *cfg, const motor_transmission *tx)
+{
+    memset(d, 0, sizeof *d);
+    d->base.ops = &c4_ops;
+    d->base.tx = *tx;
+    d->cfg = *cfg;
+    d->state = CIA402_UNKNOWN;
+}

@@ -1,0 +1,238 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include <string.h>
+
+#include "hal/motor_cia402.h"
+#include "tests/test_util.h"
+
+static void test_statusword_table(void **state)
+{
+    (void)state;
+    static const struct {
+        uint16_t sw;
+        cia402_state want;
+    } cases[] = {
+        {0x0000, CIA402_NOT_READY},
+        {0x0040, CIA402_SWITCH_ON_DISABLED},
+        {0x0250, CIA402_SWITCH_ON_DISABLED},
+        {0x0021, CIA402_READY_TO_SWITCH_ON},
+        {0x0231, CIA402_READY_TO_SWITCH_ON},
+        {0x0023, CIA402_SWITCHED_ON},
+        {0x0027, CIA402_OPERATION_ENABLED},
+        {0x0637, CIA402_OPERATION_ENABLED},
+        {0x0007, CIA402_QUICK_STOP_ACTIVE},
+        {0x000F, CIA402_FAULT_REACTION_ACTIVE},
+        {0x0008, CIA402_FAULT},
+        {0x0218, CIA402_FAULT},
+        {0x0041, CIA402_UNKNOWN},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        if (cia402_decode_statusword(cases[i].sw) != cases[i].want)
+            fail_msg("statusword 0x%04x: %s, want %s", cases[i].sw,
+                     cia402_state_name(cia402_decode_statusword(cases[i].sw)),
+                     cia402_state_name(cases[i].want));
+}
+
+static void test_torque_per_mille(void **state)
+{
+    (void)state;
+    int16_t pm;
+    assert_true(cia402_torque_to_pm(0.5f, 1.0f, 3000, &pm));
+    assert_int_equal(pm, 500);
+    assert_true(cia402_torque_to_pm(-0.0014f, 1.0f, 3000, &pm));
+    assert_int_equal(pm, -1);
+    assert_true(cia402_torque_to_pm(1e9f, 1.0f, 3000, &pm));
+    assert_int_equal(pm, 3000);
+    assert_true(cia402_torque_to_pm(-1e9f, 1.0f, 3000, &pm));
+    assert_int_equal(pm, -3000);
+    assert_false(cia402_torque_to_pm(NAN, 1.0f, 3000, &pm));
+    uint8_t out[4];
+    cia402_encode_rpdo1(0x000F, -500, out);
+    const uint8_t want[4] = {0x0F, 0x00, 0x0C, 0xFE};
+    assert_memory_equal(out, want, 4);
+    uint16_t cw;
+    assert_true(cia402_decode_rpdo1(out, 4, &cw, &pm));
+    assert_int_equal(cw, 0x000F);
+    assert_int_equal(pm, -500);
+}
+
+static void test_decoders_check_length(void **state)
+{
+    (void)state;
+    const uint8_t d[8] = {0x30, 0x81, 0x11, 1, 2, 3, 4, 5};
+    cia402_emcy e;
+    assert_true(cia402_decode_emcy(d, 8, &e));
+    assert_int_equal(e.code, 0x8130);
+    assert_int_equal(e.error_register, 0x11);
+    assert_false(cia402_decode_emcy(d, 7, &e));
+    uint16_t sw;
+    int16_t pm;
+    assert_false(cia402_decode_tpdo1(d, 3, &sw, &pm));
+    int32_t p, v;
+    const uint8_t t2[8] = {0x00, 0x10, 0x00, 0x00, 0xFF, 0xFF, 0xFF, 0xFF};
+    assert_true(cia402_decode_tpdo2(t2, 8, &p, &v));
+    assert_int_equal(p, 4096);
+    assert_int_equal(v, -1);
+    uint8_t s;
+    assert_false(cia402_decode_heartbeat(d, 2, &s));
+}
+
+/* A minimal drive: the CiA 402 state machine answering controlwords. */
+typedef struct {
+    cia402_state st;
+    uint16_t last_cw;
+    bool cst_mode, started;
+    int16_t torque_pm;
+} fake_drive;
+
+static uint16_t sw_of(cia402_state s)
+{
+    static const uint16_t sw[] = {0x0000, 0x0040, 0x0021, 0x0023, 0x0027, 0x0007, 0x000F, 0x0008};
+    return sw[s];
+}
+
+static void drive_rx(fake_drive *fd, const can_frame *f, uint8_t node)
+{
+    if (f->id == 0x600u + node && f->data[0] == 0x2F && f->data[1] == 0x60 && f->data[2] == 0x60)
+        fd->cst_mode = f->data[4] == 10;
+    if (f->id == 0x000 && f->data[0] == 1 && f->data[1] == node)
+        fd->started = true;
+    uint16_t cw;
+    int16_t pm;
+    if (f->id == 0x200u + node && cia402_decode_rpdo1(f->data, f->len, &cw, &pm)) {
+        if (fd->st == CIA402_SWITCH_ON_DISABLED && (cw & 0x87) == 0x06)
+            fd->st = CIA402_READY_TO_SWITCH_ON;
+        else if (fd->st == CIA402_READY_TO_SWITCH_ON && (cw & 0x8F) == 0x07)
+            fd->st = CIA402_SWITCHED_ON;
+        else if (fd->st == CIA402_SWITCHED_ON && (cw & 0x8F) == 0x0F)
+            fd->st = CIA402_OPERATION_ENABLED;
+        else if (fd->st == CIA402_FAULT && (cw & 0x80) && !(fd->last_cw & 0x80))
+            fd->st = CIA402_SWITCH_ON_DISABLED;
+        fd->last_cw = cw;
+        fd->torque_pm = pm;
+    }
+}
+
+static void drive_tx(const fake_drive *fd, cia402_driver *d, uint64_t t, int32_t pos)
+{
+    can_frame f = {.id = 0x180u + d->cfg.node, .len = 4, .t_us = t};
+    const uint16_t sw = sw_of(fd->st);
+    f.data[0] = (uint8_t)sw;
+    f.data[1] = (uint8_t)(sw >> 8);
+    f.data[2] = (uint8_t)fd->torque_pm;
+    f.data[3] = (uint8_t)((uint16_t)fd->torque_pm >> 8);
+    motor_state joint;
+    assert_false(motor_receive(&d->base, &f, &joint));
+    f = (can_frame){.id = 0x280u + d->cfg.node, .len = 8, .t_us = t};
+    memcpy(f.data, &pos, 4);
+    assert_true(motor_receive(&d->base, &f, &joint));
+}
+
+static const cia402_config cfg = {.node = 5,
+                                  .host_node = 1,
+                                  .rated_torque_nm = 0.5f,
+                                  .max_torque_pm = 3000,
+                                  .counts_per_rad = 4096.0f / 6.2831853f,
+                                  .velocity_units_per_rad_s = 1000.0f,
+                                  .heartbeat_period_us = 100000,
+                                  .heartbeat_timeout_us = 300000};
+
+static void test_enable_sequence_and_fault_reset(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    fake_drive fd = {.st = CIA402_SWITCH_ON_DISABLED};
+    can_frame out[4];
+    bool ready = false;
+    uint64_t t = 1000;
+    int cycles = 0;
+    uint16_t cws[8];
+    int n_cw = 0;
+    while (!ready && cycles < 20) {
+        const int n = d.base.ops->start(&d.base, t, out, 4, &ready);
+        for (int i = 0; i < n; i++) {
+            drive_rx(&fd, &out[i], cfg.node);
+            if (out[i].id == 0x205 && n_cw < 8)
+                cws[n_cw++] = (uint16_t)(out[i].data[0] | out[i].data[1] << 8);
+        }
+        drive_tx(&fd, &d, t, 0);
+        t += 1000;
+        cycles++;
+    }
+    assert_true(ready);
+    assert_true(fd.cst_mode && fd.started);
+    assert_int_equal(fd.st, CIA402_OPERATION_ENABLED);
+    assert_true(n_cw >= 3);
+    assert_int_equal(cws[0], 0x0006);
+    assert_int_equal(cws[1], 0x0007);
+    assert_int_equal(cws[2], 0x000F);
+
+    /* the cyclic command: RPDO1 with the torque in per mille, then SYNC */
+    const motor_command cmd = {.torque_nm = 25.0f}; /* joint: 0.25 N*m at the drive = 500 pm */
+    const int n = motor_send(&d.base, &cmd, t, out, 4);
+    assert_true(n >= 2);
+    assert_int_equal(out[0].id, 0x205);
+    assert_int_equal(out[1].id, 0x080);
+    assert_int_equal(out[1].len, 0);
+    drive_rx(&fd, &out[0], cfg.node);
+    assert_int_equal(fd.torque_pm, 500);
+
+    /* the drive faults: the state says so, and the reset edge brings it back */
+    fd.st = CIA402_FAULT;
+    drive_tx(&fd, &d, t, 0);
+    assert_true(d.base.state.error & MOTOR_ERR_FAULT_STATE);
+    d.start_step = 2;
+    ready = false;
+    for (int i = 0; i < 10 && !ready; i++) {
+        const int k = d.base.ops->start(&d.base, t, out, 4, &ready);
+        for (int j = 0; j < k; j++)
+            drive_rx(&fd, &out[j], cfg.node);
+        drive_tx(&fd, &d, t, 0);
+        t += 1000;
+    }
+    assert_true(ready);
+    assert_int_equal(d.base.state.error & MOTOR_ERR_FAULT_STATE, 0);
+}
+
+static void test_position_transmission_and_heartbeat_timeout(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = -1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    fake_drive fd = {.st = CIA402_OPERATION_ENABLED};
+    drive_tx(&fd, &d, 5000, -4096 * 10); /* -10 turns at the drive */
+    motor_state joint;
+    motor_state_to_joint(&d.base.tx, &d.base.state, &joint);
+    assert_near(joint.angle_rad, 10.0 * 6.2831853 / 100.0, 1e-4);
+
+    can_frame hb = {.id = 0x705, .len = 1, .data = {5}, .t_us = 10000};
+    assert_false(motor_receive(&d.base, &hb, &joint));
+    assert_int_equal(d.nmt_state, 5);
+    can_frame out[4];
+    const motor_command cmd = {0};
+    motor_send(&d.base, &cmd, 200000, out, 4);
+    assert_int_equal(d.base.state.error & MOTOR_ERR_HEARTBEAT, 0);
+    motor_send(&d.base, &cmd, 400000, out, 4); /* 390 ms without a heartbeat */
+    assert_true(d.base.state.error & MOTOR_ERR_HEARTBEAT);
+    const motor_command nan = {.torque_nm = NAN};
+    assert_int_equal(motor_send(&d.base, &nan, 400000, out, 4), -1);
+    /* EMCY: heartbeat-loss code 0x8130 */
+    can_frame em = {.id = 0x085, .len = 8, .data = {0x30, 0x81, 0x11}, .t_us = 1};
+    motor_receive(&d.base, &em, &joint);
+    assert_int_equal(d.last_emcy.code, 0x8130);
+    assert_true(d.base.state.error & MOTOR_ERR_OTHER);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_statusword_table),
+        cmocka_unit_test(test_torque_per_mille),
+        cmocka_unit_test(test_decoders_check_length),
+        cmocka_unit_test(test_enable_sequence_and_fault_reset),
+        cmocka_unit_test(test_position_transmission_and_heartbeat_timeout),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

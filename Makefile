@@ -25,6 +25,7 @@ FUZZ_SECONDS ?= 20
 
 CONTROL_SRC := $(wildcard control/*.c)
 REFDATA_SRC := sim_plant/refdata.c
+PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c
 SOURCES     := $(shell find control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
 
 # ---- release objects and programs -----------------------------------------
@@ -98,8 +99,16 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode
+TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode $(B)/ankle-sil
 HAL_CODEC_SRC := hal/can.c hal/candump.c hal/motor.c hal/motor_mit.c hal/motor_cia402.c
+FW_CORE_SRC := firmware/fw.c firmware/device.c hal/loadcell.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
+SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c \
+           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c \
+           $(FW_CORE_SRC) $(REFDATA_SRC)
+
+$(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
 $(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(HAL_CODEC_SRC))
 	@echo "LD      $@"
@@ -163,7 +172,6 @@ $(B)/san/gen/%.o: $(B)/gen/%.c
 
 REFDATA_REL := $(call rel_objs,$(REFDATA_SRC)) $(B)/rel/gen/refdata_bovi.o
 REFDATA_SAN := $(call san_objs,$(REFDATA_SRC)) $(B)/san/gen/refdata_bovi.o
-PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c
 
 $(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
 	@echo "LD      $@"

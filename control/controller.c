@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "controller.h"
 
+#include <math.h>
 #include <stddef.h>
 
 void ctl_init(ctl_state *s)
 {
     gait_init(&s->gait);
     safe_init(&s->safe);
-    s->validated = NULL;
     s->steps = 0;
 }
 
@@ -17,13 +17,10 @@ static const safe_limits no_limits = {0};
 void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, const ctl_input *in,
               ctl_output *out)
 {
-    if (prof != s->validated) {
-        int where;
-        const bool ok =
-            prof != NULL && prof_validate(prof, cfg->safety.hw_torque_max_nm, &where) == PROF_OK;
-        s->validated = ok ? prof : NULL;
-    }
-    const bool prof_ok = s->validated != NULL;
+    /* Validated every cycle: a profile corrupted in memory is a fault at once. */
+    int where;
+    const bool prof_ok =
+        prof != NULL && prof_validate(prof, cfg->safety.hw_torque_max_nm, &where) == PROF_OK;
     const safe_limits *lim = prof_ok ? &prof->limits : &no_limits;
 
     const safe_input si = {.t_us = in->t_us,
@@ -36,7 +33,9 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
                            .driver_error = in->driver_error,
                            .comms_fault = in->comms_fault,
                            .profile_valid = prof_ok,
-                           .config_valid = gait_params_valid(&cfg->gait)};
+                           .config_valid = gait_params_valid(&cfg->gait) &&
+                                           isfinite(cfg->toe_off_ramp_s) &&
+                                           cfg->toe_off_ramp_s >= 0.0f};
     safe_checked chk;
     safe_check(&s->safe, &cfg->safety, lim, &si, cfg->dt_nominal_s, &chk);
 
@@ -50,7 +49,12 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
     float ff = 0.0f, pd = 0.0f;
     if (prof_ok) {
         const pd_segment *seg = g.walking ? pd_lookup(&prof->walk, g.phase) : &prof->stand;
-        ff = g.walking ? prof_ff_torque_nm(prof, g.phase) : 0.0f;
+        float gate = 1.0f;
+        if (!g.stance)
+            gate =
+                cfg->toe_off_ramp_s > 0.0f ? 1.0f - g.since_toe_off_s / cfg->toe_off_ramp_s : 0.0f;
+        gate = gate < 0.0f ? 0.0f : gate;
+        ff = g.walking ? gate * prof_ff_torque_nm(prof, g.phase) : 0.0f;
         pd = pd_torque_nm(seg, chk.angle_rad, chk.velocity_rad_s);
         req = (safe_command){.torque_nm = ff + pd,
                              .kp_nm_per_rad = seg->kp_nm_per_rad,
@@ -64,6 +68,7 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
     out->period_s = g.period_s;
     out->walking = g.walking;
     out->heel_strike = g.heel_strike;
+    out->stance = g.stance;
     out->torque_ff_nm = ff;
     out->torque_pd_nm = pd;
     out->faults = s->safe.latched;

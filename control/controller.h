@@ -4,14 +4,17 @@
  *   1. safety check of the inputs (freshness, finiteness, limits, time)
  *   2. gait phase from the foot load
  *   3. enable / reset requests
- *   4. feed-forward torque (11 rise-fall patterns) while walking
+ *   4. feed-forward torque (11 rise-fall patterns) while walking, ramped to
+ *      zero over toe_off_ramp_s after toe-off: no pattern torque drives an
+ *      unloaded foot in swing, whatever the phase estimate says (a late
+ *      phase would otherwise fling the foot into plantarflexion)
  *   5. PD law from the walk schedule (walking) or the stand segment
  *   6. safety output stage (clamp, rate limit, soft start, safe state)
  * Time is an input (t_us, monotonic); nothing here reads a clock.
  *
- * The profile is validated when ctl_step first sees its address; a profile
- * must not change while in use (swap by passing another buffer). A NULL or
- * invalid profile, or an invalid config, latches a fault.
+ * The profile is validated every cycle (prof_validate), so a profile that
+ * is missing, invalid or corrupted in memory latches SAFE_F_PROFILE in the
+ * cycle it is seen. An invalid config latches SAFE_F_CONFIG.
  */
 #ifndef CONTROL_CONTROLLER_H
 #define CONTROL_CONTROLLER_H
@@ -26,7 +29,8 @@
 typedef struct {
     gait_params gait;
     safe_params safety;
-    float dt_nominal_s; /* the control period, 1/rate */
+    float dt_nominal_s;   /* the control period, 1/rate */
+    float toe_off_ramp_s; /* >= 0: pattern torque fades to 0 this long after toe-off */
 } ctl_config;
 
 typedef struct {
@@ -46,7 +50,6 @@ typedef struct {
 typedef struct {
     gait_state gait;
     safe_state safe;
-    const prof_profile *validated; /* last profile that passed validation */
     uint32_t steps;
 } ctl_state;
 
@@ -56,6 +59,7 @@ typedef struct {
     float period_s;   /* stride period estimate, 0 if none */
     bool walking;
     bool heel_strike;   /* detected this cycle (profile swaps happen here) */
+    bool stance;        /* heel strike to toe-off */
     float torque_ff_nm; /* pattern torque requested */
     float torque_pd_nm; /* PD torque requested */
     uint32_t faults;    /* latched fault mask (safe_fault bits) */

@@ -26,7 +26,9 @@ void gait_init(gait_state *s)
     s->pending = false;
     s->have_strike = false;
     s->walking = false;
+    s->stance = false;
     s->t_pending_us = 0;
+    s->t_toe_off_us = 0;
     s->t_strike_us = 0;
     for (int i = 0; i < GAIT_HISTORY; i++)
         s->hist_s[i] = 0.0f;
@@ -107,8 +109,13 @@ void gait_step(gait_state *s, const gait_params *p, uint64_t t_us, float load_n,
         }
         if (s->pending && load_n < p->load_off_n)
             s->pending = false;
-        if (s->loaded && load_n < p->load_off_n)
+        if (s->loaded && load_n < p->load_off_n) {
             s->loaded = false;
+            if (s->stance) {
+                s->stance = false;
+                s->t_toe_off_us = t_us;
+            }
+        }
         if (s->pending && tb_us_to_s(t_us - s->t_pending_us) >= p->debounce_s) {
             s->pending = false;
             s->loaded = true;
@@ -119,6 +126,7 @@ void gait_step(gait_state *s, const gait_params *p, uint64_t t_us, float load_n,
                     on_stride(s, p, tb_us_to_s(s->t_pending_us - s->t_strike_us));
                 s->have_strike = true;
                 s->t_strike_us = s->t_pending_us;
+                s->stance = true;
                 s->strikes++;
                 out->heel_strike = true;
             }
@@ -132,6 +140,9 @@ void gait_step(gait_state *s, const gait_params *p, uint64_t t_us, float load_n,
 
     out->walking = s->walking;
     out->period_s = s->period_s;
+    out->stance = s->stance;
+    out->since_toe_off_s =
+        (s->stance || !s->have_strike) ? 0.0f : tb_us_to_s(t_us - s->t_toe_off_us);
     if (s->walking) {
         const float ph = since_s / s->period_s;
         out->phase = ph < GAIT_PHASE_MAX ? ph : GAIT_PHASE_MAX;

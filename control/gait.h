@@ -18,6 +18,9 @@
  * GAIT_PHASE_MAX. Every heel strike restarts the phase at 0, an early one
  * (stumble) included.
  *
+ * Stance: true from a heel strike until the load falls below load_off_n
+ * (toe-off); since_toe_off_s counts the time since then (0 in stance).
+ *
  * Walking: true once walk_strides consecutive strides have been accepted,
  * and false again (history cleared) as soon as the time since the last heel
  * strike exceeds stop_factor * estimate, or a load sample is invalid for
@@ -49,7 +52,9 @@ typedef struct {
     bool pending; /* above load_on, waiting for the debounce */
     bool have_strike;
     bool walking;
+    bool stance;
     uint64_t t_pending_us;
+    uint64_t t_toe_off_us;
     uint64_t t_strike_us;
     float hist_s[GAIT_HISTORY];
     uint8_t n_hist;
@@ -64,7 +69,9 @@ typedef struct {
     float phase; /* [0, GAIT_PHASE_MAX]; 0 while not walking */
     bool walking;
     bool heel_strike; /* a heel strike was detected in this call */
-    float period_s;   /* current estimate, 0 if none */
+    bool stance;      /* between a heel strike and the following toe-off */
+    float since_toe_off_s;
+    float period_s; /* current estimate, 0 if none */
 } gait_out;
 
 /* True when the parameters are finite and consistent (see the fields). */

@@ -31,5 +31,6 @@ void device_default_config(ctl_config *cfg, float rate_hz)
                 .load_stuck_cycles = (uint16_t)(2.0f * rate_hz), /* 2 s bit-identical */
             },
         .dt_nominal_s = 1.0f / rate_hz,
+        .toe_off_ramp_s = 0.020f,
     };
 }

@@ -209,6 +209,10 @@ static void std_frame(can_frame *f, uint32_t id, const uint8_t data[8], uint64_t
 static int mit_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, bool *ready)
 {
     mit_driver *d = (mit_driver *)base;
+    if (d->entered) {
+        *ready = true;
+        return 0;
+    }
     if (max < 1)
         return 0;
     uint8_t data[8];

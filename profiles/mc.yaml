@@ -7,22 +7,22 @@ mode: powered
 torque_units: N*m/kg
 body_mass_kg: 72.2
 patterns: # start, rise, fall in % of the gait cycle; peak in torque_units
-  - {start_pct: 95.55, rise_pct: 3.3, fall_pct: 1.7, peak: -0.0246}
-  - {start_pct: 8.3, rise_pct: 5.3, fall_pct: 1, peak: 0.0615}
-  - {start_pct: 12.2, rise_pct: 3.85, fall_pct: 8.55, peak: 0.2936}
-  - {start_pct: 17, rise_pct: 9.4, fall_pct: 5.05, peak: 0.3401}
-  - {start_pct: 21.05, rise_pct: 10.4, fall_pct: 6.2, peak: 0.3227}
-  - {start_pct: 27.95, rise_pct: 8.75, fall_pct: 7.25, peak: 0.6602}
-  - {start_pct: 34.85, rise_pct: 9.2, fall_pct: 8, peak: 0.8654}
-  - {start_pct: 40.15, rise_pct: 6.1, fall_pct: 9.7, peak: 0.5283}
-  - {start_pct: 46.45, rise_pct: 6, fall_pct: 8.15, peak: 0.3052}
-  - {start_pct: 49.05, rise_pct: 4.5, fall_pct: 14.05, peak: 0.3082}
-  - {start_pct: 71.2, rise_pct: 9.9, fall_pct: 12.45, peak: -0.0542}
+  - {start_pct: 90.65, rise_pct: 1.55, fall_pct: 21.05, peak: -0.02}
+  - {start_pct: 6.55, rise_pct: 5.8, fall_pct: 1, peak: -0.185}
+  - {start_pct: 6.6, rise_pct: 10.85, fall_pct: 7.1, peak: 0.3734}
+  - {start_pct: 17, rise_pct: 9.45, fall_pct: 4.9, peak: 0.3814}
+  - {start_pct: 20.95, rise_pct: 8.2, fall_pct: 8.3, peak: 0.4237}
+  - {start_pct: 27.95, rise_pct: 8.9, fall_pct: 7.5, peak: 0.9534}
+  - {start_pct: 35.85, rise_pct: 9.1, fall_pct: 7.2, peak: 0.7078}
+  - {start_pct: 41.05, rise_pct: 6.9, fall_pct: 9.55, peak: 0.729}
+  - {start_pct: 48.1, rise_pct: 6.7, fall_pct: 7.2, peak: 0.487}
+  - {start_pct: 56.25, rise_pct: 12.2, fall_pct: 22.7, peak: 0.2368}
+  - {start_pct: 66.05, rise_pct: 11.95, fall_pct: 14.15, peak: -0.2926}
 walk_pd:
   - {phase_start_pct: 0, kp_nm_per_rad: 50, kd_nm_s_per_rad: 1, theta_ref_deg: 3.2}
   - {phase_start_pct: 15, kp_nm_per_rad: 60, kd_nm_s_per_rad: 1, theta_ref_deg: -8.3}
   - {phase_start_pct: 45, kp_nm_per_rad: 25, kd_nm_s_per_rad: 0.5, theta_ref_deg: 2.6}
-  - {phase_start_pct: 65, kp_nm_per_rad: 30, kd_nm_s_per_rad: 0.8, theta_ref_deg: 3.2}
+  - {phase_start_pct: 65, kp_nm_per_rad: 80, kd_nm_s_per_rad: 1.5, theta_ref_deg: 3.2}
 stand_pd: {kp_nm_per_rad: 300, kd_nm_s_per_rad: 5, theta_ref_deg: 0}
 limits:
   peak_torque_nm: 140

@@ -30,8 +30,8 @@
 #define DEG      (M_PI / 180.0)
 
 static const double seg_start[] = {0.0, 0.15, 0.45, 0.65};
-static const double seg_kp[] = {50.0, 60.0, 25.0, 30.0};
-static const double seg_kd[] = {1.0, 1.0, 0.5, 0.8};
+static const double seg_kp[] = {50.0, 60.0, 25.0, 80.0};
+static const double seg_kd[] = {1.0, 1.0, 0.5, 1.5};
 #define NSEG 4
 
 static void base_profile(prof_profile *p, const char *name, const char *desc)

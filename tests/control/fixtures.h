@@ -54,6 +54,7 @@ static inline ctl_config fixture_config(void)
                    .glitch_cycles = 1,
                    .load_stuck_cycles = 0},
         .dt_nominal_s = 0.001f,
+        .toe_off_ramp_s = 0.02f,
     };
     return c;
 }

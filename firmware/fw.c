@@ -1,0 +1,267 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "firmware/fw.h"
+
+#include <string.h>
+
+#include "firmware/device.h"
+
+#define MAX_RX_PER_TICK 32
+#define MAX_TX_PER_TICK 4
+#define AGE_MAX         UINT16_MAX
+
+const char *fw_mode_name(fw_mode m)
+{
+    static const char *const names[] = {"BOOT", "IDLE", "CALIBRATE", "STANDBY", "ACTIVE", "FAULT"};
+    return (unsigned)m <= FW_FAULT ? names[m] : "UNKNOWN";
+}
+
+void fw_default_config(fw_config *c, float rate_hz)
+{
+    memset(c, 0, sizeof *c);
+    device_default_config(&c->ctl, rate_hz);
+    c->rate_hz = rate_hz;
+    c->loadcell = (loadcell_config){.can_id = 0x120,
+                                    .extended = false,
+                                    .byte_offset = 0,
+                                    .width = 4,
+                                    .big_endian = false,
+                                    .scale_n_per_count = 0.01f,
+                                    .offset_counts = 0};
+    c->calibrate_replies = 20;
+    c->zero_on_calibrate = false;
+    c->driver_pd = false;
+    c->max_tx_full = 3;
+}
+
+void fw_init(fw_state *fw, const fw_config *cfg, motor_driver *drv, can_port *can,
+             const prof_profile *initial)
+{
+    memset(fw, 0, sizeof *fw);
+    fw->cfg = *cfg;
+    fw->drv = drv;
+    fw->can = can;
+    fw->mode = FW_BOOT;
+    ctl_init(&fw->ctl);
+    fw->profiles[0] = *initial;
+    fw->driver_age = AGE_MAX;
+    fw->load_age = AGE_MAX;
+}
+
+void fw_request_mode(fw_state *fw, fw_request r)
+{
+    fw->req = r;
+}
+
+const prof_profile *fw_active_profile(const fw_state *fw)
+{
+    return &fw->profiles[fw->active];
+}
+
+prof_error fw_stage_profile(fw_state *fw, const prof_profile *p)
+{
+    int where;
+    const prof_error e = prof_validate(p, fw->cfg.ctl.safety.hw_torque_max_nm, &where);
+    if (e != PROF_OK) {
+        fw->n.profile_rejects++;
+        return e;
+    }
+    fw->profiles[!fw->active] = *p;
+    fw->staged = true;
+    return PROF_OK;
+}
+
+static uint16_t age_next(uint16_t a)
+{
+    return a == AGE_MAX ? AGE_MAX : (uint16_t)(a + 1);
+}
+
+static void read_inputs(fw_state *fw)
+{
+    bool fresh_drive = false, fresh_load = false;
+    for (int i = 0; i < MAX_RX_PER_TICK; i++) {
+        can_frame f;
+        if (can_recv(fw->can, &f, 0) != CAN_OK)
+            break;
+        fw->n.frames_rx++;
+        if (f.error) {
+            /* bus-off, controller problems, no-ACK: a comms fault */
+            fw->comms_fault = true;
+            continue;
+        }
+        float load;
+        if (loadcell_decode(&fw->cfg.loadcell, &f, &load)) {
+            fw->load_n = load;
+            fresh_load = true;
+        } else if (motor_receive(fw->drv, &f, &fw->joint)) {
+            fresh_drive = true;
+        } else {
+            fw->n.foreign_frames++;
+        }
+    }
+    fw->driver_age = fresh_drive ? 0 : age_next(fw->driver_age);
+    fw->load_age = fresh_load ? 0 : age_next(fw->load_age);
+}
+
+static void send_frames(fw_state *fw, const can_frame *f, int n)
+{
+    for (int i = 0; i < n; i++) {
+        const can_status s = can_send(fw->can, &f[i]);
+        if (s == CAN_OK) {
+            fw->n.frames_tx++;
+            fw->tx_full_run = 0;
+        } else if (s == CAN_E_FULL) {
+            /* never resend: the next cycle carries a fresh command */
+            fw->n.tx_full++;
+            if (++fw->tx_full_run >= fw->cfg.max_tx_full)
+                fw->comms_fault = true;
+        } else {
+            fw->n.tx_failed++;
+            fw->comms_fault = true;
+        }
+    }
+}
+
+static void send_command(fw_state *fw, uint64_t t_us)
+{
+    const safe_command *c = &fw->out.cmd;
+    motor_command m;
+    if (c->safe) {
+        /* damping: the drive closes kd on its own, fresh velocity */
+        m = (motor_command){.torque_nm = 0.0f, .pd = true, .kd_nm_s_per_rad = c->kd_nm_s_per_rad};
+    } else if (fw->cfg.driver_pd) {
+        m = (motor_command){.torque_nm = c->torque_ff_nm,
+                            .pd = true,
+                            .position_rad = c->theta_ref_rad,
+                            .velocity_rad_s = c->omega_ref_rad_s,
+                            .kp_nm_per_rad = c->kp_nm_per_rad,
+                            .kd_nm_s_per_rad = c->kd_nm_s_per_rad};
+    } else {
+        m = (motor_command){.torque_nm = c->torque_nm};
+    }
+    can_frame f[MAX_TX_PER_TICK];
+    const int n = motor_send(fw->drv, &m, t_us, f, MAX_TX_PER_TICK);
+    if (n > 0)
+        send_frames(fw, f, n);
+}
+
+static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
+{
+    const fw_request r = fw->req;
+    fw->req = FW_REQ_NONE;
+    *enable = false;
+    *reset = false;
+    can_frame f[MAX_TX_PER_TICK];
+    if (r == FW_REQ_STOP && fw->mode != FW_IDLE && fw->mode != FW_BOOT) {
+        send_frames(fw, f, fw->drv->ops->stop(fw->drv, t_us, f, MAX_TX_PER_TICK));
+        fw->mode = FW_IDLE;
+        return;
+    }
+    switch (fw->mode) {
+    case FW_BOOT:
+        fw->mode = FW_IDLE;
+        break;
+    case FW_IDLE:
+        if (r == FW_REQ_START) {
+            fw->mode = FW_CALIBRATE;
+            fw->calib_seen = 0;
+        }
+        break;
+    case FW_CALIBRATE: {
+        bool ready = false;
+        const int n = fw->drv->ops->start(fw->drv, t_us, f, MAX_TX_PER_TICK, &ready);
+        send_frames(fw, f, n);
+        if (ready && fw->driver_age == 0)
+            fw->calib_seen++;
+        if (fw->calib_seen >= fw->cfg.calibrate_replies) {
+            if (fw->cfg.zero_on_calibrate) {
+                fw->drv->tx.zero_rad +=
+                    fw->drv->tx.direction * fw->drv->tx.ratio * fw->joint.angle_rad;
+                fw->joint.angle_rad = 0.0f;
+            }
+            fw->mode = FW_STANDBY;
+        }
+        break;
+    }
+    case FW_STANDBY:
+        if (r == FW_REQ_ACTIVATE)
+            fw->mode = FW_ACTIVE;
+        break;
+    case FW_ACTIVE:
+        if (r == FW_REQ_STANDBY)
+            fw->mode = FW_STANDBY;
+        break;
+    case FW_FAULT:
+        *reset = r == FW_REQ_RESET;
+        break;
+    }
+    *enable = fw->mode == FW_ACTIVE;
+}
+
+static void send_damping(fw_state *fw, uint64_t t_us)
+{
+    const motor_command m = {.pd = true,
+                             .kd_nm_s_per_rad = fw->cfg.ctl.safety.kd_safe_nm_s_per_rad};
+    can_frame f[MAX_TX_PER_TICK];
+    const int n = motor_send(fw->drv, &m, t_us, f, MAX_TX_PER_TICK);
+    if (n > 0)
+        send_frames(fw, f, n);
+}
+
+void fw_tick(fw_state *fw, uint64_t t_us)
+{
+    fw->cycle++;
+    read_inputs(fw);
+    const fw_mode before = fw->mode;
+    bool enable, reset;
+    step_mode(fw, t_us, &enable, &reset);
+
+    const bool running = fw->mode == FW_STANDBY || fw->mode == FW_ACTIVE || fw->mode == FW_FAULT;
+    if (running) {
+        if (before == FW_CALIBRATE)
+            ctl_init(&fw->ctl); /* the controller starts with the drive up */
+        const ctl_input in = {.t_us = t_us,
+                              .angle_rad = fw->joint.angle_rad,
+                              .velocity_rad_s = fw->joint.velocity_rad_s,
+                              .temp_c = fw->joint.temp_c,
+                              .load_n = fw->load_n,
+                              .driver_age_cycles = fw->driver_age,
+                              .load_age_cycles = fw->load_age,
+                              .driver_error = fw->joint.error != 0,
+                              .comms_fault = fw->comms_fault,
+                              .enable = enable,
+                              .reset = reset};
+        ctl_step(&fw->ctl, &fw->cfg.ctl, fw_active_profile(fw), &in, &fw->out);
+        if (fw->out.faults != 0) {
+            fw->mode = FW_FAULT;
+        } else if (fw->mode == FW_FAULT) {
+            fw->mode = FW_STANDBY; /* reset accepted: no cause left */
+            fw->comms_fault = false;
+        }
+        send_command(fw, t_us);
+    } else {
+        memset(&fw->out, 0, sizeof fw->out);
+        if (fw->mode == FW_CALIBRATE && fw->calib_seen > 0)
+            send_damping(fw, t_us);
+    }
+
+    if (fw->staged && (fw->out.heel_strike || fw->mode != FW_ACTIVE)) {
+        fw->active = !fw->active;
+        fw->staged = false;
+        fw->n.profile_swaps++;
+    }
+
+    fw->rec = (fw_record){.t_us = t_us,
+                          .cycle = fw->cycle,
+                          .mode = fw->mode,
+                          .phase = fw->out.phase,
+                          .walking = fw->out.walking,
+                          .heel_strike = fw->out.heel_strike,
+                          .angle_rad = fw->joint.angle_rad,
+                          .velocity_rad_s = fw->joint.velocity_rad_s,
+                          .load_n = fw->load_n,
+                          .torque_cmd_nm = fw->out.cmd.torque_nm,
+                          .torque_drive_nm = fw->joint.torque_nm,
+                          .temp_c = fw->joint.temp_c,
+                          .faults = fw->out.faults,
+                          .driver_age = fw->driver_age};
+}

@@ -1,0 +1,128 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * The firmware core: one fixed-step tick and the device state machine. The
+ * same code runs on hardware (firmware/main_linux.c, SocketCAN) and in SIL
+ * (sim_plant/sil.c, loopback bus): only the can_port and the clock differ.
+ *
+ * Tick: read every frame waiting (driver replies, load cell), age the
+ * inputs, run the state machine and the controller, send the command, apply
+ * a staged profile if allowed, fill the cycle record. No allocation, no
+ * blocking, no I/O other than the can_port.
+ *
+ * States:
+ *   BOOT       -> IDLE at the first tick
+ *   IDLE       motor off: nothing is sent (the drive's own watchdog keeps it at zero torque)
+ *   CALIBRATE  bring the drive up, wait for calibrate_replies fresh replies,
+ *              take the joint zero if asked, check the angle -> STANDBY
+ *   STANDBY    joint damping (the controller's safe output, not enabled)
+ *   ACTIVE     the profile, entered through the controller's soft start
+ *   FAULT      latched safe state (damping); leaves only on FW_REQ_RESET once
+ *              no fault cause is present, to STANDBY
+ * FW_REQ_STOP from any state sends the drive's stop frames and goes to IDLE.
+ * A staged profile replaces the active one only at a heel strike or while
+ * not ACTIVE, never mid-stride.
+ */
+#ifndef FIRMWARE_FW_H
+#define FIRMWARE_FW_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "control/controller.h"
+#include "hal/can.h"
+#include "hal/loadcell.h"
+#include "hal/motor.h"
+
+typedef enum { FW_BOOT, FW_IDLE, FW_CALIBRATE, FW_STANDBY, FW_ACTIVE, FW_FAULT } fw_mode;
+
+typedef enum {
+    FW_REQ_NONE,
+    FW_REQ_START,    /* IDLE -> CALIBRATE */
+    FW_REQ_ACTIVATE, /* STANDBY -> ACTIVE */
+    FW_REQ_STANDBY,  /* ACTIVE -> STANDBY */
+    FW_REQ_RESET,    /* FAULT -> STANDBY, if the causes are gone */
+    FW_REQ_STOP,     /* any -> IDLE */
+} fw_request;
+
+typedef struct {
+    ctl_config ctl;
+    loadcell_config loadcell;
+    float rate_hz;
+    uint16_t calibrate_replies; /* fresh replies needed before STANDBY */
+    bool zero_on_calibrate;     /* take the present angle as the joint zero */
+    bool driver_pd;             /* ACTIVE: let the drive close the PD part */
+    uint16_t max_tx_full;       /* consecutive refused sends that make a comms fault */
+} fw_config;
+
+/* One cycle, for the log. */
+typedef struct {
+    uint64_t t_us;
+    uint64_t cycle;
+    fw_mode mode;
+    float phase;
+    bool walking;
+    bool heel_strike;
+    float angle_rad;
+    float velocity_rad_s;
+    float load_n;
+    float torque_cmd_nm;   /* total torque the controller commands */
+    float torque_drive_nm; /* the drive's own torque estimate (joint side) */
+    float temp_c;
+    uint32_t faults;
+    uint16_t driver_age;
+} fw_record;
+
+typedef struct {
+    uint64_t frames_rx, frames_tx, tx_full, tx_failed, foreign_frames;
+    uint64_t profile_swaps, profile_rejects;
+    uint64_t overruns; /* set by the runtime */
+} fw_counters;
+
+typedef struct {
+    fw_config cfg;
+    motor_driver *drv;
+    can_port *can;
+    fw_mode mode;
+    fw_request req;
+    ctl_state ctl;
+    prof_profile profiles[2];
+    int active;
+    bool staged;
+    motor_state joint;
+    uint32_t last_replies;
+    uint16_t driver_age;
+    float load_n;
+    uint16_t load_age;
+    bool comms_fault;
+    uint16_t tx_full_run;
+    uint32_t calib_seen;
+    uint64_t cycle;
+    ctl_output out;
+    fw_record rec;
+    fw_counters n;
+} fw_state;
+
+/* The defaults for rate_hz (device_default_config plus the load cell). */
+void fw_default_config(fw_config *c, float rate_hz);
+
+/* initial must be a valid profile (prof_validate); if it is not, the
+ * controller latches SAFE_F_PROFILE at the first ACTIVE-capable tick. */
+void fw_init(fw_state *fw, const fw_config *cfg, motor_driver *drv, can_port *can,
+             const prof_profile *initial);
+
+/* One control cycle at monotonic time t_us. */
+void fw_tick(fw_state *fw, uint64_t t_us);
+
+/* A request for the next tick (the last one wins). */
+void fw_request_mode(fw_state *fw, fw_request r);
+
+/* Validate p and stage it for the next allowed swap. On failure the active
+ * and staged profiles are untouched and the reason is returned. */
+prof_error fw_stage_profile(fw_state *fw, const prof_profile *p);
+
+/* The profile in use. */
+const prof_profile *fw_active_profile(const fw_state *fw);
+
+const char *fw_mode_name(fw_mode m);
+
+#endif

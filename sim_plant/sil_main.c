@@ -1,0 +1,205 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* ankle-sil: the firmware in closed loop against the simulated drive and plant. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "control/safety.h"
+#include "sim_plant/sil.h"
+
+static const char usage[] =
+    "usage: ankle-sil [--plant bench] [--profile FILE] [--strides N | --duration S] [--rate HZ]\n"
+    "                 [--seed N] [--fault SPEC]... [--out DIR] [--json]\n"
+    "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
+    "Runs the firmware (1 kHz default) over the loopback CAN bus against the MIT drive\n"
+    "emulator and a plant, on a lockstep simulated clock.\n"
+    "  --profile FILE      default profiles/pow.yaml\n"
+    "  --strides N         measure N strides after 3 warm-up strides\n"
+    "  --duration S        simulated seconds (default 20)\n"
+    "  --stride-time S     the bench's stride time (default 1.1 s)\n"
+    "  --speed-change T=S  from time T on, stride time S\n"
+    "  --stop-at T         stop walking at mid-stance after time T\n"
+    "  --fault SPEC        can-drop=P, can-delay=CYCLES, driver-silent@T, busoff@T+DUR,\n"
+    "                      angle-spike@T, angle-nan@T, load-stuck@T, driver-overtemp@T,\n"
+    "                      driver-error@T, profile-swap@T=FILE, profile-corrupt@T\n"
+    "  --out DIR           write log.csv, can.log (candump format) and report.svg\n"
+    "  --json              print the results as one JSON object\n";
+
+static int bad(const char *fmt, const char *a)
+{
+    fprintf(stderr, "ankle-sil: ");
+    fprintf(stderr, "%s '%s'\n(run 'ankle-sil --help')\n", fmt, a ? a : "");
+    return 2;
+}
+
+static bool num(const char *s, double lo, double hi, double *v)
+{
+    char *e;
+    errno = 0;
+    if (!s)
+        return false;
+    *v = strtod(s, &e);
+    return e != s && !*e && !errno && isfinite(*v) && *v >= lo && *v <= hi;
+}
+
+static void json_faults(uint32_t mask)
+{
+    printf("[");
+    int first = 1;
+    for (int i = 0; i < SAFE_NUM_FAULTS; i++)
+        if (mask & (1u << i)) {
+            printf("%s\"%s\"", first ? "" : ", ", safe_fault_name(1u << i));
+            first = 0;
+        }
+    printf("]");
+}
+
+static void print_json(const sil_options *o, const sil_result *r)
+{
+    printf("{\"plant\": \"%s\", \"profile\": \"%s\", \"rate_hz\": %g, \"seed\": %llu,\n", o->plant,
+           o->profile_path, o->rate_hz, (unsigned long long)o->seed);
+    printf(" \"strides\": %d, \"heel_strikes_detected\": %u, \"stride_time_s\": %.4f,\n",
+           r->strides, r->heel_strikes, r->stride_time_s);
+    printf(" \"peak_torque_nm\": %.3f, \"profile_peak_ff_nm\": %.3f,\n", r->peak_torque_nm,
+           r->max_profile_ff_nm);
+    printf(" \"net_work_j_per_stride\": %.3f, \"positive_work_j_per_stride\": %.3f, "
+           "\"negative_work_j_per_stride\": %.3f,\n",
+           r->net_work_j_per_stride, r->positive_work_j_per_stride, r->negative_work_j_per_stride);
+    printf(" \"torque_tracking_rmse_nm\": %.4f, \"max_abs_torque_nm\": %.3f, "
+           "\"max_abs_delivered_torque_nm\": %.3f, \"nonfinite_torque\": %s,\n",
+           r->torque_tracking_rmse_nm, r->max_abs_torque_nm, r->max_abs_delivered_nm,
+           r->nonfinite_torque ? "true" : "false");
+    printf(" \"walking_fraction\": %.4f, \"deadline_misses\": %llu, \"faults\": ",
+           r->walking_fraction, (unsigned long long)r->deadline_misses);
+    json_faults(r->faults);
+    printf(",\n \"time_to_safe_ms\": [");
+    for (int i = 0; i < o->n_faults; i++) {
+        printf("%s{\"fault\": \"%s\", \"t_s\": %g, \"ms\": ", i ? ", " : "",
+               sil_fault_name(o->faults[i].kind), o->faults[i].t_s);
+        if (r->time_to_safe_ms[i] >= 0)
+            printf("%.3f}", r->time_to_safe_ms[i]);
+        else
+            printf("null}");
+    }
+    printf("],\n \"glitches_tolerated\": %llu, \"frames_faulted_by_injection\": %llu, "
+           "\"profile_swaps\": %llu, \"profile_rejects\": %llu, \"final_state\": \"%s\",\n",
+           (unsigned long long)r->glitches, (unsigned long long)r->frames_dropped,
+           (unsigned long long)r->profile_swaps, (unsigned long long)r->profile_rejects,
+           r->final_mode);
+    printf(" \"sim_s\": %.3f, \"wall_s\": %.3f, \"realtime_factor\": %.1f}\n", r->sim_s, r->wall_s,
+           r->realtime_factor);
+}
+
+static void print_summary(const sil_options *o, const sil_result *r)
+{
+    printf("ankle-sil: %s on the %s plant, %.0f Hz, %.1f s simulated in %.2f s (%.0fx real time)\n",
+           o->profile_path, o->plant, o->rate_hz, r->sim_s, r->wall_s, r->realtime_factor);
+    printf("  strides measured %d (heel strikes detected %u), stride time %.3f s, walking %.0f%%\n",
+           r->strides, r->heel_strikes, r->stride_time_s, 100 * r->walking_fraction);
+    printf("  peak ankle torque %.1f N*m (profile patterns peak %.1f N*m)\n", r->peak_torque_nm,
+           r->max_profile_ff_nm);
+    printf("  net work %+.2f J per stride (positive %.2f, negative %.2f)\n",
+           r->net_work_j_per_stride, r->positive_work_j_per_stride, r->negative_work_j_per_stride);
+    printf("  torque tracking RMSE %.2f N*m, max |commanded| %.1f N*m, deadline misses %llu\n",
+           r->torque_tracking_rmse_nm, r->max_abs_torque_nm,
+           (unsigned long long)r->deadline_misses);
+    printf("  faults: ");
+    if (!r->faults)
+        printf("none");
+    for (int i = 0; i < SAFE_NUM_FAULTS; i++)
+        if (r->faults & (1u << i))
+            printf("%s ", safe_fault_name(1u << i));
+    printf("; final state %s\n", r->final_mode);
+    for (int i = 0; i < o->n_faults; i++) {
+        if (r->time_to_safe_ms[i] >= 0)
+            printf("  %s at %.3f s: safe after %.1f ms\n", sil_fault_name(o->faults[i].kind),
+                   o->faults[i].t_s, r->time_to_safe_ms[i]);
+        else
+            printf("  %s at %.3f s: no safe state (tolerated)\n", sil_fault_name(o->faults[i].kind),
+                   o->faults[i].t_s);
+    }
+    if (o->out_dir)
+        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg\n", o->out_dir, o->out_dir,
+               o->out_dir);
+}
+
+int main(int argc, char **argv)
+{
+    sil_options o;
+    sil_default_options(&o);
+    bool json = false;
+    char err[600];
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        double d;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(usage, stdout);
+            return 0;
+        } else if (strcmp(a, "--json") == 0) {
+            json = true;
+        } else if (strcmp(a, "--plant") == 0 && v) {
+            o.plant = v, i++;
+        } else if (strcmp(a, "--profile") == 0 && v) {
+            o.profile_path = v, i++;
+        } else if (strcmp(a, "--out") == 0 && v) {
+            o.out_dir = v, i++;
+        } else if (strcmp(a, "--strides") == 0) {
+            if (!num(v, 1, 10000, &d) || d != floor(d))
+                return bad("--strides needs a whole number 1..10000, got", v);
+            o.strides = (int)d, i++;
+        } else if (strcmp(a, "--duration") == 0) {
+            if (!num(v, 0.01, 36000, &d))
+                return bad("--duration needs seconds in [0.01, 36000], got", v);
+            o.duration_s = d, i++;
+        } else if (strcmp(a, "--rate") == 0) {
+            if (!num(v, 500, 2000, &d))
+                return bad("--rate needs 500..2000 Hz, got", v);
+            o.rate_hz = d, i++;
+        } else if (strcmp(a, "--seed") == 0) {
+            if (!num(v, 0, 1e15, &d) || d != floor(d))
+                return bad("--seed needs a whole number, got", v);
+            o.seed = (uint64_t)d, i++;
+        } else if (strcmp(a, "--stride-time") == 0) {
+            if (!num(v, 0.6, 2.5, &d))
+                return bad("--stride-time needs 0.6..2.5 s, got", v);
+            o.stride_s = d, i++;
+        } else if (strcmp(a, "--stop-at") == 0) {
+            if (!num(v, 0, 36000, &d))
+                return bad("--stop-at needs seconds, got", v);
+            o.stop_at_s = d, i++;
+        } else if (strcmp(a, "--speed-change") == 0 && v) {
+            char *eq = strchr(v, '=');
+            double t, s;
+            if (!eq || o.n_speeds >= SIL_MAX_SPEEDS)
+                return bad("--speed-change needs T=STRIDE_S, got", v);
+            *eq = '\0';
+            const bool ok = num(v, 0, 36000, &t) && num(eq + 1, 0.6, 2.5, &s);
+            *eq = '=';
+            if (!ok)
+                return bad("--speed-change needs T=STRIDE_S (stride 0.6..2.5 s), got", v);
+            o.speed_t_s[o.n_speeds] = t;
+            o.speed_stride_s[o.n_speeds++] = s;
+            i++;
+        } else if (strcmp(a, "--fault") == 0 && v) {
+            if (!sil_parse_fault(&o, v, err, sizeof err)) {
+                fprintf(stderr, "ankle-sil: --fault %s\n", err);
+                return 2;
+            }
+            i++;
+        } else {
+            return bad("unknown or incomplete option", a);
+        }
+    }
+    sil_result r;
+    if (sil_run(&o, &r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-sil: %s\n", err);
+        return 1;
+    }
+    if (json)
+        print_json(&o, &r);
+    else
+        print_summary(&o, &r);
+    return r.nonfinite_torque ? 1 : 0;
+}

@@ -47,7 +47,8 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
          control/test_controller control/test_profile firmware/test_profile_yaml \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
-         hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump
+         hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
+         sim_plant/test_sil
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -61,6 +62,9 @@ test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
 test_motor_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 test_candump_SRC := hal/candump.c hal/can.c
+test_sil_SRC = $(SIL_SRC)
+test_sil_LIBS := -lyaml
+test_sil_OBJS := $(B)/san/gen/refdata_bovi.o
 test_table_SRC :=
 test_table_LIBS := -lyaml
 test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
@@ -75,7 +79,6 @@ $(B)/tests/$(1): $(call san_objs,tests/$(1).c $($(notdir $(1))_SRC)) $($(notdir 
 	@echo "LD san  $$@"
 	@$$(CC) $$(CFLAGS_TEST) $$^ -o $$@ -lcmocka $$($(notdir $(1))_LIBS) $$(LDLIBS)
 endef
-$(foreach t,$(TESTS),$(eval $(call test_rule,$(t))))
 
 BENCH_BINS := $(B)/bench/bench_control $(B)/bench/bench_codec
 $(B)/bench/bench_codec: $(call rel_objs,tests/bench/bench_codec.c hal/motor_mit.c hal/motor.c hal/can.c)
@@ -103,7 +106,7 @@ TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode $(B)/ankle-sil
 HAL_CODEC_SRC := hal/can.c hal/candump.c hal/motor.c hal/motor_mit.c hal/motor_cia402.c
 FW_CORE_SRC := firmware/fw.c firmware/device.c hal/loadcell.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c \
-           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c \
+           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
            $(FW_CORE_SRC) $(REFDATA_SRC)
 
 $(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
@@ -153,6 +156,9 @@ bench: deps-run $(BENCH_BINS)
 
 clean:
 	rm -rf $(B)
+
+# Test rules last: their prerequisites use every source list above.
+$(foreach t,$(TESTS),$(eval $(call test_rule,$(t))))
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)
 

@@ -33,9 +33,10 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
                            .driver_error = in->driver_error,
                            .comms_fault = in->comms_fault,
                            .profile_valid = prof_ok,
-                           .config_valid = gait_params_valid(&cfg->gait) &&
-                                           isfinite(cfg->toe_off_ramp_s) &&
-                                           cfg->toe_off_ramp_s >= 0.0f};
+                           .config_valid =
+                               gait_params_valid(&cfg->gait) && isfinite(cfg->toe_off_ramp_s) &&
+                               cfg->toe_off_ramp_s >= 0.0f && isfinite(cfg->ff_load_lever_m) &&
+                               cfg->ff_load_lever_m >= 0.0f};
     safe_checked chk;
     safe_check(&s->safe, &cfg->safety, lim, &si, cfg->dt_nominal_s, &chk);
 
@@ -55,6 +56,10 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
                 cfg->toe_off_ramp_s > 0.0f ? 1.0f - g.since_toe_off_s / cfg->toe_off_ramp_s : 0.0f;
         gate = gate < 0.0f ? 0.0f : gate;
         ff = g.walking ? gate * prof_ff_torque_nm(prof, g.phase) : 0.0f;
+        if (cfg->ff_load_lever_m > 0.0f && ff > 0.0f) {
+            const float load = isfinite(in->load_n) && in->load_n > 0.0f ? in->load_n : 0.0f;
+            ff = fminf(ff, cfg->ff_load_lever_m * load);
+        }
         pd = pd_torque_nm(seg, chk.angle_rad, chk.velocity_rad_s);
         req = (safe_command){.torque_nm = ff + pd,
                              .kp_nm_per_rad = seg->kp_nm_per_rad,

@@ -7,7 +7,10 @@
  *   4. feed-forward torque (11 rise-fall patterns) while walking, ramped to
  *      zero over toe_off_ramp_s after toe-off: no pattern torque drives an
  *      unloaded foot in swing, whatever the phase estimate says (a late
- *      phase would otherwise fling the foot into plantarflexion)
+ *      phase would otherwise fling the foot into plantarflexion); and the
+ *      plantarflexion pattern torque never exceeds ff_load_lever_m x the foot
+ *      load: the ankle can only push off against the ground, any excess
+ *      would spin the foot
  *   5. PD law from the walk schedule (walking) or the stand segment
  *   6. safety output stage (clamp, rate limit, soft start, safe state)
  * Time is an input (t_us, monotonic); nothing here reads a clock.
@@ -29,8 +32,9 @@
 typedef struct {
     gait_params gait;
     safe_params safety;
-    float dt_nominal_s;   /* the control period, 1/rate */
-    float toe_off_ramp_s; /* >= 0: pattern torque fades to 0 this long after toe-off */
+    float dt_nominal_s;    /* the control period, 1/rate */
+    float toe_off_ramp_s;  /* >= 0: pattern torque fades to 0 this long after toe-off */
+    float ff_load_lever_m; /* >= 0: plantarflexion pattern torque <= this x load; 0: off */
 } ctl_config;
 
 typedef struct {

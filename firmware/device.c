@@ -32,5 +32,6 @@ void device_default_config(ctl_config *cfg, float rate_hz)
             },
         .dt_nominal_s = 1.0f / rate_hz,
         .toe_off_ramp_s = 0.020f,
+        .ff_load_lever_m = 0.20f, /* toe 14 cm in front of the ankle, with margin */
     };
 }

@@ -7,21 +7,21 @@ mode: powered
 torque_units: N*m/kg
 body_mass_kg: 72.2
 patterns: # start, rise, fall in % of the gait cycle; peak in torque_units
-  - {start_pct: 90.65, rise_pct: 1.55, fall_pct: 21.05, peak: -0.02}
-  - {start_pct: 6.55, rise_pct: 5.8, fall_pct: 1, peak: -0.185}
-  - {start_pct: 6.6, rise_pct: 10.85, fall_pct: 7.1, peak: 0.3734}
-  - {start_pct: 17, rise_pct: 9.45, fall_pct: 4.9, peak: 0.3814}
-  - {start_pct: 20.95, rise_pct: 8.2, fall_pct: 8.3, peak: 0.4237}
-  - {start_pct: 27.95, rise_pct: 8.9, fall_pct: 7.5, peak: 0.9534}
-  - {start_pct: 35.85, rise_pct: 9.1, fall_pct: 7.2, peak: 0.7078}
-  - {start_pct: 41.05, rise_pct: 6.9, fall_pct: 9.55, peak: 0.729}
-  - {start_pct: 48.1, rise_pct: 6.7, fall_pct: 7.2, peak: 0.487}
-  - {start_pct: 56.25, rise_pct: 12.2, fall_pct: 22.7, peak: 0.2368}
-  - {start_pct: 66.05, rise_pct: 11.95, fall_pct: 14.15, peak: -0.2926}
+  - {start_pct: 87.95, rise_pct: 2.35, fall_pct: 13.45, peak: -0.0254}
+  - {start_pct: 94.35, rise_pct: 15.1, fall_pct: 1.75, peak: -0.0673}
+  - {start_pct: 6.5, rise_pct: 9.5, fall_pct: 9.55, peak: 0.3}
+  - {start_pct: 17.3, rise_pct: 12.45, fall_pct: 2.75, peak: 0.2733}
+  - {start_pct: 21.65, rise_pct: 11.25, fall_pct: 5.55, peak: 0.7055}
+  - {start_pct: 35.75, rise_pct: 9.35, fall_pct: 7.2, peak: 0.3859}
+  - {start_pct: 40.95, rise_pct: 10.95, fall_pct: 6.5, peak: 0.5407}
+  - {start_pct: 47.9, rise_pct: 8.15, fall_pct: 8.45, peak: 0.391}
+  - {start_pct: 55.05, rise_pct: 8.9, fall_pct: 6.35, peak: 0.6541}
+  - {start_pct: 61.95, rise_pct: 6.75, fall_pct: 20.05, peak: 0.3009}
+  - {start_pct: 66.25, rise_pct: 9.8, fall_pct: 15.05, peak: -0.2149}
 walk_pd:
   - {phase_start_pct: 0, kp_nm_per_rad: 50, kd_nm_s_per_rad: 1, theta_ref_deg: 3.2}
-  - {phase_start_pct: 15, kp_nm_per_rad: 60, kd_nm_s_per_rad: 1, theta_ref_deg: -8.3}
-  - {phase_start_pct: 45, kp_nm_per_rad: 25, kd_nm_s_per_rad: 0.5, theta_ref_deg: 2.6}
+  - {phase_start_pct: 15, kp_nm_per_rad: 250, kd_nm_s_per_rad: 2, theta_ref_deg: -0.7}
+  - {phase_start_pct: 45, kp_nm_per_rad: 150, kd_nm_s_per_rad: 1, theta_ref_deg: 7}
   - {phase_start_pct: 65, kp_nm_per_rad: 80, kd_nm_s_per_rad: 1.5, theta_ref_deg: 3.2}
 stand_pd: {kp_nm_per_rad: 300, kd_nm_s_per_rad: 5, theta_ref_deg: 0}
 limits:

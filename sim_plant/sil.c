@@ -18,11 +18,13 @@
 #include "sim_plant/fault_driver.h"
 #include "sim_plant/motor_emulator.h"
 #include "sim_plant/refdata.h"
+#include "tools/profile_metrics.h"
 #include "tools/svg.h"
 
-#define NBIN        101
-#define SUBSTEPS    4
-#define MAX_STRIDES 100000
+#define NBIN         101
+#define SUBSTEPS     4
+#define MAX_STRIDES  100000
+#define SPEED_RAMP_S 2.0
 
 static const char *const fault_names[SIL_F_NUM] = {
     "can-drop",     "can-delay",    "driver-silent",   "busoff",
@@ -243,14 +245,6 @@ static double wall_s(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-static double profile_ff_peak(const prof_profile *p)
-{
-    double m = 0;
-    for (int i = 0; i < 1000; i++)
-        m = fmax(m, fabs((double)prof_ff_torque_nm(p, (float)i / 1000.0f)));
-    return m;
-}
-
 int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 {
     memset(r, 0, sizeof *r);
@@ -313,7 +307,9 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     fw_init(&w->fw, &cfg, &w->drv.base, &host->port, &prof);
     bench_default_params(&w->bp);
     bench_init(&w->bs, &w->bp, o->seed);
-    r->max_profile_ff_nm = profile_ff_peak(&prof);
+    prof_metrics pm;
+    metrics_compute(&prof, o->stride_s, w->bp.body_mass_kg, &pm);
+    r->profile_peak_nm = pm.peak_torque_nm;
 
     const uint64_t period_us = (uint64_t)llround(1e6 / o->rate_hz);
     const double dt = (double)period_us * 1e-6;
@@ -341,9 +337,15 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         canlb_tick(&w->bus, t_us);
 
         /* scheduled events */
-        for (int i = 0; i < o->n_speeds; i++)
-            if (t_s >= o->speed_t_s[i])
-                stride_s = o->speed_stride_s[i];
+        /* a speed change ramps the stride time over SPEED_RAMP_S */
+        double from = o->stride_s;
+        for (int i = 0; i < o->n_speeds; i++) {
+            if (t_s < o->speed_t_s[i])
+                break;
+            const double u = fmin(1.0, (t_s - o->speed_t_s[i]) / SPEED_RAMP_S);
+            stride_s = from + u * (o->speed_stride_s[i] - from);
+            from = o->speed_stride_s[i];
+        }
         for (int i = 0; i < o->n_faults; i++) {
             const sil_fault *f = &o->faults[i];
             if (f->kind == SIL_F_CAN_DROP)

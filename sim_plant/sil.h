@@ -72,8 +72,8 @@ typedef struct {
     double realtime_factor;
     double sim_s, wall_s;
     uint64_t glitches, profile_swaps, profile_rejects, frames_dropped;
-    double walking_fraction;  /* of measured time */
-    double max_profile_ff_nm; /* the profile's own pattern peak, N*m */
+    double walking_fraction; /* of measured time */
+    double profile_peak_nm;  /* the profile's peak (patterns + PD) on the able-bodied path */
     char final_mode[16];
 } sil_result;
 

@@ -19,7 +19,7 @@ static const char usage[] =
     "  --strides N         measure N strides after 3 warm-up strides\n"
     "  --duration S        simulated seconds (default 20)\n"
     "  --stride-time S     the bench's stride time (default 1.1 s)\n"
-    "  --speed-change T=S  from time T on, stride time S\n"
+    "  --speed-change T=S  from time T, change the stride time to S over 2 s\n"
     "  --stop-at T         stop walking at mid-stance after time T\n"
     "  --fault SPEC        can-drop=P, can-delay=CYCLES, driver-silent@T, busoff@T+DUR,\n"
     "                      angle-spike@T, angle-nan@T, load-stuck@T, driver-overtemp@T,\n"
@@ -62,8 +62,8 @@ static void print_json(const sil_options *o, const sil_result *r)
            o->profile_path, o->rate_hz, (unsigned long long)o->seed);
     printf(" \"strides\": %d, \"heel_strikes_detected\": %u, \"stride_time_s\": %.4f,\n",
            r->strides, r->heel_strikes, r->stride_time_s);
-    printf(" \"peak_torque_nm\": %.3f, \"profile_peak_ff_nm\": %.3f,\n", r->peak_torque_nm,
-           r->max_profile_ff_nm);
+    printf(" \"peak_torque_nm\": %.3f, \"profile_peak_nm\": %.3f,\n", r->peak_torque_nm,
+           r->profile_peak_nm);
     printf(" \"net_work_j_per_stride\": %.3f, \"positive_work_j_per_stride\": %.3f, "
            "\"negative_work_j_per_stride\": %.3f,\n",
            r->net_work_j_per_stride, r->positive_work_j_per_stride, r->negative_work_j_per_stride);
@@ -98,8 +98,8 @@ static void print_summary(const sil_options *o, const sil_result *r)
            o->profile_path, o->plant, o->rate_hz, r->sim_s, r->wall_s, r->realtime_factor);
     printf("  strides measured %d (heel strikes detected %u), stride time %.3f s, walking %.0f%%\n",
            r->strides, r->heel_strikes, r->stride_time_s, 100 * r->walking_fraction);
-    printf("  peak ankle torque %.1f N*m (profile patterns peak %.1f N*m)\n", r->peak_torque_nm,
-           r->max_profile_ff_nm);
+    printf("  peak ankle torque %.1f N*m (the profile's peak on the able-bodied path %.1f N*m)\n",
+           r->peak_torque_nm, r->profile_peak_nm);
     printf("  net work %+.2f J per stride (positive %.2f, negative %.2f)\n",
            r->net_work_j_per_stride, r->positive_work_j_per_stride, r->negative_work_j_per_stride);
     printf("  torque tracking RMSE %.2f N*m, max |commanded| %.1f N*m, deadline misses %llu\n",

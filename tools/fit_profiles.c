@@ -30,8 +30,8 @@
 #define DEG      (M_PI / 180.0)
 
 static const double seg_start[] = {0.0, 0.15, 0.45, 0.65};
-static const double seg_kp[] = {50.0, 60.0, 25.0, 80.0};
-static const double seg_kd[] = {1.0, 1.0, 0.5, 1.5};
+static const double seg_kp[] = {50.0, 250.0, 150.0, 80.0};
+static const double seg_kd[] = {1.0, 2.0, 1.0, 1.5};
 #define NSEG 4
 
 static void base_profile(prof_profile *p, const char *name, const char *desc)
@@ -43,15 +43,27 @@ static void base_profile(prof_profile *p, const char *name, const char *desc)
     p->units = PROF_UNITS_NM_PER_KG;
     p->body_mass_kg = (float)MASS_KG;
     p->walk.n = NSEG;
-    /* theta_ref: the mean reference angle over the segment's span, rounded
-     * to 0.1 deg, so that the PD part stays small on the reference path and
-     * acts on deviations from it. */
+    /* theta_ref: the loading and swing segments take the mean reference
+     * angle over their span; the mid-stance and push-off segments take the
+     * value that keeps the PD torque on the reference trajectory continuous
+     * at their start, so no gain change steps the torque while the foot is
+     * loaded. Rounded to 0.1 deg for the file; the PD then acts on
+     * deviations from the reference. */
+    double prev_deg = 0.0;
     for (int s = 0; s < NSEG; s++) {
         const double a = seg_start[s], b = s + 1 < NSEG ? seg_start[s + 1] : 1.0;
-        double sum = 0;
-        for (int i = 0; i < 100; i++)
-            sum += ref_ankle_pf_rad(a + (b - a) * (i + 0.5) / 100.0);
-        const double ref_deg = round(sum / 100.0 / DEG * 10.0) / 10.0;
+        double ref_deg;
+        if (s == 0 || s == NSEG - 1) {
+            double sum = 0;
+            for (int i = 0; i < 100; i++)
+                sum += ref_ankle_pf_rad(a + (b - a) * (i + 0.5) / 100.0);
+            ref_deg = sum / 100.0 / DEG;
+        } else {
+            const double th = ref_ankle_pf_rad(a) / DEG;
+            ref_deg = th + seg_kp[s - 1] / seg_kp[s] * (prev_deg - th);
+        }
+        ref_deg = round(ref_deg * 10.0) / 10.0;
+        prev_deg = ref_deg;
         p->walk.seg[s] = (pd_segment){(float)a, (float)seg_kp[s], (float)seg_kd[s],
                                       (float)(ref_deg * DEG), 0.0f};
     }
@@ -242,21 +254,21 @@ static double variant_cost(const prof_profile *pow, const variant *v, double w_p
 static void fit_variant(const prof_profile *pow, const variant *v, double w_pow, prof_profile *out)
 {
     double best = INFINITY, bse = 1, bsl = 1, bdl = 0;
-    for (double dl = -0.03; dl <= 0.0301; dl += 0.01)
-        for (double se = 0.3; se <= 2.5; se += 0.05)
-            for (double sl = 0.8; sl <= 1.8; sl += 0.02) {
+    for (double dl = -0.04; dl <= 0.0401; dl += 0.01)
+        for (double se = 0.2; se <= 4.0; se += 0.1)
+            for (double sl = 0.5; sl <= 4.0; sl += 0.05) {
                 prof_profile t;
                 const double c = variant_cost(pow, v, w_pow, se, sl, dl, &t);
                 if (c < best)
                     best = c, bse = se, bsl = sl, bdl = dl;
             }
-    for (double step = 0.02; step >= 1e-4; step /= 2)
-        for (int it = 0; it < 50; it++) {
+    for (double step = 0.05; step >= 1e-4; step /= 2)
+        for (int it = 0; it < 100; it++) {
             bool moved = false;
             for (int d = 0; d < 6; d++) {
                 const double se = bse + (d == 0 ? step : d == 1 ? -step : 0);
                 const double sl = bsl + (d == 2 ? step : d == 3 ? -step : 0);
-                const double dl = bdl + (d == 4 ? step / 4 : d == 5 ? -step / 4 : 0);
+                const double dl = bdl + (d == 4 ? step / 5 : d == 5 ? -step / 5 : 0);
                 prof_profile t;
                 const double c = variant_cost(pow, v, w_pow, se, sl, dl, &t);
                 if (c < best)

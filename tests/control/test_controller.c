@@ -64,7 +64,10 @@ static void test_walking_torque_is_patterns_plus_pd(void **state)
         const pd_segment *g = pd_lookup(&r.prof.walk, out.phase);
         const double pd = g->kp_nm_per_rad * (g->theta_ref_rad - 0.05) +
                           g->kd_nm_s_per_rad * (g->omega_ref_rad_s - 0.2);
-        const double ff = 72.2 * (double)rf_sum(r.prof.patterns, out.phase);
+        double ff = 72.2 * (double)rf_sum(r.prof.patterns, out.phase);
+        if (!out.stance) /* after toe-off the pattern torque fades out over 20 ms */
+            ff *=
+                fmax(0.0, 1.0 - (double)(r.in.t_us - 1000u - r.st.gait.t_toe_off_us) * 1e-6 / 0.02);
         assert_near(out.torque_ff_nm, ff, 1e-3);
         assert_near(out.cmd.torque_nm, ff + pd, 1e-2);
         assert_false(out.cmd.safe);
@@ -78,6 +81,30 @@ static void test_walking_torque_is_patterns_plus_pd(void **state)
     assert_true(walking_cycles > 6000);
     assert_near(peak_ff, 72.2 * 1.204, 0.5);
     assert_int_equal(r.st.safe.latched, 0);
+}
+
+static void test_no_pattern_torque_after_toe_off(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    /* a pattern that would push hard through swing */
+    r.prof.patterns[2] = (rf_pattern){0.55f, 0.2f, 0.2f, 1.0f};
+    int swing_cycles = 0, ramp_cycles = 0;
+    for (int i = 0; i < 8800; i++) {
+        const ctl_output out = rig_step(&r, &r.prof);
+        if (!out.walking || out.stance)
+            continue;
+        const float since = (float)(r.in.t_us - 1000u - r.st.gait.t_toe_off_us) * 1e-6f;
+        if (since >= 0.02f) {
+            assert_near(out.torque_ff_nm, 0.0, 0.0);
+            swing_cycles++;
+        } else {
+            ramp_cycles++;
+        }
+    }
+    assert_true(swing_cycles > 1000);
+    assert_true(ramp_cycles > 50 && ramp_cycles < 200);
 }
 
 static void test_standing_has_no_pattern_torque(void **state)
@@ -160,6 +187,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_walking_torque_is_patterns_plus_pd),
+        cmocka_unit_test(test_no_pattern_torque_after_toe_off),
         cmocka_unit_test(test_standing_has_no_pattern_torque),
         cmocka_unit_test(test_heel_strike_reported_once_per_stride),
         cmocka_unit_test(test_missing_or_bad_profile_is_a_fault),

@@ -113,6 +113,28 @@ static void test_steady_walking(void **state)
     assert_near(s.last.period_s, 1.1, 0.002);
 }
 
+static void test_stance_ends_at_toe_off(void **state)
+{
+    (void)state;
+    sim s;
+    sim_init(&s);
+    for (int k = 0; k < 3; k++)
+        sim_stride(&s, 1.1, false);
+    /* one more stride, sample by sample: stance from the strike to the unloading */
+    int first_swing = -1;
+    for (int i = 0; i < 1100; i++) {
+        const gait_out o = sim_sample(&s, stride_load(i * 1e-3, 1.1), true);
+        if (i > 20 && i < 600)
+            assert_true(o.stance);
+        if (!o.stance && i > 20 && first_swing < 0)
+            first_swing = i;
+        if (first_swing >= 0 && !o.stance)
+            assert_near(o.since_toe_off_s, (i - first_swing) * 1e-3, 1.5e-6);
+    }
+    /* the load falls below 80 N about 8 ms before the end of stance (682 ms) */
+    assert_true(first_swing > 665 && first_swing <= 682);
+}
+
 static void test_not_walking_before_first_strides(void **state)
 {
     (void)state;
@@ -282,6 +304,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_params_valid),
         cmocka_unit_test(test_steady_walking),
+        cmocka_unit_test(test_stance_ends_at_toe_off),
         cmocka_unit_test(test_not_walking_before_first_strides),
         cmocka_unit_test(test_speed_change_30_percent),
         cmocka_unit_test(test_stumble_restarts_phase),

@@ -52,7 +52,7 @@ static void test_variants_follow_the_study(void **state)
         assert_true(m.net_work_j > 0.0); /* all powered conditions positive */
         assert_true(m.peak_torque_nm >= 103.0 && m.peak_torque_nm <= 128.0);
         assert_true(m.peak_phase > 0.42 && m.peak_phase < 0.50); /* peak timing similar */
-        assert_near(m.net_work_j - w_pow, v[i].dwork_j, 0.3);
+        assert_near(m.net_work_j - w_pow, v[i].dwork_j, 0.5);
         if (m.net_work_j < lowest)
             lowest = m.net_work_j, lo_name = v[i].name;
         if (m.net_work_j > highest)

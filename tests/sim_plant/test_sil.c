@@ -1,0 +1,263 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* Closed loop: the firmware over the loopback bus, the drive emulator and the
+ * gait bench. Walking, speed changes, a stop, determinism, and every fault
+ * kind with its documented reaction and latency bound at 1 kHz. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "control/safety.h"
+#include "sim_plant/sil.h"
+#include "tests/test_util.h"
+
+#define LIMIT_NM 140.0 /* the shipped powered profiles' peak_torque_nm */
+
+static sil_result run(sil_options *o)
+{
+    sil_result r;
+    char err[600];
+    if (sil_run(o, &r, err, sizeof err) != 0)
+        fail_msg("sil_run: %s", err);
+    assert_false(r.nonfinite_torque);
+    assert_true(r.max_abs_torque_nm <= LIMIT_NM + 1e-3);
+    return r;
+}
+
+static void test_pow_walks_with_positive_work(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    o.strides = 20;
+    const sil_result r = run(&o);
+    assert_int_equal(r.strides, 20);
+    assert_int_equal(r.faults, 0);
+    assert_true(r.net_work_j_per_stride > 0.0);
+    assert_true(r.walking_fraction > 0.95);
+    assert_near(r.stride_time_s, 1.1, 0.01);
+    /* peak torque within 10 % of the profile's own peak */
+    assert_near(r.peak_torque_nm, r.profile_peak_nm, 0.1 * r.profile_peak_nm);
+    assert_true(r.torque_tracking_rmse_nm < 10.0);
+    assert_string_equal(r.final_mode, "ACTIVE");
+}
+
+static void test_pass_has_negative_work(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    o.profile_path = "profiles/pass.yaml";
+    o.strides = 15;
+    const sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    assert_true(r.net_work_j_per_stride < 0.0);
+}
+
+static void test_speed_changes_30_percent(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    o.duration_s = 40;
+    /* +-30 % stride time, each change ramped over 2 s */
+    o.duration_s = 45;
+    o.speed_t_s[0] = 10.0, o.speed_stride_s[0] = 1.1 / 1.3;
+    o.speed_t_s[1] = 20.0, o.speed_stride_s[1] = 1.1;
+    o.speed_t_s[2] = 30.0, o.speed_stride_s[2] = 1.1 * 1.3;
+    o.n_speeds = 3;
+    const sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    assert_true(r.walking_fraction > 0.85);
+    assert_true(r.net_work_j_per_stride > 0.0);
+}
+
+static void test_stop_goes_to_standing(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    o.duration_s = 16;
+    o.stop_at_s = 10.0;
+    const sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    /* walking until the stop, standing for the last ~5 s */
+    assert_true(r.walking_fraction > 0.3 && r.walking_fraction < 0.8);
+    assert_string_equal(r.final_mode, "ACTIVE");
+}
+
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    *len = (size_t)ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *buf = malloc(*len + 1);
+    assert_int_equal(fread(buf, 1, *len, f), *len);
+    fclose(f);
+    return buf;
+}
+
+static void test_same_seed_same_bytes(void **state)
+{
+    (void)state;
+    char d1[] = "/tmp/ankle-sil-a-XXXXXX", d2[] = "/tmp/ankle-sil-b-XXXXXX";
+    assert_non_null(mkdtemp(d1));
+    assert_non_null(mkdtemp(d2));
+    for (int i = 0; i < 2; i++) {
+        sil_options o;
+        sil_default_options(&o);
+        o.duration_s = 6;
+        o.seed = 77;
+        o.out_dir = i ? d2 : d1;
+        char err[200];
+        assert_true(sil_parse_fault(&o, "can-drop=0.02", err, sizeof err));
+        run(&o);
+    }
+    const char *files[] = {"log.csv", "can.log", "report.svg"};
+    for (size_t k = 0; k < 3; k++) {
+        char p1[300], p2[300];
+        snprintf(p1, sizeof p1, "%s/%s", d1, files[k]);
+        snprintf(p2, sizeof p2, "%s/%s", d2, files[k]);
+        size_t n1, n2;
+        char *a = slurp(p1, &n1), *b = slurp(p2, &n2);
+        assert_true(n1 > 1000);
+        assert_int_equal(n1, n2);
+        assert_memory_equal(a, b, n1);
+        free(a);
+        free(b);
+        unlink(p1);
+        unlink(p2);
+    }
+    rmdir(d1);
+    rmdir(d2);
+}
+
+/* Each fault: the spec, the fault bit that must latch (0: tolerated), and the
+ * bound on the time from injection to the safe output. */
+typedef struct {
+    const char *spec;
+    uint32_t must_latch;
+    double bound_ms;
+} fault_case;
+
+static const fault_case cases[] = {
+    {"angle-nan@8", SAFE_F_NONFINITE, 3.0},        {"driver-error@8", SAFE_F_DRIVER, 3.0},
+    {"driver-overtemp@8", SAFE_F_OVERTEMP, 3.0},   {"profile-corrupt@8", SAFE_F_PROFILE, 3.0},
+    {"driver-silent@8", SAFE_F_STALE_DRIVER, 5.0}, {"busoff@8+0.05", SAFE_F_COMMS, 5.0},
+    {"load-stuck@8", SAFE_F_LOAD_STUCK, 2100.0},
+};
+
+static void test_faults_reach_the_safe_state_in_time(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        sil_options o;
+        sil_default_options(&o);
+        o.duration_s = 11;
+        char err[200];
+        assert_true(sil_parse_fault(&o, cases[i].spec, err, sizeof err));
+        const sil_result r = run(&o);
+        if (!(r.faults & cases[i].must_latch))
+            fail_msg("%s: %s not latched (mask 0x%x)", cases[i].spec,
+                     safe_fault_name(cases[i].must_latch), r.faults);
+        if (r.time_to_safe_ms[0] < 0 || r.time_to_safe_ms[0] > cases[i].bound_ms)
+            fail_msg("%s: safe after %.1f ms, bound %.1f ms", cases[i].spec, r.time_to_safe_ms[0],
+                     cases[i].bound_ms);
+        assert_string_equal(r.final_mode, "FAULT");
+        assert_true(r.max_abs_delivered_nm <= LIMIT_NM + 10.0);
+    }
+}
+
+static void test_tolerated_faults(void **state)
+{
+    (void)state;
+    char err[200];
+    sil_options o;
+
+    sil_default_options(&o);
+    o.duration_s = 11;
+    assert_true(sil_parse_fault(&o, "angle-spike@8", err, sizeof err));
+    sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    assert_true(r.glitches >= 1);
+    assert_true(r.time_to_safe_ms[0] < 0);
+
+    sil_default_options(&o);
+    o.duration_s = 11;
+    assert_true(sil_parse_fault(&o, "can-delay=3", err, sizeof err));
+    r = run(&o);
+    assert_int_equal(r.faults, 0);
+
+    /* random drops: counted; the only possible reaction is a stale-driver fault */
+    sil_default_options(&o);
+    o.duration_s = 11;
+    assert_true(sil_parse_fault(&o, "can-drop=0.01", err, sizeof err));
+    r = run(&o);
+    assert_true(r.frames_dropped > 100);
+    assert_int_equal(r.faults & ~(uint32_t)(SAFE_F_STALE_DRIVER | SAFE_F_STALE_LOAD), 0);
+}
+
+static void test_profile_swap_at_heel_strike_and_corrupt_file_refused(void **state)
+{
+    (void)state;
+    char err[200];
+    sil_options o;
+    sil_default_options(&o);
+    o.duration_s = 11;
+    assert_true(sil_parse_fault(&o, "profile-swap@8=profiles/irjl.yaml", err, sizeof err));
+    sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    assert_int_equal(r.profile_swaps, 1);
+
+    char path[] = "/tmp/ankle-corrupt-XXXXXX";
+    const int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    const char text[] = "format: 1\nname: \"broken\"\npatterns: [1, 2\n";
+    assert_int_equal(write(fd, text, sizeof text - 1), (ssize_t)(sizeof text - 1));
+    close(fd);
+    sil_default_options(&o);
+    o.duration_s = 11;
+    char spec[300];
+    snprintf(spec, sizeof spec, "profile-swap@8=%s", path);
+    assert_true(sil_parse_fault(&o, spec, err, sizeof err));
+    r = run(&o);
+    unlink(path);
+    assert_int_equal(r.faults, 0); /* refused at load; the walking profile stays */
+    assert_int_equal(r.profile_swaps, 0);
+    assert_int_equal(r.profile_rejects, 1);
+    assert_string_equal(r.final_mode, "ACTIVE");
+}
+
+static void test_fault_spec_parsing(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    char err[300];
+    assert_true(sil_parse_fault(&o, "busoff@1.5+0.2", err, sizeof err));
+    assert_near(o.faults[0].t_s, 1.5, 0);
+    assert_near(o.faults[0].value, 0.2, 0);
+    const char *bad[] = {"can-drop=2",      "busoff@1",       "angle-nan",  "warp@3",
+                         "driver-error@-1", "profile-swap@2", "can-delay=x"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        if (sil_parse_fault(&o, bad[i], err, sizeof err))
+            fail_msg("accepted '%s'", bad[i]);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fault_spec_parsing),
+        cmocka_unit_test(test_pow_walks_with_positive_work),
+        cmocka_unit_test(test_pass_has_negative_work),
+        cmocka_unit_test(test_speed_changes_30_percent),
+        cmocka_unit_test(test_stop_goes_to_standing),
+        cmocka_unit_test(test_same_seed_same_bytes),
+        cmocka_unit_test(test_faults_reach_the_safe_state_in_time),
+        cmocka_unit_test(test_tolerated_faults),
+        cmocka_unit_test(test_profile_swap_at_heel_strike_and_corrupt_file_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -90,7 +90,7 @@ $(B)/bench/bench_control: $(call rel_objs,tests/bench/bench_control.c $(CONTROL_
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 
-.PHONY: all test test-socketcan check cross bench fuzz fuzz-run fuzz-smoke format format-check lint deps-run deps-test clean run-tests
+.PHONY: all sil test test-socketcan check cross bench fuzz fuzz-run fuzz-smoke format format-check lint deps-run deps-test clean run-tests
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS)
 
@@ -102,9 +102,23 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode $(B)/ankle-sil
+TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode $(B)/ankle-sil $(B)/ankle-fw \
+         $(B)/ankle-mitemu
 HAL_CODEC_SRC := hal/can.c hal/candump.c hal/motor.c hal/motor_mit.c hal/motor_cia402.c
 FW_CORE_SRC := firmware/fw.c firmware/device.c hal/loadcell.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
+# The hardware build: no sim_plant/ in it.
+FW_LINUX_SRC := firmware/main_linux.c firmware/frame_log.c firmware/profile_file.c \
+                hal/can_socketcan.c hal/can_unix.c $(HAL_CODEC_SRC) $(FW_CORE_SRC)
+MITEMU_SRC := sim_plant/mitemu_main.c sim_plant/motor_emulator.c hal/can_socketcan.c \
+              hal/can_unix.c hal/loadcell.c $(HAL_CODEC_SRC)
+
+$(B)/ankle-fw: $(call rel_objs,$(FW_LINUX_SRC))
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml -lpthread $(LDLIBS)
+
+$(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
            $(FW_CORE_SRC) $(REFDATA_SRC)
@@ -118,13 +132,22 @@ $(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(HAL_CODEC_SRC))
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
-VM_BINS := $(B)/vm/bin/vmtest
+VM_BINS := $(B)/vm/bin/vmtest $(B)/vm/bin/ankle-fw $(B)/vm/bin/ankle-mitemu
+$(B)/vm/bin/ankle-fw: $(FW_LINUX_SRC)
+	@mkdir -p $(dir $@)
+	@echo "LD vm   $@"
+	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lyaml -lpthread -lm
+$(B)/vm/bin/ankle-mitemu: $(MITEMU_SRC)
+	@mkdir -p $(dir $@)
+	@echo "LD vm   $@"
+	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
 $(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mit.c hal/motor.c sim_plant/motor_emulator.c
 	@mkdir -p $(dir $@)
 	@echo "LD vm   $@"
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
 
 TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/tools/test_candecode.sh \
+                tests/firmware/test_ankle_fw.sh \
                 tests/vm/test_socketcan.sh \
                 tests/vm/test_vm_harness.sh
 
@@ -136,6 +159,12 @@ test-socketcan: deps-test $(VM_BINS)
 
 cross:
 	@tools/check-purity.sh control $(B)/cross
+
+# The main job: the SIL demo, default profile, against the built-in plant.
+SIL_ARGS ?= --plant bench --profile profiles/pow.yaml --strides 20 --out $(B)/sil
+sil: deps-run
+	@$(MAKE) --no-print-directory $(B)/ankle-sil
+	@$(B)/ankle-sil $(SIL_ARGS)
 
 format:
 	clang-format -i $(filter %.c %.h,$(SOURCES))
@@ -151,8 +180,10 @@ lint:
 check: deps-test
 	@$(MAKE) --no-print-directory format-check lint cross fuzz-smoke run-tests
 
-bench: deps-run $(BENCH_BINS)
+bench: deps-run $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
 	@for b in $(BENCH_BINS); do $$b || exit 1; done
+	@tests/bench/bench_sil.sh
+	@tests/bench/bench_fw_loop.sh
 
 clean:
 	rm -rf $(B)

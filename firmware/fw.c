@@ -159,6 +159,7 @@ static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
     switch (fw->mode) {
     case FW_BOOT:
         fw->mode = FW_IDLE;
+        fw->req = r; /* a request made before the first tick is kept for IDLE */
         break;
     case FW_IDLE:
         if (r == FW_REQ_START) {

@@ -3,8 +3,8 @@
 # Run commands inside a small QEMU VM with a Debian kernel and vcan0, and fail
 # unless every one of them reports success. This machine's kernel has no CAN.
 #
-# Usage: tools/vm/socketcan-vm.sh OUT_DIR BIN... -- 'CMD' ['CMD'...]
-#   BIN   static binaries copied to /bin in the VM
+# Usage: tools/vm/socketcan-vm.sh OUT_DIR FILE... -- 'CMD' ['CMD'...]
+#   FILE  static binaries, copied to /bin in the VM (*.yaml files go to /data)
 #   CMD   shell commands run in order inside the VM; each must exit 0
 # The kernel package and the unpacked kernel are cached in $VM_CACHE
 # (default OUT_DIR/cache).
@@ -39,14 +39,20 @@ root="$out/initramfs"
 rm -rf "$root"
 mkdir -p "$root"/{bin,proc,sys,dev,tmp,mods}
 cp /bin/busybox "$root/bin/busybox"
-for app in sh mount insmod ip poweroff echo cat sleep ls; do ln -s busybox "$root/bin/$app"; done
+for app in sh mount insmod ip poweroff echo cat sleep ls grep wc; do ln -s busybox "$root/bin/$app"; done
 for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
     src="$moddir/kernel/$m"
     if [ -f "$src" ]; then cp "$src" "$root/mods/"
     elif [ -f "$src.xz" ]; then xz -dc "$src.xz" >"$root/mods/$(basename "$m")"
     else echo "socketcan-vm: kernel module $m not found" >&2; exit 1; fi
 done
-for b in "${bins[@]}"; do cp "$b" "$root/bin/"; done
+mkdir -p "$root/data"
+for b in "${bins[@]}"; do
+    case "$b" in
+    *.yaml) cp "$b" "$root/data/" ;;
+    *) cp "$b" "$root/bin/" ;;
+    esac
+done
 {
     echo '#!/bin/sh'
     echo 'mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev'

@@ -1,0 +1,124 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * ankle-mitemu: the MIT drive emulator as a process, in real time, on a CAN
+ * interface (vcan0 in the VM) or a unix: link to ankle-fw. The joint is a
+ * stiff one-degree-of-freedom test fixture (inertia, spring, damper); a
+ * load-cell node sends a walking-like load at a 1.1 s stride every 1 ms.
+ * Exits after --duration seconds, or 2 s after the last frame it received.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "hal/can_socketcan.h"
+#include "hal/can_unix.h"
+#include "hal/loadcell.h"
+#include "sim_plant/motor_emulator.h"
+
+static uint64_t now_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000u + (uint64_t)ts.tv_nsec / 1000u;
+}
+
+static double walking_load_n(double t_s)
+{
+    const double T = 1.1, st = 0.62 * T, u = fmod(t_s, T);
+    if (u >= st)
+        return 0.0;
+    return 700.0 * sin(M_PI * u / st) + 50.0 * sin(u * 37.0);
+}
+
+int main(int argc, char **argv)
+{
+    const char *can = NULL;
+    mit_model model = MIT_AK80_9;
+    unsigned id = 1;
+    double duration = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (strcmp(a, "--help") == 0) {
+            printf("usage: ankle-mitemu --can IFACE|unix:PATH [--model ak80-9] [--id 1] "
+                   "[--duration S]\n");
+            return 0;
+        } else if (strcmp(a, "--can") == 0 && v) {
+            can = v, i++;
+        } else if (strcmp(a, "--model") == 0 && v) {
+            if (!mit_model_from_name(v, &model)) {
+                fprintf(stderr, "ankle-mitemu: unknown model '%s'\n", v);
+                return 2;
+            }
+            i++;
+        } else if (strcmp(a, "--id") == 0 && v) {
+            id = (unsigned)strtoul(v, NULL, 0), i++;
+        } else if (strcmp(a, "--duration") == 0 && v) {
+            duration = strtod(v, NULL), i++;
+        } else {
+            fprintf(stderr, "ankle-mitemu: unknown option %s\n", a);
+            return 2;
+        }
+    }
+    if (!can || id == 0 || id > 0x7FF) {
+        fprintf(stderr, "ankle-mitemu: --can is required and --id must be 1..2047\n");
+        return 2;
+    }
+    char err[300];
+    can_port *p;
+    if (strncmp(can, "unix:", 5) == 0) {
+        p = can_unix_open(can + 5, 1, err, sizeof err);
+    } else {
+        const can_socketcan_id ids[] = {{id, false}};
+        p = can_socketcan_open(can, ids, 1, err, sizeof err);
+    }
+    if (!p) {
+        fprintf(stderr, "ankle-mitemu: %s: %s\n", can, err);
+        return 1;
+    }
+    mitemu_params prm;
+    mitemu_default_params(&prm, model, (uint8_t)id);
+    mitemu_state st;
+    mitemu_init(&st, &prm);
+    const loadcell_config lc = {.can_id = 0x120, .width = 4, .scale_n_per_count = 0.01f};
+    const double inertia = 0.05 + (double)mitemu_reflected_inertia(&prm);
+    double angle = 0, vel = 0;
+    const uint64_t t0 = now_us();
+    uint64_t last = t0, next_load = t0, last_rx = 0;
+    unsigned long replies = 0;
+    for (;;) {
+        const uint64_t t = now_us();
+        if (duration > 0 && (double)(t - t0) * 1e-6 >= duration)
+            break;
+        if (last_rx && t - last_rx > 2000000)
+            break;
+        int wait = next_load > t ? (int)(next_load - t) : 0;
+        can_frame in, reply;
+        const can_status s = can_recv(p, &in, wait);
+        const uint64_t tn = now_us();
+        const float dt = fminf((float)(tn - last) * 1e-6f, 0.005f);
+        last = tn;
+        const float tau = mitemu_step(&st, &prm, (float)angle, (float)vel, dt, tn);
+        vel += (double)dt * ((double)tau - 2000.0 * angle - 20.0 * vel) / inertia;
+        angle += (double)dt * vel;
+        if (s == CAN_OK && mitemu_receive(&st, &prm, &in, tn, &reply)) {
+            last_rx = tn;
+            if (can_send(p, &reply) == CAN_OK)
+                replies++;
+        }
+        if (tn >= next_load) {
+            can_frame lf;
+            loadcell_encode(&lc, (float)walking_load_n((double)(tn - t0) * 1e-6), tn, &lf);
+            can_send(p, &lf);
+            next_load += 1000;
+            if (next_load < tn)
+                next_load = tn + 1000;
+        }
+    }
+    printf("ankle-mitemu: %lu replies, %u commands, %u watchdog timeouts\n", replies, st.commands,
+           st.timeouts);
+    can_close(p);
+    return 0;
+}

@@ -180,8 +180,10 @@ lint:
 check: deps-test
 	@$(MAKE) --no-print-directory format-check lint cross fuzz-smoke run-tests
 
-bench: deps-run $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
+bench: $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
+	@tools/deps.sh bench
 	@for b in $(BENCH_BINS); do $$b || exit 1; done
+	@tests/bench/bench_m4.sh
 	@tests/bench/bench_sil.sh
 	@tests/bench/bench_fw_loop.sh
 

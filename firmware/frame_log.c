@@ -36,7 +36,10 @@ static void fl_stats(const can_port *p, can_stats *out)
     can_get_stats(((const frame_log *)p)->inner, out);
 }
 
-static void fl_close(can_port *p) { can_close(((frame_log *)p)->inner); }
+static void fl_close(can_port *p)
+{
+    can_close(((frame_log *)p)->inner);
+}
 
 static const can_port_ops fl_ops = {fl_send, fl_recv, fl_stats, fl_close};
 

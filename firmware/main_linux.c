@@ -43,7 +43,8 @@ static const char usage[] =
     "  --duration S      stop after S seconds (otherwise run until SIGINT/SIGTERM)\n"
     "  --ratio R         transmission ratio drive to joint (8); --direction 1 or -1\n"
     "  --reply-id ID     arbitration ID of the drive's replies (0)\n"
-    "  --loadcell-id ID  CAN ID of the load-cell frame (0x120); --loadcell-scale N per count (0.01)\n"
+    "  --loadcell-id ID  CAN ID of the load-cell frame (0x120); --loadcell-scale N per count "
+    "(0.01)\n"
     "SIGHUP reloads the profile file (applied at the next heel strike or in STANDBY).\n";
 
 typedef struct {
@@ -116,7 +117,8 @@ static void background(runtime *rt)
 {
     frame_log_flush(&rt->log, rt->log_file, rt->log_iface);
     if (rt->fw.mode != rt->last_mode) {
-        fprintf(stderr, "ankle-fw: %s -> %s", fw_mode_name(rt->last_mode), fw_mode_name(rt->fw.mode));
+        fprintf(stderr, "ankle-fw: %s -> %s", fw_mode_name(rt->last_mode),
+                fw_mode_name(rt->fw.mode));
         for (int i = 0; i < SAFE_NUM_FAULTS; i++)
             if (rt->fw.out.faults & (1u << i))
                 fprintf(stderr, " %s", safe_fault_name(1u << i));
@@ -212,8 +214,14 @@ static bool parse_num(const char *opt, const char *v, double lo, double hi, doub
 
 static int parse(int argc, char **argv, fw_options *o)
 {
-    *o = (fw_options){.driver = "mit", .model = MIT_AK80_9, .id = 1, .reply_id = 0,
-                      .loadcell_id = 0x120, .rate_hz = 1000, .ratio = 8, .direction = 1,
+    *o = (fw_options){.driver = "mit",
+                      .model = MIT_AK80_9,
+                      .id = 1,
+                      .reply_id = 0,
+                      .loadcell_id = 0x120,
+                      .rate_hz = 1000,
+                      .ratio = 8,
+                      .direction = 1,
                       .loadcell_scale = 0.01};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -288,8 +296,9 @@ static int parse(int argc, char **argv, fw_options *o)
 static bool realtime_setup(pthread_attr_t *attr)
 {
     if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-        fprintf(stderr, "ankle-fw: warning: mlockall failed (%s); page faults may delay "
-                        "cycles\n",
+        fprintf(stderr,
+                "ankle-fw: warning: mlockall failed (%s); page faults may delay "
+                "cycles\n",
                 strerror(errno));
     pthread_attr_init(attr);
     pthread_attr_setstacksize(attr, 1 << 20);
@@ -349,8 +358,9 @@ int main(int argc, char **argv)
     pthread_t th;
     int e = rt_ok ? pthread_create(&th, &attr, loop, &rt) : EPERM;
     if (e != 0) {
-        fprintf(stderr, "ankle-fw: warning: no SCHED_FIFO (%s); running with normal "
-                        "scheduling, timing is not guaranteed\n",
+        fprintf(stderr,
+                "ankle-fw: warning: no SCHED_FIFO (%s); running with normal "
+                "scheduling, timing is not guaranteed\n",
                 strerror(e));
         pthread_attr_destroy(&attr);
         pthread_attr_init(&attr);
@@ -364,11 +374,12 @@ int main(int argc, char **argv)
     pthread_attr_destroy(&attr);
 
     const uint64_t n = rt.cycles;
-    printf("ankle-fw: %llu cycles at %.0f Hz, final state %s, faults seen 0x%x, deadline misses %llu, "
-           "overruns %llu, profile swaps %llu\n",
-           (unsigned long long)n, o->rate_hz, fw_mode_name(rt.fw.mode), rt.faults_seen,
-           (unsigned long long)rt.misses, (unsigned long long)rt.overruns,
-           (unsigned long long)rt.fw.n.profile_swaps);
+    printf(
+        "ankle-fw: %llu cycles at %.0f Hz, final state %s, faults seen 0x%x, deadline misses %llu, "
+        "overruns %llu, profile swaps %llu\n",
+        (unsigned long long)n, o->rate_hz, fw_mode_name(rt.fw.mode), rt.faults_seen,
+        (unsigned long long)rt.misses, (unsigned long long)rt.overruns,
+        (unsigned long long)rt.fw.n.profile_swaps);
     printf("ankle-fw: cycle time (deadline to command sent) p50 %llu us, p99 %llu us, "
            "p99.9 %llu us, max %llu us; wake latency max %llu us\n",
            (unsigned long long)percentile(rt.hist, n, 0.5),

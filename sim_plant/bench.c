@@ -197,7 +197,7 @@ void bench_step(bench_state *s, const bench_params *p, double dt, double tau_pf,
         fy_robot + fcy - m * G + mf * s->w * s->w * dyc,
         mc + dxc * (-mf * G) - (tau_pf + tau_stop) + inertia * a_s,
     };
-    double acc[3];
+    double acc[3] = {0, 0, 0};
     solve3(M, F, acc);
 
     s->vx += acc[0] * dt;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Check (and, as root with apt-get, install) the Debian packages a make goal needs.
-# Usage: tools/deps.sh run|test
+# Usage: tools/deps.sh run|test|bench
 set -euo pipefail
 
 run_pkgs=(gcc make libc6-dev libyaml-dev)
@@ -9,10 +9,13 @@ test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-e
            clang libclang-rt-14-dev clang-format cppcheck
            qemu-system-x86 busybox-static cpio gzip)
 
+bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user)
+
 case "${1:-}" in
 run) pkgs=("${run_pkgs[@]}") ;;
 test) pkgs=("${test_pkgs[@]}") ;;
-*) echo "usage: $0 run|test" >&2; exit 2 ;;
+bench) pkgs=("${bench_pkgs[@]}") ;;
+*) echo "usage: $0 run|test|bench" >&2; exit 2 ;;
 esac
 
 missing=()

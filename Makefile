@@ -109,7 +109,7 @@ FW_CORE_SRC := firmware/fw.c firmware/device.c hal/loadcell.c $(PROFILE_IO_SRC) 
 # The hardware build: no sim_plant/ in it.
 FW_LINUX_SRC := firmware/main_linux.c firmware/frame_log.c firmware/profile_file.c \
                 hal/can_socketcan.c hal/can_unix.c $(HAL_CODEC_SRC) $(FW_CORE_SRC)
-MITEMU_SRC := sim_plant/mitemu_main.c sim_plant/motor_emulator.c hal/can_socketcan.c \
+MITEMU_SRC := sim_plant/mitemu_main.c sim_plant/motor_emulator.c sim_plant/actuator.c hal/can_socketcan.c \
               hal/can_unix.c hal/loadcell.c $(HAL_CODEC_SRC)
 
 $(B)/ankle-fw: $(call rel_objs,$(FW_LINUX_SRC))
@@ -119,7 +119,8 @@ $(B)/ankle-fw: $(call rel_objs,$(FW_LINUX_SRC))
 $(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
-SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c \
+SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
+           sim_plant/cia402_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
            $(FW_CORE_SRC) $(REFDATA_SRC)
 
@@ -141,7 +142,7 @@ $(B)/vm/bin/ankle-mitemu: $(MITEMU_SRC)
 	@mkdir -p $(dir $@)
 	@echo "LD vm   $@"
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
-$(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mit.c hal/motor.c sim_plant/motor_emulator.c
+$(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mit.c hal/motor.c sim_plant/motor_emulator.c sim_plant/actuator.c
 	@mkdir -p $(dir $@)
 	@echo "LD vm   $@"
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm

@@ -12,23 +12,14 @@ void mitemu_default_params(mitemu_params *p, mit_model model, uint8_t id)
     p->reply_can_id = 0;
     /* A belt or screw stage after the AK gearbox: 18 N*m x 8 = 144 N*m at the ankle. */
     p->tx = (motor_transmission){.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f};
-    p->rotor_inertia_kgm2 = 6.0e-4f; /* reflected through the AK's 9:1 gear */
-    p->friction_nm = 0.15f;
-    p->viscous_nm_s_per_rad = 0.02f;
-    p->current_tau_s = 0.0005f;
-    p->loss_w_per_nm2 = 0.6f;
-    p->thermal_r_c_per_w = 1.5f;
-    p->thermal_c_j_per_c = 400.0f;
-    p->ambient_c = 30.0f;
-    p->derate_start_c = 80.0f;
-    p->fault_c = 100.0f;
+    act_default_params(&p->act, p->ranges.t_max_nm);
     p->timeout_s = 0.025f;
 }
 
 void mitemu_init(mitemu_state *s, const mitemu_params *p)
 {
     memset(s, 0, sizeof *s);
-    s->temp_c = p->ambient_c;
+    act_init(&s->act, &p->act);
 }
 
 static void make_reply(const mitemu_state *s, const mitemu_params *p, uint64_t t_us,
@@ -37,8 +28,8 @@ static void make_reply(const mitemu_state *s, const mitemu_params *p, uint64_t t
     const mit_reply rep = {.id = p->id,
                            .p_rad = s->p_rad - s->p_offset_rad,
                            .v_rad_s = s->v_rad_s,
-                           .t_nm = s->tau_m_nm,
-                           .temp_c = s->temp_c,
+                           .t_nm = s->act.tau_nm,
+                           .temp_c = s->act.temp_c,
                            .error = s->error ? s->error : s->forced_error};
     memset(reply, 0, sizeof *reply);
     reply->id = p->reply_can_id;
@@ -75,7 +66,7 @@ bool mitemu_receive(mitemu_state *s, const mitemu_params *p, const can_frame *in
 
 float mitemu_reflected_inertia(const mitemu_params *p)
 {
-    return p->rotor_inertia_kgm2 * p->tx.ratio * p->tx.ratio;
+    return p->act.rotor_inertia_kgm2 * p->tx.ratio * p->tx.ratio;
 }
 
 float mitemu_step(mitemu_state *s, const mitemu_params *p, float joint_angle_rad,
@@ -97,26 +88,10 @@ float mitemu_step(mitemu_state *s, const mitemu_params *p, float joint_angle_rad
         tau_ref = c->kp * (c->p_des_rad - (s->p_rad - s->p_offset_rad)) +
                   c->kd * (c->v_des_rad_s - s->v_rad_s) + c->t_ff_nm;
     }
-    /* thermal derating, then the drive's own limit */
-    float lim = p->ranges.t_max_nm;
-    if (s->temp_c > p->derate_start_c)
-        lim *= fmaxf(0.0f, (p->fault_c - s->temp_c) / (p->fault_c - p->derate_start_c));
-    tau_ref = fminf(fmaxf(tau_ref, -lim), lim);
-    if (s->temp_c >= p->fault_c)
+    if (act_overtemp(&s->act, &p->act))
         s->error = 1;
     if (s->error)
         tau_ref = 0.0f;
-
-    const float a = p->current_tau_s > 0.0f ? fminf(1.0f, dt_s / p->current_tau_s) : 1.0f;
-    s->tau_m_nm += a * (tau_ref - s->tau_m_nm);
-
-    const float p_loss = p->loss_w_per_nm2 * s->tau_m_nm * s->tau_m_nm;
-    s->temp_c +=
-        dt_s * (p_loss - (s->temp_c - p->ambient_c) / p->thermal_r_c_per_w) / p->thermal_c_j_per_c;
-
-    /* friction opposes motion (smoothed near zero speed) */
-    const float fr =
-        p->friction_nm * tanhf(s->v_rad_s / 0.05f) + p->viscous_nm_s_per_rad * s->v_rad_s;
-    const float tau_out = s->tau_m_nm - fr;
+    const float tau_out = act_step(&s->act, &p->act, tau_ref, s->v_rad_s, dt_s);
     return t->direction * t->ratio * tau_out;
 }

@@ -20,23 +20,15 @@
 #include "hal/can.h"
 #include "hal/motor.h"
 #include "hal/motor_mit.h"
+#include "sim_plant/actuator.h"
 
 typedef struct {
     mit_ranges ranges;
     uint8_t id;
-    uint32_t reply_can_id;      /* arbitration ID of replies (the host listens to it) */
-    motor_transmission tx;      /* the physical transmission to the joint */
-    float rotor_inertia_kgm2;   /* at the driver output */
-    float friction_nm;          /* Coulomb friction at the driver output */
-    float viscous_nm_s_per_rad; /* at the driver output */
-    float current_tau_s;        /* current-loop lag */
-    float loss_w_per_nm2;       /* copper loss = k * tau^2 */
-    float thermal_r_c_per_w;
-    float thermal_c_j_per_c;
-    float ambient_c;
-    float derate_start_c; /* torque limit falls linearly from here ... */
-    float fault_c;        /* ... to 0 here, where the drive faults (error 1) */
-    float timeout_s;      /* watchdog, about 0.025 s */
+    uint32_t reply_can_id; /* arbitration ID of replies (the host listens to it) */
+    motor_transmission tx; /* the physical transmission to the joint */
+    act_params act;        /* the actuator; over-temperature is error 1 */
+    float timeout_s;       /* watchdog, about 0.025 s */
 } mitemu_params;
 
 typedef struct {
@@ -44,8 +36,7 @@ typedef struct {
     mit_command cmd;
     bool have_cmd;
     uint64_t t_cmd_us;
-    float tau_m_nm; /* delivered driver-output torque (after the lag) */
-    float temp_c;
+    act_state act;
     uint8_t error; /* 0 or an MIT error code; latched until exit */
     uint8_t forced_error;
     float p_offset_rad;   /* set by the zero command */

@@ -13,8 +13,10 @@
 #include "firmware/profile_yaml.h"
 #include "hal/can_loopback.h"
 #include "hal/candump.h"
+#include "hal/motor_cia402.h"
 #include "hal/motor_mit.h"
 #include "sim_plant/bench.h"
+#include "sim_plant/cia402_emulator.h"
 #include "sim_plant/fault_driver.h"
 #include "sim_plant/motor_emulator.h"
 #include "sim_plant/refdata.h"
@@ -41,6 +43,7 @@ void sil_default_options(sil_options *o)
 {
     memset(o, 0, sizeof *o);
     o->plant = "bench";
+    o->driver = "mit";
     o->profile_path = "profiles/pow.yaml";
     o->strides = 0;
     o->duration_s = 20.0;
@@ -229,7 +232,10 @@ static int write_report(const char *path, const report_bins *rb, double mass, co
 typedef struct {
     canlb_bus bus;
     mit_driver mit;
+    cia402_driver c4;
     fault_driver drv;
+    c4emu_params cp;
+    c4emu_state cs;
     fw_state fw;
     mitemu_params ep;
     mitemu_state es;
@@ -250,6 +256,11 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     memset(r, 0, sizeof *r);
     if (strcmp(o->plant, "bench") != 0) {
         snprintf(err, n, "plant '%s' is not available (only 'bench' so far)", o->plant);
+        return -1;
+    }
+    const bool c4 = strcmp(o->driver, "cia402") == 0;
+    if (!c4 && strcmp(o->driver, "mit") != 0) {
+        snprintf(err, n, "driver '%s' is not available (mit or cia402)", o->driver);
         return -1;
     }
     if (!(o->rate_hz >= 500 && o->rate_hz <= 2000)) {
@@ -292,18 +303,31 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 
     /* the bus: host, drive, load cell ADC, and a logger that sees everything */
     canlb_init(&w->bus, o->seed);
-    const uint32_t host_ids[] = {0x000, cfg.loadcell.can_id};
-    canlb_node *host = canlb_add_node(&w->bus, host_ids, 2);
-    const uint32_t drive_ids[] = {1};
-    canlb_node *drive = canlb_add_node(&w->bus, drive_ids, 1);
+    mitemu_default_params(&w->ep, MIT_AK80_9, 1);
+    mitemu_init(&w->es, &w->ep);
+    c4emu_default_params(&w->cp, 1);
+    c4emu_init(&w->cs, &w->cp);
+    const uint32_t nd = w->cp.cfg.node, hn = w->cp.cfg.host_node;
+    const uint32_t mit_host_ids[] = {0x000, cfg.loadcell.can_id};
+    const uint32_t c4_host_ids[] = {0x180 + nd, 0x280 + nd, 0x080 + nd,
+                                    0x700 + nd, 0x580 + nd, cfg.loadcell.can_id};
+    const uint32_t mit_drive_ids[] = {1};
+    const uint32_t c4_drive_ids[] = {0x000, 0x080, 0x200 + nd, 0x600 + nd, 0x700 + hn};
+    canlb_node *host =
+        c4 ? canlb_add_node(&w->bus, c4_host_ids, 6) : canlb_add_node(&w->bus, mit_host_ids, 2);
+    canlb_node *drive =
+        c4 ? canlb_add_node(&w->bus, c4_drive_ids, 5) : canlb_add_node(&w->bus, mit_drive_ids, 1);
     const uint32_t nothing[] = {0x7FF}; /* the ADC listens to nothing on this bus */
     canlb_node *adc = canlb_add_node(&w->bus, nothing, 1);
     canlb_node *logger = canlb_add_node(&w->bus, NULL, 0);
 
-    mitemu_default_params(&w->ep, MIT_AK80_9, 1);
-    mitemu_init(&w->es, &w->ep);
-    mit_driver_init(&w->mit, &w->ep.ranges, 1, &w->ep.tx);
-    fault_driver_init(&w->drv, &w->mit.base);
+    if (c4) {
+        cia402_driver_init(&w->c4, &w->cp.cfg, &w->cp.tx);
+        fault_driver_init(&w->drv, &w->c4.base);
+    } else {
+        mit_driver_init(&w->mit, &w->ep.ranges, 1, &w->ep.tx);
+        fault_driver_init(&w->drv, &w->mit.base);
+    }
     fw_init(&w->fw, &cfg, &w->drv.base, &host->port, &prof);
     bench_default_params(&w->bp);
     bench_init(&w->bs, &w->bp, o->seed);
@@ -313,7 +337,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 
     const uint64_t period_us = (uint64_t)llround(1e6 / o->rate_hz);
     const double dt = (double)period_us * 1e-6;
-    const double inertia = mitemu_reflected_inertia(&w->ep);
+    const double inertia = c4 ? c4emu_reflected_inertia(&w->cp) : mitemu_reflected_inertia(&w->ep);
     double stride_s = o->stride_s;
     bool fault_done[SIL_MAX_FAULTS] = {false};
     for (int i = 0; i < SIL_MAX_FAULTS; i++)
@@ -364,7 +388,8 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 w->bus.faults.busoff_until_us = t_us + (uint64_t)(f->value * 1e6);
                 break;
             case SIL_F_ANGLE_SPIKE:
-                spike_next = true;
+                spike_next = true;                         /* MIT: the next reply */
+                w->cs.p_spike_rad = w->cp.tx.ratio * 1.0f; /* CiA 402: the next TPDO2 */
                 break;
             case SIL_F_ANGLE_NAN:
                 w->drv.nan_angle = true;
@@ -374,10 +399,14 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 stuck_load = (float)w->bs.load_n;
                 break;
             case SIL_F_DRIVER_OVERTEMP:
-                w->es.temp_c = w->ep.fault_c - 5.0f;
+                /* MIT reports 95 deg C (above the 85 deg C limit); the CiA 402
+                 * drive reaches its own fault temperature and faults */
+                w->es.act.temp_c = w->ep.act.fault_c - 5.0f;
+                w->cs.act.temp_c = w->cp.act.fault_c;
                 break;
             case SIL_F_DRIVER_ERROR:
                 w->es.forced_error = 2;
+                w->cs.forced_emcy = 0x2310; /* over-current */
                 break;
             case SIL_F_PROFILE_SWAP: {
                 prof_profile np;
@@ -417,9 +446,13 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         r->max_abs_torque_nm = fmax(r->max_abs_torque_nm, fabs((double)rec->torque_cmd_nm));
 
         /* the drive answers what reached it */
-        can_frame in, reply;
-        while (can_recv(&drive->port, &in, 0) == CAN_OK)
-            if (mitemu_receive(&w->es, &w->ep, &in, t_us, &reply)) {
+        can_frame in, reply, outf[4];
+        while (can_recv(&drive->port, &in, 0) == CAN_OK) {
+            if (c4) {
+                const int k2 = c4emu_receive(&w->cs, &w->cp, &in, t_us, outf, 4);
+                for (int j = 0; j < k2; j++)
+                    can_send(&drive->port, &outf[j]);
+            } else if (mitemu_receive(&w->es, &w->ep, &in, t_us, &reply)) {
                 if (spike_next) {
                     mit_reply rp;
                     mit_decode_reply(&w->ep.ranges, reply.data, reply.len, &rp);
@@ -429,14 +462,21 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 }
                 can_send(&drive->port, &reply);
             }
+        }
+        if (c4) {
+            const int k2 = c4emu_poll(&w->cs, &w->cp, t_us, outf, 4);
+            for (int j = 0; j < k2; j++)
+                can_send(&drive->port, &outf[j]);
+        }
 
         /* the plant, in sub-steps, driven by the emulated actuator */
         double tau_del = 0;
         for (int j = 0; j < SUBSTEPS; j++) {
             const double h = dt / SUBSTEPS;
             const uint64_t ts = t_us + (uint64_t)((double)j * h * 1e6);
-            tau_del =
-                mitemu_step(&w->es, &w->ep, (float)w->bs.theta, (float)w->bs.omega, (float)h, ts);
+            const float th = (float)w->bs.theta, om = (float)w->bs.omega;
+            tau_del = c4 ? c4emu_step(&w->cs, &w->cp, th, om, (float)h)
+                         : mitemu_step(&w->es, &w->ep, th, om, (float)h, ts);
             bench_step(&w->bs, &w->bp, h, tau_del, inertia, stride_s,
                        o->stop_at_s >= 0 && t_s >= o->stop_at_s);
         }

@@ -40,7 +40,8 @@ typedef struct {
 } sil_fault;
 
 typedef struct {
-    const char *plant; /* "bench" */
+    const char *plant;  /* "bench" */
+    const char *driver; /* "mit" (AK80-9 emulator) or "cia402" (CST drive emulator) */
     const char *profile_path;
     int strides; /* measured strides after the warm-up; 0: use duration_s */
     double duration_s;

@@ -10,11 +10,13 @@
 #include "sim_plant/sil.h"
 
 static const char usage[] =
-    "usage: ankle-sil [--plant bench] [--profile FILE] [--strides N | --duration S] [--rate HZ]\n"
+    "usage: ankle-sil [--plant bench] [--driver mit|cia402] [--profile FILE]\n"
+    "                 [--strides N | --duration S] [--rate HZ]\n"
     "                 [--seed N] [--fault SPEC]... [--out DIR] [--json]\n"
     "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
     "Runs the firmware (1 kHz default) over the loopback CAN bus against the MIT drive\n"
     "emulator and a plant, on a lockstep simulated clock.\n"
+    "  --driver D          mit: AK80-9 MIT-mode emulator (default); cia402: CST drive emulator\n"
     "  --profile FILE      default profiles/pow.yaml\n"
     "  --strides N         measure N strides after 3 warm-up strides\n"
     "  --duration S        simulated seconds (default 20)\n"
@@ -58,8 +60,9 @@ static void json_faults(uint32_t mask)
 
 static void print_json(const sil_options *o, const sil_result *r)
 {
-    printf("{\"plant\": \"%s\", \"profile\": \"%s\", \"rate_hz\": %g, \"seed\": %llu,\n", o->plant,
-           o->profile_path, o->rate_hz, (unsigned long long)o->seed);
+    printf("{\"plant\": \"%s\", \"driver\": \"%s\", \"profile\": \"%s\", \"rate_hz\": %g, "
+           "\"seed\": %llu,\n",
+           o->plant, o->driver, o->profile_path, o->rate_hz, (unsigned long long)o->seed);
     printf(" \"strides\": %d, \"heel_strikes_detected\": %u, \"stride_time_s\": %.4f,\n",
            r->strides, r->heel_strikes, r->stride_time_s);
     printf(" \"peak_torque_nm\": %.3f, \"profile_peak_nm\": %.3f,\n", r->peak_torque_nm,
@@ -139,6 +142,8 @@ int main(int argc, char **argv)
             return 0;
         } else if (strcmp(a, "--json") == 0) {
             json = true;
+        } else if (strcmp(a, "--driver") == 0 && v) {
+            o.driver = v, i++;
         } else if (strcmp(a, "--plant") == 0 && v) {
             o.plant = v, i++;
         } else if (strcmp(a, "--profile") == 0 && v) {

@@ -13,6 +13,14 @@
 
 #define LIMIT_NM 140.0 /* the shipped powered profiles' peak_torque_nm */
 
+/* Each fault: the spec, the fault bit that must latch (0: tolerated), and the
+ * bound on the time from injection to the safe output. */
+typedef struct {
+    const char *spec;
+    uint32_t must_latch;
+    double bound_ms;
+} fault_case;
+
 static sil_result run(sil_options *o)
 {
     sil_result r;
@@ -40,6 +48,51 @@ static void test_pow_walks_with_positive_work(void **state)
     assert_near(r.peak_torque_nm, r.profile_peak_nm, 0.1 * r.profile_peak_nm);
     assert_true(r.torque_tracking_rmse_nm < 10.0);
     assert_string_equal(r.final_mode, "ACTIVE");
+}
+
+static void test_cia402_drive_walks_too(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    o.driver = "cia402";
+    o.strides = 10;
+    const sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    assert_true(r.net_work_j_per_stride > 0.0);
+    assert_near(r.peak_torque_nm, r.profile_peak_nm, 0.1 * r.profile_peak_nm);
+}
+
+static void test_cia402_faults(void **state)
+{
+    (void)state;
+    static const fault_case c4cases[] = {
+        {"driver-error@8", SAFE_F_DRIVER, 3.0},
+        {"driver-overtemp@8", SAFE_F_DRIVER, 3.0}, /* the drive faults itself */
+        {"driver-silent@8", SAFE_F_STALE_DRIVER, 5.0},
+    };
+    for (size_t i = 0; i < sizeof c4cases / sizeof c4cases[0]; i++) {
+        sil_options o;
+        sil_default_options(&o);
+        o.driver = "cia402";
+        o.duration_s = 9;
+        char err[200];
+        assert_true(sil_parse_fault(&o, c4cases[i].spec, err, sizeof err));
+        const sil_result r = run(&o);
+        if (!(r.faults & c4cases[i].must_latch) || r.time_to_safe_ms[0] < 0 ||
+            r.time_to_safe_ms[0] > c4cases[i].bound_ms)
+            fail_msg("cia402 %s: mask 0x%x, safe after %.1f ms", c4cases[i].spec, r.faults,
+                     r.time_to_safe_ms[0]);
+    }
+    sil_options o;
+    sil_default_options(&o);
+    o.driver = "cia402";
+    o.duration_s = 9;
+    char err[200];
+    assert_true(sil_parse_fault(&o, "angle-spike@8", err, sizeof err));
+    const sil_result r = run(&o);
+    assert_int_equal(r.faults, 0);
+    assert_true(r.glitches >= 1);
 }
 
 static void test_pass_has_negative_work(void **state)
@@ -133,14 +186,6 @@ static void test_same_seed_same_bytes(void **state)
     rmdir(d1);
     rmdir(d2);
 }
-
-/* Each fault: the spec, the fault bit that must latch (0: tolerated), and the
- * bound on the time from injection to the safe output. */
-typedef struct {
-    const char *spec;
-    uint32_t must_latch;
-    double bound_ms;
-} fault_case;
 
 static const fault_case cases[] = {
     {"angle-nan@8", SAFE_F_NONFINITE, 3.0},        {"driver-error@8", SAFE_F_DRIVER, 3.0},
@@ -252,6 +297,8 @@ int main(void)
         cmocka_unit_test(test_fault_spec_parsing),
         cmocka_unit_test(test_pow_walks_with_positive_work),
         cmocka_unit_test(test_pass_has_negative_work),
+        cmocka_unit_test(test_cia402_drive_walks_too),
+        cmocka_unit_test(test_cia402_faults),
         cmocka_unit_test(test_speed_changes_30_percent),
         cmocka_unit_test(test_stop_goes_to_standing),
         cmocka_unit_test(test_same_seed_same_bytes),

@@ -70,6 +70,7 @@ typedef struct {
     uint32_t causes;    /* fault causes seen this cycle */
 } ctl_output;
 
+/* Fresh state: gait and supervisor initialised, torque path disabled. */
 void ctl_init(ctl_state *s);
 
 /* Run one control cycle. Never fails: a problem latches a fault and the

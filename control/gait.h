@@ -77,6 +77,7 @@ typedef struct {
 /* True when the parameters are finite and consistent (see the fields). */
 bool gait_params_valid(const gait_params *p);
 
+/* Start with no strides: not walking, phase 0, no period estimate. */
 void gait_init(gait_state *s);
 
 /* One sample. t_us must not decrease between calls; load_valid false means

@@ -129,6 +129,7 @@ bool safe_params_valid(const safe_params *p);
 /* True when the limits are finite, in range and torque_max_nm <= hw_torque_max_nm. */
 bool safe_limits_valid(const safe_limits *l, float hw_torque_max_nm);
 
+/* Disabled, no fault latched, no time seen yet (the first call uses the nominal dt). */
 void safe_init(safe_state *s);
 
 /* Check one cycle's inputs, latch faults, and give the values to control

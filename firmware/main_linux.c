@@ -48,7 +48,7 @@ static const char usage[] =
     "SIGHUP reloads the profile file (applied at the next heel strike or in STANDBY).\n";
 
 typedef struct {
-    const char *can, *driver, *profile, *log;
+    const char *can, *driver, *profile, *log, *ranges;
     mit_model model;
     unsigned id, reply_id, loadcell_id;
     double rate_hz, duration_s, ratio, direction, loadcell_scale;
@@ -254,6 +254,8 @@ static int parse(int argc, char **argv, fw_options *o)
             o->profile = v;
         } else if (strcmp(a, "--log") == 0) {
             o->log = v;
+        } else if (strcmp(a, "--ranges") == 0) {
+            o->ranges = v;
         } else if (strcmp(a, "--id") == 0 || strcmp(a, "--reply-id") == 0 ||
                    strcmp(a, "--loadcell-id") == 0) {
             char *end;
@@ -344,7 +346,13 @@ int main(int argc, char **argv)
     snprintf(rt.log_iface, sizeof rt.log_iface, "%s",
              strncmp(o->can, "unix:", 5) == 0 ? "unix0" : o->can);
     const motor_transmission tx = {(float)o->ratio, (float)o->direction, 0.0f};
-    mit_driver_init(&rt.mit, mit_model_ranges(o->model), (uint8_t)o->id, &tx);
+    mit_ranges ranges = *mit_model_ranges(o->model);
+    if (o->ranges && !mit_ranges_override(&ranges, o->ranges, err, sizeof err)) {
+        fprintf(stderr, "ankle-fw: --ranges %s: %s\n", o->ranges, err);
+        can_close(rt.can);
+        return 2;
+    }
+    mit_driver_init(&rt.mit, &ranges, (uint8_t)o->id, &tx);
     fw_init(&rt.fw, &cfg, &rt.mit.base, &rt.log.port, &prof);
 
     struct sigaction sa = {.sa_handler = on_signal};

@@ -2,6 +2,8 @@
 #include "hal/motor_mit.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define KP_MAX 500.0f
@@ -55,6 +57,49 @@ bool mit_ranges_valid(const mit_ranges *r)
     return range_ok(r->p_min_rad, r->p_max_rad) && range_ok(r->v_min_rad_s, r->v_max_rad_s) &&
            range_ok(r->kp_min, r->kp_max) && range_ok(r->kd_min, r->kd_max) &&
            range_ok(r->t_min_nm, r->t_max_nm) && isfinite(r->temp_offset_c);
+}
+
+bool mit_ranges_override(mit_ranges *r, const char *spec, char *err, size_t n)
+{
+    mit_ranges t = *r;
+    const char *p = spec;
+    while (*p) {
+        const size_t klen = strcspn(p, "=");
+        if (p[klen] != '=') {
+            snprintf(err, n, "expected KEY=VALUE in '%s'", spec);
+            return false;
+        }
+        char *end;
+        const double v = strtod(p + klen + 1, &end);
+        if (end == p + klen + 1 || (*end != ',' && *end != '\0') || !isfinite(v)) {
+            snprintf(err, n, "bad number for '%.*s' in '%s'", (int)klen, p, spec);
+            return false;
+        }
+        const float f = (float)v;
+        if (klen == 1 && *p == 'p')
+            t.p_min_rad = -f, t.p_max_rad = f;
+        else if (klen == 1 && *p == 'v')
+            t.v_min_rad_s = -f, t.v_max_rad_s = f;
+        else if (klen == 1 && *p == 't')
+            t.t_min_nm = -f, t.t_max_nm = f;
+        else if (klen == 2 && strncmp(p, "kp", 2) == 0)
+            t.kp_min = 0, t.kp_max = f;
+        else if (klen == 2 && strncmp(p, "kd", 2) == 0)
+            t.kd_min = 0, t.kd_max = f;
+        else if (klen == 4 && strncmp(p, "temp", 4) == 0)
+            t.temp_offset_c = f;
+        else {
+            snprintf(err, n, "unknown key '%.*s' (p, v, t, kp, kd, temp)", (int)klen, p);
+            return false;
+        }
+        p = *end ? end + 1 : end;
+    }
+    if (!mit_ranges_valid(&t)) {
+        snprintf(err, n, "ranges must be finite with max > min");
+        return false;
+    }
+    *r = t;
+    return true;
 }
 
 uint32_t mit_float_to_uint(float x, float min, float max, int bits)

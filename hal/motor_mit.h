@@ -44,6 +44,11 @@ const char *mit_model_name(mit_model m); /* "ak80-9", ... */
 bool mit_model_from_name(const char *name, mit_model *m);
 bool mit_ranges_valid(const mit_ranges *r);
 
+/* Override ranges for a firmware version: "v=22.5,t=18" sets p, v, t to
+ * +-value, kp and kd to 0..value, temp to the temperature offset. Keys:
+ * p, v, t, kp, kd, temp. False (r untouched) with a reason in err. */
+bool mit_ranges_override(mit_ranges *r, const char *spec, char *err, size_t n);
+
 typedef struct {
     float p_des_rad, v_des_rad_s, kp, kd, t_ff_nm;
 } mit_command;

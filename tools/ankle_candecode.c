@@ -117,10 +117,11 @@ static void decode_cia402(const opts *o, const can_frame *f, const char *iface)
 
 static int usage(FILE *to, int rc)
 {
-    fprintf(to, "usage: ankle-candecode --driver mit [--model ak80-9] [--id 1] [--reply-id 0] "
-                "[FILE]\n"
-                "       ankle-candecode --driver cia402 [--node 1] [FILE]\n"
-                "Reads a candump log (FILE or stdin), prints one JSON object per frame.\n");
+    fprintf(to,
+            "usage: ankle-candecode --driver mit [--model ak80-9] [--ranges v=22.5,...] [--id 1] "
+            "[--reply-id 0] [FILE]\n"
+            "       ankle-candecode --driver cia402 [--node 1] [FILE]\n"
+            "Reads a candump log (FILE or stdin), prints one JSON object per frame.\n");
     return rc;
 }
 
@@ -138,7 +139,7 @@ static bool parse_uint(const char *s, unsigned max, unsigned *out)
 int main(int argc, char **argv)
 {
     opts o = {.id = 1, .reply_id = 0, .node = 1};
-    const char *driver = NULL, *file = NULL;
+    const char *driver = NULL, *file = NULL, *ranges = NULL;
     mit_model model = MIT_AK80_9;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -162,6 +163,9 @@ int main(int argc, char **argv)
                 return 2;
             }
             i++;
+        } else if (strcmp(a, "--ranges") == 0 && v) {
+            ranges = v;
+            i++;
         } else if (strcmp(a, "--node") == 0 && v) {
             if (!parse_uint(v, 127, &o.node) || o.node == 0) {
                 fprintf(stderr, "ankle-candecode: --node needs 1..127, got '%s'\n", v);
@@ -181,6 +185,11 @@ int main(int argc, char **argv)
     }
     o.cia402 = strcmp(driver, "cia402") == 0;
     o.ranges = *mit_model_ranges(model);
+    char err[200];
+    if (ranges && !mit_ranges_override(&o.ranges, ranges, err, sizeof err)) {
+        fprintf(stderr, "ankle-candecode: --ranges %s: %s\n", ranges, err);
+        return 2;
+    }
     FILE *in = stdin;
     const char *name = "<stdin>";
     if (file && strcmp(file, "-") != 0) {

@@ -213,6 +213,30 @@ static void test_models_by_name(void **state)
     assert_null(mit_model_ranges(MIT_NUM_MODELS));
 }
 
+static void test_ranges_override_per_firmware_version(void **state)
+{
+    (void)state;
+    mit_ranges r = *mit_model_ranges(MIT_AK80_9);
+    char err[200];
+    assert_true(mit_ranges_override(&r, "v=22.5,temp=-40", err, sizeof err));
+    assert_near(r.v_min_rad_s, -22.5, 0);
+    assert_near(r.v_max_rad_s, 22.5, 0);
+    assert_near(r.temp_offset_c, -40, 0);
+    assert_near(r.t_max_nm, 18, 0); /* untouched */
+    /* the override changes the encoding: 22.5 rad/s is now the top code */
+    const mit_command c = {.v_des_rad_s = 22.5f};
+    uint8_t out[8];
+    assert_true(mit_encode_command(&r, &c, out, NULL));
+    assert_int_equal(((unsigned)out[2] << 4) | (out[3] >> 4), 4095);
+    const mit_ranges before = r;
+    const char *bad[] = {"v", "v=", "v=abc", "q=3", "v=0", "p=1,t=inf", "kp=-5"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        if (mit_ranges_override(&r, bad[i], err, sizeof err))
+            fail_msg("accepted '%s'", bad[i]);
+        assert_memory_equal(&r, &before, sizeof r);
+    }
+}
+
 static void test_driver_ignores_and_counts_foreign_ids(void **state)
 {
     (void)state;
@@ -291,6 +315,7 @@ int main(void)
         cmocka_unit_test(test_reply_lengths_and_fields),
         cmocka_unit_test(test_special_frames),
         cmocka_unit_test(test_models_by_name),
+        cmocka_unit_test(test_ranges_override_per_firmware_version),
         cmocka_unit_test(test_driver_ignores_and_counts_foreign_ids),
         cmocka_unit_test(test_driver_command_transmission_and_refusal),
     };

@@ -74,7 +74,7 @@ chmod +x "$root/init"
 # ---- boot --------------------------------------------------------------------
 log="$out/console.log"
 set +e
-timeout "${VM_TIMEOUT:-600}" qemu-system-x86_64 -m 512 -smp 1 -nographic -no-reboot \
+timeout "${VM_TIMEOUT:-240}" qemu-system-x86_64 -m 512 -smp 1 -nographic -no-reboot \
     -kernel "$vmlinuz" -initrd "$out/initramfs.gz" \
     -append "console=ttyS0 quiet panic=-1 oops=panic" </dev/null >"$log" 2>&1
 qrc=$?

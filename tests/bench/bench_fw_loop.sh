@@ -11,6 +11,9 @@ build/ankle-mitemu --can "unix:$sock" --duration $((secs + 5)) >/dev/null &
 emu=$!
 trap 'kill $emu 2>/dev/null || true' EXIT
 sleep 0.2
-out=$(build/ankle-fw --can "unix:$sock" --profile profiles/pow.yaml --activate --duration "$secs" 2>/dev/null || true)
+out=$(build/ankle-fw --can "unix:$sock" --profile profiles/pow.yaml --activate --duration "$secs" 2>"$sock.err" || true)
+grep -i warning "$sock.err" | sed "s/^/bench_fw_loop: /" || echo "bench_fw_loop: SCHED_FIFO and mlockall granted"
+grep -- "-> FAULT" "$sock.err" | head -n 1 | sed "s/^ankle-fw: /bench_fw_loop: first fault: /" || true
+rm -f "$sock.err"
 echo "$out" | sed 's/^ankle-fw: /bench_fw_loop: /'
 echo "bench_fw_loop: command: build/ankle-fw --can unix:SOCK --profile profiles/pow.yaml --activate --duration $secs (against build/ankle-mitemu)"

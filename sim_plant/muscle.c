@@ -1,0 +1,109 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "sim_plant/muscle.h"
+
+#include <math.h>
+
+void mus_gh2010(mus_params *p, double fmax_n, double lopt_m, double vmax_lopt_s, double lslack_m)
+{
+    *p = (mus_params){.fmax_n = fmax_n,
+                      .lopt_m = lopt_m,
+                      .vmax_lopt_s = vmax_lopt_s,
+                      .lslack_m = lslack_m,
+                      .w = 0.56,
+                      .c = log(0.05),
+                      .N = 1.5,
+                      .K = 5.0,
+                      .eps_ref = 0.04,
+                      .tau_act_s = 0.01,
+                      .a_min = 0.01};
+}
+
+double mus_f_length(const mus_params *p, double l_ce)
+{
+    const double x = fabs((l_ce - p->lopt_m) / (p->lopt_m * p->w));
+    return exp(p->c * x * x * x);
+}
+
+double mus_f_velocity(const mus_params *p, double v)
+{
+    if (v <= 0.0)
+        return v <= -1.0 ? 0.0 : (1.0 + v) / (1.0 - p->K * v);
+    return p->N + (p->N - 1.0) * (1.0 - v) / (-7.56 * p->K * v - 1.0);
+}
+
+double mus_v_from_f(const mus_params *p, double f)
+{
+    if (f <= 0.0)
+        return -1.0;
+    if (f <= 1.0)
+        return (f - 1.0) / (1.0 + p->K * f);
+    /* the lengthening branch tends to N + (N - 1) / (7.56 K) */
+    const double fmax = p->N + (p->N - 1.0) / (7.56 * p->K) - 1e-6;
+    f = f > fmax ? fmax : f;
+    return (f - 1.0) / ((p->N - 1.0) - 7.56 * p->K * (f - p->N));
+}
+
+double mus_f_series(const mus_params *p, double l_se)
+{
+    const double eps = (l_se - p->lslack_m) / p->lslack_m;
+    return eps > 0.0 ? p->fmax_n * (eps / p->eps_ref) * (eps / p->eps_ref) : 0.0;
+}
+
+double mus_f_parallel(const mus_params *p, double l_ce)
+{
+    const double x = (l_ce / p->lopt_m - 1.0) / p->w;
+    return l_ce > p->lopt_m ? p->fmax_n * x * x : 0.0;
+}
+
+double mus_f_buffer(const mus_params *p, double l_ce)
+{
+    const double l_min = (1.0 - p->w) * p->lopt_m;
+    const double x = (l_min - l_ce) / (p->lopt_m * p->w / 2.0);
+    return l_ce < l_min ? p->fmax_n * x * x : 0.0;
+}
+
+double mus_force(const mus_state *s, const mus_params *p, double l_mtu)
+{
+    return mus_f_series(p, l_mtu - s->l_ce_m);
+}
+
+/* The CE rate (m/s) that balances the series force at this state. */
+static double ce_rate(const mus_params *p, double a, double l_ce, double l_mtu)
+{
+    const double f_se = mus_f_series(p, l_mtu - l_ce);
+    const double den = a * p->fmax_n * mus_f_length(p, l_ce) + mus_f_parallel(p, l_ce);
+    const double f_v = (f_se + mus_f_buffer(p, l_ce)) / fmax(den, 1e-9 * p->fmax_n);
+    return mus_v_from_f(p, f_v) * p->vmax_lopt_s * p->lopt_m;
+}
+
+void mus_init(mus_state *s, const mus_params *p, double l_mtu, double a)
+{
+    s->a = fmax(a, p->a_min);
+    /* bisection for the l_ce at which the CE is isometric (f_V = 1) */
+    double lo = 0.2 * p->lopt_m, hi = fmin(2.0 * p->lopt_m, l_mtu - 0.5 * p->lslack_m);
+    if (hi <= lo)
+        hi = lo + p->lopt_m;
+    for (int i = 0; i < 80; i++) {
+        const double mid = 0.5 * (lo + hi);
+        if (ce_rate(p, s->a, mid, l_mtu) > 0.0)
+            lo = mid; /* tendon pulls harder than the CE holds: the CE lengthens */
+        else
+            hi = mid;
+    }
+    s->l_ce_m = 0.5 * (lo + hi);
+}
+
+double mus_step(mus_state *s, const mus_params *p, double u, double l_mtu, double dt)
+{
+    u = u < p->a_min ? p->a_min : (u > 1.0 ? 1.0 : u);
+    s->a += dt / p->tau_act_s * (u - s->a);
+    s->a = s->a < p->a_min ? p->a_min : (s->a > 1.0 ? 1.0 : s->a);
+    /* midpoint rule on l_ce: stable at 1 ms steps down to a = a_min for GH2010 muscles */
+    const double v1 = ce_rate(p, s->a, s->l_ce_m, l_mtu);
+    const double mid = s->l_ce_m + 0.5 * dt * v1;
+    const double v2 = ce_rate(p, s->a, mid, l_mtu);
+    s->l_ce_m += dt * v2;
+    const double l_min = 0.1 * p->lopt_m;
+    s->l_ce_m = s->l_ce_m < l_min ? l_min : s->l_ce_m;
+    return mus_force(s, p, l_mtu);
+}

@@ -20,13 +20,7 @@ void fw_default_config(fw_config *c, float rate_hz)
     memset(c, 0, sizeof *c);
     device_default_config(&c->ctl, rate_hz);
     c->rate_hz = rate_hz;
-    c->loadcell = (loadcell_config){.can_id = 0x120,
-                                    .extended = false,
-                                    .byte_offset = 0,
-                                    .width = 4,
-                                    .big_endian = false,
-                                    .scale_n_per_count = 0.01f,
-                                    .offset_counts = 0};
+    loadcell_default(&c->loadcell);
     c->calibrate_replies = 20;
     c->zero_on_calibrate = false;
     c->driver_pd = false;

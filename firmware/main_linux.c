@@ -218,11 +218,11 @@ static int parse(int argc, char **argv, fw_options *o)
                       .model = MIT_AK80_9,
                       .id = 1,
                       .reply_id = 0,
-                      .loadcell_id = 0x120,
+                      .loadcell_id = 0xFFFF, /* 0xFFFF: the device default (hal/loadcell.h) */
                       .rate_hz = 1000,
                       .ratio = 8,
                       .direction = 1,
-                      .loadcell_scale = 0.01};
+                      .loadcell_scale = 0}; /* 0: the device default */
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         double d;
@@ -318,8 +318,10 @@ int main(int argc, char **argv)
     const fw_options *o = &rt.opt;
     fw_config cfg;
     fw_default_config(&cfg, (float)o->rate_hz);
-    cfg.loadcell.can_id = o->loadcell_id;
-    cfg.loadcell.scale_n_per_count = (float)o->loadcell_scale;
+    if (o->loadcell_id != 0xFFFF)
+        cfg.loadcell.can_id = o->loadcell_id;
+    if (o->loadcell_scale != 0)
+        cfg.loadcell.scale_n_per_count = (float)o->loadcell_scale;
 
     prof_profile prof;
     char err[600];
@@ -330,7 +332,7 @@ int main(int argc, char **argv)
     if (strncmp(o->can, "unix:", 5) == 0) {
         rt.can = can_unix_open(o->can + 5, 0, err, sizeof err);
     } else {
-        const can_socketcan_id ids[] = {{o->reply_id, false}, {o->loadcell_id, false}};
+        const can_socketcan_id ids[] = {{o->reply_id, false}, {cfg.loadcell.can_id, false}};
         rt.can = can_socketcan_open(o->can, ids, 2, err, sizeof err);
     }
     if (!rt.can) {

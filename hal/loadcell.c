@@ -4,6 +4,17 @@
 #include <math.h>
 #include <string.h>
 
+void loadcell_default(loadcell_config *c)
+{
+    *c = (loadcell_config){.can_id = 0x120,
+                           .extended = false,
+                           .byte_offset = 0,
+                           .width = 4,
+                           .big_endian = false,
+                           .scale_n_per_count = 0.01f,
+                           .offset_counts = 0};
+}
+
 bool loadcell_config_valid(const loadcell_config *c)
 {
     return (c->width == 2 || c->width == 4) && c->byte_offset + c->width <= HAL_CAN_MAX_DLEN &&

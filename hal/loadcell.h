@@ -23,6 +23,9 @@ typedef struct {
     int32_t offset_counts;
 } loadcell_config;
 
+/* The device's default: ID 0x120, a little-endian int32 count at byte 0, 0.01 N per count. */
+void loadcell_default(loadcell_config *c);
+
 bool loadcell_config_valid(const loadcell_config *c);
 
 /* True if f is this load cell's frame and long enough; *load_n is then set. */

@@ -36,6 +36,14 @@ cia402_state cia402_decode_statusword(uint16_t sw)
     return CIA402_UNKNOWN;
 }
 
+uint16_t cia402_encode_statusword(cia402_state s)
+{
+    for (size_t i = 0; i < sizeof sw_table / sizeof sw_table[0]; i++)
+        if (sw_table[i].state == s)
+            return sw_table[i].value;
+    return 0;
+}
+
 const char *cia402_state_name(cia402_state s)
 {
     static const char *const names[] = {"not_ready_to_switch_on",

@@ -44,6 +44,10 @@ enum {
 };
 
 cia402_state cia402_decode_statusword(uint16_t sw);
+
+/* The statusword a drive reports in state s (the defining bits only; for
+ * emulators and tests). 0 for CIA402_UNKNOWN. */
+uint16_t cia402_encode_statusword(cia402_state s);
 const char *cia402_state_name(cia402_state s);
 
 /* The controlword that moves a drive in state s towards OPERATION ENABLED

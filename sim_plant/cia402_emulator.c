@@ -33,17 +33,6 @@ void c4emu_init(c4emu_state *s, const c4emu_params *p)
     act_init(&s->act, &p->act);
 }
 
-static const uint16_t statuswords[] = {
-    [CIA402_NOT_READY] = 0x0000,
-    [CIA402_SWITCH_ON_DISABLED] = 0x0040,
-    [CIA402_READY_TO_SWITCH_ON] = 0x0021,
-    [CIA402_SWITCHED_ON] = 0x0023,
-    [CIA402_OPERATION_ENABLED] = 0x0027,
-    [CIA402_QUICK_STOP_ACTIVE] = 0x0007,
-    [CIA402_FAULT_REACTION_ACTIVE] = 0x000F,
-    [CIA402_FAULT] = 0x0008,
-};
-
 static void frame(can_frame *f, uint32_t id, const uint8_t *d, uint8_t len, uint64_t t)
 {
     memset(f, 0, sizeof *f);
@@ -148,7 +137,8 @@ int c4emu_receive(c4emu_state *s, const c4emu_params *p, const can_frame *in, ui
         s->syncs++;
         uint8_t d1[4], d2[8];
         const int16_t actual = (int16_t)lroundf(s->act.tau_nm / p->cfg.rated_torque_nm * 1000.0f);
-        cia402_encode_rpdo1(statuswords[s->state], actual, d1); /* same layout as TPDO1 */
+        cia402_encode_rpdo1(cia402_encode_statusword(s->state), actual,
+                            d1); /* same layout as TPDO1 */
         frame(&out[0], 0x180u + node, d1, 4, t);
         put32(d2, (int32_t)lroundf((s->p_rad + s->p_spike_rad) * p->cfg.counts_per_rad));
         put32(d2 + 4, (int32_t)lroundf(s->v_rad_s * p->cfg.velocity_units_per_rad_s));

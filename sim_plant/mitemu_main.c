@@ -82,7 +82,8 @@ int main(int argc, char **argv)
     mitemu_default_params(&prm, model, (uint8_t)id);
     mitemu_state st;
     mitemu_init(&st, &prm);
-    const loadcell_config lc = {.can_id = 0x120, .width = 4, .scale_n_per_count = 0.01f};
+    loadcell_config lc;
+    loadcell_default(&lc);
     const double inertia = 0.05 + (double)mitemu_reflected_inertia(&prm);
     double angle = 0, vel = 0;
     const uint64_t t0 = now_us();

@@ -4,23 +4,12 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "tests/bench/bench_util.h"
+
 #include "hal/motor_mit.h"
 
 #define BATCH   10000
 #define BATCHES 301
-
-static double now_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 int main(void)
 {
@@ -29,15 +18,15 @@ int main(void)
     unsigned sink = 0;
     for (int b = 0; b < BATCHES; b++) {
         uint8_t out[8];
-        double t0 = now_ns();
+        double t0 = bench_now_ns();
         for (int i = 0; i < BATCH; i++) {
             const mit_command c = {0.001f * (float)i, -0.01f * (float)i, 5.0f, 0.5f,
                                    0.0017f * (float)(i - BATCH / 2)};
             mit_encode_command(r, &c, out, NULL);
             sink += out[7];
         }
-        enc[b] = (now_ns() - t0) / BATCH;
-        t0 = now_ns();
+        enc[b] = (bench_now_ns() - t0) / BATCH;
+        t0 = bench_now_ns();
         for (int i = 0; i < BATCH; i++) {
             const uint8_t data[8] = {1,  (uint8_t)i, (uint8_t)(i >> 8), 0x7F, 0xF7, (uint8_t)i,
                                      40, 0};
@@ -45,10 +34,10 @@ int main(void)
             mit_decode_reply(r, data, 8, &rep);
             sink += (unsigned)rep.p_rad;
         }
-        dec[b] = (now_ns() - t0) / BATCH;
+        dec[b] = (bench_now_ns() - t0) / BATCH;
     }
-    qsort(enc, BATCHES, sizeof enc[0], cmp);
-    qsort(dec, BATCHES, sizeof dec[0], cmp);
+    qsort(enc, BATCHES, sizeof enc[0], bench_cmp_double);
+    qsort(dec, BATCHES, sizeof dec[0], bench_cmp_double);
     printf("bench_codec: MIT encode command median %.1f ns, decode reply median %.1f ns "
            "(%d batches of %d, checksum %u)\n",
            enc[BATCHES / 2], dec[BATCHES / 2], BATCHES, BATCH, sink & 0xFF);

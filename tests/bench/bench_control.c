@@ -7,24 +7,13 @@
 #include <string.h>
 #include <time.h>
 
+#include "tests/bench/bench_util.h"
+
 #include "control/controller.h"
 #include "tests/control/fixtures.h"
 
 #define BATCH   1000
 #define BATCHES 2000
-
-static double now_ns(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    const double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 int main(void)
 {
@@ -40,7 +29,7 @@ int main(void)
     long walking = 0;
     uint32_t k = 0;
     for (int b = -50; b < BATCHES; b++) { /* 50 warm-up batches */
-        const double t0 = now_ns();
+        const double t0 = bench_now_ns();
         for (int i = 0; i < BATCH; i++, k++) {
             const uint32_t ms = k % 1100u;
             in.load_n = ms < 680u ? 700.0f : 0.0f;
@@ -53,9 +42,9 @@ int main(void)
             in.t_us += 1000u;
         }
         if (b >= 0)
-            per_step_ns[b] = (now_ns() - t0) / BATCH;
+            per_step_ns[b] = (bench_now_ns() - t0) / BATCH;
     }
-    qsort(per_step_ns, BATCHES, sizeof per_step_ns[0], cmp_double);
+    qsort(per_step_ns, BATCHES, sizeof per_step_ns[0], bench_cmp_double);
     printf("bench_control: ctl_step median %.1f ns, p99 %.1f ns, min %.1f ns "
            "(%d batches of %d steps, %.0f%% walking, faults 0x%x, checksum %.3g)\n",
            per_step_ns[BATCHES / 2], per_step_ns[BATCHES * 99 / 100], per_step_ns[0], BATCHES,

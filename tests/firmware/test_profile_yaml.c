@@ -140,20 +140,18 @@ static int check_error_soft(const char *what, const char *text, size_t len, int 
     return 0;
 }
 
+/* The strict form: the position and message, plus the caller's profile left
+ * untouched and the formatted "FILE:LINE:COL: error: " prefix. */
 static void check_error(const char *what, const char *text, size_t len, int line, int col,
                         const char *msg)
 {
+    if (check_error_soft(what, text, len, line, col, msg))
+        fail_msg("%s: wrong error (see above)", what);
     prof_profile p, before;
     memset(&p, 0x5a, sizeof p);
     memcpy(&before, &p, sizeof p);
     prof_yaml_error err;
-    const int rc = prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err);
-    if (rc == 0)
-        fail_msg("%s: accepted", what);
-    if (err.line != line || err.col != col || !strstr(err.msg, msg))
-        fail_msg("%s: got %d:%d '%s', want %d:%d '...%s...'", what, err.line, err.col, err.msg,
-                 line, col, msg);
-    /* a failed load leaves the caller's profile untouched */
+    assert_int_equal(prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err), -1);
     assert_memory_equal(&p, &before, sizeof p);
     char formatted[600];
     prof_yaml_format_error(&err, formatted, sizeof formatted);

@@ -32,6 +32,14 @@ static void test_statusword_table(void **state)
                      cia402_state_name(cases[i].want));
 }
 
+static void test_statusword_encoding_round_trips(void **state)
+{
+    (void)state;
+    for (int st = CIA402_NOT_READY; st < CIA402_UNKNOWN; st++)
+        assert_int_equal(cia402_decode_statusword(cia402_encode_statusword((cia402_state)st)), st);
+    assert_int_equal(cia402_encode_statusword(CIA402_UNKNOWN), 0);
+}
+
 static void test_torque_per_mille(void **state)
 {
     (void)state;
@@ -84,12 +92,6 @@ typedef struct {
     int16_t torque_pm;
 } fake_drive;
 
-static uint16_t sw_of(cia402_state s)
-{
-    static const uint16_t sw[] = {0x0000, 0x0040, 0x0021, 0x0023, 0x0027, 0x0007, 0x000F, 0x0008};
-    return sw[s];
-}
-
 static void drive_rx(fake_drive *fd, const can_frame *f, uint8_t node)
 {
     if (f->id == 0x600u + node && f->data[0] == 0x2F && f->data[1] == 0x60 && f->data[2] == 0x60)
@@ -115,7 +117,7 @@ static void drive_rx(fake_drive *fd, const can_frame *f, uint8_t node)
 static void drive_tx(const fake_drive *fd, cia402_driver *d, uint64_t t, int32_t pos)
 {
     can_frame f = {.id = 0x180u + d->cfg.node, .len = 4, .t_us = t};
-    const uint16_t sw = sw_of(fd->st);
+    const uint16_t sw = cia402_encode_statusword(fd->st);
     f.data[0] = (uint8_t)sw;
     f.data[1] = (uint8_t)(sw >> 8);
     f.data[2] = (uint8_t)fd->torque_pm;
@@ -229,6 +231,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_statusword_table),
+        cmocka_unit_test(test_statusword_encoding_round_trips),
         cmocka_unit_test(test_torque_per_mille),
         cmocka_unit_test(test_decoders_check_length),
         cmocka_unit_test(test_enable_sequence_and_fault_reset),

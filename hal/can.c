@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "hal/can.h"
 
+#include <string.h>
+
 bool can_frame_valid(const can_frame *f)
 {
     if (f->len > HAL_CAN_MAX_DLEN)
@@ -20,4 +22,16 @@ const char *can_status_text(can_status s)
         [CAN_E_ARG] = "invalid argument",
     };
     return (unsigned)s < sizeof text / sizeof text[0] ? text[s] : "unknown";
+}
+
+void can_frame_make(can_frame *f, uint32_t id, bool extended, const uint8_t *data, uint8_t len,
+                    uint64_t t_us)
+{
+    memset(f, 0, sizeof *f);
+    f->id = id;
+    f->extended = extended;
+    f->len = len > HAL_CAN_MAX_DLEN ? HAL_CAN_MAX_DLEN : len;
+    if (data && f->len)
+        memcpy(f->data, data, f->len);
+    f->t_us = t_us;
 }

@@ -85,4 +85,9 @@ bool can_frame_valid(const can_frame *f);
 
 const char *can_status_text(can_status s);
 
+/* A standard (or extended) data frame with len bytes of data (data may be
+ * NULL when len is 0), stamped t_us. */
+void can_frame_make(can_frame *f, uint32_t id, bool extended, const uint8_t *data, uint8_t len,
+                    uint64_t t_us);
+
 #endif

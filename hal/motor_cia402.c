@@ -153,23 +153,13 @@ bool cia402_torque_to_pm(float torque_nm, float rated_nm, int16_t max_pm, int16_
 
 /* ---- driver ------------------------------------------------------------------ */
 
-static void frame(can_frame *f, uint32_t id, const uint8_t *data, uint8_t len, uint64_t t_us)
-{
-    memset(f, 0, sizeof *f);
-    f->id = id;
-    f->len = len;
-    if (len)
-        memcpy(f->data, data, len);
-    f->t_us = t_us;
-}
-
 static int heartbeat_frame(cia402_driver *d, uint64_t t_us, can_frame *out)
 {
     if (d->t_heartbeat_tx_us != 0 && t_us - d->t_heartbeat_tx_us < d->cfg.heartbeat_period_us)
         return 0;
     d->t_heartbeat_tx_us = t_us;
     const uint8_t operational = 5;
-    frame(out, COB_HEARTBEAT + d->cfg.host_node, &operational, 1, t_us);
+    can_frame_make(out, COB_HEARTBEAT + d->cfg.host_node, false, &operational, 1, t_us);
     return 1;
 }
 
@@ -183,13 +173,13 @@ static int c4_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, 
     if (d->start_step == 0) {
         /* expedited SDO download, 1 byte: 0x6060 sub 0 = 10 (CST) */
         const uint8_t sdo[8] = {0x2F, 0x60, 0x60, 0x00, 10, 0, 0, 0};
-        frame(&out[n++], COB_SDO_RX + d->cfg.node, sdo, 8, t_us);
+        can_frame_make(&out[n++], COB_SDO_RX + d->cfg.node, false, sdo, 8, t_us);
         d->start_step = 1;
         return n;
     }
     if (d->start_step == 1) {
         const uint8_t nmt[2] = {CIA402_NMT_START, d->cfg.node};
-        frame(&out[n++], COB_NMT, nmt, 2, t_us);
+        can_frame_make(&out[n++], COB_NMT, false, nmt, 2, t_us);
         d->start_step = 2;
         return n;
     }
@@ -199,8 +189,8 @@ static int c4_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, 
     }
     uint8_t pdo[4];
     cia402_encode_rpdo1(cia402_next_controlword(d->state, &d->fault_phase), 0, pdo);
-    frame(&out[n++], COB_RPDO1 + d->cfg.node, pdo, 4, t_us);
-    frame(&out[n++], COB_SYNC, NULL, 0, t_us);
+    can_frame_make(&out[n++], COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[n++], COB_SYNC, false, NULL, 0, t_us);
     n += heartbeat_frame(d, t_us, &out[n]);
     return n;
 }
@@ -223,8 +213,8 @@ static int c4_command(motor_driver *base, const motor_command *cmd, uint64_t t_u
     uint8_t pdo[4];
     cia402_encode_rpdo1(0x000F, pm, pdo);
     int n = 0;
-    frame(&out[n++], COB_RPDO1 + d->cfg.node, pdo, 4, t_us);
-    frame(&out[n++], COB_SYNC, NULL, 0, t_us);
+    can_frame_make(&out[n++], COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[n++], COB_SYNC, false, NULL, 0, t_us);
     n += heartbeat_frame(d, t_us, &out[n]);
     return n;
 }
@@ -236,8 +226,8 @@ static int c4_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
         return 0;
     uint8_t pdo[4];
     cia402_encode_rpdo1(0x0002, 0, pdo); /* quick stop (bit 2 low) */
-    frame(&out[0], COB_RPDO1 + d->cfg.node, pdo, 4, t_us);
-    frame(&out[1], COB_SYNC, NULL, 0, t_us);
+    can_frame_make(&out[0], COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[1], COB_SYNC, false, NULL, 0, t_us);
     d->start_step = 2;
     return 2;
 }

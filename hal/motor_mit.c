@@ -241,16 +241,6 @@ static const uint32_t error_bits[] = {0,
                                       MOTOR_ERR_ENCODER,
                                       MOTOR_ERR_PHASE};
 
-static void std_frame(can_frame *f, uint32_t id, const uint8_t data[8], uint64_t t_us)
-{
-    f->id = id;
-    f->extended = false;
-    f->error = false;
-    f->len = 8;
-    memcpy(f->data, data, 8);
-    f->t_us = t_us;
-}
-
 static int mit_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, bool *ready)
 {
     mit_driver *d = (mit_driver *)base;
@@ -262,7 +252,7 @@ static int mit_start(motor_driver *base, uint64_t t_us, can_frame *out, int max,
         return 0;
     uint8_t data[8];
     mit_special_frame(MIT_SPECIAL_ENTER, data);
-    std_frame(&out[0], d->id, data, t_us);
+    can_frame_make(&out[0], d->id, false, data, 8, t_us);
     d->entered = true;
     *ready = true;
     return 1;
@@ -289,7 +279,7 @@ static int mit_command_frames(motor_driver *base, const motor_command *cmd, uint
     }
     if (clamped)
         d->clamped_commands++;
-    std_frame(&out[0], d->id, data, t_us);
+    can_frame_make(&out[0], d->id, false, data, 8, t_us);
     return 1;
 }
 
@@ -300,7 +290,7 @@ static int mit_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
         return 0;
     uint8_t data[8];
     mit_special_frame(MIT_SPECIAL_EXIT, data);
-    std_frame(&out[0], d->id, data, t_us);
+    can_frame_make(&out[0], d->id, false, data, 8, t_us);
     d->entered = false;
     return 1;
 }

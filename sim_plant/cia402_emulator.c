@@ -33,16 +33,6 @@ void c4emu_init(c4emu_state *s, const c4emu_params *p)
     act_init(&s->act, &p->act);
 }
 
-static void frame(can_frame *f, uint32_t id, const uint8_t *d, uint8_t len, uint64_t t)
-{
-    memset(f, 0, sizeof *f);
-    f->id = id;
-    f->len = len;
-    if (len)
-        memcpy(f->data, d, len);
-    f->t_us = t;
-}
-
 static void put32(uint8_t *d, int32_t v)
 {
     for (int i = 0; i < 4; i++)
@@ -57,7 +47,7 @@ static int to_fault(c4emu_state *s, const c4emu_params *p, uint16_t code, uint64
     if (max < 1)
         return 0;
     const uint8_t d[8] = {(uint8_t)code, (uint8_t)(code >> 8), 0x01};
-    frame(out, 0x080u + p->cfg.node, d, 8, t);
+    can_frame_make(out, 0x080u + p->cfg.node, false, d, 8, t);
     return 1;
 }
 
@@ -117,7 +107,7 @@ int c4emu_receive(c4emu_state *s, const c4emu_params *p, const can_frame *in, ui
             s->mode = in->data[4];
         else
             ack[0] = 0x80; /* abort: only 0x6060 is emulated */
-        frame(out, 0x580u + node, ack, 8, t);
+        can_frame_make(out, 0x580u + node, false, ack, 8, t);
         return 1;
     }
     if (in->id == 0x700u + p->cfg.host_node && in->len == 1) {
@@ -139,11 +129,11 @@ int c4emu_receive(c4emu_state *s, const c4emu_params *p, const can_frame *in, ui
         const int16_t actual = (int16_t)lroundf(s->act.tau_nm / p->cfg.rated_torque_nm * 1000.0f);
         cia402_encode_rpdo1(cia402_encode_statusword(s->state), actual,
                             d1); /* same layout as TPDO1 */
-        frame(&out[0], 0x180u + node, d1, 4, t);
+        can_frame_make(&out[0], 0x180u + node, false, d1, 4, t);
         put32(d2, (int32_t)lroundf((s->p_rad + s->p_spike_rad) * p->cfg.counts_per_rad));
         put32(d2 + 4, (int32_t)lroundf(s->v_rad_s * p->cfg.velocity_units_per_rad_s));
         s->p_spike_rad = 0.0f;
-        frame(&out[1], 0x280u + node, d2, 8, t);
+        can_frame_make(&out[1], 0x280u + node, false, d2, 8, t);
         return 2;
     }
     return 0;
@@ -161,7 +151,7 @@ int c4emu_poll(c4emu_state *s, const c4emu_params *p, uint64_t t, can_frame *out
         n += to_fault(s, p, 0x8130, t, out + n, max - n);
     if (n < max && (s->t_hb_tx_us == 0 || t - s->t_hb_tx_us >= p->heartbeat_period_us)) {
         const uint8_t st = s->operational ? 5 : 127;
-        frame(&out[n++], 0x700u + p->cfg.node, &st, 1, t);
+        can_frame_make(&out[n++], 0x700u + p->cfg.node, false, &st, 1, t);
         s->t_hb_tx_us = t;
     }
     return n;

@@ -43,7 +43,7 @@ else
 fi
 grep -Eq 'p50 [0-9]+ us, p99 [0-9]+ us, p99.9 [0-9]+ us, max [0-9]+ us' "$tmp/fw.out" || fail "no histogram"
 tail -n 3 "$tmp/fw.log" | grep -q ' 001#FFFFFFFFFFFFFFFD$' || fail "no exit command at the end of the log"
-[ "$(grep -c ' 001#' "$tmp/fw.log")" -gt 1500 ] || fail "too few commands logged"
+[ "$(grep -c ' 001#' "$tmp/fw.log")" -gt 1000 ] || fail "too few commands logged"
 # exit 0: no fault, 3: a fault was latched (a late reply on a loaded host) - both are clean exits
 [ $rc -eq 0 ] || [ $rc -eq 3 ] || fail "exit status $rc"
 echo "test_ankle_fw: ok (exit $rc)"

@@ -22,9 +22,9 @@ static mb_model skeleton(void)
 static void rk4q(const mb_model *m, double *q, double *qd, double dt, const double *Q0)
 {
     const int n = mb_dof(m);
-    double Q[MB_MAX_DOF] = {0}, k1q[MB_MAX_DOF], k1v[MB_MAX_DOF], k2q[MB_MAX_DOF], k2v[MB_MAX_DOF],
-           k3q[MB_MAX_DOF], k3v[MB_MAX_DOF], k4q[MB_MAX_DOF], k4v[MB_MAX_DOF], tq[MB_MAX_DOF],
-           tv[MB_MAX_DOF];
+    double Q[MB_MAX_DOF] = {0}, k1q[MB_MAX_DOF] = {0}, k1v[MB_MAX_DOF] = {0}, k2q[MB_MAX_DOF] = {0},
+           k2v[MB_MAX_DOF] = {0}, k3q[MB_MAX_DOF] = {0}, k3v[MB_MAX_DOF] = {0},
+           k4q[MB_MAX_DOF] = {0}, k4v[MB_MAX_DOF] = {0}, tq[MB_MAX_DOF] = {0}, tv[MB_MAX_DOF] = {0};
     if (Q0)
         memcpy(Q, Q0, sizeof(double) * (size_t)n);
     memcpy(k1q, qd, sizeof(double) * (size_t)n);

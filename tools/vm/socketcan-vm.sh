@@ -37,7 +37,7 @@ moddir=$(ls -d "$cache"/kernel/lib/modules/* | head -n 1)
 # ---- initramfs ---------------------------------------------------------------
 root="$out/initramfs"
 rm -rf "$root"
-mkdir -p "$root"/{bin,proc,sys,dev,tmp,mods}
+mkdir -p "$root"/{bin,proc,sys,dev,tmp,mods,cmds}
 cp /bin/busybox "$root/bin/busybox"
 for app in sh mount insmod ip poweroff echo cat sleep ls grep wc; do ln -s busybox "$root/bin/$app"; done
 for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
@@ -62,8 +62,9 @@ done
     i=0
     for c in "$@"; do
         i=$((i + 1))
-        printf 'echo "VMTEST RUN %d: %s"\n' "$i" "${c//\"/\\\"}"
-        printf '( %s ) || { echo "VMTEST FAIL command-%d: exit $?"; fails=$((fails + 1)); }\n' "$c" "$i"
+        printf '%s\n' "$c" >"$root/cmds/$i.sh"
+        printf 'echo "VMTEST RUN %d: $(cat /cmds/%d.sh)"\n' "$i" "$i"
+        printf 'sh /cmds/%d.sh || { echo "VMTEST FAIL command-%d: exit $?"; fails=$((fails + 1)); }\n' "$i" "$i"
     done
     echo 'echo "VMTEST DONE failures=$fails"'
     echo 'poweroff -f'
@@ -74,7 +75,7 @@ chmod +x "$root/init"
 # ---- boot --------------------------------------------------------------------
 log="$out/console.log"
 set +e
-timeout "${VM_TIMEOUT:-240}" qemu-system-x86_64 -m 512 -smp 1 -nographic -no-reboot \
+timeout "${VM_TIMEOUT:-240}" qemu-system-x86_64 -m 512 -smp 2 -nographic -no-reboot \
     -kernel "$vmlinuz" -initrd "$out/initramfs.gz" \
     -append "console=ttyS0 quiet panic=-1 oops=panic" </dev/null >"$log" 2>&1
 qrc=$?

@@ -98,12 +98,19 @@ double mus_step(mus_state *s, const mus_params *p, double u, double l_mtu, doubl
     u = u < p->a_min ? p->a_min : (u > 1.0 ? 1.0 : u);
     s->a += dt / p->tau_act_s * (u - s->a);
     s->a = s->a < p->a_min ? p->a_min : (s->a > 1.0 ? 1.0 : s->a);
-    /* midpoint rule on l_ce: stable at 1 ms steps down to a = a_min for GH2010 muscles */
-    const double v1 = ce_rate(p, s->a, s->l_ce_m, l_mtu);
-    const double mid = s->l_ce_m + 0.5 * dt * v1;
-    const double v2 = ce_rate(p, s->a, mid, l_mtu);
-    s->l_ce_m += dt * v2;
-    const double l_min = 0.1 * p->lopt_m;
-    s->l_ce_m = s->l_ce_m < l_min ? l_min : s->l_ce_m;
+    /* backward Euler on l_ce, solved by bisection: g(l) = l - l_old - dt v(l)
+     * increases with l (a longer CE means a slacker tendon and a slower
+     * lengthening), so the root is unique; explicit rules blow up when a
+     * weakly activated muscle is stretched fast */
+    const double l_old = s->l_ce_m;
+    double lo = 0.05 * p->lopt_m, hi = fmax(l_old, l_mtu) + 0.01;
+    for (int i = 0; i < 48; i++) {
+        const double mid = 0.5 * (lo + hi);
+        if (mid - l_old - dt * ce_rate(p, s->a, mid, l_mtu) > 0.0)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    s->l_ce_m = 0.5 * (lo + hi);
     return mus_force(s, p, l_mtu);
 }

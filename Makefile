@@ -49,7 +49,7 @@ TESTS := control/test_risefall control/test_pd control/test_gait control/test_sa
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
-         sim_plant/test_contact sim_plant/test_walker tools/test_cmaes
+         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex tools/test_cmaes
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -70,6 +70,7 @@ test_cmaes_SRC := tools/cmaes.c
 test_muscle_SRC := sim_plant/muscle.c
 test_mbody_SRC := sim_plant/mbody.c
 test_contact_SRC := sim_plant/contact.c
+test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
 test_table_SRC :=
 test_table_LIBS := -lyaml

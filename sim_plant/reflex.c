@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "sim_plant/reflex.h"
+
+#include <math.h>
+#include <string.h>
+
+const char *rx_state_name(int st)
+{
+    static const char *const names[RX_STATES] = {"EarlyStance", "LateStance", "Liftoff", "Swing",
+                                                 "Landing"};
+    return st >= 0 && st < RX_STATES ? names[st] : "unknown";
+}
+
+void rx_init(rx_state *s, const rx_params *p, int st0, int st1, const rx_sensors *s0)
+{
+    (void)p;
+    s->state[0] = st0;
+    s->state[1] = st1;
+    for (int i = 0; i < RX_MAX_DELAY; i++)
+        s->hist[i] = *s0;
+    s->head = 0;
+    s->count = RX_MAX_DELAY;
+}
+
+/* The sensors `delay_s` ago (0: the latest sample). */
+static const rx_sensors *delayed(const rx_state *s, const rx_params *p, double delay_s)
+{
+    int k = (int)lround(delay_s / p->dt_s);
+    k = k < 0 ? 0 : (k >= RX_MAX_DELAY ? RX_MAX_DELAY - 1 : k);
+    return &s->hist[(s->head - k + RX_MAX_DELAY) % RX_MAX_DELAY];
+}
+
+static int next_state(const rx_state_params *sp, int st, double load, double other, double pos)
+{
+    switch (st) {
+    case RX_LANDING:
+        return load > sp->stance_load_threshold ? RX_EARLY_STANCE : st;
+    case RX_EARLY_STANCE:
+        return pos < sp->late_stance_threshold ? RX_LATE_STANCE : st;
+    case RX_LATE_STANCE:
+        return (other > sp->stance_load_threshold || pos < sp->liftoff_threshold) ? RX_LIFTOFF : st;
+    case RX_LIFTOFF:
+        return load <= sp->swing_load_threshold ? RX_SWING : st;
+    case RX_SWING:
+        return pos > sp->landing_threshold ? RX_LANDING : st;
+    default:
+        return st;
+    }
+}
+
+void rx_step(rx_state *s, const rx_params *p, const rx_sensors *in, double *u)
+{
+    s->head = (s->head + 1) % RX_MAX_DELAY;
+    s->hist[s->head] = *in;
+    for (int leg = 0; leg < 2; leg++)
+        s->state[leg] = next_state(&p->sp, s->state[leg], in->load_bw[leg], in->load_bw[1 - leg],
+                                   in->foot_pos[leg]);
+    for (int m = 0; m < p->n_muscles; m++)
+        u[m] = 0.0;
+    for (int i = 0; i < p->n; i++) {
+        const rx_reflex *r = &p->r[i];
+        if (!(r->states & (1u << s->state[r->leg])))
+            continue;
+        const rx_sensors *d = delayed(s, p, r->delay_s);
+        double v = r->C0;
+        if (r->kind == RX_MUSCLE) {
+            const int src = r->source < 0 ? r->target : r->source;
+            v += r->KF * (d->force_norm[src] - r->F0) + r->KL * (d->length_norm[src] - r->L0) +
+                 r->KV * fmax(0.0, d->velocity_norm[src]);
+        } else {
+            v += r->KP * (d->tilt_rad - r->P0) + r->KV * d->tilt_rate_rad_s;
+        }
+        u[r->target] += v;
+    }
+    for (int m = 0; m < p->n_muscles; m++)
+        u[m] = u[m] < 0.0 ? 0.0 : (u[m] > 1.0 ? 1.0 : u[m]);
+}

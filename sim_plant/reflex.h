@@ -1,0 +1,85 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * Gait-state reflex control of the muscles, in the style of Geyer & Herr
+ * 2010 as SCONE's GaitStateController implements it (plant notes 2.5).
+ *
+ * Per leg, five states: EarlyStance -> LateStance -> Liftoff -> Swing ->
+ * Landing -> EarlyStance, driven by the leg's load (body weights), the
+ * other leg's load and the foot's sagittal position relative to the body
+ * (in leg lengths, forward +):
+ *   Landing -> EarlyStance    load > stance_load_threshold
+ *   EarlyStance -> LateStance position < late_stance_threshold
+ *   LateStance -> Liftoff     other leg's load > stance_load_threshold, or position <
+ * liftoff_threshold Liftoff -> Swing          load <= swing_load_threshold Swing -> Landing
+ * position > landing_threshold
+ *
+ * Reflexes are data: each adds to one target muscle's excitation, only in
+ * the states of its mask, from sensors read `delay_s` ago:
+ *   muscle reflex  C0 + KF [F/Fmax - F0] + KL [l_ce/lopt - L0] + KV [v_ce/lopt]
+ *                  of a source muscle (the target itself when source < 0);
+ *                  [x] clips at 0 for KV only (SCONE: allow_neg for F and L)
+ *   trunk reflex   C0 + KP (tilt - P0) + KV tilt_rate
+ * The excitation is clamped to [0, 1].
+ */
+#ifndef SIM_PLANT_REFLEX_H
+#define SIM_PLANT_REFLEX_H
+
+#include <stdbool.h>
+
+enum { RX_EARLY_STANCE, RX_LATE_STANCE, RX_LIFTOFF, RX_SWING, RX_LANDING, RX_STATES };
+
+#define RX_MAX_MUSCLES  16
+#define RX_MAX_REFLEXES 48
+#define RX_MAX_DELAY    64 /* samples of sensor history */
+
+typedef struct {
+    double stance_load_threshold, swing_load_threshold;
+    double late_stance_threshold, liftoff_threshold, landing_threshold;
+} rx_state_params;
+
+typedef enum { RX_MUSCLE, RX_TRUNK } rx_kind;
+
+typedef struct {
+    rx_kind kind;
+    int leg;         /* 0 or 1 */
+    unsigned states; /* bit i: active in state i */
+    int target;      /* muscle index */
+    int source;      /* muscle index for RX_MUSCLE; -1: the target */
+    double delay_s;
+    double C0, KF, F0, KL, L0, KV, KP, P0;
+} rx_reflex;
+
+typedef struct {
+    rx_state_params sp;
+    rx_reflex r[RX_MAX_REFLEXES];
+    int n;
+    int n_muscles;
+    double dt_s; /* the control step the history is sampled at */
+} rx_params;
+
+/* What the controller reads each control step. */
+typedef struct {
+    double load_bw[2];
+    double foot_pos[2];                   /* sagittal, relative to the body, in leg lengths */
+    double force_norm[RX_MAX_MUSCLES];    /* F / Fmax */
+    double length_norm[RX_MAX_MUSCLES];   /* l_ce / lopt */
+    double velocity_norm[RX_MAX_MUSCLES]; /* v_ce / lopt, 1/s */
+    double tilt_rad, tilt_rate_rad_s;
+} rx_sensors;
+
+typedef struct {
+    int state[2];
+    rx_sensors hist[RX_MAX_DELAY];
+    int head, count;
+} rx_state;
+
+/* Start both legs in the given states with a history filled by s0. */
+void rx_init(rx_state *s, const rx_params *p, int state_leg0, int state_leg1, const rx_sensors *s0);
+
+/* One control step: record the sensors, advance the leg states, write the
+ * excitations u[n_muscles]. */
+void rx_step(rx_state *s, const rx_params *p, const rx_sensors *in, double *u);
+
+const char *rx_state_name(int state);
+
+#endif

@@ -115,13 +115,26 @@ static void send_frames(fw_state *fw, const can_frame *f, int n)
     }
 }
 
+static void send_motor(fw_state *fw, const motor_command *m, uint64_t t_us)
+{
+    can_frame f[MAX_TX_PER_TICK];
+    const int n = motor_send(fw->drv, m, t_us, f, MAX_TX_PER_TICK);
+    if (n > 0)
+        send_frames(fw, f, n);
+}
+
+/* Damping: the drive closes kd on its own, fresh velocity. */
+static motor_command damping(float kd_nm_s_per_rad)
+{
+    return (motor_command){.torque_nm = 0.0f, .pd = true, .kd_nm_s_per_rad = kd_nm_s_per_rad};
+}
+
 static void send_command(fw_state *fw, uint64_t t_us)
 {
     const safe_command *c = &fw->out.cmd;
     motor_command m;
     if (c->safe) {
-        /* damping: the drive closes kd on its own, fresh velocity */
-        m = (motor_command){.torque_nm = 0.0f, .pd = true, .kd_nm_s_per_rad = c->kd_nm_s_per_rad};
+        m = damping(c->kd_nm_s_per_rad);
     } else if (fw->cfg.driver_pd) {
         m = (motor_command){.torque_nm = c->torque_ff_nm,
                             .pd = true,
@@ -132,10 +145,7 @@ static void send_command(fw_state *fw, uint64_t t_us)
     } else {
         m = (motor_command){.torque_nm = c->torque_nm};
     }
-    can_frame f[MAX_TX_PER_TICK];
-    const int n = motor_send(fw->drv, &m, t_us, f, MAX_TX_PER_TICK);
-    if (n > 0)
-        send_frames(fw, f, n);
+    send_motor(fw, &m, t_us);
 }
 
 static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
@@ -192,16 +202,6 @@ static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
     *enable = fw->mode == FW_ACTIVE;
 }
 
-static void send_damping(fw_state *fw, uint64_t t_us)
-{
-    const motor_command m = {.pd = true,
-                             .kd_nm_s_per_rad = fw->cfg.ctl.safety.kd_safe_nm_s_per_rad};
-    can_frame f[MAX_TX_PER_TICK];
-    const int n = motor_send(fw->drv, &m, t_us, f, MAX_TX_PER_TICK);
-    if (n > 0)
-        send_frames(fw, f, n);
-}
-
 void fw_tick(fw_state *fw, uint64_t t_us)
 {
     fw->cycle++;
@@ -235,8 +235,10 @@ void fw_tick(fw_state *fw, uint64_t t_us)
         send_command(fw, t_us);
     } else {
         memset(&fw->out, 0, sizeof fw->out);
-        if (fw->mode == FW_CALIBRATE && fw->calib_seen > 0)
-            send_damping(fw, t_us);
+        if (fw->mode == FW_CALIBRATE && fw->calib_seen > 0) {
+            const motor_command m = damping(fw->cfg.ctl.safety.kd_safe_nm_s_per_rad);
+            send_motor(fw, &m, t_us);
+        }
     }
 
     if (fw->staged && (fw->out.heel_strike || fw->mode != FW_ACTIVE)) {

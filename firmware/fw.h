@@ -75,7 +75,6 @@ typedef struct {
 typedef struct {
     uint64_t frames_rx, frames_tx, tx_full, tx_failed, foreign_frames;
     uint64_t profile_swaps, profile_rejects;
-    uint64_t overruns; /* set by the runtime */
 } fw_counters;
 
 typedef struct {

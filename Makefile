@@ -126,10 +126,12 @@ $(B)/ankle-fw: $(call rel_objs,$(FW_LINUX_SRC))
 $(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
+WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/reflex.c \
+              sim_plant/walker_params.c sim_plant/patient.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
-           $(FW_CORE_SRC) $(REFDATA_SRC)
+           $(FW_CORE_SRC) $(REFDATA_SRC) $(WALKER_SRC)
 
 $(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
 	@echo "LD      $@"

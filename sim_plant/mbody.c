@@ -109,13 +109,16 @@ static void jacobian(const mb_model *m, const mb_kin *k, int b, double *jx, doub
         }
 }
 
-int mb_accel(const mb_model *m, const double *q, const double *qd, const double *Qin, double *qdd)
+int mb_factor(const mb_model *m, const double *q, const double *qd, mb_factorization *f)
 {
     const int n = mb_dof(m);
+    f->n = n;
     mb_kin k;
     mb_kinematics(m, q, qd, &k);
-    double M[MB_MAX_DOF][MB_MAX_DOF] = {{0}}, Q[MB_MAX_DOF];
-    memcpy(Q, Qin, (size_t)n * sizeof(double));
+    double M[MB_MAX_DOF][MB_MAX_DOF] = {{0}};
+    double *Q = f->bias;
+    for (int i = 0; i < n; i++)
+        Q[i] = 0;
     /* velocity-product accelerations of the origins and COMs (qdd = 0) */
     double aox[MB_MAX_BODIES], aoy[MB_MAX_BODIES];
     for (int b = 0; b < m->n_bodies; b++) {
@@ -141,34 +144,52 @@ int mb_accel(const mb_model *m, const double *q, const double *qd, const double 
                     B->mass_kg * (jx[i] * jx[j] + jy[i] * jy[j]) + B->inertia_kgm2 * jw[i] * jw[j];
         }
     }
+    for (int i = 0; i < n; i++)
+        M[i][i] += m->armature[i];
     /* Cholesky: M = L L^T */
-    double L[MB_MAX_DOF][MB_MAX_DOF] = {{0}};
     for (int i = 0; i < n; i++)
         for (int j = 0; j <= i; j++) {
             double s = M[i][j];
             for (int r = 0; r < j; r++)
-                s -= L[i][r] * L[j][r];
+                s -= f->L[i][r] * f->L[j][r];
             if (i == j) {
                 if (!(s > 0))
                     return -1;
-                L[i][i] = sqrt(s);
+                f->L[i][i] = sqrt(s);
             } else {
-                L[i][j] = s / L[j][j];
+                f->L[i][j] = s / f->L[j][j];
             }
         }
+    return 0;
+}
+
+void mb_solve(const mb_factorization *f, const double *rhs, double *x)
+{
+    const int n = f->n;
     double y[MB_MAX_DOF];
     for (int i = 0; i < n; i++) {
-        double s = Q[i];
+        double s = rhs[i];
         for (int r = 0; r < i; r++)
-            s -= L[i][r] * y[r];
-        y[i] = s / L[i][i];
+            s -= f->L[i][r] * y[r];
+        y[i] = s / f->L[i][i];
     }
     for (int i = n - 1; i >= 0; i--) {
         double s = y[i];
         for (int r = i + 1; r < n; r++)
-            s -= L[r][i] * qdd[r];
-        qdd[i] = s / L[i][i];
+            s -= f->L[r][i] * x[r];
+        x[i] = s / f->L[i][i];
     }
+}
+
+int mb_accel(const mb_model *m, const double *q, const double *qd, const double *Qin, double *qdd)
+{
+    mb_factorization f;
+    if (mb_factor(m, q, qd, &f) != 0)
+        return -1;
+    double rhs[MB_MAX_DOF];
+    for (int i = 0; i < f.n; i++)
+        rhs[i] = Qin[i] + f.bias[i];
+    mb_solve(&f, rhs, qdd);
     return 0;
 }
 

@@ -23,7 +23,8 @@ typedef struct {
 typedef struct {
     int n_bodies;
     mb_body body[MB_MAX_BODIES];
-    double gravity; /* m/s^2, acting along -y */
+    double gravity;                /* m/s^2, acting along -y */
+    double armature[MB_MAX_DOF];   /* extra inertia on a coordinate (e.g. a rotor), kg*m^2 */
 } mb_model;
 
 typedef struct {
@@ -54,6 +55,18 @@ void mb_apply_force(const mb_model *m, const mb_kin *k, int body, double x, doub
  * their coordinate; gravity is added here). Returns 0, or -1 if M is not
  * positive definite. */
 int mb_accel(const mb_model *m, const double *q, const double *qd, const double *Q, double *qdd);
+
+/* The mass matrix's Cholesky factor and the bias forces (gravity and
+ * velocity products, on the right-hand side), for several solves at one
+ * state: qdd = M^-1 (Q + bias). */
+typedef struct {
+    int n;
+    double L[MB_MAX_DOF][MB_MAX_DOF];
+    double bias[MB_MAX_DOF];
+} mb_factorization;
+
+int mb_factor(const mb_model *m, const double *q, const double *qd, mb_factorization *f);
+void mb_solve(const mb_factorization *f, const double *rhs, double *x);
 
 /* Kinetic plus potential energy, and the total linear momentum. */
 double mb_energy(const mb_model *m, const double *q, const double *qd);

@@ -98,19 +98,30 @@ double mus_step(mus_state *s, const mus_params *p, double u, double l_mtu, doubl
     u = u < p->a_min ? p->a_min : (u > 1.0 ? 1.0 : u);
     s->a += dt / p->tau_act_s * (u - s->a);
     s->a = s->a < p->a_min ? p->a_min : (s->a > 1.0 ? 1.0 : s->a);
-    /* backward Euler on l_ce, solved by bisection: g(l) = l - l_old - dt v(l)
-     * increases with l (a longer CE means a slacker tendon and a slower
-     * lengthening), so the root is unique; explicit rules blow up when a
-     * weakly activated muscle is stretched fast */
+    /* backward Euler on l_ce: g(l) = l - l_old - dt v(l) increases with l (a
+     * longer CE means a slacker tendon and a slower lengthening), so the
+     * root is unique; Newton steps inside a shrinking bracket, bisection
+     * when a step leaves it. Explicit rules blow up when a weakly activated
+     * muscle is stretched fast. */
     const double l_old = s->l_ce_m;
     double lo = 0.05 * p->lopt_m, hi = fmax(l_old, l_mtu) + 0.01;
-    for (int i = 0; i < 48; i++) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid - l_old - dt * ce_rate(p, s->a, mid, l_mtu) > 0.0)
-            hi = mid;
+    const double h = 1e-7 * p->lopt_m, tol = 1e-10 * p->lopt_m;
+    double l = fmin(fmax(l_old, lo), hi);
+    for (int i = 0; i < 60; i++) {
+        const double g = l - l_old - dt * ce_rate(p, s->a, l, l_mtu);
+        if (g > 0)
+            hi = l;
         else
-            lo = mid;
+            lo = l;
+        const double dg = (l + h - l_old - dt * ce_rate(p, s->a, l + h, l_mtu) - g) / h;
+        double next = dg > 0 ? l - g / dg : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        const double step = fabs(next - l);
+        l = next;
+        if (step < tol || hi - lo < tol)
+            break;
     }
-    s->l_ce_m = 0.5 * (lo + hi);
+    s->l_ce_m = l;
     return mus_force(s, p, l_mtu);
 }

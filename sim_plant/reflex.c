@@ -63,12 +63,14 @@ void rx_step(rx_state *s, const rx_params *p, const rx_sensors *in, double *u)
             continue;
         const rx_sensors *d = delayed(s, p, r->delay_s);
         double v = r->C0;
+        if (r->knee_cond && d->knee_rad[r->leg] > r->knee_max_rad)
+            continue;
         if (r->kind == RX_MUSCLE) {
             const int src = r->source < 0 ? r->target : r->source;
             v += r->KF * (d->force_norm[src] - r->F0) + r->KL * (d->length_norm[src] - r->L0) +
                  r->KV * fmax(0.0, d->velocity_norm[src]);
         } else {
-            v += r->KP * (d->tilt_rad - r->P0) + r->KV * d->tilt_rate_rad_s;
+            v += r->KP * (r->P0 - d->tilt_rad) - r->KV * d->tilt_rate_rad_s;
         }
         u[r->target] += v;
     }

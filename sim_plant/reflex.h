@@ -18,7 +18,11 @@
  *   muscle reflex  C0 + KF [F/Fmax - F0] + KL [l_ce/lopt - L0] + KV [v_ce/lopt]
  *                  of a source muscle (the target itself when source < 0);
  *                  [x] clips at 0 for KV only (SCONE: allow_neg for F and L)
- *   trunk reflex   C0 + KP (tilt - P0) + KV tilt_rate
+ *   trunk reflex   C0 + KP (P0 - tilt) - KV tilt_rate   (tilt: pelvis tilt,
+ *                  forward lean negative, so KP > 0 on hip extensors
+ *                  straightens a forward-leaning trunk)
+ * A muscle reflex may be conditional on its leg's knee angle (SCONE's
+ * ConditionalMuscleReflex): active only while knee <= knee_max.
  * The excitation is clamped to [0, 1].
  */
 #ifndef SIM_PLANT_REFLEX_H
@@ -47,6 +51,8 @@ typedef struct {
     int source;      /* muscle index for RX_MUSCLE; -1: the target */
     double delay_s;
     double C0, KF, F0, KL, L0, KV, KP, P0;
+    bool knee_cond;
+    double knee_max_rad;
 } rx_reflex;
 
 typedef struct {
@@ -65,6 +71,7 @@ typedef struct {
     double length_norm[RX_MAX_MUSCLES];   /* l_ce / lopt */
     double velocity_norm[RX_MAX_MUSCLES]; /* v_ce / lopt, 1/s */
     double tilt_rad, tilt_rate_rad_s;
+    double knee_rad[2]; /* knee angle per leg, extension +, 0 straight */
 } rx_sensors;
 
 typedef struct {

@@ -25,6 +25,7 @@
 
 #define NBIN         101
 #define SUBSTEPS     4
+#define WALKER_SUBSTEPS 2
 #define MAX_STRIDES  100000
 #define SPEED_RAMP_S 2.0
 
@@ -43,6 +44,7 @@ void sil_default_options(sil_options *o)
 {
     memset(o, 0, sizeof *o);
     o->plant = "bench";
+    o->walker_params = "sim_plant/params/walker.yaml";
     o->driver = "mit";
     o->profile_path = "profiles/pow.yaml";
     o->strides = 0;
@@ -241,8 +243,34 @@ typedef struct {
     mitemu_state es;
     bench_params bp;
     bench_state bs;
+    pt_params pp;
+    pt_state ps;
     report_bins rb;
 } sil_world;
+
+/* What the loop reads from either plant. */
+typedef struct {
+    double theta, omega, load_n, grf_y, phase;
+    uint32_t strides;
+} plant_view;
+
+static void view_bench(const bench_state *b, plant_view *v)
+{
+    *v = (plant_view){b->theta, b->omega, b->load_n, b->grf_y, b->phase, b->strides};
+}
+
+static void view_walker(const pt_state *s, const pt_params *p, plant_view *v)
+{
+    const int n = s->strikes[0];
+    double phase = 0;
+    if (n >= 1) {
+        const double t0 = s->strike_t[0][(n - 1) % PT_MAX_STEPS];
+        const double T = n >= 2 ? t0 - s->strike_t[0][(n - 2) % PT_MAX_STEPS] : REF_STRIDE_S;
+        phase = fmin(0.999, (s->w.t_s - t0) / T);
+    }
+    *v = (plant_view){wk_prosthesis_angle_rad(&s->w), wk_prosthesis_velocity_rad_s(&s->w),
+                      wk_pylon_load_n(&s->w, &p->wk), s->w.grf[0][1], phase, (uint32_t)n};
+}
 
 static double wall_s(void)
 {
@@ -254,9 +282,17 @@ static double wall_s(void)
 int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 {
     memset(r, 0, sizeof *r);
-    if (strcmp(o->plant, "bench") != 0) {
-        snprintf(err, n, "plant '%s' is not available (only 'bench' so far)", o->plant);
+    const bool walker = strcmp(o->plant, "walker") == 0;
+    if (!walker && strcmp(o->plant, "bench") != 0) {
+        snprintf(err, n, "plant '%s' is not available (bench or walker)", o->plant);
         return -1;
+    }
+    wp_set ws;
+    if (walker) {
+        if (o->walker_set)
+            ws = *o->walker_set;
+        else if (wp_load(o->walker_params, &ws, err, n) != 0)
+            return -1;
     }
     const bool c4 = strcmp(o->driver, "cia402") == 0;
     if (!c4 && strcmp(o->driver, "mit") != 0) {
@@ -280,7 +316,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         snprintf(err, n, "out of memory");
         return -1;
     }
-    FILE *log = NULL, *canlog = NULL;
+    FILE *log = NULL, *canlog = NULL, *wlog = NULL;
     char path[600];
     if (o->out_dir) {
         mkdir(o->out_dir, 0777);
@@ -299,6 +335,25 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         }
         fprintf(log, "t_s,phase,phase_true,state,walking,torque_cmd_nm,torque_delivered_nm,"
                      "angle_rad,velocity_rad_s,load_n,vgrf_n,faults\n");
+        if (walker) {
+            snprintf(path, sizeof path, "%s/walker.csv", o->out_dir);
+            wlog = fopen(path, "w");
+            if (!wlog) {
+                snprintf(err, n, "cannot write to %s: %s", path, strerror(errno));
+                fclose(log);
+                fclose(canlog);
+                free(w);
+                return -1;
+            }
+            fprintf(wlog, "t_s,x_m,y_m,tilt_deg,hip_r_deg,knee_r_deg,ankle_r_deg,hip_l_deg,"
+                          "knee_l_deg,ankle_l_deg,grf_x_r_n,grf_y_r_n,grf_x_l_n,grf_y_l_n,"
+                          "state_r,state_l,knee_load_r_n,knee_load_l_n");
+            wk_params wkp;
+            wk_default_params(&wkp);
+            for (int m = 0; m < WK_MUSCLES; m++)
+                fprintf(wlog, ",u_%s_%s", wkp.muscle[m].name, wkp.muscle[m].leg ? "l" : "r");
+            fprintf(wlog, "\n");
+        }
     }
 
     /* the bus: host, drive, load cell ADC, and a logger that sees everything */
@@ -331,6 +386,20 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     fw_init(&w->fw, &cfg, &w->drv.base, &host->port, &prof);
     bench_default_params(&w->bp);
     bench_init(&w->bs, &w->bp, o->seed);
+    plant_view pv;
+    view_bench(&w->bs, &pv);
+    if (walker) {
+        pt_params_from(&w->pp, &ws, 1.0 / o->rate_hz);
+        w->pp.wk.mb.armature[WK_ANKLE_R] =
+            c4 ? c4emu_reflected_inertia(&w->cp) : mitemu_reflected_inertia(&w->ep);
+        pt_init(&w->ps, &w->pp);
+        view_walker(&w->ps, &w->pp, &pv);
+        r->walker = true;
+    }
+    /* the patient stands still until the prosthesis is active and its
+     * soft start is over */
+    double release_s = -1;
+    bool measuring_walker = false;
     prof_metrics pm;
     metrics_compute(&prof, o->stride_s, w->bp.body_mass_kg, &pm);
     r->profile_peak_nm = pm.peak_torque_nm;
@@ -396,7 +465,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 break;
             case SIL_F_LOAD_STUCK:
                 stuck = true;
-                stuck_load = (float)w->bs.load_n;
+                stuck_load = (float)pv.load_n;
                 break;
             case SIL_F_DRIVER_OVERTEMP:
                 /* MIT reports 95 deg C (above the 85 deg C limit); the CiA 402
@@ -470,21 +539,37 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         }
 
         /* the plant, in sub-steps, driven by the emulated actuator */
+        if (walker && release_s < 0 && w->fw.mode == FW_ACTIVE)
+            release_s = t_s + cfg.ctl.safety.soft_start_s;
+        const bool frozen = walker && (release_s < 0 || t_s < release_s);
+        if (walker && !frozen)
+            pt_control(&w->ps, &w->pp);
         double tau_del = 0;
-        for (int j = 0; j < SUBSTEPS; j++) {
-            const double h = dt / SUBSTEPS;
+        const int substeps = walker ? WALKER_SUBSTEPS : SUBSTEPS;
+        for (int j = 0; j < substeps; j++) {
+            const double h = dt / substeps;
             const uint64_t ts = t_us + (uint64_t)((double)j * h * 1e6);
-            const float th = (float)w->bs.theta, om = (float)w->bs.omega;
+            const float th = (float)pv.theta, om = (float)pv.omega;
             tau_del = c4 ? c4emu_step(&w->cs, &w->cp, th, om, (float)h)
                          : mitemu_step(&w->es, &w->ep, th, om, (float)h, ts);
-            bench_step(&w->bs, &w->bp, h, tau_del, inertia, stride_s,
-                       o->stop_at_s >= 0 && t_s >= o->stop_at_s);
+            if (!walker) {
+                bench_step(&w->bs, &w->bp, h, tau_del, inertia, stride_s,
+                           o->stop_at_s >= 0 && t_s >= o->stop_at_s);
+                view_bench(&w->bs, &pv);
+            } else if (!frozen) {
+                pt_substep(&w->ps, &w->pp, tau_del, h);
+                view_walker(&w->ps, &w->pp, &pv);
+            }
+        }
+        if (walker && !measuring_walker && pv.strides >= (uint32_t)o->warmup_strides) {
+            pt_measure_from(&w->ps);
+            measuring_walker = true;
         }
         r->max_abs_delivered_nm = fmax(r->max_abs_delivered_nm, fabs(tau_del));
 
         /* the load cell reports */
         can_frame lf;
-        loadcell_encode(&cfg.loadcell, stuck ? stuck_load : (float)w->bs.load_n, t_us, &lf);
+        loadcell_encode(&cfg.loadcell, stuck ? stuck_load : (float)pv.load_n, t_us, &lf);
         can_send(&adc->port, &lf);
 
         /* log and statistics */
@@ -495,14 +580,26 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 if (candump_format(&lg, "sim0", line, sizeof line))
                     fputs(line, canlog);
             }
+        if (wlog && !frozen) {
+            const wk_state *ws2 = &w->ps.w;
+            fprintf(wlog, "%.4f,%.4f,%.4f", ws2->t_s, ws2->q[WK_X], ws2->q[WK_Y]);
+            for (int j = WK_TILT; j < WK_DOF; j++)
+                fprintf(wlog, ",%.3f", ws2->q[j] * 180.0 / M_PI);
+            fprintf(wlog, ",%.1f,%.1f,%.1f,%.1f,%s,%s,%.1f,%.1f", ws2->grf[0][0], ws2->grf[0][1],
+                    ws2->grf[1][0], ws2->grf[1][1], rx_state_name(w->ps.rx.state[0]),
+                    rx_state_name(w->ps.rx.state[1]), ws2->knee_load_n[0], ws2->knee_load_n[1]);
+            for (int m = 0; m < WK_MUSCLES; m++)
+                fprintf(wlog, ",%.3f", w->ps.u[m]);
+            fprintf(wlog, "\n");
+        }
         if (log)
             fprintf(log, "%.6f,%.4f,%.4f,%s,%d,%.4f,%.4f,%.6f,%.5f,%.2f,%.2f,0x%x\n", t_s,
-                    (double)rec->phase, w->bs.phase, fw_mode_name(rec->mode), rec->walking,
-                    (double)rec->torque_cmd_nm, tau_del, w->bs.theta, w->bs.omega,
-                    (double)rec->load_n, w->bs.grf_y, rec->faults);
+                    (double)rec->phase, pv.phase, fw_mode_name(rec->mode), rec->walking,
+                    (double)rec->torque_cmd_nm, tau_del, pv.theta, pv.omega, (double)rec->load_n,
+                    pv.grf_y, rec->faults);
 
-        const bool measuring = w->bs.strides >= (uint32_t)o->warmup_strides;
-        if (w->bs.strides != last_strides) {
+        const bool measuring = pv.strides >= (uint32_t)o->warmup_strides;
+        if (pv.strides != last_strides) {
             if (last_strides >= (uint32_t)o->warmup_strides && r->strides < MAX_STRIDES) {
                 r->strides++;
                 sum_peak += stride_peak;
@@ -510,13 +607,13 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 sum_neg += stride_neg;
                 sum_t += t_s - stride_t0;
             }
-            last_strides = w->bs.strides;
+            last_strides = pv.strides;
             stride_peak = -INFINITY;
             stride_pos = stride_neg = 0;
             stride_t0 = t_s;
         }
         if (measuring) {
-            const double power = tau_del * w->bs.omega;
+            const double power = tau_del * pv.omega;
             stride_peak = fmax(stride_peak, tau_del);
             if (power > 0)
                 stride_pos += power * dt;
@@ -527,12 +624,14 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
             n_track++;
             measured_cycles++;
             walking_cycles += rec->walking;
-            bin_add(&w->rb.tau_cmd, w->bs.phase, (double)rec->torque_cmd_nm);
-            bin_add(&w->rb.tau_del, w->bs.phase, tau_del);
-            bin_add(&w->rb.angle, w->bs.phase, w->bs.theta * 180.0 / M_PI);
-            bin_add(&w->rb.power, w->bs.phase, power);
+            bin_add(&w->rb.tau_cmd, pv.phase, (double)rec->torque_cmd_nm);
+            bin_add(&w->rb.tau_del, pv.phase, tau_del);
+            bin_add(&w->rb.angle, pv.phase, pv.theta * 180.0 / M_PI);
+            bin_add(&w->rb.power, pv.phase, power);
         }
-        if (target > 0 && (int)w->bs.strides >= target)
+        if (target > 0 && (int)pv.strides >= target)
+            break;
+        if (walker && w->ps.w.fell)
             break;
     }
     r->wall_s = wall_s() - t0;
@@ -554,11 +653,18 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     r->profile_rejects = w->fw.n.profile_rejects;
     r->frames_dropped = host->injected + drive->injected + adc->injected;
     snprintf(r->final_mode, sizeof r->final_mode, "%s", fw_mode_name(w->fw.mode));
+    if (walker) {
+        if (!measuring_walker)
+            pt_measure_from(&w->ps); /* nothing measured: report zeros, and the fall */
+        pt_finish(&w->ps, &w->pp, &r->pt);
+    }
 
     int rc = 0;
     if (log && fclose(log) != 0)
         rc = -1;
     if (canlog && fclose(canlog) != 0)
+        rc = -1;
+    if (wlog && fclose(wlog) != 0)
         rc = -1;
     if (o->out_dir) {
         snprintf(path, sizeof path, "%s/report.svg", o->out_dir);

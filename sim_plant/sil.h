@@ -13,6 +13,7 @@
 #include <stdint.h>
 
 #include "control/profile.h"
+#include "sim_plant/patient.h"
 
 #define SIL_MAX_FAULTS 16
 #define SIL_MAX_SPEEDS 8
@@ -40,7 +41,9 @@ typedef struct {
 } sil_fault;
 
 typedef struct {
-    const char *plant;  /* "bench" */
+    const char *plant;  /* "bench" or "walker" */
+    const char *walker_params; /* the walker's parameter YAML */
+    const wp_set *walker_set;  /* if set, used instead of walker_params (the optimiser) */
     const char *driver; /* "mit" (AK80-9 emulator) or "cia402" (CST drive emulator) */
     const char *profile_path;
     int strides; /* measured strides after the warm-up; 0: use duration_s */
@@ -76,6 +79,8 @@ typedef struct {
     double walking_fraction; /* of measured time */
     double profile_peak_nm;  /* the profile's peak (patterns + PD) on the able-bodied path */
     char final_mode[16];
+    bool walker;          /* the walker plant ran: */
+    pt_result pt;         /* its measures */
 } sil_result;
 
 void sil_default_options(sil_options *o);

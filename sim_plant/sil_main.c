@@ -10,12 +10,17 @@
 #include "sim_plant/sil.h"
 
 static const char usage[] =
-    "usage: ankle-sil [--plant bench] [--driver mit|cia402] [--profile FILE]\n"
+    "usage: ankle-sil [--plant walker|bench] [--walker-params FILE] [--driver mit|cia402]\n"
+    "                 [--profile FILE]\n"
     "                 [--strides N | --duration S] [--rate HZ]\n"
     "                 [--seed N] [--fault SPEC]... [--out DIR] [--json]\n"
     "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
     "Runs the firmware (1 kHz default) over the loopback CAN bus against the MIT drive\n"
     "emulator and a plant, on a lockstep simulated clock.\n"
+    "  --plant P           walker: the neuromuscular patient (sim_plant/patient.h);\n"
+    "                      bench: prescribed able-bodied leg kinematics\n"
+    "  --walker-params F   the walker's reflex parameters (default\n"
+    "                      sim_plant/params/walker.yaml)\n"
     "  --driver D          mit: AK80-9 MIT-mode emulator (default); cia402: CST drive emulator\n"
     "  --profile FILE      default profiles/pow.yaml\n"
     "  --strides N         measure N strides after 3 warm-up strides\n"
@@ -91,6 +96,30 @@ static void print_json(const sil_options *o, const sil_result *r)
            (unsigned long long)r->glitches, (unsigned long long)r->frames_dropped,
            (unsigned long long)r->profile_swaps, (unsigned long long)r->profile_rejects,
            r->final_mode);
+    if (r->walker) {
+        const pt_result *p = &r->pt;
+        printf(" \"walker_params\": \"%s\", \"fell\": %s, \"t_fell_s\": ", o->walker_params,
+               p->fell ? "true" : "false");
+        if (p->fell)
+            printf("%.3f,\n", p->t_fell_s);
+        else
+            printf("null,\n");
+        printf(" \"walking_speed_m_s\": %.4f, \"metabolic_cost_j_per_kg_m\": %.4f, "
+               "\"metabolic_model\": \"%s\",\n",
+               p->walking_speed_m_s, p->metabolic_cost_j_per_kg_m, p->metabolic_model);
+        printf(" \"knee_load_peak_bw_intact\": %.4f, \"knee_load_peak_bw_residual\": %.4f,\n",
+               p->knee_load_peak_bw_intact, p->knee_load_peak_bw_residual);
+        printf(" \"wbam_range_first_half\": %.5f, \"wbam_range_second_half\": %.5f, "
+               "\"wbam_range_difference\": %.5f,\n",
+               p->wbam_range_first_half, p->wbam_range_second_half, p->wbam_range_difference);
+        printf(" \"kinematics_rmse_deg\": %.3f, \"grf_rmse_bw\": %.4f, "
+               "\"step_length_asymmetry\": %.4f,\n",
+               p->kinematics_rmse_deg, p->grf_rmse_bw, p->step_length_asymmetry);
+        printf(" \"stride_time_intact_s\": %.4f, \"stride_time_residual_s\": %.4f, "
+               "\"strides_intact\": %d, \"strides_residual\": %d,\n",
+               p->stride_time_intact_s, p->stride_time_residual_s, p->strides_intact,
+               p->strides_residual);
+    }
     printf(" \"sim_s\": %.3f, \"wall_s\": %.3f, \"realtime_factor\": %.1f}\n", r->sim_s, r->wall_s,
            r->realtime_factor);
 }
@@ -123,6 +152,19 @@ static void print_summary(const sil_options *o, const sil_result *r)
             printf("  %s at %.3f s: no safe state (tolerated)\n", sil_fault_name(o->faults[i].kind),
                    o->faults[i].t_s);
     }
+    if (r->walker) {
+        const pt_result *p = &r->pt;
+        if (p->fell)
+            printf("  the walker FELL at %.2f s\n", p->t_fell_s);
+        printf("  walker: %.2f m/s, metabolic %.2f J/(kg m) (%s), knee peak intact %.2f BW, "
+               "residual %.2f BW\n",
+               p->walking_speed_m_s, p->metabolic_cost_j_per_kg_m, p->metabolic_model,
+               p->knee_load_peak_bw_intact, p->knee_load_peak_bw_residual);
+        printf("  WBAM range %.4f / %.4f (difference %+.4f), kinematics RMSE %.1f deg, GRF RMSE "
+               "%.3f BW, step asymmetry %+.3f\n",
+               p->wbam_range_first_half, p->wbam_range_second_half, p->wbam_range_difference,
+               p->kinematics_rmse_deg, p->grf_rmse_bw, p->step_length_asymmetry);
+    }
     if (o->out_dir)
         printf("  wrote %s/log.csv, %s/can.log, %s/report.svg\n", o->out_dir, o->out_dir,
                o->out_dir);
@@ -146,6 +188,8 @@ int main(int argc, char **argv)
             o.driver = v, i++;
         } else if (strcmp(a, "--plant") == 0 && v) {
             o.plant = v, i++;
+        } else if (strcmp(a, "--walker-params") == 0 && v) {
+            o.walker_params = v, i++;
         } else if (strcmp(a, "--profile") == 0 && v) {
             o.profile_path = v, i++;
         } else if (strcmp(a, "--out") == 0 && v) {

@@ -9,10 +9,11 @@
  * (HAMS, GMAX, ILPS, VAS, GAS, SOL, TA), 4 on the residual (right) leg
  * (HAMS, GMAX, ILPS, VAS). The right ankle is the prosthesis: its torque is
  * an input (plantarflexion +, the firmware's convention).
- * Simplifications, to revisit: constant moment arms at the neutral pose
- * (musculotendon length L0 - sum r q), no pennation, the residual shank
- * and prosthetic foot as point-mass-like bodies of 1.9 and 0.726 kg so the
- * model weighs 72.2 kg.
+ * Muscle paths are H0914's via points in 2D (so moment arms change with
+ * the angles as in the model); no pennation; GH2010 muscle dynamics with
+ * H0914's Fmax, lopt, lslack and GH2010's vmax. The residual shank and the
+ * prosthetic foot weigh 1.9 and 0.726 kg so the model weighs 72.2 kg; the
+ * prosthesis joint carries the actuator's reflected rotor inertia.
  */
 #ifndef SIM_PLANT_WALKER_H
 #define SIM_PLANT_WALKER_H
@@ -38,11 +39,22 @@ enum {
 
 #define WK_MUSCLES 11
 
+#define WK_MAX_POINTS 4
+
+/* Bodies of the skeleton. */
+enum { WK_B_HAT, WK_B_FEMUR_R, WK_B_TIBIA_R, WK_B_FOOT_R, WK_B_FEMUR_L, WK_B_TIBIA_L, WK_B_FOOT_L };
+
+typedef struct {
+    int body;
+    double x, y; /* in the body's frame (origin at its proximal joint; HAT: the hip) */
+} wk_point;
+
+/* A musculotendon path: straight lines through via points (H0914's paths). */
 typedef struct {
     const char *name;
-    int leg;                             /* 0 right (residual), 1 left (intact) */
-    double r_hip_m, r_knee_m, r_ankle_m; /* moment arms (+: pushes the coordinate +) */
-    double l0_m;                         /* musculotendon length at the neutral pose */
+    int leg; /* 0 right (residual), 1 left (intact) */
+    int n_points;
+    wk_point pt[WK_MAX_POINTS];
     mus_params mp;
 } wk_muscle;
 
@@ -53,22 +65,35 @@ typedef struct {
     wk_muscle muscle[WK_MUSCLES];
     double body_mass_kg;
     double prosthesis_min_rad, prosthesis_max_rad; /* hard stops, plantarflexion + */
+    double fall_height_m;                          /* hip below this: fallen */
 } wk_params;
 
 typedef struct {
     double t_s;
-    double q[WK_DOF], qd[WK_DOF];
+    double q[WK_DOF], qd[WK_DOF], qdd[WK_DOF];
     mus_state ms[WK_MUSCLES];
     double grf[2][2]; /* [leg][x, y] ground force on each foot */
+    double cop_x[2];  /* centre of pressure, world x */
+    double knee_load_n[2]; /* knee joint reaction force magnitude (muscles included), per leg */
+    double prev_v[MB_MAX_BODIES][2]; /* COM velocities at the previous step */
     double muscle_force[WK_MUSCLES];
+    double ce_velocity_m_s[WK_MUSCLES]; /* over the last step */
     bool fell;
     double t_fell_s;
 } wk_state;
 
 void wk_default_params(wk_params *p);
 
-/* SCONE's InitStateH0918Gait10 pose and velocities, muscles at activation a0. */
-void wk_init(wk_state *s, const wk_params *p, double a0);
+/* Musculotendon length of muscle m at pose q, and the generalised force
+ * of a tension f_n along its path added to Q. */
+double wk_mtu_length(const wk_params *p, int m, const double *q);
+void wk_muscle_force(const wk_params *p, int m, const double *q, double f_n, double *Q);
+
+/* SCONE's H0914 InitStateGait10 pose and velocities (right leg in stance,
+ * left in swing), plus offsets (rad) on [tilt, hip_r, knee_r, ankle_r,
+ * hip_l, knee_l, ankle_l] (NULL: none), lowered until the lowest contact
+ * sphere just touches the ground; muscles in equilibrium at activation a0. */
+void wk_init(wk_state *s, const wk_params *p, const double *offsets, double a0);
 
 /* Advance dt_s with muscle excitations u[WK_MUSCLES] and the prosthesis
  * torque (N*m, plantarflexion +). Semi-implicit Euler; take dt_s <= 0.5 ms.

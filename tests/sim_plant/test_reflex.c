@@ -103,12 +103,13 @@ static void test_reflexes_use_delayed_sensors_and_states(void **state)
         assert_near(u[0], 0.01 + 1.2 * sol_f, 1e-12);
         assert_near(u[1], fmax(0.0, -0.3 * sol_f), 1e-12); /* inhibition clamps at 0 */
     }
-    /* trunk PD: 5 ms delay, stance only */
-    in.tilt_rad = 0.1;
-    in.tilt_rate_rad_s = 0.5;
+    /* trunk PD: 5 ms delay, stance only; leaning forward (tilt below P0) and
+     * falling further forward drives the hip extensor */
+    in.tilt_rad = -0.3;
+    in.tilt_rate_rad_s = -0.5;
     for (int k = 0; k < 6; k++)
         rx_step(&s, &p, &in, u);
-    assert_near(u[2], 0.05 + 1.9 * (0.1 + 0.1) + 0.2 * 0.5, 1e-12);
+    assert_near(u[2], 0.05 + 1.9 * (-0.1 + 0.3) + 0.2 * 0.5, 1e-12);
     /* in swing the stance-only reflexes are silent */
     in.foot_pos[0] = -0.2;
     rx_step(&s, &p, &in, u); /* late stance */

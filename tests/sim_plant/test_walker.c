@@ -20,7 +20,7 @@ static void test_initial_pose_has_a_foot_on_the_ground(void **state)
     wk_params p;
     wk_default_params(&p);
     wk_state s;
-    wk_init(&s, &p, 0.05);
+    wk_init(&s, &p, NULL, 0.05);
     mb_kin k;
     mb_kinematics(&p.mb, s.q, s.qd, &k);
     double lowest = 1e9;
@@ -43,36 +43,30 @@ static void test_muscle_forces_do_the_work_of_shortening(void **state)
     wk_default_params(&p);
     p.mb.gravity = 0;
     wk_state s;
-    wk_init(&s, &p, 0.3);
+    wk_init(&s, &p, NULL, 0.3);
     s.q[WK_Y] = 5.0; /* far from the ground */
     double u[WK_MUSCLES];
     for (int m = 0; m < WK_MUSCLES; m++)
         u[m] = 0.3;
+    /* random joint velocities so every muscle changes length */
+    const double qd0[WK_DOF] = {0.3, -0.2, 0.7, 1.1, -1.5, 0.9, -0.8, 1.3, -1.2};
+    memcpy(s.qd, qd0, sizeof qd0);
     double l_before[WK_MUSCLES];
-    for (int m = 0; m < WK_MUSCLES; m++) {
-        const wk_muscle *w = &p.muscle[m];
-        const int o = w->leg ? WK_HIP_L : WK_HIP_R;
-        l_before[m] =
-            w->l0_m - w->r_hip_m * s.q[o] - w->r_knee_m * s.q[o + 1] - w->r_ankle_m * s.q[o + 2];
-    }
-    const double dt = 1e-5;
+    for (int m = 0; m < WK_MUSCLES; m++)
+        l_before[m] = wk_mtu_length(&p, m, s.q);
+    double q_before[WK_DOF];
+    memcpy(q_before, s.q, sizeof q_before);
+    const double dt = 1e-6;
     wk_step(&s, &p, u, 0.0, dt);
-    double p_muscles = 0;
+    double p_muscles = 0, p_gen = 0;
     for (int m = 0; m < WK_MUSCLES; m++) {
-        const wk_muscle *w = &p.muscle[m];
-        const int o = w->leg ? WK_HIP_L : WK_HIP_R;
-        const double l_after =
-            w->l0_m - w->r_hip_m * s.q[o] - w->r_knee_m * s.q[o + 1] - w->r_ankle_m * s.q[o + 2];
-        p_muscles += -s.muscle_force[m] * (l_after - l_before[m]) / dt;
+        p_muscles += -s.muscle_force[m] * (wk_mtu_length(&p, m, s.q) - l_before[m]) / dt;
+        double Q[MB_MAX_DOF] = {0};
+        wk_muscle_force(&p, m, q_before, s.muscle_force[m], Q);
+        for (int i = 0; i < WK_DOF; i++)
+            p_gen += Q[i] * (s.q[i] - q_before[i]) / dt;
     }
-    double p_gen = 0;
-    for (int m = 0; m < WK_MUSCLES; m++) {
-        const wk_muscle *w = &p.muscle[m];
-        const int o = w->leg ? WK_HIP_L : WK_HIP_R;
-        p_gen += s.muscle_force[m] *
-                 (w->r_hip_m * s.qd[o] + w->r_knee_m * s.qd[o + 1] + w->r_ankle_m * s.qd[o + 2]);
-    }
-    assert_near(p_muscles, p_gen, 1e-6 * fabs(p_gen) + 1e-6);
+    assert_near(p_muscles, p_gen, 1e-4 * fabs(p_gen) + 1e-6);
     assert_true(fabs(p_gen) > 1.0);
 }
 
@@ -82,7 +76,7 @@ static void test_unactuated_model_falls_and_stays_finite(void **state)
     wk_params p;
     wk_default_params(&p);
     wk_state s;
-    wk_init(&s, &p, 0.01);
+    wk_init(&s, &p, NULL, 0.01);
     const double u[WK_MUSCLES] = {0};
     bool touched = false;
     for (int i = 0; i < 6000 && !s.fell; i++) {

@@ -49,7 +49,7 @@ TESTS := control/test_risefall control/test_pd control/test_gait control/test_sa
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
-         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex tools/test_cmaes
+         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -66,12 +66,17 @@ test_candump_SRC := hal/candump.c hal/can.c
 test_sil_SRC = $(SIL_SRC)
 test_sil_LIBS := -lyaml
 test_sil_OBJS := $(B)/san/gen/refdata_bovi.o
+test_walker_sil_SRC = $(SIL_SRC)
+test_walker_sil_LIBS := -lyaml
+test_walker_sil_OBJS := $(B)/san/gen/refdata_bovi.o
 test_cmaes_SRC := tools/cmaes.c
 test_muscle_SRC := sim_plant/muscle.c
 test_mbody_SRC := sim_plant/mbody.c
 test_contact_SRC := sim_plant/contact.c
 test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
+test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c
+test_walker_params_LIBS := -lyaml
 test_table_SRC :=
 test_table_LIBS := -lyaml
 test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
@@ -109,7 +114,7 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-candecode $(B)/ankle-sil $(B)/ankle-fw \
+TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-walkopt $(B)/ankle-candecode $(B)/ankle-sil $(B)/ankle-fw \
          $(B)/ankle-mitemu
 HAL_CODEC_SRC := hal/can.c hal/candump.c hal/motor.c hal/motor_mit.c hal/motor_cia402.c
 FW_CORE_SRC := firmware/fw.c firmware/device.c hal/loadcell.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
@@ -127,13 +132,17 @@ $(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/reflex.c \
-              sim_plant/walker_params.c sim_plant/patient.c
+              sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
            $(FW_CORE_SRC) $(REFDATA_SRC) $(WALKER_SRC)
 
 $(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
+	@echo "LD      $@"
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
+
+$(B)/ankle-walkopt: $(call rel_objs,tools/walker_opt.c tools/cmaes.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
@@ -195,6 +204,7 @@ bench: $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
 	@for b in $(BENCH_BINS); do $$b || exit 1; done
 	@tests/bench/bench_m4.sh
 	@tests/bench/bench_sil.sh
+	@tests/bench/bench_walker.sh
 	@tests/bench/bench_fw_loop.sh
 
 clean:

@@ -23,8 +23,8 @@ typedef struct {
 typedef struct {
     int n_bodies;
     mb_body body[MB_MAX_BODIES];
-    double gravity;                /* m/s^2, acting along -y */
-    double armature[MB_MAX_DOF];   /* extra inertia on a coordinate (e.g. a rotor), kg*m^2 */
+    double gravity;              /* m/s^2, acting along -y */
+    double armature[MB_MAX_DOF]; /* extra inertia on a coordinate (e.g. a rotor), kg*m^2 */
 } mb_model;
 
 typedef struct {

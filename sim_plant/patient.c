@@ -46,6 +46,7 @@ void pt_init(pt_state *s, const pt_params *p)
 {
     memset(s, 0, sizeof *s);
     wk_init(&s->w, &p->wk, p->init_offsets_rad, p->a0);
+    s->x_start_m = s->w.q[WK_X];
     rx_sensors in;
     sensors(s, p, &in);
     /* H0914's initial state: the right leg in stance, the left in swing */
@@ -90,7 +91,8 @@ static double wang2012_w(const mus_params *mp, double u, double a, double l_ce, 
     const double mass = mp->fmax_n / 0.25e6 * 1059.7 * mp->lopt_m, lam = 0.5;
     const double lt = l_ce / mp->lopt_m;
     const double g = lt < 0.5 ? 0.5 : lt < 1.0 ? lt : lt < 1.5 ? -2.0 * lt + 3.0 : 0.0;
-    const double act = mass * (40.0 * lam * sin(M_PI_2 * u) + 133.0 * (1 - lam) * (1 - cos(M_PI_2 * u)));
+    const double act =
+        mass * (40.0 * lam * sin(M_PI_2 * u) + 133.0 * (1 - lam) * (1 - cos(M_PI_2 * u)));
     const double maint =
         mass * g * (74.0 * lam * sin(M_PI_2 * a) + 111.0 * (1 - lam) * (1 - cos(M_PI_2 * a)));
     const double shortening = fmax(0.0, -0.25 * f_ce * v_ce);
@@ -120,15 +122,13 @@ static void bin_cycle(pt_state *s, const pt_params *p, int leg)
     const int b = (int)(ph * PT_BINS);
     const double bw = p->wk.body_mass_kg * p->wk.mb.gravity;
     const int o = WK_HIP_R + 3 * leg;
-    const double v[6] = {s->w.q[o] * DEG,
-                         -s->w.q[o + 1] * DEG,
-                         s->w.q[o + 2] * DEG,
-                         s->w.grf[leg][1] / bw,
-                         s->w.grf[leg][0] / bw,
-                         s->w.knee_load_n[leg] / bw};
+    const double v[6] = {s->w.q[o] * DEG,       -s->w.q[o + 1] * DEG,  s->w.q[o + 2] * DEG,
+                         s->w.grf[leg][1] / bw, s->w.grf[leg][0] / bw, s->w.knee_load_n[leg] / bw};
     pt_cycle_bins *cb = &s->bins[leg];
     for (int i = 0; i < 6; i++)
         cb->sum[i][b] += v[i];
+    for (int m = 0; m < WK_MUSCLES; m++)
+        cb->u_sum[m][b] += s->u[m];
     cb->count[b]++;
 }
 
@@ -179,6 +179,12 @@ void pt_substep(pt_state *s, const pt_params *p, double tau_pf, double h)
         s->knee_peak_cycle[leg] = fmax(s->knee_peak_cycle[leg], s->w.knee_load_n[leg] / bw);
         bin_cycle(s, p, leg);
     }
+}
+
+void pt_sample(pt_state *s, const pt_params *p)
+{
+    if (!s->measuring || s->w.fell)
+        return;
     if (s->strikes[0] >= 1) {
         const int n = s->strikes[0];
         const double t0 = s->strike_t[0][(n - 1) % PT_MAX_STEPS];
@@ -228,6 +234,7 @@ void pt_finish(const pt_state *s, const pt_params *p, pt_result *r)
     r->fell = s->w.fell;
     r->t_fell_s = s->w.fell ? s->w.t_fell_s : -1;
     r->sim_s = s->w.t_s;
+    r->distance_m = s->w.q[WK_X] - s->x_start_m;
     const double T = s->w.t_s - s->t_from_s;
     const double dist = s->w.q[WK_X] - s->x_from_m;
     r->walking_speed_m_s = T > 0 ? dist / T : 0;
@@ -252,11 +259,10 @@ void pt_finish(const pt_state *s, const pt_params *p, pt_result *r)
             if (!cb->count[b])
                 continue;
             const double ph = (b + 0.5) / PT_BINS;
-            const double ref[5] = {ref_interp(REF_FIELD(hip_angle_deg), ph),
-                                   ref_interp(REF_FIELD(knee_angle_deg), ph),
-                                   ref_interp(REF_FIELD(ankle_angle_deg), ph) + REF_ANKLE_OFFSET_DEG,
-                                   ref_interp(REF_FIELD(vgrf_bw), ph),
-                                   ref_interp(REF_FIELD(apgrf_bw), ph)};
+            const double ref[5] = {
+                ref_interp(REF_FIELD(hip_angle_deg), ph), ref_interp(REF_FIELD(knee_angle_deg), ph),
+                ref_interp(REF_FIELD(ankle_angle_deg), ph) + REF_ANKLE_OFFSET_DEG,
+                ref_interp(REF_FIELD(vgrf_bw), ph), ref_interp(REF_FIELD(apgrf_bw), ph)};
             for (int i = 0; i < 5; i++) {
                 const double e = cb->sum[i][b] / cb->count[b] - ref[i];
                 if (i < 3)

@@ -28,8 +28,8 @@
 #include "sim_plant/walker.h"
 #include "sim_plant/walker_params.h"
 
-#define PT_BINS       50
-#define PT_MAX_STEPS  400
+#define PT_BINS      50
+#define PT_MAX_STEPS 400
 
 typedef struct {
     wk_params wk;
@@ -43,6 +43,7 @@ typedef struct {
 /* Per leg, one gait cycle binned by phase (heel strike to heel strike). */
 typedef struct {
     double sum[6][PT_BINS]; /* hip, knee, ankle (deg, Bovi signs), vGRF, apGRF (BW), knee load */
+    double u_sum[WK_MUSCLES][PT_BINS]; /* excitations */
     int count[PT_BINS];
 } pt_cycle_bins;
 
@@ -54,7 +55,7 @@ typedef struct {
     /* measures */
     double t_from_s;
     bool measuring;
-    double x_from_m;
+    double x_from_m, x_start_m;
     double energy_j;
     int strikes[2];
     double strike_t[2][PT_MAX_STEPS], strike_x[2][PT_MAX_STEPS];
@@ -77,7 +78,8 @@ typedef struct {
     double step_length_asymmetry;
     double stride_time_intact_s, stride_time_residual_s;
     int strides_intact, strides_residual;
-    double sim_s;
+    double sim_s;      /* walker time (from release) */
+    double distance_m; /* pelvis travel from the start */
 } pt_result;
 
 /* Walker defaults plus the parameter set; dt_ctl_s is the control step. */
@@ -90,6 +92,9 @@ void pt_control(pt_state *s, const pt_params *p);
 
 /* Advance the plant by h_s with the prosthesis torque (N*m, plantarflexion +). */
 void pt_substep(pt_state *s, const pt_params *p, double tau_pf_nm, double h_s);
+
+/* Sample the slower measures (angular momentum) once per control step. */
+void pt_sample(pt_state *s, const pt_params *p);
 
 /* Start measuring now. */
 void pt_measure_from(pt_state *s);

@@ -20,14 +20,15 @@
 #include "sim_plant/fault_driver.h"
 #include "sim_plant/motor_emulator.h"
 #include "sim_plant/refdata.h"
+#include "sim_plant/walker_report.h"
 #include "tools/profile_metrics.h"
 #include "tools/svg.h"
 
-#define NBIN         101
-#define SUBSTEPS     4
+#define NBIN            101
+#define SUBSTEPS        4
 #define WALKER_SUBSTEPS 2
-#define MAX_STRIDES  100000
-#define SPEED_RAMP_S 2.0
+#define MAX_STRIDES     100000
+#define SPEED_RAMP_S    2.0
 
 static const char *const fault_names[SIL_F_NUM] = {
     "can-drop",     "can-delay",    "driver-silent",   "busoff",
@@ -259,7 +260,8 @@ static void view_bench(const bench_state *b, plant_view *v)
     *v = (plant_view){b->theta, b->omega, b->load_n, b->grf_y, b->phase, b->strides};
 }
 
-static void view_walker(const pt_state *s, const pt_params *p, plant_view *v)
+/* The pylon load needs the kinematics: only when the load cell samples. */
+static void view_walker(const pt_state *s, const pt_params *p, plant_view *v, bool load)
 {
     const int n = s->strikes[0];
     double phase = 0;
@@ -268,8 +270,12 @@ static void view_walker(const pt_state *s, const pt_params *p, plant_view *v)
         const double T = n >= 2 ? t0 - s->strike_t[0][(n - 2) % PT_MAX_STEPS] : REF_STRIDE_S;
         phase = fmin(0.999, (s->w.t_s - t0) / T);
     }
-    *v = (plant_view){wk_prosthesis_angle_rad(&s->w), wk_prosthesis_velocity_rad_s(&s->w),
-                      wk_pylon_load_n(&s->w, &p->wk), s->w.grf[0][1], phase, (uint32_t)n};
+    *v = (plant_view){wk_prosthesis_angle_rad(&s->w),
+                      wk_prosthesis_velocity_rad_s(&s->w),
+                      load ? wk_pylon_load_n(&s->w, &p->wk) : v->load_n,
+                      s->w.grf[0][1],
+                      phase,
+                      (uint32_t)n};
 }
 
 static double wall_s(void)
@@ -393,13 +399,16 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         w->pp.wk.mb.armature[WK_ANKLE_R] =
             c4 ? c4emu_reflected_inertia(&w->cp) : mitemu_reflected_inertia(&w->ep);
         pt_init(&w->ps, &w->pp);
-        view_walker(&w->ps, &w->pp, &pv);
+        view_walker(&w->ps, &w->pp, &pv, true);
         r->walker = true;
     }
     /* the patient stands still until the prosthesis is active and its
      * soft start is over */
     double release_s = -1;
     bool measuring_walker = false;
+    wr_pose poses_cur[WR_SNAPSHOTS] = {{0}}, poses_last[WR_SNAPSHOTS] = {{0}};
+    int next_pose = 0;
+    uint32_t pose_stride = 0;
     prof_metrics pm;
     metrics_compute(&prof, o->stride_s, w->bp.body_mass_kg, &pm);
     r->profile_peak_nm = pm.peak_torque_nm;
@@ -558,7 +567,23 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 view_bench(&w->bs, &pv);
             } else if (!frozen) {
                 pt_substep(&w->ps, &w->pp, tau_del, h);
-                view_walker(&w->ps, &w->pp, &pv);
+                view_walker(&w->ps, &w->pp, &pv, j == substeps - 1);
+            }
+        }
+        if (walker && !frozen) {
+            pt_sample(&w->ps, &w->pp);
+            if (o->out_dir) { /* stick-figure poses at 0, 20, .. 80 % of each stride */
+                if (pv.strides != pose_stride) {
+                    if (next_pose == WR_SNAPSHOTS)
+                        memcpy(poses_last, poses_cur, sizeof poses_cur);
+                    pose_stride = pv.strides;
+                    next_pose = 0;
+                }
+                if (pv.strides >= 1 && next_pose < WR_SNAPSHOTS &&
+                    pv.phase >= (double)next_pose / WR_SNAPSHOTS) {
+                    wr_capture(&poses_cur[next_pose], &w->ps, &w->pp, pv.phase);
+                    next_pose++;
+                }
             }
         }
         if (walker && !measuring_walker && pv.strides >= (uint32_t)o->warmup_strides) {
@@ -670,6 +695,15 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         snprintf(path, sizeof path, "%s/report.svg", o->out_dir);
         if (write_report(path, &w->rb, w->bp.body_mass_kg, prof.name, o->stride_s) != 0)
             rc = -1;
+        if (walker) {
+            char title[300];
+            snprintf(title, sizeof title, "ankle-sil, walker: %s, %s, %.2f m/s%s", prof.name,
+                     o->walker_set ? "(optimiser candidate)" : o->walker_params,
+                     r->pt.walking_speed_m_s, r->pt.fell ? ", FELL" : "");
+            snprintf(path, sizeof path, "%s/walker.svg", o->out_dir);
+            if (wr_write_svg(path, &w->ps, &w->pp, poses_last, WR_SNAPSHOTS, title) != 0)
+                rc = -1;
+        }
     }
     if (rc)
         snprintf(err, n, "writing to %s failed", o->out_dir);

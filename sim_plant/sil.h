@@ -41,10 +41,10 @@ typedef struct {
 } sil_fault;
 
 typedef struct {
-    const char *plant;  /* "bench" or "walker" */
+    const char *plant;         /* "bench" or "walker" */
     const char *walker_params; /* the walker's parameter YAML */
     const wp_set *walker_set;  /* if set, used instead of walker_params (the optimiser) */
-    const char *driver; /* "mit" (AK80-9 emulator) or "cia402" (CST drive emulator) */
+    const char *driver;        /* "mit" (AK80-9 emulator) or "cia402" (CST drive emulator) */
     const char *profile_path;
     int strides; /* measured strides after the warm-up; 0: use duration_s */
     double duration_s;
@@ -79,8 +79,8 @@ typedef struct {
     double walking_fraction; /* of measured time */
     double profile_peak_nm;  /* the profile's peak (patterns + PD) on the able-bodied path */
     char final_mode[16];
-    bool walker;          /* the walker plant ran: */
-    pt_result pt;         /* its measures */
+    bool walker;  /* the walker plant ran: */
+    pt_result pt; /* its measures */
 } sil_result;
 
 void sil_default_options(sil_options *o);

@@ -47,13 +47,46 @@ typedef struct {
 /* H0914.hfd: Fmax, lopt, lslack and the path points (sagittal coordinates);
  * vmax from GH2010 (SOL 6, others 12 lopt/s). */
 static const muscle_row muscle_table[] = {
-    {"hams", 2594, 0.109, 0.310, 12, 3, {{PEL, -0.05526, -0.10257}, {TIB, -0.028, 0.1667}, {TIB, -0.021, 0.1467}}},
-    {"gmax", 1944, 0.147, 0.127, 12, 4, {{PEL, -0.0642, 0.0176}, {PEL, -0.0669, -0.052}, {FEM, -0.0426, 0.117}, {FEM, -0.0156, 0.0684}}},
-    {"ilps", 2342, 0.100, 0.163, 12, 4, {{PEL, 0.006, 0.0887}, {PEL, 0.0407, -0.01}, {FEM, 0.033, 0.135}, {FEM, -0.0188, 0.1103}}},
-    {"vas", 4530, 0.087, 0.136, 12, 3, {{FEM, 0.029, -0.0224}, {FEM, 0.0335, -0.0384}, {TIB, 0.04, 0.2117}}},
+    {"hams",
+     2594,
+     0.109,
+     0.310,
+     12,
+     3,
+     {{PEL, -0.05526, -0.10257}, {TIB, -0.028, 0.1667}, {TIB, -0.021, 0.1467}}},
+    {"gmax",
+     1944,
+     0.147,
+     0.127,
+     12,
+     4,
+     {{PEL, -0.0642, 0.0176},
+      {PEL, -0.0669, -0.052},
+      {FEM, -0.0426, 0.117},
+      {FEM, -0.0156, 0.0684}}},
+    {"ilps",
+     2342,
+     0.100,
+     0.163,
+     12,
+     4,
+     {{PEL, 0.006, 0.0887}, {PEL, 0.0407, -0.01}, {FEM, 0.033, 0.135}, {FEM, -0.0188, 0.1103}}},
+    {"vas",
+     4530,
+     0.087,
+     0.136,
+     12,
+     3,
+     {{FEM, 0.029, -0.0224}, {FEM, 0.0335, -0.0384}, {TIB, 0.04, 0.2117}}},
     {"gas", 2241, 0.060, 0.390, 12, 2, {{FEM, -0.02, -0.216}, {CAL, -0.1, 0.001}}},
     {"sol", 3549, 0.050, 0.250, 6, 2, {{TIB, -0.0024, 0.0334}, {CAL, -0.1, 0.001}}},
-    {"ta", 1759, 0.098, 0.223, 12, 3, {{TIB, 0.0179, 0.0243}, {TIB, 0.0329, -0.2084}, {CAL, 0.0166, -0.0122}}},
+    {"ta",
+     1759,
+     0.098,
+     0.223,
+     12,
+     3,
+     {{TIB, 0.0179, 0.0243}, {TIB, 0.0329, -0.2084}, {CAL, 0.0166, -0.0122}}},
 };
 
 static void muscle(wk_muscle *w, const muscle_row *r, int leg)
@@ -61,8 +94,9 @@ static void muscle(wk_muscle *w, const muscle_row *r, int leg)
     *w = (wk_muscle){.name = r->name, .leg = leg, .n_points = r->n};
     for (int i = 0; i < r->n; i++) {
         const int seg = r->pt[i].seg;
-        w->pt[i] = (wk_point){seg == PEL ? WK_B_HAT : seg + 3 * leg, r->pt[i].x + com_to_origin[seg][0],
-                              r->pt[i].y + com_to_origin[seg][1]};
+        w->pt[i] =
+            (wk_point){seg == PEL ? WK_B_HAT : seg + 3 * leg, r->pt[i].x + com_to_origin[seg][0],
+                       r->pt[i].y + com_to_origin[seg][1]};
     }
     mus_gh2010(&w->mp, r->fmax_n, r->lopt_m, r->vmax_lopt_s, r->lslack_m);
 }
@@ -89,7 +123,8 @@ void wk_default_params(wk_params *p)
         p->body_mass_kg += p->mb.body[b].mass_kg;
 }
 
-static void path_points(const wk_params *p, const wk_muscle *w, const mb_kin *k, double *x, double *y)
+static void path_points(const wk_params *p, const wk_muscle *w, const mb_kin *k, double *x,
+                        double *y)
 {
     for (int i = 0; i < w->n_points; i++) {
         const int b = w->pt[i].body;
@@ -160,7 +195,8 @@ void wk_init(wk_state *s, const wk_params *p, const double *offsets, double a0)
 {
     memset(s, 0, sizeof *s);
     /* H0914 InitStateGait10; the root here is the hip joint, not the pelvis origin */
-    const double q0[7] = {-0.0336387, 0.165239, -0.0888009, 0.0197104, 0.232604, -1.22703, -0.167279};
+    const double q0[7] = {-0.0336387, 0.165239, -0.0888009, 0.0197104,
+                          0.232604,   -1.22703, -0.167279};
     const double v0[7] = {-0.572135, -0.576377, 0.175894, 0.988937, 4.90666, -3.59786, 0.633253};
     for (int j = 0; j < 7; j++) {
         s->q[WK_TILT + j] = q0[j] + (offsets ? offsets[j] : 0.0);
@@ -272,8 +308,9 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
             mb_apply_force(&p->mb, &k, foot, x, y - p->contact.radius_m, 0, fn, Q);
             mb_apply_force(&p->mb, &k, foot, x, y - p->contact.radius_m, 1, 0, J[nc]);
             phi[nc] = hc_friction(&p->contact, fn, slip);
-            c[nc] = (hc_friction(&p->contact, fn, slip + d) - hc_friction(&p->contact, fn, slip - d)) /
-                    (2 * d);
+            c[nc] =
+                (hc_friction(&p->contact, fn, slip + d) - hc_friction(&p->contact, fn, slip - d)) /
+                (2 * d);
             leg_of[nc++] = leg;
             s->grf[leg][1] += fn;
             s->cop_x[leg] += fn * x;
@@ -328,8 +365,7 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
     for (int leg = 0; leg < 2; leg++) {
         if (s->grf[leg][1] > 0)
             s->cop_x[leg] /= s->grf[leg][1];
-        s->knee_load_n[leg] =
-            hypot(knee[leg][0] - s->grf[leg][0], knee[leg][1] - s->grf[leg][1]);
+        s->knee_load_n[leg] = hypot(knee[leg][0] - s->grf[leg][0], knee[leg][1] - s->grf[leg][1]);
     }
     double qdd[MB_MAX_DOF], rhs[MB_MAX_DOF];
     for (int i = 0; i < WK_DOF; i++)

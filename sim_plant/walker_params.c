@@ -11,11 +11,12 @@
 #include <yaml.h>
 
 static const char *const kinds[7] = {"hams", "gmax", "ilps", "vas", "gas", "sol", "ta"};
-static const char *const gain_names[WP_GAINS] = {"C0", "KF", "KL", "L0", "KV", "KP", "P0", "knee_max"};
+static const char *const gain_names[WP_GAINS] = {"C0", "KF", "KL", "L0",
+                                                 "KV", "KP", "P0", "knee_max"};
 static const char *const thr_names[5] = {"stance_load_threshold", "swing_load_threshold",
                                          "late_stance_threshold", "liftoff_threshold",
                                          "landing_threshold"};
-static const char *const off_names[7] = {"tilt", "hip_r", "knee_r", "ankle_r",
+static const char *const off_names[7] = {"tilt",  "hip_r",  "knee_r", "ankle_r",
                                          "hip_l", "knee_l", "ankle_l"};
 static const char *const leg_names[3] = {"both", "intact", "residual"};
 
@@ -77,7 +78,8 @@ static int index_of(const char *s, const char *const *list, int n)
 static int keys_ok(ctx *c, const yaml_node_t *map, const char *where, const char *const *allowed,
                    int n_allowed, const char *const *more, int n_more)
 {
-    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
+    for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top;
+         p++) {
         const yaml_node_t *k = yaml_document_get_node(&c->doc, p->key);
         const char *s = text(k);
         if (!s || (index_of(s, allowed, n_allowed) < 0 && index_of(s, more, n_more) < 0))
@@ -114,7 +116,8 @@ static int reflex(ctx *c, const yaml_node_t *m, wp_reflex *r)
         } else if (strcmp(k, "target") == 0 || strcmp(k, "source") == 0) {
             const int i = index_of(s, kinds, 7);
             if (i < 0)
-                return fail(c, v, "unknown muscle '%s' (hams gmax ilps vas gas sol ta)", s ? s : "");
+                return fail(c, v, "unknown muscle '%s' (hams gmax ilps vas gas sol ta)",
+                            s ? s : "");
             *(k[0] == 't' ? &r->target : &r->source) = i;
         } else if (strcmp(k, "trunk") == 0) {
             if (!s || (strcmp(s, "0") && strcmp(s, "1")))
@@ -142,14 +145,17 @@ static int document(ctx *c, wp_set *w)
     static const char *const top[] = {"state", "init_offsets_rad", "reflexes"};
     const yaml_node_t *root = yaml_document_get_root_node(&c->doc);
     if (!root || root->type != YAML_MAPPING_NODE) {
-        snprintf(c->err, c->n, "%s:1:1: error: expected a mapping with state, init_offsets_rad, reflexes", c->path);
+        snprintf(c->err, c->n,
+                 "%s:1:1: error: expected a mapping with state, init_offsets_rad, reflexes",
+                 c->path);
         return -1;
     }
     if (keys_ok(c, root, "the top level", top, 3, NULL, 0))
         return -1;
     memset(w, 0, sizeof *w);
     int seen = 0;
-    for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top; p++) {
+    for (yaml_node_pair_t *p = root->data.mapping.pairs.start; p < root->data.mapping.pairs.top;
+         p++) {
         const char *k = text(yaml_document_get_node(&c->doc, p->key));
         const yaml_node_t *v = yaml_document_get_node(&c->doc, p->value);
         const int which = index_of(k, top, 3);
@@ -157,7 +163,8 @@ static int document(ctx *c, wp_set *w)
         if (which == 2) {
             if (v->type != YAML_SEQUENCE_NODE)
                 return fail(c, v, "'reflexes' must be a sequence");
-            for (yaml_node_item_t *it = v->data.sequence.items.start; it < v->data.sequence.items.top; it++) {
+            for (yaml_node_item_t *it = v->data.sequence.items.start;
+                 it < v->data.sequence.items.top; it++) {
                 const yaml_node_t *m = yaml_document_get_node(&c->doc, *it);
                 if (w->n >= WP_MAX_REFLEXES)
                     return fail(c, m, "at most %d reflexes", WP_MAX_REFLEXES);
@@ -174,7 +181,8 @@ static int document(ctx *c, wp_set *w)
             return -1;
         if ((int)(v->data.mapping.pairs.top - v->data.mapping.pairs.start) != count)
             return fail(c, v, "'%s' needs all of its %d keys", k, count);
-        for (yaml_node_pair_t *q = v->data.mapping.pairs.start; q < v->data.mapping.pairs.top; q++) {
+        for (yaml_node_pair_t *q = v->data.mapping.pairs.start; q < v->data.mapping.pairs.top;
+             q++) {
             const char *kk = text(yaml_document_get_node(&c->doc, q->key));
             const int i = index_of(kk, names, count);
             double *dst = which == 0 ? thr(&w->sp, i) : &w->init_offsets_rad[i];

@@ -1,0 +1,27 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * The walker's page of the SIL report (walker.svg): joint angles and ground
+ * forces over the gait cycle against Bovi 2011 (mean +- SD), the intact
+ * and residual legs' excitations, and a stick figure at a few instants of
+ * the last stride.
+ */
+#ifndef SIM_PLANT_WALKER_REPORT_H
+#define SIM_PLANT_WALKER_REPORT_H
+
+#include "sim_plant/patient.h"
+
+#define WR_SNAPSHOTS 5
+
+/* A pose to draw: joint centres and the foot's heel and toe, world metres. */
+typedef struct {
+    bool valid;
+    double phase;
+    double head[2], hip[2], knee[2][2], ankle[2][2], heel[2][2], toe[2][2];
+} wr_pose;
+
+void wr_capture(wr_pose *pose, const pt_state *s, const pt_params *p, double phase);
+
+int wr_write_svg(const char *path, const pt_state *s, const pt_params *p, const wr_pose *poses,
+                 int n_poses, const char *title);
+
+#endif

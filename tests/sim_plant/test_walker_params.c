@@ -1,0 +1,174 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The walker parameter files: strict loading with file:line:col errors,
+ * exact save/load, the optimiser's vector, and the expansion to both legs. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sim_plant/walker_params.h"
+#include "tests/test_util.h"
+
+static const char *const shipped[] = {"sim_plant/params/walker.yaml",
+                                      "sim_plant/params/walker_pow.yaml",
+                                      "sim_plant/params/walker_pass.yaml"};
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_shipped_files_load_and_round_trip(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
+        wp_set a, b;
+        char err[400];
+        if (wp_load(shipped[i], &a, err, sizeof err) != 0)
+            fail_msg("%s", err);
+        assert_true(a.n >= 10);
+        char tmp[] = "/tmp/wp_rt_XXXXXX";
+        close(mkstemp(tmp));
+        assert_int_equal(wp_save(tmp, &a, "round trip\nsecond line"), 0);
+        if (wp_load(tmp, &b, err, sizeof err) != 0)
+            fail_msg("%s", err);
+        remove(tmp);
+        assert_memory_equal(&a.sp, &b.sp, sizeof a.sp);
+        assert_memory_equal(a.init_offsets_rad, b.init_offsets_rad, sizeof a.init_offsets_rad);
+        assert_int_equal(a.n, b.n);
+        for (int r = 0; r < a.n; r++) {
+            assert_int_equal(a.r[r].states, b.r[r].states);
+            assert_int_equal(a.r[r].present, b.r[r].present);
+            assert_memory_equal(a.r[r].gain, b.r[r].gain, sizeof a.r[r].gain);
+        }
+    }
+}
+
+static void test_vector_round_trip_and_names(void **state)
+{
+    (void)state;
+    wp_set a;
+    char err[400];
+    assert_int_equal(wp_load(shipped[0], &a, err, sizeof err), 0);
+    double x[WP_MAX_VECTOR];
+    char names[WP_MAX_VECTOR][40];
+    const int n = wp_vector(&a, x, names);
+    assert_true(n > 30);
+    assert_string_equal(names[0], "stance_load_threshold");
+    for (int i = 0; i < n; i++)
+        x[i] += 0.001 * (i + 1);
+    wp_set b = a;
+    wp_from_vector(&b, x);
+    double y[WP_MAX_VECTOR];
+    assert_int_equal(wp_vector(&b, y, NULL), n);
+    for (int i = 0; i < n; i++)
+        assert_near(y[i], x[i], 0.0);
+    assert_near(b.sp.stance_load_threshold, a.sp.stance_load_threshold + 0.001, 1e-15);
+    /* the liftoff threshold is not tuned */
+    assert_near(b.sp.liftoff_threshold, a.sp.liftoff_threshold, 0.0);
+}
+
+static void test_build_leaves_out_missing_residual_muscles(void **state)
+{
+    (void)state;
+    wp_set a;
+    char err[400];
+    assert_int_equal(wp_load(shipped[0], &a, err, sizeof err), 0);
+    wk_params wk;
+    wk_default_params(&wk);
+    rx_params rx;
+    wp_build(&a, &wk, 0.001, &rx);
+    int per_leg[2] = {0};
+    for (int i = 0; i < rx.n; i++) {
+        per_leg[rx.r[i].leg]++;
+        assert_int_equal(wk.muscle[rx.r[i].target].leg, rx.r[i].leg);
+        const char *t = wk.muscle[rx.r[i].target].name;
+        if (rx.r[i].leg == 0)
+            assert_true(strcmp(t, "sol") && strcmp(t, "gas") && strcmp(t, "ta"));
+    }
+    assert_int_equal(per_leg[1], a.n);     /* every reflex on the intact leg */
+    assert_int_equal(per_leg[0], a.n - 4); /* TA x2, SOL, GAS are not on the residual leg */
+}
+
+typedef struct {
+    const char *edit_from, *edit_to;
+    const char *where; /* expected "line:col" */
+    const char *msg;   /* a part of the message */
+} bad_case;
+
+static void test_bad_files_name_the_place(void **state)
+{
+    (void)state;
+    const char *good = "state:\n"
+                       "  stance_load_threshold: 0.1\n"
+                       "  swing_load_threshold: 0.1\n"
+                       "  late_stance_threshold: 0\n"
+                       "  liftoff_threshold: -1\n"
+                       "  landing_threshold: 0\n"
+                       "init_offsets_rad: {tilt: 0, hip_r: 0, knee_r: 0, ankle_r: 0, hip_l: 0, "
+                       "knee_l: 0, ankle_l: 0}\n"
+                       "reflexes:\n"
+                       "  - {states: \"11100\", target: sol, delay_s: 0.02, KF: 1.2}\n";
+    const bad_case cases[] = {
+        {"KF: 1.2", "KF: 1.2x", "9:55", "finite decimal"},
+        {"KF: 1.2", "KF: nan", "9:55", "finite decimal"},
+        {"KF: 1.2", "KQ: 1.2", "9:51", "unknown key 'KQ'"},
+        {"target: sol", "target: soleus", "9:31", "unknown muscle"},
+        {"\"11100\"", "\"1110\"", "9:14", "5 digits"},
+        {"delay_s: 0.02", "delay_s: 0.5", "9:45", "delay_s"},
+        {"  landing_threshold: 0\n", "", "2:3", "needs all"},
+        {"  swing_load_threshold: 0.1\n", "  stance_load_threshold: 0.2\n", "3:3", "duplicate"},
+        {"reflexes:", "reflex:", "8:1", "unknown key 'reflex'"},
+        {"target: sol, ", "", "9:5", "needs states, target"},
+        {"KF: 1.2}", "KF: [1]}", "9:55", "must be a number"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char text[2048];
+        const char *at = strstr(good, cases[i].edit_from);
+        assert_non_null(at);
+        snprintf(text, sizeof text, "%.*s%s%s", (int)(at - good), good, cases[i].edit_to,
+                 at + strlen(cases[i].edit_from));
+        char tmp[] = "/tmp/wp_bad_XXXXXX";
+        close(mkstemp(tmp));
+        write_file(tmp, text);
+        wp_set w;
+        memset(&w, 0x5A, sizeof w);
+        const wp_set before = w;
+        char err[400] = "";
+        assert_int_equal(wp_load(tmp, &w, err, sizeof err), -1);
+        char where[64];
+        snprintf(where, sizeof where, "%s:%s: error:", tmp, cases[i].where);
+        if (!strstr(err, where) || !strstr(err, cases[i].msg))
+            fail_msg("case %zu: got '%s', expected '%s' and '%s'", i, err, where, cases[i].msg);
+        assert_memory_equal(&w, &before, sizeof w); /* untouched */
+        remove(tmp);
+    }
+    /* the good text loads */
+    char tmp[] = "/tmp/wp_good_XXXXXX";
+    close(mkstemp(tmp));
+    write_file(tmp, good);
+    wp_set w;
+    char err[400];
+    if (wp_load(tmp, &w, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    remove(tmp);
+    assert_int_equal(w.n, 1);
+    assert_int_equal(w.r[0].states, 0x7);
+    char missing[400];
+    assert_int_equal(wp_load("/nonexistent/w.yaml", &w, missing, sizeof missing), -1);
+    assert_non_null(strstr(missing, "/nonexistent/w.yaml: error: cannot open"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shipped_files_load_and_round_trip),
+        cmocka_unit_test(test_vector_round_trip_and_names),
+        cmocka_unit_test(test_build_leaves_out_missing_residual_muscles),
+        cmocka_unit_test(test_bad_files_name_the_place),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,110 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The walker in closed loop with the whole firmware and CAN path: it walks
+ * with the shipped parameter sets, PASS versus POW goes the study's way,
+ * a fall is reported (never a crash or a NaN), and bad parameter files are
+ * refused with their place. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim_plant/sil.h"
+#include "tests/test_util.h"
+
+static sil_result walk(const char *profile, const char *params, double duration_s)
+{
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "walker";
+    o.profile_path = profile;
+    o.walker_params = params;
+    o.duration_s = duration_s;
+    sil_result r;
+    char err[600];
+    if (sil_run(&o, &r, err, sizeof err) != 0)
+        fail_msg("sil_run: %s", err);
+    assert_true(r.walker);
+    assert_false(r.nonfinite_torque);
+    return r;
+}
+
+static void test_pow_walks_10_s(void **state)
+{
+    (void)state;
+    const sil_result r = walk("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 10.0);
+    const pt_result *p = &r.pt;
+    if (p->fell)
+        fail_msg("fell at %.2f s", p->t_fell_s);
+    assert_true(p->walking_speed_m_s > 1.1 && p->walking_speed_m_s < 1.4);
+    assert_true(p->strides_residual >= 4 && p->strides_intact >= 4);
+    assert_true(r.heel_strikes >= 6); /* the firmware saw the steps */
+    assert_true(r.walking_fraction > 0.9);
+    assert_true(isfinite(p->metabolic_cost_j_per_kg_m) && p->metabolic_cost_j_per_kg_m > 1.0);
+    assert_true(p->knee_load_peak_bw_intact > 1.0 && p->knee_load_peak_bw_residual > 1.0);
+    assert_true(p->wbam_range_first_half > 0 && p->wbam_range_second_half > 0);
+    assert_true(p->kinematics_rmse_deg > 0 && p->grf_rmse_bw > 0);
+    assert_int_equal(r.faults, 0);
+}
+
+static void test_pass_versus_pow_goes_the_studys_way(void **state)
+{
+    (void)state;
+    const sil_result pow = walk("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 20.0);
+    const sil_result pass = walk("profiles/pass.yaml", "sim_plant/params/walker_pass.yaml", 20.0);
+    assert_false(pow.pt.fell);
+    assert_false(pass.pt.fell);
+    printf("POW: metabolic %.3f J/(kg m), intact knee %.2f BW, net work %+.2f J; "
+           "PASS: %.3f, %.2f, %+.2f\n",
+           pow.pt.metabolic_cost_j_per_kg_m, pow.pt.knee_load_peak_bw_intact,
+           pow.net_work_j_per_stride, pass.pt.metabolic_cost_j_per_kg_m,
+           pass.pt.knee_load_peak_bw_intact, pass.net_work_j_per_stride);
+    assert_true(pow.pt.metabolic_cost_j_per_kg_m < pass.pt.metabolic_cost_j_per_kg_m);
+    assert_true(pow.pt.knee_load_peak_bw_intact < pass.pt.knee_load_peak_bw_intact);
+    assert_true(pass.net_work_j_per_stride < 0);
+    assert_true(pow.net_work_j_per_stride > 0);
+    assert_true(pow.peak_torque_nm > pass.peak_torque_nm);
+}
+
+static void test_a_fall_is_reported(void **state)
+{
+    (void)state;
+    /* SCONE's starting values were tuned for another engine: this model falls with them */
+    const sil_result r = walk("profiles/pow.yaml", "sim_plant/params/walker.yaml", 10.0);
+    assert_true(r.pt.fell);
+    assert_true(r.pt.t_fell_s > 0.2 && r.pt.t_fell_s < 10.0);
+    assert_true(r.sim_s < 10.0); /* the run stops at the fall */
+    assert_true(isfinite(r.max_abs_torque_nm) && r.max_abs_torque_nm <= 140.0 + 1e-3);
+}
+
+static void test_bad_parameter_file_is_refused(void **state)
+{
+    (void)state;
+    char tmp[] = "/tmp/walker_bad_XXXXXX";
+    const int fd = mkstemp(tmp);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "w");
+    fputs("state: {stance_load_threshold: 0.1}\n", f);
+    fclose(f);
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "walker";
+    o.walker_params = tmp;
+    sil_result r;
+    char err[600];
+    assert_int_equal(sil_run(&o, &r, err, sizeof err), -1);
+    remove(tmp);
+    char where[64];
+    snprintf(where, sizeof where, "%s:1:8: error:", tmp);
+    if (!strstr(err, where))
+        fail_msg("got '%s'", err);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_pow_walks_10_s),
+        cmocka_unit_test(test_pass_versus_pow_goes_the_studys_way),
+        cmocka_unit_test(test_a_fall_is_reported),
+        cmocka_unit_test(test_bad_parameter_file_is_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

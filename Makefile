@@ -165,7 +165,7 @@ $(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mi
 	@echo "LD vm   $@"
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
 
-TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/tools/test_candecode.sh \
+TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/tools/test_candecode.sh tests/tools/test_walkopt.sh \
                 tests/firmware/test_ankle_fw.sh \
                 tests/vm/test_socketcan.sh \
                 tests/vm/test_vm_harness.sh
@@ -180,7 +180,7 @@ cross:
 	@tools/check-purity.sh control $(B)/cross
 
 # The main job: the SIL demo, default profile, against the built-in plant.
-SIL_ARGS ?= --plant bench --profile profiles/pow.yaml --strides 20 --out $(B)/sil
+SIL_ARGS ?= --plant walker --profile profiles/pow.yaml --duration 30 --out $(B)/sil
 sil: deps-run
 	@$(MAKE) --no-print-directory $(B)/ankle-sil
 	@$(B)/ankle-sil $(SIL_ARGS)

@@ -45,7 +45,7 @@ void sil_default_options(sil_options *o)
 {
     memset(o, 0, sizeof *o);
     o->plant = "bench";
-    o->walker_params = "sim_plant/params/walker.yaml";
+    o->walker_params = "sim_plant/params/walker_pow.yaml";
     o->driver = "mit";
     o->profile_path = "profiles/pow.yaml";
     o->strides = 0;
@@ -291,6 +291,12 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     const bool walker = strcmp(o->plant, "walker") == 0;
     if (!walker && strcmp(o->plant, "bench") != 0) {
         snprintf(err, n, "plant '%s' is not available (bench or walker)", o->plant);
+        return -1;
+    }
+    if (walker && (o->n_speeds > 0 || o->stop_at_s >= 0)) {
+        snprintf(err, n,
+                 "--speed-change and --stop-at drive the bench's hip robot: use --plant "
+                 "bench (the walker chooses its own speed)");
         return -1;
     }
     wp_set ws;

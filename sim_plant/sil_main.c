@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "control/safety.h"
 #include "sim_plant/sil.h"
@@ -17,10 +18,11 @@ static const char usage[] =
     "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
     "Runs the firmware (1 kHz default) over the loopback CAN bus against the MIT drive\n"
     "emulator and a plant, on a lockstep simulated clock.\n"
-    "  --plant P           walker: the neuromuscular patient (sim_plant/patient.h);\n"
+    "  --plant P           walker (default): the neuromuscular patient (sim_plant/patient.h);\n"
     "                      bench: prescribed able-bodied leg kinematics\n"
     "  --walker-params F   the walker's reflex parameters (default\n"
-    "                      sim_plant/params/walker.yaml)\n"
+    "                      sim_plant/params/walker_<profile>.yaml if it exists, else\n"
+    "                      sim_plant/params/walker_pow.yaml)\n"
     "  --driver D          mit: AK80-9 MIT-mode emulator (default); cia402: CST drive emulator\n"
     "  --profile FILE      default profiles/pow.yaml\n"
     "  --strides N         measure N strides after 3 warm-up strides\n"
@@ -174,7 +176,8 @@ int main(int argc, char **argv)
 {
     sil_options o;
     sil_default_options(&o);
-    bool json = false;
+    o.plant = "walker";
+    bool json = false, params_given = false;
     char err[600];
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -190,6 +193,7 @@ int main(int argc, char **argv)
             o.plant = v, i++;
         } else if (strcmp(a, "--walker-params") == 0 && v) {
             o.walker_params = v, i++;
+            params_given = true;
         } else if (strcmp(a, "--profile") == 0 && v) {
             o.profile_path = v, i++;
         } else if (strcmp(a, "--out") == 0 && v) {
@@ -240,6 +244,16 @@ int main(int argc, char **argv)
         } else {
             return bad("unknown or incomplete option", a);
         }
+    }
+    /* the parameter set optimised for this profile, if there is one */
+    char derived[512];
+    if (!params_given) {
+        const char *base = strrchr(o.profile_path, '/');
+        base = base ? base + 1 : o.profile_path;
+        const size_t len = strcspn(base, ".");
+        snprintf(derived, sizeof derived, "sim_plant/params/walker_%.*s.yaml", (int)len, base);
+        if (access(derived, R_OK) == 0)
+            o.walker_params = derived;
     }
     sil_result r;
     if (sil_run(&o, &r, err, sizeof err) != 0) {

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# ankle-walkopt: the same seed gives the same parameters whatever the number
+# of worker processes; a resumed run equals one that did not stop; progress
+# is printed; bad options are refused.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+opt=build/ankle-walkopt
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+common=(--init sim_plant/params/walker.yaml --profile profiles/pow.yaml --duration 2 --pop 6 --seed 9)
+fail() { echo "FAIL: $*"; exit 1; }
+
+$opt "${common[@]}" --generations 3 --jobs 1 --out "$tmp/a.yaml" >"$tmp/a.log"
+$opt "${common[@]}" --generations 3 --jobs 3 --out "$tmp/b.yaml" >"$tmp/b.log"
+cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/b.yaml") || fail "jobs 1 and 3 differ"
+grep -q 'gen    3/3  best' "$tmp/a.log" || fail "no progress line: $(cat "$tmp/a.log")"
+grep -q 'left' "$tmp/a.log" || fail "no time-left estimate"
+
+$opt "${common[@]}" --generations 1 --jobs 2 --out "$tmp/c.yaml" >/dev/null
+$opt "${common[@]}" --generations 3 --jobs 2 --out "$tmp/c.yaml" --resume >/dev/null
+cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/c.yaml") || fail "resumed run differs"
+cmp -s "$tmp/a.yaml.cmaes" "$tmp/c.yaml.cmaes" || fail "resumed optimiser state differs"
+
+# a different seed explores differently
+$opt "${common[@]}" --generations 3 --seed 10 --out "$tmp/d.yaml" >/dev/null
+cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/d.yaml") && fail "seed has no effect"
+
+# the result is a loadable parameter file
+build/ankle-sil --plant walker --walker-params "$tmp/a.yaml" --duration 1 --json | grep -q '"walker_params"' ||
+    fail "result does not load"
+
+if $opt --init /nonexistent.yaml --out "$tmp/x.yaml" 2>"$tmp/err"; then fail "missing init accepted"; fi
+grep -q '/nonexistent.yaml: error: cannot open' "$tmp/err" || fail "bad message: $(cat "$tmp/err")"
+if $opt --init sim_plant/params/walker.yaml --out "$tmp/x.yaml" --jobs 0 2>/dev/null; then fail "--jobs 0 accepted"; fi
+echo "test_walkopt: ok"

@@ -26,7 +26,7 @@
 
 #define NBIN            101
 #define SUBSTEPS        4
-#define WALKER_SUBSTEPS 2
+#define WALKER_MAX_STEP_S 0.0005 /* the walker sub-step, at most */
 #define MAX_STRIDES     100000
 #define SPEED_RAMP_S    2.0
 
@@ -560,7 +560,8 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         if (walker && !frozen)
             pt_control(&w->ps, &w->pp);
         double tau_del = 0;
-        const int substeps = walker ? WALKER_SUBSTEPS : SUBSTEPS;
+        /* the walker's step is independent of the controller rate: <= 0.5 ms */
+        const int substeps = walker ? (int)ceil(dt / WALKER_MAX_STEP_S - 1e-9) : SUBSTEPS;
         for (int j = 0; j < substeps; j++) {
             const double h = dt / substeps;
             const uint64_t ts = t_us + (uint64_t)((double)j * h * 1e6);

@@ -10,10 +10,12 @@
 #include "sim_plant/sil.h"
 #include "tests/test_util.h"
 
-static sil_result walk(const char *profile, const char *params, double duration_s)
+static sil_result walk_at(const char *profile, const char *params, double duration_s,
+                          double rate_hz)
 {
     sil_options o;
     sil_default_options(&o);
+    o.rate_hz = rate_hz;
     o.plant = "walker";
     o.profile_path = profile;
     o.walker_params = params;
@@ -25,6 +27,11 @@ static sil_result walk(const char *profile, const char *params, double duration_
     assert_true(r.walker);
     assert_false(r.nonfinite_torque);
     return r;
+}
+
+static sil_result walk(const char *profile, const char *params, double duration_s)
+{
+    return walk_at(profile, params, duration_s, 1000.0);
 }
 
 static void test_pow_walks_10_s(void **state)
@@ -62,6 +69,22 @@ static void test_pass_versus_pow_goes_the_studys_way(void **state)
     assert_true(pass.net_work_j_per_stride < 0);
     assert_true(pow.net_work_j_per_stride > 0);
     assert_true(pow.peak_torque_nm > pass.peak_torque_nm);
+}
+
+static void test_plant_step_is_independent_of_the_controller_rate(void **state)
+{
+    (void)state;
+    /* the walker sub-steps at <= 0.5 ms whatever the firmware's rate */
+    const sil_result base = walk("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 10.0);
+    const double rates[] = {500.0, 2000.0};
+    for (int i = 0; i < 2; i++) {
+        const sil_result r = walk_at("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 10.0,
+                                     rates[i]);
+        if (r.pt.fell)
+            fail_msg("fell at %.2f s with the firmware at %.0f Hz", r.pt.t_fell_s, rates[i]);
+        assert_near(r.pt.walking_speed_m_s, base.pt.walking_speed_m_s,
+                    0.03 * base.pt.walking_speed_m_s);
+    }
 }
 
 static void test_a_fall_is_reported(void **state)
@@ -103,6 +126,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pow_walks_10_s),
         cmocka_unit_test(test_pass_versus_pow_goes_the_studys_way),
+        cmocka_unit_test(test_plant_step_is_independent_of_the_controller_rate),
         cmocka_unit_test(test_a_fall_is_reported),
         cmocka_unit_test(test_bad_parameter_file_is_refused),
     };

@@ -38,13 +38,15 @@ void mb_kinematics(const mb_model *m, const double *q, const double *qd, mb_kin 
             k->oy[b] = q[1];
         } else {
             const int p = B->parent;
-            const double c = cos(k->angle[p]), s = sin(k->angle[p]);
+            const double c = k->cos_a[p], s = k->sin_a[p];
             k->ox[b] = k->ox[p] + c * B->joint_x - s * B->joint_y;
             k->oy[b] = k->oy[p] + s * B->joint_x + c * B->joint_y;
             k->angle[b] = k->angle[p] + q[b + 2];
             k->omega[b] = k->omega[p] + qd[b + 2];
         }
         const double c = cos(k->angle[b]), s = sin(k->angle[b]);
+        k->cos_a[b] = c;
+        k->sin_a[b] = s;
         k->cx[b] = k->ox[b] + c * B->com_x - s * B->com_y;
         k->cy[b] = k->oy[b] + s * B->com_x + c * B->com_y;
     }
@@ -69,7 +71,7 @@ void mb_point(const mb_model *m, const mb_kin *k, int body, double px, double py
               double *y, double *vx, double *vy)
 {
     (void)m;
-    const double c = cos(k->angle[body]), s = sin(k->angle[body]);
+    const double c = k->cos_a[body], s = k->sin_a[body];
     *x = k->ox[body] + c * px - s * py;
     *y = k->oy[body] + s * px + c * py;
     /* velocity of the body's origin plus omega x r; the origin moves with the COM's rigid motion */
@@ -111,10 +113,16 @@ static void jacobian(const mb_model *m, const mb_kin *k, int b, double *jx, doub
 
 int mb_factor(const mb_model *m, const double *q, const double *qd, mb_factorization *f)
 {
-    const int n = mb_dof(m);
-    f->n = n;
     mb_kin k;
     mb_kinematics(m, q, qd, &k);
+    return mb_factor_kin(m, &k, f);
+}
+
+int mb_factor_kin(const mb_model *m, const mb_kin *kin, mb_factorization *f)
+{
+    const int n = mb_dof(m);
+    f->n = n;
+    const mb_kin k = *kin;
     double M[MB_MAX_DOF][MB_MAX_DOF] = {{0}};
     double *Q = f->bias;
     for (int i = 0; i < n; i++)

@@ -32,6 +32,7 @@ typedef struct {
     double ox[MB_MAX_BODIES], oy[MB_MAX_BODIES];       /* joint origins, world */
     double cx[MB_MAX_BODIES], cy[MB_MAX_BODIES];       /* centres of mass, world */
     double vx[MB_MAX_BODIES], vy[MB_MAX_BODIES];       /* COM velocities */
+    double cos_a[MB_MAX_BODIES], sin_a[MB_MAX_BODIES]; /* of the absolute angles */
 } mb_kin;
 
 static inline int mb_dof(const mb_model *m)
@@ -66,6 +67,8 @@ typedef struct {
 } mb_factorization;
 
 int mb_factor(const mb_model *m, const double *q, const double *qd, mb_factorization *f);
+/* The same from kinematics already computed for this state. */
+int mb_factor_kin(const mb_model *m, const mb_kin *k, mb_factorization *f);
 void mb_solve(const mb_factorization *f, const double *rhs, double *x);
 
 /* Kinetic plus potential energy, and the total linear momentum. */

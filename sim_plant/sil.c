@@ -24,11 +24,11 @@
 #include "tools/profile_metrics.h"
 #include "tools/svg.h"
 
-#define NBIN            101
-#define SUBSTEPS        4
+#define NBIN              101
+#define SUBSTEPS          4
 #define WALKER_MAX_STEP_S 0.0005 /* the walker sub-step, at most */
-#define MAX_STRIDES     100000
-#define SPEED_RAMP_S    2.0
+#define MAX_STRIDES       100000
+#define SPEED_RAMP_S      2.0
 
 static const char *const fault_names[SIL_F_NUM] = {
     "can-drop",     "can-delay",    "driver-silent",   "busoff",

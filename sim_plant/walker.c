@@ -128,7 +128,7 @@ static void path_points(const wk_params *p, const wk_muscle *w, const mb_kin *k,
 {
     for (int i = 0; i < w->n_points; i++) {
         const int b = w->pt[i].body;
-        const double c = cos(k->angle[b]), s = sin(k->angle[b]);
+        const double c = k->cos_a[b], s = k->sin_a[b];
         x[i] = k->ox[b] + c * w->pt[i].x - s * w->pt[i].y;
         y[i] = k->oy[b] + s * w->pt[i].x + c * w->pt[i].y;
     }
@@ -284,7 +284,7 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
      * coupled effective masses (J M^-1 J^T), so the light prosthetic foot
      * does not chatter at a 0.5 ms step */
     mb_factorization fac;
-    if (mb_factor(&p->mb, s->q, s->qd, &fac) != 0) {
+    if (mb_factor_kin(&p->mb, &k, &fac) != 0) {
         s->fell = true;
         return;
     }

@@ -11,6 +11,7 @@
  * + 100 max(0, |v - v_mid| - v_half)                  speed in the wanted band
  * + metabolic cost of transport (J/(kg m), Wang2012)  effort
  * + kin_weight * kinematics RMSE (deg) vs Bovi 2011   looking like walking
+ * + grf_weight * ground-force RMSE (BW) vs Bovi 2011
  * and the study's condition terms (seeds/004), each with its own weight:
  * + w_effort_extra * metabolic cost                    MC
  * + w_knee_intact * intact knee peak (BW)              IJL, IRJL
@@ -34,7 +35,8 @@
 static const char usage[] =
     "usage: ankle-walkopt --init FILE --out FILE [--profile FILE] [--seed N] [--jobs N]\n"
     "                     [--generations N] [--pop N] [--duration S] [--speed LO:HI]\n"
-    "                     [--std-factor F] [--kin-weight W] [--state FILE] [--resume]\n"
+    "                     [--std-factor F] [--kin-weight W] [--grf-weight W] [--state FILE]\n"
+    "                     [--resume]\n"
     "                     [--w-effort W] [--w-knee-intact W] [--w-knee-residual W] [--w-wbam W]\n"
     "Optimises the walker's parameters (starting from --init) for the profile, writes the\n"
     "best set to --out after every generation, and the optimiser state to --state\n"
@@ -44,7 +46,7 @@ typedef struct {
     const char *profile, *init, *out, *state;
     uint64_t seed;
     int jobs, generations, pop;
-    double duration_s, v_lo, v_hi, std_factor, kin_weight;
+    double duration_s, v_lo, v_hi, std_factor, kin_weight, grf_weight;
     double w_effort_extra, w_knee_intact, w_knee_residual, w_wbam;
     bool resume;
 } opts;
@@ -87,7 +89,7 @@ static double evaluate(const opts *o, const problem *pb, const double *z, sil_re
     double cost = 100.0 * (1.0 - walked / t_total) + 100.0 * fmax(0.0, fabs(v - mid) - half);
     if (!p->fell && p->strides_residual >= 2)
         cost += (1.0 + o->w_effort_extra) * p->metabolic_cost_j_per_kg_m +
-                o->kin_weight * p->kinematics_rmse_deg +
+                o->kin_weight * p->kinematics_rmse_deg + o->grf_weight * p->grf_rmse_bw +
                 o->w_knee_intact * p->knee_load_peak_bw_intact +
                 o->w_knee_residual * p->knee_load_peak_bw_residual +
                 o->w_wbam * fabs(p->wbam_range_difference);
@@ -197,6 +199,8 @@ int main(int argc, char **argv)
             o.std_factor = d, i++;
         } else if (!strcmp(a, "--kin-weight") && num(v, 0, 100, &d)) {
             o.kin_weight = d, i++;
+        } else if (!strcmp(a, "--grf-weight") && num(v, 0, 1000, &d)) {
+            o.grf_weight = d, i++;
         } else if (!strcmp(a, "--w-effort") && num(v, 0, 1000, &d)) {
             o.w_effort_extra = d, i++;
         } else if (!strcmp(a, "--w-knee-intact") && num(v, 0, 1000, &d)) {
@@ -277,11 +281,12 @@ int main(int argc, char **argv)
                  "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
                  "Reproduce: build/ankle-walkopt --init %s --out %s --profile %s --seed %llu\n"
                  "  --generations %d --pop %d --duration %g --speed %g:%g --std-factor %g\n"
-                 "  --kin-weight %g --w-effort %g --w-knee-intact %g --w-knee-residual %g\n"
+                 "  --kin-weight %g --grf-weight %g --w-effort %g --w-knee-intact %g "
+                 "--w-knee-residual %g\n"
                  "  --w-wbam %g (any --jobs)",
                  cmaes_generation(c), best, o.init, o.out, o.profile, (unsigned long long)o.seed,
                  o.generations, lambda, o.duration_s, o.v_lo, o.v_hi, o.std_factor, o.kin_weight,
-                 o.w_effort_extra, o.w_knee_intact, o.w_knee_residual, o.w_wbam);
+                 o.grf_weight, o.w_effort_extra, o.w_knee_intact, o.w_knee_residual, o.w_wbam);
         if (wp_save(o.out, &w, header) != 0) {
             fprintf(stderr, "ankle-walkopt: cannot write %s\n", o.out);
             return 1;

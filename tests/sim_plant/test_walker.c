@@ -90,6 +90,36 @@ static void test_unactuated_model_falls_and_stays_finite(void **state)
     assert_true(s.t_fell_s > 0.05 && s.t_fell_s < 3.0);
 }
 
+static void test_knee_reaction_ignores_free_fall(void **state)
+{
+    (void)state;
+    /* far above the ground, with and without gravity the relative motion is
+     * the same (everything falls together), so the knee reaction must be
+     * too; a wrong gravity or acceleration term would differ by ~2 g times
+     * the shank and foot mass (about 100 N) */
+    wk_params pg, p0;
+    wk_default_params(&pg);
+    p0 = pg;
+    p0.mb.gravity = 0;
+    wk_state sg, s0;
+    wk_init(&sg, &pg, NULL, 0.01);
+    sg.q[WK_Y] = 50.0;
+    s0 = sg;
+    double u[WK_MUSCLES] = {0};
+    u[3] = 1.0; /* right vasti: a knee extensor loads the knee */
+    double worst = 0;
+    for (int i = 0; i < 400; i++) {
+        wk_step(&sg, &pg, u, 0.0, 0.0005);
+        wk_step(&s0, &p0, u, 0.0, 0.0005);
+        if (i > 2)
+            for (int leg = 0; leg < 2; leg++)
+                worst = fmax(worst, fabs(sg.knee_load_n[leg] - s0.knee_load_n[leg]));
+    }
+    assert_true(worst < 1.0);
+    assert_true(sg.muscle_force[3] > 300.0);
+    assert_true(sg.knee_load_n[0] > 0.5 * sg.muscle_force[3]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -97,6 +127,7 @@ int main(void)
         cmocka_unit_test(test_initial_pose_has_a_foot_on_the_ground),
         cmocka_unit_test(test_muscle_forces_do_the_work_of_shortening),
         cmocka_unit_test(test_unactuated_model_falls_and_stays_finite),
+        cmocka_unit_test(test_knee_reaction_ignores_free_fall),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

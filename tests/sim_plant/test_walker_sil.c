@@ -78,8 +78,8 @@ static void test_plant_step_is_independent_of_the_controller_rate(void **state)
     const sil_result base = walk("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 10.0);
     const double rates[] = {500.0, 2000.0};
     for (int i = 0; i < 2; i++) {
-        const sil_result r = walk_at("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 10.0,
-                                     rates[i]);
+        const sil_result r =
+            walk_at("profiles/pow.yaml", "sim_plant/params/walker_pow.yaml", 10.0, rates[i]);
         if (r.pt.fell)
             fail_msg("fell at %.2f s with the firmware at %.0f Hz", r.pt.t_fell_s, rates[i]);
         assert_near(r.pt.walking_speed_m_s, base.pt.walking_speed_m_s,

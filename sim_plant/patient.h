@@ -101,8 +101,7 @@ void pt_measure_from(pt_state *s);
 
 void pt_finish(const pt_state *s, const pt_params *p, pt_result *r);
 
-/* The pelvis (hip) height and the sagittal whole-body angular momentum about
- * the COM (kg m^2/s); for reports and tests. */
+/* The sagittal whole-body angular momentum about the COM (kg m^2/s). */
 double pt_wbam(const pt_state *s, const pt_params *p);
 
 /* The excitations' gait state per leg (rx_state_name). */

@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /*
  * Software in the loop: the firmware core (firmware/fw.c) unchanged, on a
- * lockstep simulated clock, talking over the loopback CAN bus to the MIT
- * drive emulator, which drives a plant; the plant's load cell answers on
- * the bus too. Fault injection happens here, on the simulation side.
+ * lockstep simulated clock, talking over the loopback CAN bus to the MIT or
+ * CiA 402 drive emulator, which drives a plant: the neuromuscular walker
+ * (patient.h; sub-steps of at most 0.5 ms inside each control cycle) or
+ * the gait bench; the plant's load cell answers on the bus too. Fault
+ * injection happens here, on the simulation side.
  */
 #ifndef SIM_PLANT_SIL_H
 #define SIM_PLANT_SIL_H

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /*
- * The reduced musculoskeletal patient, first assembly (issue 6, not yet
- * walking): a sagittal 9-DOF skeleton after SCONE's H0918 (pelvis x, y,
+ * The reduced musculoskeletal patient's body (the neural control is in
+ * patient.h): a sagittal 9-DOF skeleton after SCONE's H0918 (pelvis x, y,
  * tilt; hip, knee, ankle on each side, OpenSim sign conventions: hip
  * flexion +, knee extension +, ankle dorsiflexion +), heel and toe contact
  * spheres with the study's Hunt-Crossley parameters, passive joint limits,

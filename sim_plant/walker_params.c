@@ -28,6 +28,13 @@ static double *thr(rx_state_params *sp, int i)
     return f[i];
 }
 
+static double thr_value(const rx_state_params *sp, int i)
+{
+    const double v[5] = {sp->stance_load_threshold, sp->swing_load_threshold,
+                         sp->late_stance_threshold, sp->liftoff_threshold, sp->landing_threshold};
+    return v[i];
+}
+
 typedef struct {
     yaml_document_t doc;
     const char *path;
@@ -236,7 +243,7 @@ int wp_save(const char *path, const wp_set *w, const char *header)
     }
     fprintf(f, "state:\n");
     for (int i = 0; i < 5; i++)
-        fprintf(f, "  %s: %.17g\n", thr_names[i], *thr((rx_state_params *)&w->sp, i));
+        fprintf(f, "  %s: %.17g\n", thr_names[i], thr_value(&w->sp, i));
     fprintf(f, "init_offsets_rad:\n");
     for (int i = 0; i < 7; i++)
         fprintf(f, "  %s: %.17g\n", off_names[i], w->init_offsets_rad[i]);
@@ -270,7 +277,7 @@ int wp_vector(const wp_set *w, double *x, char names[][40])
         if (i != 3) {
             if (names)
                 snprintf(names[n], 40, "%s", thr_names[i]);
-            x[n++] = *thr((rx_state_params *)&w->sp, i);
+            x[n++] = thr_value(&w->sp, i);
         }
     for (int i = 0; i < 7; i++) {
         if (names)

@@ -113,9 +113,7 @@ int wr_write_svg(const char *path, const pt_state *s, const pt_params *p, const 
             x0 = fmin(x0, poses[i].hip[0] - 0.5), x1 = fmax(x1, poses[i].hip[0] + 0.5);
     if (x0 < x1) {
         svg_panel pn;
-        const double h = 1.9, w = (x1 - x0);
-        svg_panel_begin(&pn, f, 10, 845, 880, 260, x0, x1, -0.05, h * 1.0, "x (m)", "y (m)");
-        (void)w;
+        svg_panel_begin(&pn, f, 10, 845, 880, 260, x0, x1, -0.05, 1.9, "x (m)", "y (m)");
         for (int i = 0; i < n; i++) {
             const wr_pose *o = &poses[i];
             if (!o->valid)

@@ -168,8 +168,9 @@ static void print_summary(const sil_options *o, const sil_result *r)
                p->kinematics_rmse_deg, p->grf_rmse_bw, p->step_length_asymmetry);
     }
     if (o->out_dir)
-        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg\n", o->out_dir, o->out_dir,
-               o->out_dir);
+        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg%s%s%s\n", o->out_dir, o->out_dir,
+               o->out_dir, r->walker ? ", " : "", r->walker ? o->out_dir : "",
+               r->walker ? "/walker.svg" : "");
 }
 
 int main(int argc, char **argv)

@@ -153,7 +153,8 @@ void pt_substep(pt_state *s, const pt_params *p, double tau_pf, double h)
             if (s->measuring && n >= 1) {
                 s->knee_peak_sum[leg] += s->knee_peak_cycle[leg];
                 s->knee_peak_n[leg]++;
-                if (leg == 0) {
+                /* a stride counts for the angular momentum when both halves were sampled */
+                if (leg == 0 && s->wbam_hi[0] >= s->wbam_lo[0] && s->wbam_hi[1] >= s->wbam_lo[1]) {
                     for (int half = 0; half < 2; half++)
                         s->wbam_sum[half] += s->wbam_hi[half] - s->wbam_lo[half];
                     s->wbam_n++;

@@ -100,27 +100,38 @@ static void print_json(const sil_options *o, const sil_result *r)
            r->final_mode);
     if (r->walker) {
         const pt_result *p = &r->pt;
-        printf(" \"walker_params\": \"%s\", \"fell\": %s, \"t_fell_s\": ", o->walker_params,
-               p->fell ? "true" : "false");
-        if (p->fell)
-            printf("%.3f,\n", p->t_fell_s);
-        else
-            printf("null,\n");
-        printf(" \"walking_speed_m_s\": %.4f, \"metabolic_cost_j_per_kg_m\": %.4f, "
-               "\"metabolic_model\": \"%s\",\n",
-               p->walking_speed_m_s, p->metabolic_cost_j_per_kg_m, p->metabolic_model);
-        printf(" \"knee_load_peak_bw_intact\": %.4f, \"knee_load_peak_bw_residual\": %.4f,\n",
-               p->knee_load_peak_bw_intact, p->knee_load_peak_bw_residual);
-        printf(" \"wbam_range_first_half\": %.5f, \"wbam_range_second_half\": %.5f, "
-               "\"wbam_range_difference\": %.5f,\n",
-               p->wbam_range_first_half, p->wbam_range_second_half, p->wbam_range_difference);
-        printf(" \"kinematics_rmse_deg\": %.3f, \"grf_rmse_bw\": %.4f, "
-               "\"step_length_asymmetry\": %.4f,\n",
-               p->kinematics_rmse_deg, p->grf_rmse_bw, p->step_length_asymmetry);
-        printf(" \"stride_time_intact_s\": %.4f, \"stride_time_residual_s\": %.4f, "
-               "\"strides_intact\": %d, \"strides_residual\": %d,\n",
-               p->stride_time_intact_s, p->stride_time_residual_s, p->strides_intact,
-               p->strides_residual);
+        printf(" \"walker_params\": \"%s\", \"fell\": %s, \"metabolic_model\": \"%s\",\n",
+               o->walker_params, p->fell ? "true" : "false", p->metabolic_model);
+        const struct {
+            const char *key;
+            double v;
+            int digits;
+        } f[] = {
+            {"t_fell_s", p->fell ? p->t_fell_s : NAN, 3},
+            {"walking_speed_m_s", p->walking_speed_m_s, 4},
+            {"metabolic_cost_j_per_kg_m", p->metabolic_cost_j_per_kg_m, 4},
+            {"knee_load_peak_bw_intact", p->knee_load_peak_bw_intact, 4},
+            {"knee_load_peak_bw_residual", p->knee_load_peak_bw_residual, 4},
+            {"wbam_range_first_half", p->wbam_range_first_half, 5},
+            {"wbam_range_second_half", p->wbam_range_second_half, 5},
+            {"wbam_range_difference", p->wbam_range_difference, 5},
+            {"kinematics_rmse_deg", p->kinematics_rmse_deg, 3},
+            {"grf_rmse_bw", p->grf_rmse_bw, 4},
+            {"step_length_asymmetry", p->step_length_asymmetry, 4},
+            {"stride_time_intact_s", p->stride_time_intact_s, 4},
+            {"stride_time_residual_s", p->stride_time_residual_s, 4},
+            {"strides_intact", p->strides_intact, 0},
+            {"strides_residual", p->strides_residual, 0},
+        };
+        for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
+            printf(" \"%s\": ", f[i].key);
+            if (isfinite(f[i].v)) /* JSON has no NaN or Inf: what is not known is null */
+                printf("%.*f,", f[i].digits, f[i].v);
+            else
+                printf("null,");
+            if (i % 4 == 3 || i + 1 == sizeof f / sizeof f[0])
+                printf("\n");
+        }
     }
     printf(" \"sim_s\": %.3f, \"wall_s\": %.3f, \"realtime_factor\": %.1f}\n", r->sim_s, r->wall_s,
            r->realtime_factor);

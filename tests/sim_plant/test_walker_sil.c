@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sim_plant/sil.h"
 #include "tests/test_util.h"
@@ -98,6 +99,101 @@ static void test_a_fall_is_reported(void **state)
     assert_true(isfinite(r.max_abs_torque_nm) && r.max_abs_torque_nm <= 140.0 + 1e-3);
 }
 
+static void all_finite(const pt_result *p)
+{
+    const double v[] = {p->walking_speed_m_s,
+                        p->metabolic_cost_j_per_kg_m,
+                        p->knee_load_peak_bw_intact,
+                        p->knee_load_peak_bw_residual,
+                        p->wbam_range_first_half,
+                        p->wbam_range_second_half,
+                        p->wbam_range_difference,
+                        p->kinematics_rmse_deg,
+                        p->grf_rmse_bw,
+                        p->step_length_asymmetry,
+                        p->stride_time_intact_s,
+                        p->stride_time_residual_s,
+                        p->distance_m,
+                        p->sim_s};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i]))
+            fail_msg("measure %zu is %g", i, v[i]);
+}
+
+static void test_a_silent_drive_under_the_walker_goes_safe_in_time(void **state)
+{
+    (void)state;
+    /* the safety bound holds with the patient on the prosthesis: the drive
+     * stops answering mid-walk, the firmware damps within 3 ms, and the
+     * patient's fate (limping on or falling) is reported with finite numbers */
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "walker";
+    o.walker_params = "sim_plant/params/walker_pow.yaml";
+    o.duration_s = 20.0;
+    char err[600];
+    assert_true(sil_parse_fault(&o, "driver-silent@8", err, sizeof err));
+    sil_result r;
+    if (sil_run(&o, &r, err, sizeof err) != 0)
+        fail_msg("sil_run: %s", err);
+    assert_true(r.time_to_safe_ms[0] >= 0 && r.time_to_safe_ms[0] <= 3.0 + 1e-6);
+    assert_false(r.nonfinite_torque);
+    assert_string_equal(r.final_mode, "FAULT");
+    if (r.pt.fell)
+        assert_true(r.pt.t_fell_s > 6.0); /* not before the fault (walker time starts later) */
+    all_finite(&r.pt);
+}
+
+static int count_in_file(const char *path, const char *needle, long *lines)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return -1;
+    char buf[4096];
+    int n = 0;
+    *lines = 0;
+    while (fgets(buf, sizeof buf, f)) {
+        (*lines)++;
+        for (const char *p = buf; (p = strstr(p, needle)); p++)
+            n++;
+    }
+    fclose(f);
+    return n;
+}
+
+static void test_out_dir_has_the_walker_report(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/walker_out_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "walker";
+    o.walker_params = "sim_plant/params/walker_pow.yaml";
+    o.duration_s = 8.0;
+    o.out_dir = dir;
+    sil_result r;
+    char err[600], path[700];
+    if (sil_run(&o, &r, err, sizeof err) != 0)
+        fail_msg("sil_run: %s", err);
+    long lines;
+    snprintf(path, sizeof path, "%s/walker.csv", dir);
+    assert_int_equal(count_in_file(path, "u_ta_l", &lines), 1); /* the header names the muscles */
+    const long walked_ms = lround(r.pt.sim_s * 1000.0);
+    assert_true(lines >= walked_ms && lines <= walked_ms + 2);
+    snprintf(path, sizeof path, "%s/walker.svg", dir);
+    /* 4 cycle panels x 3 lines + 11 excitations + 5 poses x 11 segments */
+    const int polylines = count_in_file(path, "<polyline", &lines);
+    if (polylines < 4 * 3 + 11 + 5 * 11)
+        fail_msg("walker.svg has %d lines drawn", polylines);
+    const char *files[] = {"walker.csv", "walker.svg", "log.csv", "can.log", "report.svg"};
+    for (size_t i = 0; i < 5; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, files[i]);
+        assert_int_equal(remove(path), 0);
+    }
+    assert_int_equal(rmdir(dir), 0);
+}
+
 static void test_bad_parameter_file_is_refused(void **state)
 {
     (void)state;
@@ -128,6 +224,8 @@ int main(void)
         cmocka_unit_test(test_pass_versus_pow_goes_the_studys_way),
         cmocka_unit_test(test_plant_step_is_independent_of_the_controller_rate),
         cmocka_unit_test(test_a_fall_is_reported),
+        cmocka_unit_test(test_a_silent_drive_under_the_walker_goes_safe_in_time),
+        cmocka_unit_test(test_out_dir_has_the_walker_report),
         cmocka_unit_test(test_bad_parameter_file_is_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

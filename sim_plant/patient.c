@@ -275,21 +275,23 @@ void pt_finish(const pt_state *s, const pt_params *p, pt_result *r)
     }
     r->kinematics_rmse_deg = n_k ? sqrt(se_k / n_k) : 0;
     r->grf_rmse_bw = n_g ? sqrt(se_g / n_g) : 0;
-    /* step length: the distance the stepping foot lands ahead of the other one */
+    /* step length: the distance the stepping foot lands ahead of the other
+     * one (the strike rings hold the last PT_MAX_STEPS strikes per leg) */
     double step_sum[2] = {0}, step_n[2] = {0};
     for (int leg = 0; leg < 2; leg++) {
-        const int other = 1 - leg;
-        for (int i = 0; i < s->strikes[leg] && i < PT_MAX_STEPS; i++) {
-            const double t = s->strike_t[leg][i];
+        const int other = 1 - leg, n = s->strikes[leg], no = s->strikes[other];
+        for (int i = n > PT_MAX_STEPS ? n - PT_MAX_STEPS : 0; i < n; i++) {
+            const double t = s->strike_t[leg][i % PT_MAX_STEPS];
             if (t < s->t_from_s)
                 continue;
-            /* the other foot's last strike before this one */
-            double xo = NAN;
-            for (int j = 0; j < s->strikes[other] && j < PT_MAX_STEPS; j++)
-                if (s->strike_t[other][j] < t)
-                    xo = s->strike_x[other][j];
+            double xo = NAN, to = -INFINITY; /* the other foot's last strike before this one */
+            for (int j = no > PT_MAX_STEPS ? no - PT_MAX_STEPS : 0; j < no; j++) {
+                const double tj = s->strike_t[other][j % PT_MAX_STEPS];
+                if (tj < t && tj > to)
+                    to = tj, xo = s->strike_x[other][j % PT_MAX_STEPS];
+            }
             if (isfinite(xo)) {
-                step_sum[leg] += s->strike_x[leg][i] - xo;
+                step_sum[leg] += s->strike_x[leg][i % PT_MAX_STEPS] - xo;
                 step_n[leg]++;
             }
         }

@@ -619,7 +619,8 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
                 fprintf(wlog, ",%.3f", ws2->q[j] * 180.0 / M_PI);
             fprintf(wlog, ",%.1f,%.1f,%.1f,%.1f,%s,%s,%.1f,%.1f", ws2->grf[0][0], ws2->grf[0][1],
                     ws2->grf[1][0], ws2->grf[1][1], rx_state_name(pt_gait_state(&w->ps, 0)),
-                    rx_state_name(pt_gait_state(&w->ps, 1)), ws2->knee_load_n[0], ws2->knee_load_n[1]);
+                    rx_state_name(pt_gait_state(&w->ps, 1)), ws2->knee_load_n[0],
+                    ws2->knee_load_n[1]);
             for (int m = 0; m < WK_MUSCLES; m++)
                 fprintf(wlog, ",%.3f", w->ps.u[m]);
             fprintf(wlog, "\n");

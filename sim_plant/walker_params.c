@@ -235,6 +235,7 @@ int wp_save(const char *path, const wp_set *w, const char *header)
     FILE *f = fopen(path, "w");
     if (!f)
         return -1;
+    fprintf(f, "# SPDX-License-Identifier: Apache-2.0\n");
     for (const char *h = header; h && *h;) {
         const char *e = strchr(h, '\n');
         const int len = e ? (int)(e - h) : (int)strlen(h);

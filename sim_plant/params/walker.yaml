@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Walker neural-control parameters (sim_plant/patient.h): gait-state
 # thresholds, initial-state offsets and the GH2010 reflex table.
 # Starting values: SCONE's optimised H0914 GH2010 set

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Walker parameters found by ankle-walkopt (generation 163, cost 4.9481).
 # Reproduce: build/ankle-walkopt --init sim_plant/params/walker.yaml --out sim_plant/params/walker_base.yaml --profile profiles/pow.yaml --seed 1
 #   --generations 163 --pop 15 --duration 10 --speed 1.2:1.35 --std-factor 0.1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Walker parameters found by ankle-walkopt (generation 300, cost 7.2684).
 # Reproduce: build/ankle-walkopt --init sim_plant/params/walker_base.yaml --out sim_plant/params/walker_ijl.yaml --profile profiles/ijl.yaml --seed 14
 #   --generations 300 --pop 15 --duration 10 --speed 1.2:1.35 --std-factor 0.1

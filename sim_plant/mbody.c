@@ -118,11 +118,10 @@ int mb_factor(const mb_model *m, const double *q, const double *qd, mb_factoriza
     return mb_factor_kin(m, &k, f);
 }
 
-int mb_factor_kin(const mb_model *m, const mb_kin *kin, mb_factorization *f)
+int mb_factor_kin(const mb_model *m, const mb_kin *k, mb_factorization *f)
 {
     const int n = mb_dof(m);
     f->n = n;
-    const mb_kin k = *kin;
     double M[MB_MAX_DOF][MB_MAX_DOF] = {{0}};
     double *Q = f->bias;
     for (int i = 0; i < n; i++)
@@ -136,14 +135,14 @@ int mb_factor_kin(const mb_model *m, const mb_kin *kin, mb_factorization *f)
             aox[b] = aoy[b] = 0;
         } else {
             const int p = B->parent;
-            const double w2 = k.omega[p] * k.omega[p];
-            aox[b] = aox[p] - w2 * (k.ox[b] - k.ox[p]);
-            aoy[b] = aoy[p] - w2 * (k.oy[b] - k.oy[p]);
+            const double w2 = k->omega[p] * k->omega[p];
+            aox[b] = aox[p] - w2 * (k->ox[b] - k->ox[p]);
+            aoy[b] = aoy[p] - w2 * (k->oy[b] - k->oy[p]);
         }
-        const double w2 = k.omega[b] * k.omega[b];
-        const double acx = aox[b] - w2 * (k.cx[b] - k.ox[b]);
-        const double acy = aoy[b] - w2 * (k.cy[b] - k.oy[b]);
-        jacobian(m, &k, b, jx, jy, jw);
+        const double w2 = k->omega[b] * k->omega[b];
+        const double acx = aox[b] - w2 * (k->cx[b] - k->ox[b]);
+        const double acy = aoy[b] - w2 * (k->cy[b] - k->oy[b]);
+        jacobian(m, k, b, jx, jy, jw);
         for (int i = 0; i < n; i++) {
             /* gravity and the velocity products, moved to the right-hand side */
             Q[i] += jy[i] * (-B->mass_kg * m->gravity) - B->mass_kg * (jx[i] * acx + jy[i] * acy);

@@ -43,7 +43,7 @@ double mus_v_from_f(const mus_params *p, double f);
 void mus_init(mus_state *s, const mus_params *p, double l_mtu_m, double a);
 
 /* Advance by dt_s with excitation u (0..1) at musculotendon length l_mtu_m;
- * returns the musculotendon force (N, >= 0). Backward Euler in l_ce (bisection). */
+ * returns the musculotendon force (N, >= 0). Backward Euler in l_ce (Newton in a bracket). */
 double mus_step(mus_state *s, const mus_params *p, double u, double l_mtu_m, double dt_s);
 
 /* The musculotendon force at the present state and l_mtu_m (no time step). */

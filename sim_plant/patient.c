@@ -107,16 +107,23 @@ void pt_control(pt_state *s, const pt_params *p)
     rx_step(&s->rx, &p->rx, &in, s->u);
 }
 
-static void bin_cycle(pt_state *s, const pt_params *p, int leg)
+bool pt_stride_timing(const pt_state *s, int leg, double *since_s, double *prev_stride_s)
 {
     const int n = s->strikes[leg];
-    if (!s->measuring || n < 2)
-        return;
+    if (n < 2)
+        return false;
     const double t0 = s->strike_t[leg][(n - 1) % PT_MAX_STEPS];
-    const double T = t0 - s->strike_t[leg][(n - 2) % PT_MAX_STEPS];
-    if (!(T > 0.3))
+    *since_s = s->w.t_s - t0;
+    *prev_stride_s = t0 - s->strike_t[leg][(n - 2) % PT_MAX_STEPS];
+    return true;
+}
+
+static void bin_cycle(pt_state *s, const pt_params *p, int leg)
+{
+    double since, T;
+    if (!s->measuring || !pt_stride_timing(s, leg, &since, &T) || !(T > 0.3))
         return;
-    const double ph = (s->w.t_s - t0) / T;
+    const double ph = since / T;
     if (ph >= 1.0)
         return;
     const int b = (int)(ph * PT_BINS);
@@ -186,11 +193,9 @@ void pt_sample(pt_state *s, const pt_params *p)
 {
     if (!s->measuring || s->w.fell)
         return;
-    if (s->strikes[0] >= 1) {
-        const int n = s->strikes[0];
-        const double t0 = s->strike_t[0][(n - 1) % PT_MAX_STEPS];
-        const double T = n >= 2 ? t0 - s->strike_t[0][(n - 2) % PT_MAX_STEPS] : 1.1;
-        const int half = (s->w.t_s - t0) < 0.5 * T ? 0 : 1;
+    double since, T;
+    if (pt_stride_timing(s, 0, &since, &T)) {
+        const int half = since < 0.5 * T ? 0 : 1;
         const double L = pt_wbam(s, p);
         s->wbam_lo[half] = fmin(s->wbam_lo[half], L);
         s->wbam_hi[half] = fmax(s->wbam_hi[half], L);

@@ -93,6 +93,11 @@ void pt_control(pt_state *s, const pt_params *p);
 /* Advance the plant by h_s with the prosthesis torque (N*m, plantarflexion +). */
 void pt_substep(pt_state *s, const pt_params *p, double tau_pf_nm, double h_s);
 
+/* Time since a leg's last heel strike (its reflex state entering
+ * EarlyStance) and the duration of the stride before; false before two
+ * strikes. */
+bool pt_stride_timing(const pt_state *s, int leg, double *since_s, double *prev_stride_s);
+
 /* Sample the slower measures (angular momentum) once per control step. */
 void pt_sample(pt_state *s, const pt_params *p);
 

@@ -263,19 +263,15 @@ static void view_bench(const bench_state *b, plant_view *v)
 /* The pylon load needs the kinematics: only when the load cell samples. */
 static void view_walker(const pt_state *s, const pt_params *p, plant_view *v, bool load)
 {
-    const int n = s->strikes[0];
-    double phase = 0;
-    if (n >= 1) {
-        const double t0 = s->strike_t[0][(n - 1) % PT_MAX_STEPS];
-        const double T = n >= 2 ? t0 - s->strike_t[0][(n - 2) % PT_MAX_STEPS] : REF_STRIDE_S;
-        phase = fmin(0.999, (s->w.t_s - t0) / T);
-    }
+    double since, T, phase = 0; /* 0 until the walker has a stride to time */
+    if (pt_stride_timing(s, 0, &since, &T))
+        phase = fmin(0.999, since / T);
     *v = (plant_view){wk_prosthesis_angle_rad(&s->w),
                       wk_prosthesis_velocity_rad_s(&s->w),
                       load ? wk_pylon_load_n(&s->w, &p->wk) : v->load_n,
                       s->w.grf[0][1],
                       phase,
-                      (uint32_t)n};
+                      (uint32_t)s->strikes[0]};
 }
 
 static double wall_s(void)
@@ -398,12 +394,14 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     fw_init(&w->fw, &cfg, &w->drv.base, &host->port, &prof);
     bench_default_params(&w->bp);
     bench_init(&w->bs, &w->bp, o->seed);
+    const uint64_t period_us = (uint64_t)llround(1e6 / o->rate_hz);
+    const double dt = (double)period_us * 1e-6;
+    const double inertia = c4 ? c4emu_reflected_inertia(&w->cp) : mitemu_reflected_inertia(&w->ep);
     plant_view pv;
     view_bench(&w->bs, &pv);
     if (walker) {
-        pt_params_from(&w->pp, &ws, 1.0 / o->rate_hz);
-        w->pp.wk.mb.armature[WK_ANKLE_R] =
-            c4 ? c4emu_reflected_inertia(&w->cp) : mitemu_reflected_inertia(&w->ep);
+        pt_params_from(&w->pp, &ws, dt);
+        w->pp.wk.mb.armature[WK_ANKLE_R] = inertia;
         pt_init(&w->ps, &w->pp);
         view_walker(&w->ps, &w->pp, &pv, true);
         r->walker = true;
@@ -419,9 +417,6 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     metrics_compute(&prof, o->stride_s, w->bp.body_mass_kg, &pm);
     r->profile_peak_nm = pm.peak_torque_nm;
 
-    const uint64_t period_us = (uint64_t)llround(1e6 / o->rate_hz);
-    const double dt = (double)period_us * 1e-6;
-    const double inertia = c4 ? c4emu_reflected_inertia(&w->cp) : mitemu_reflected_inertia(&w->ep);
     double stride_s = o->stride_s;
     bool fault_done[SIL_MAX_FAULTS] = {false};
     for (int i = 0; i < SIL_MAX_FAULTS; i++)

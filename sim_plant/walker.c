@@ -123,8 +123,7 @@ void wk_default_params(wk_params *p)
         p->body_mass_kg += p->mb.body[b].mass_kg;
 }
 
-static void path_points(const wk_params *p, const wk_muscle *w, const mb_kin *k, double *x,
-                        double *y)
+static void path_points(const wk_muscle *w, const mb_kin *k, double *x, double *y)
 {
     for (int i = 0; i < w->n_points; i++) {
         const int b = w->pt[i].body;
@@ -132,7 +131,6 @@ static void path_points(const wk_params *p, const wk_muscle *w, const mb_kin *k,
         x[i] = k->ox[b] + c * w->pt[i].x - s * w->pt[i].y;
         y[i] = k->oy[b] + s * w->pt[i].x + c * w->pt[i].y;
     }
-    (void)p;
 }
 
 static double path_length(const wk_muscle *w, const double *x, const double *y)
@@ -164,7 +162,7 @@ double wk_mtu_length(const wk_params *p, int m, const double *q)
     double qd[MB_MAX_DOF] = {0}, x[WK_MAX_POINTS], y[WK_MAX_POINTS];
     mb_kin k;
     mb_kinematics(&p->mb, q, qd, &k);
-    path_points(p, &p->muscle[m], &k, x, y);
+    path_points(&p->muscle[m], &k, x, y);
     return path_length(&p->muscle[m], x, y);
 }
 
@@ -173,7 +171,7 @@ void wk_muscle_force(const wk_params *p, int m, const double *q, double f, doubl
     double qd[MB_MAX_DOF] = {0}, x[WK_MAX_POINTS], y[WK_MAX_POINTS];
     mb_kin k;
     mb_kinematics(&p->mb, q, qd, &k);
-    path_points(p, &p->muscle[m], &k, x, y);
+    path_points(&p->muscle[m], &k, x, y);
     apply_tension(p, &k, &p->muscle[m], x, y, f, Q);
 }
 
@@ -248,7 +246,7 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
     for (int m = 0; m < WK_MUSCLES; m++) {
         const wk_muscle *w = &p->muscle[m];
         double x[WK_MAX_POINTS], y[WK_MAX_POINTS];
-        path_points(p, w, &k, x, y);
+        path_points(w, &k, x, y);
         const double l_ce_before = s->ms[m].l_ce_m;
         const double f = mus_step(&s->ms[m], &w->mp, u[m], path_length(w, x, y), dt);
         s->muscle_force[m] = f;
@@ -294,7 +292,6 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
     for (int leg = 0; leg < 2; leg++) {
         const int foot = 3 + 3 * leg;
         s->grf[leg][0] = s->grf[leg][1] = 0;
-        s->cop_x[leg] = 0;
         const double sx[2] = {p->heel_x, p->toe_x};
         for (int i = 0; i < 2; i++) {
             double x, y, vx, vy;
@@ -313,7 +310,6 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
                 (2 * d);
             leg_of[nc++] = leg;
             s->grf[leg][1] += fn;
-            s->cop_x[leg] += fn * x;
         }
     }
     double F[NC] = {0};
@@ -363,8 +359,6 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
         }
     }
     for (int leg = 0; leg < 2; leg++) {
-        if (s->grf[leg][1] > 0)
-            s->cop_x[leg] /= s->grf[leg][1];
         s->knee_load_n[leg] = hypot(knee[leg][0] - s->grf[leg][0], knee[leg][1] - s->grf[leg][1]);
     }
     double qdd[MB_MAX_DOF], rhs[MB_MAX_DOF];
@@ -372,7 +366,6 @@ void wk_step(wk_state *s, const wk_params *p, const double *u, double tau_pf, do
         rhs[i] = Q[i] + fac.bias[i];
     mb_solve(&fac, rhs, qdd);
     for (int i = 0; i < WK_DOF; i++) {
-        s->qdd[i] = qdd[i];
         s->qd[i] += qdd[i] * dt;
         s->q[i] += s->qd[i] * dt;
     }

@@ -70,10 +70,9 @@ typedef struct {
 
 typedef struct {
     double t_s;
-    double q[WK_DOF], qd[WK_DOF], qdd[WK_DOF];
+    double q[WK_DOF], qd[WK_DOF];
     mus_state ms[WK_MUSCLES];
     double grf[2][2];      /* [leg][x, y] ground force on each foot */
-    double cop_x[2];       /* centre of pressure, world x */
     double knee_load_n[2]; /* knee joint reaction force magnitude (muscles included), per leg */
     double prev_v[MB_MAX_BODIES][2]; /* COM velocities at the previous step */
     double muscle_force[WK_MUSCLES];

@@ -3,6 +3,7 @@
 #include "sim_plant/walker_params.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -20,19 +21,23 @@ static const char *const off_names[7] = {"tilt",  "hip_r",  "knee_r", "ankle_r",
                                          "hip_l", "knee_l", "ankle_l"};
 static const char *const leg_names[3] = {"both", "intact", "residual"};
 
+/* Where each threshold lives in rx_state_params, in thr_names order. */
+static const size_t thr_offset[5] = {offsetof(rx_state_params, stance_load_threshold),
+                                     offsetof(rx_state_params, swing_load_threshold),
+                                     offsetof(rx_state_params, late_stance_threshold),
+                                     offsetof(rx_state_params, liftoff_threshold),
+                                     offsetof(rx_state_params, landing_threshold)};
+
 static double *thr(rx_state_params *sp, int i)
 {
-    double *const f[5] = {&sp->stance_load_threshold, &sp->swing_load_threshold,
-                          &sp->late_stance_threshold, &sp->liftoff_threshold,
-                          &sp->landing_threshold};
-    return f[i];
+    return (double *)(void *)((char *)sp + thr_offset[i]);
 }
 
 static double thr_value(const rx_state_params *sp, int i)
 {
-    const double v[5] = {sp->stance_load_threshold, sp->swing_load_threshold,
-                         sp->late_stance_threshold, sp->liftoff_threshold, sp->landing_threshold};
-    return v[i];
+    double v;
+    memcpy(&v, (const char *)sp + thr_offset[i], sizeof v);
+    return v;
 }
 
 typedef struct {

@@ -31,6 +31,7 @@ static void test_initial_pose_has_a_foot_on_the_ground(void **state)
             lowest = fmin(lowest, y - p.contact.radius_m);
         }
     assert_true(lowest > -0.03 && lowest < 0.05);
+    assert_near(lowest, 0.0, 1e-9); /* wk_init lowers the body until a sphere just touches */
     assert_true(s.q[WK_Y] > 0.75 && s.q[WK_Y] < 0.95);
 }
 

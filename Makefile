@@ -8,6 +8,9 @@
 #   make fuzz       run the fuzzers for FUZZ_SECONDS each
 #   make format     rewrite sources with clang-format
 
+# Plain `make` builds the programs, whatever rule comes first below.
+.DEFAULT_GOAL := all
+
 B        := build
 CC       ?= cc
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
@@ -46,6 +49,7 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 # Each test names exactly the sources it links.
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
          control/test_controller control/test_profile firmware/test_profile_yaml \
+         firmware/test_spsc firmware/test_profile_mailbox \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
@@ -58,6 +62,10 @@ test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control
 test_controller_SRC := $(CONTROL_SRC)
 test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
 test_profile_yaml_LIBS := -lyaml
+test_spsc_SRC := firmware/spsc.c
+test_spsc_LIBS := -lpthread
+test_profile_mailbox_SRC := firmware/profile_mailbox.c firmware/fw.c firmware/device.c hal/loadcell.c \
+                            hal/can_loopback.c hal/motor_mit.c hal/motor.c hal/can.c $(CONTROL_SRC)
 test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
@@ -119,7 +127,7 @@ TOOLS := $(B)/ankle-profile $(B)/ankle-fit $(B)/ankle-walkopt $(B)/ankle-candeco
 HAL_CODEC_SRC := hal/can.c hal/candump.c hal/motor.c hal/motor_mit.c hal/motor_cia402.c
 FW_CORE_SRC := firmware/fw.c firmware/device.c hal/loadcell.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
 # The hardware build: no sim_plant/ in it.
-FW_LINUX_SRC := firmware/main_linux.c firmware/frame_log.c firmware/profile_file.c \
+FW_LINUX_SRC := $(wildcard firmware/linux/*.c) firmware/frame_log.c firmware/spsc.c firmware/profile_mailbox.c firmware/profile_file.c \
                 hal/can_socketcan.c hal/can_unix.c $(HAL_CODEC_SRC) $(FW_CORE_SRC)
 MITEMU_SRC := sim_plant/mitemu_main.c sim_plant/motor_emulator.c sim_plant/actuator.c hal/can_socketcan.c \
               hal/can_unix.c hal/loadcell.c $(HAL_CODEC_SRC)
@@ -170,7 +178,14 @@ TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/too
                 tests/vm/test_socketcan.sh \
                 tests/vm/test_vm_harness.sh
 
-run-tests: $(TEST_BINS) $(TOOLS) $(VM_BINS)
+# Test helpers that are not test programs themselves.
+$(B)/tests/firmware/slow_open.so: tests/firmware/slow_open.c
+	@mkdir -p $(dir $@)
+	@echo "LD so   $@"
+	@$(CC) -shared -fPIC -O1 $(WARN) $< -o $@ -ldl
+TEST_HELPERS := $(B)/tests/firmware/slow_open.so
+
+run-tests: $(TEST_BINS) $(TOOLS) $(VM_BINS) $(TEST_HELPERS)
 	@tools/run-tests.sh $(TEST_BINS) -- $(TEST_SCRIPTS)
 
 test-socketcan: deps-test $(VM_BINS)

@@ -5,12 +5,10 @@
 
 static void record(frame_log *l, const can_frame *f)
 {
-    if (l->count == FRAME_LOG_RING) {
+    can_frame stamped = *f;
+    stamped.t_us = l->now_us();
+    if (!spsc_push(&l->ring, &stamped))
         l->lost++;
-        return;
-    }
-    l->ring[(l->head + l->count) % FRAME_LOG_RING] = *f;
-    l->count++;
 }
 
 static can_status fl_send(can_port *p, const can_frame *f)
@@ -43,26 +41,28 @@ static void fl_close(can_port *p)
 
 static const can_port_ops fl_ops = {fl_send, fl_recv, fl_stats, fl_close};
 
-void frame_log_init(frame_log *l, can_port *inner)
+void frame_log_init(frame_log *l, can_port *inner, frame_log_clock now_us)
 {
     l->port.ops = &fl_ops;
     l->inner = inner;
-    l->head = 0;
-    l->count = 0;
+    l->now_us = now_us;
     l->lost = 0;
+    spsc_init(&l->ring, l->storage, sizeof l->storage[0], FRAME_LOG_RING);
 }
 
-size_t frame_log_flush(frame_log *l, FILE *f, const char *iface)
+long frame_log_drain(frame_log *l, FILE *f, const char *iface, uint64_t offset_us)
 {
-    size_t n = 0;
-    while (l->count > 0) {
-        char line[CANDUMP_LINE_MAX];
-        const size_t len = candump_format(&l->ring[l->head], iface, line, sizeof line);
-        if (f && len)
-            fwrite(line, 1, len, f);
-        l->head = (l->head + 1) % FRAME_LOG_RING;
-        l->count--;
+    long n = 0;
+    can_frame fr;
+    while (spsc_pop(&l->ring, &fr)) {
         n++;
+        if (!f)
+            continue;
+        fr.t_us += offset_us;
+        char line[CANDUMP_LINE_MAX];
+        const size_t len = candump_format(&fr, iface, line, sizeof line);
+        if (len && fwrite(line, 1, len, f) != len)
+            return -1;
     }
     return n;
 }

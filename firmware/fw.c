@@ -5,9 +5,10 @@
 
 #include "firmware/device.h"
 
-#define MAX_RX_PER_TICK 32
-#define MAX_TX_PER_TICK 4
-#define AGE_MAX         UINT16_MAX
+#define MAX_RX_PER_TICK            32
+#define MAX_TX_PER_TICK            4
+#define AGE_MAX                    UINT16_MAX
+#define FW_CALIBRATE_TIMEOUT_MAX_S 60.0f
 
 const char *fw_mode_name(fw_mode m)
 {
@@ -25,6 +26,7 @@ void fw_default_config(fw_config *c, float rate_hz)
     c->zero_on_calibrate = false;
     c->driver_pd = false;
     c->max_tx_full = 3;
+    c->calibrate_timeout_s = 2.0f;
 }
 
 void fw_init(fw_state *fw, const fw_config *cfg, motor_driver *drv, can_port *can,
@@ -79,6 +81,7 @@ static void read_inputs(fw_state *fw)
         fw->n.frames_rx++;
         if (f.error) {
             /* bus-off, controller problems, no-ACK: a comms fault */
+            fw->n.error_frames++;
             fw->comms_fault = true;
             continue;
         }
@@ -86,10 +89,13 @@ static void read_inputs(fw_state *fw)
         if (loadcell_decode(&fw->cfg.loadcell, &f, &load)) {
             fw->load_n = load;
             fresh_load = true;
+            fw->n.loadcell_frames++;
         } else if (motor_receive(fw->drv, &f, &fw->joint)) {
             fresh_drive = true;
+            fw->n.driver_frames++;
         } else {
             fw->n.foreign_frames++;
+            fw->n.last_foreign_id = f.id;
         }
     }
     fw->driver_age = fresh_drive ? 0 : age_next(fw->driver_age);
@@ -148,6 +154,15 @@ static void send_command(fw_state *fw, uint64_t t_us)
     send_motor(fw, &m, t_us);
 }
 
+/* An invalid timeout times out at once: bring-up never waits unbounded. */
+static bool calibrate_timed_out(const fw_state *fw, uint64_t t_us)
+{
+    const float s = fw->cfg.calibrate_timeout_s;
+    if (!(s > 0.0f && s <= FW_CALIBRATE_TIMEOUT_MAX_S))
+        return true;
+    return t_us - fw->t_calibrate_us > (uint64_t)(s * 1e6f);
+}
+
 static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
 {
     const fw_request r = fw->req;
@@ -169,6 +184,8 @@ static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
         if (r == FW_REQ_START) {
             fw->mode = FW_CALIBRATE;
             fw->calib_seen = 0;
+            fw->t_calibrate_us = t_us;
+            fw->fw_faults = 0;
         }
         break;
     case FW_CALIBRATE: {
@@ -177,7 +194,10 @@ static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
         send_frames(fw, f, n);
         if (ready && fw->driver_age == 0)
             fw->calib_seen++;
-        if (fw->calib_seen >= fw->cfg.calibrate_replies) {
+        if (calibrate_timed_out(fw, t_us)) {
+            fw->fw_faults |= FW_FAULT_BRINGUP;
+            fw->mode = FW_FAULT;
+        } else if (fw->calib_seen >= fw->cfg.calibrate_replies) {
             if (fw->cfg.zero_on_calibrate) {
                 fw->drv->tx.zero_rad +=
                     fw->drv->tx.direction * fw->drv->tx.ratio * fw->joint.angle_rad;
@@ -196,7 +216,7 @@ static void step_mode(fw_state *fw, uint64_t t_us, bool *enable, bool *reset)
             fw->mode = FW_STANDBY;
         break;
     case FW_FAULT:
-        *reset = r == FW_REQ_RESET;
+        *reset = r == FW_REQ_RESET && fw->fw_faults == 0;
         break;
     }
     *enable = fw->mode == FW_ACTIVE;
@@ -226,7 +246,7 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                               .enable = enable,
                               .reset = reset};
         ctl_step(&fw->ctl, &fw->cfg.ctl, fw_active_profile(fw), &in, &fw->out);
-        if (fw->out.faults != 0) {
+        if (fw->out.faults != 0 || fw->fw_faults != 0) {
             fw->mode = FW_FAULT;
         } else if (fw->mode == FW_FAULT) {
             fw->mode = FW_STANDBY; /* reset accepted: no cause left */
@@ -260,5 +280,6 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                           .torque_drive_nm = fw->joint.torque_nm,
                           .temp_c = fw->joint.temp_c,
                           .faults = fw->out.faults,
+                          .fw_faults = fw->fw_faults,
                           .driver_age = fw->driver_age};
 }

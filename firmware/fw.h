@@ -12,12 +12,18 @@
  * States:
  *   BOOT       -> IDLE at the first tick
  *   IDLE       motor off: nothing is sent (the drive's own watchdog keeps it at zero torque)
- *   CALIBRATE  bring the drive up, wait for calibrate_replies fresh replies,
- *              take the joint zero if asked, check the angle -> STANDBY
+ *   CALIBRATE  bring the drive up (the driver's start step, which repeats its
+ *              enter command at a bounded rate until the drive answers), wait
+ *              for calibrate_replies fresh replies, take the joint zero if
+ *              asked -> STANDBY. If that has not happened calibrate_timeout_s
+ *              after entering CALIBRATE: FAULT with FW_FAULT_BRINGUP (the
+ *              counters say what was heard instead)
  *   STANDBY    joint damping (the controller's safe output, not enabled)
  *   ACTIVE     the profile, entered through the controller's soft start
  *   FAULT      latched safe state (damping); leaves only on FW_REQ_RESET once
- *              no fault cause is present, to STANDBY
+ *              no fault cause is present, to STANDBY. A bring-up fault is not
+ *              reset that way (the drive never came up): FW_REQ_STOP, then
+ *              FW_REQ_START calibrates again
  * FW_REQ_STOP from any state sends the drive's stop frames and goes to IDLE.
  * A staged profile replaces the active one only at a heel strike or while
  * not ACTIVE, never mid-stride.
@@ -52,7 +58,13 @@ typedef struct {
     bool zero_on_calibrate;     /* take the present angle as the joint zero */
     bool driver_pd;             /* ACTIVE: let the drive close the PD part */
     uint16_t max_tx_full;       /* consecutive refused sends that make a comms fault */
+    float calibrate_timeout_s;  /* > 0: CALIBRATE longer than this is FW_FAULT_BRINGUP */
 } fw_config;
+
+/* Faults of the firmware itself, beside the controller's safe_fault mask. */
+typedef enum {
+    FW_FAULT_BRINGUP = 1u << 0, /* the drive did not come up within calibrate_timeout_s */
+} fw_fault;
 
 /* One cycle, for the log. */
 typedef struct {
@@ -68,12 +80,18 @@ typedef struct {
     float torque_cmd_nm;   /* total torque the controller commands */
     float torque_drive_nm; /* the drive's own torque estimate (joint side) */
     float temp_c;
-    uint32_t faults;
+    uint32_t faults;    /* the controller's latched safe_fault mask */
+    uint32_t fw_faults; /* fw_fault bits */
     uint16_t driver_age;
 } fw_record;
 
 typedef struct {
-    uint64_t frames_rx, frames_tx, tx_full, tx_failed, foreign_frames;
+    uint64_t frames_rx, frames_tx, tx_full, tx_failed;
+    uint64_t driver_frames;   /* accepted as the drive's */
+    uint64_t loadcell_frames; /* accepted as the load cell's */
+    uint64_t error_frames;    /* controller error frames */
+    uint64_t foreign_frames;  /* neither: another node, or a frame the driver refused */
+    uint32_t last_foreign_id; /* CAN ID of the last foreign frame */
     uint64_t profile_swaps, profile_rejects;
 } fw_counters;
 
@@ -95,6 +113,8 @@ typedef struct {
     bool comms_fault;
     uint16_t tx_full_run;
     uint32_t calib_seen;
+    uint64_t t_calibrate_us; /* when CALIBRATE was entered */
+    uint32_t fw_faults;      /* fw_fault bits, latched */
     uint64_t cycle;
     ctl_output out;
     fw_record rec;

@@ -241,21 +241,29 @@ static const uint32_t error_bits[] = {0,
                                       MOTOR_ERR_ENCODER,
                                       MOTOR_ERR_PHASE};
 
+static bool mit_enter_due(const mit_driver *d, uint64_t t_us)
+{
+    if (!d->entered)
+        return true;
+    const bool answered = d->base.state.replies != d->replies_at_enter;
+    return !answered && t_us - d->t_enter_us >= MIT_ENTER_RETRY_US;
+}
+
 static int mit_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, bool *ready)
 {
     mit_driver *d = (mit_driver *)base;
-    if (d->entered) {
-        *ready = true;
-        return 0;
+    int n = 0;
+    if (mit_enter_due(d, t_us) && max >= 1) {
+        uint8_t data[8];
+        mit_special_frame(MIT_SPECIAL_ENTER, data);
+        can_frame_make(&out[n++], d->id, false, data, 8, t_us);
+        d->entered = true;
+        d->t_enter_us = t_us;
+        d->replies_at_enter = d->base.state.replies;
+        d->enter_commands++;
     }
-    if (max < 1)
-        return 0;
-    uint8_t data[8];
-    mit_special_frame(MIT_SPECIAL_ENTER, data);
-    can_frame_make(&out[0], d->id, false, data, 8, t_us);
-    d->entered = true;
-    *ready = true;
-    return 1;
+    *ready = d->entered && d->base.state.replies != d->replies_at_enter;
+    return n;
 }
 
 static int mit_command_frames(motor_driver *base, const motor_command *cmd, uint64_t t_us,

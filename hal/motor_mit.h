@@ -95,12 +95,22 @@ const char *mit_error_name(uint8_t code);
 uint32_t mit_float_to_uint(float x, float min, float max, int bits);
 float mit_uint_to_float(uint32_t u, float min, float max, int bits);
 
-/* The MIT driver behind hal/motor.h. */
+/* The enter-motor-mode command is repeated at this interval until the
+ * drive replies (a drive powered after the host, or a wrong ID, must not
+ * leave bring-up waiting for a frame that was sent once). */
+#define MIT_ENTER_RETRY_US 100000u
+
+/* The MIT driver behind hal/motor.h. start sends the enter command, and
+ * again every MIT_ENTER_RETRY_US while no reply has arrived since; it is
+ * ready once a reply arrived after an enter command. */
 typedef struct {
     motor_driver base; /* first: a mit_driver is a motor_driver */
     mit_ranges ranges;
-    uint8_t id; /* CAN ID of the drive; also byte 0 of its replies */
-    bool entered;
+    uint8_t id;                /* CAN ID of the drive; also byte 0 of its replies */
+    bool entered;              /* an enter command was sent and not undone by stop */
+    uint64_t t_enter_us;       /* when the last enter command was sent */
+    uint32_t replies_at_enter; /* base.state.replies then */
+    uint32_t enter_commands;   /* enter commands sent (retries included) */
     uint32_t clamped_commands;
     uint32_t refused_commands; /* non-finite */
     uint32_t foreign_replies;  /* replies carrying another motor ID */

@@ -676,6 +676,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     r->walking_fraction = measured_cycles ? (double)walking_cycles / measured_cycles : 0;
     r->heel_strikes = w->fw.ctl.gait.strikes;
     r->faults = seen_faults;
+    r->fw_faults = w->fw.fw_faults;
     r->glitches = w->fw.ctl.safe.glitches;
     r->profile_swaps = w->fw.n.profile_swaps;
     r->profile_rejects = w->fw.n.profile_rejects;

@@ -74,6 +74,7 @@ typedef struct {
     bool nonfinite_torque;                  /* any commanded torque not finite */
     uint64_t deadline_misses;               /* ticks whose wall time exceeded the period */
     uint32_t faults;                        /* latched at the end or ever: mask of all seen */
+    uint32_t fw_faults;                     /* firmware faults (fw_fault bits) seen */
     double time_to_safe_ms[SIL_MAX_FAULTS]; /* per injected fault, < 0: never safe */
     double realtime_factor;
     double sim_s, wall_s;

@@ -297,11 +297,52 @@ static void test_driver_command_transmission_and_refusal(void **state)
     const motor_command nan = {.torque_nm = NAN};
     assert_int_equal(motor_send(&d.base, &nan, 5, &f, 1), -1);
     assert_int_equal(d.refused_commands, 1);
-    bool ready = false;
+    bool ready = true;
     assert_int_equal(d.base.ops->start(&d.base, 0, &f, 1, &ready), 1);
-    assert_true(ready && f.data[7] == 0xFC);
+    assert_true(!ready && f.data[7] == 0xFC);
     assert_int_equal(d.base.ops->stop(&d.base, 0, &f, 1), 1);
     assert_int_equal(f.data[7], 0xFD);
+}
+
+static bool start_at(mit_driver *d, uint64_t t_us, can_frame *f, bool *ready)
+{
+    f->data[7] = 0;
+    return d->base.ops->start(&d->base, t_us, f, 1, ready) == 1 && f->data[7] == 0xFC;
+}
+
+/* The enter command repeats every MIT_ENTER_RETRY_US until the drive answers,
+ * then stops; ready only after a reply that followed an enter command. */
+static void test_driver_enter_retried_until_reply(void **state)
+{
+    (void)state;
+    mit_driver d;
+    const motor_transmission tx = {.ratio = 1.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 3, &tx);
+    can_frame f;
+    bool ready = true;
+    const uint64_t t0 = 1000;
+    assert_true(start_at(&d, t0, &f, &ready));
+    assert_false(ready);
+    assert_false(start_at(&d, t0 + MIT_ENTER_RETRY_US - 1, &f, &ready));
+    assert_false(ready);
+    assert_true(start_at(&d, t0 + MIT_ENTER_RETRY_US, &f, &ready));
+    assert_false(start_at(&d, t0 + MIT_ENTER_RETRY_US + 1, &f, &ready));
+    assert_int_equal(d.enter_commands, 2);
+
+    can_frame reply = {.id = 0, .len = 8};
+    const mit_reply rep = {.id = 3};
+    mit_encode_reply(&d.ranges, &rep, reply.data);
+    motor_state joint;
+    assert_true(motor_receive(&d.base, &reply, &joint));
+    for (uint64_t k = 2; k < 10; k++) {
+        assert_false(start_at(&d, t0 + k * MIT_ENTER_RETRY_US, &f, &ready));
+        assert_true(ready);
+    }
+    assert_int_equal(d.enter_commands, 2);
+    /* after stop, bring-up starts over */
+    assert_int_equal(d.base.ops->stop(&d.base, t0, &f, 1), 1);
+    assert_true(start_at(&d, t0 + 20 * MIT_ENTER_RETRY_US, &f, &ready));
+    assert_false(ready);
 }
 
 int main(void)
@@ -318,6 +359,7 @@ int main(void)
         cmocka_unit_test(test_ranges_override_per_firmware_version),
         cmocka_unit_test(test_driver_ignores_and_counts_foreign_ids),
         cmocka_unit_test(test_driver_command_transmission_and_refusal),
+        cmocka_unit_test(test_driver_enter_retried_until_reply),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "control/safety.h"
+#include "firmware/fw.h"
 #include "sim_plant/sil.h"
 #include "tests/test_util.h"
 
@@ -244,6 +245,22 @@ static void test_tolerated_faults(void **state)
     assert_int_equal(r.faults & ~(uint32_t)(SAFE_F_STALE_DRIVER | SAFE_F_STALE_LOAD), 0);
 }
 
+/* A drive that never answers (every frame lost) ends bring-up in a named
+ * fault after the calibration timeout, never in CALIBRATE for ever. */
+static void test_silent_bus_ends_in_bringup_fault(void **state)
+{
+    (void)state;
+    char err[200];
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "bench";
+    o.duration_s = 4;
+    assert_true(sil_parse_fault(&o, "can-drop=1", err, sizeof err));
+    const sil_result r = run(&o);
+    assert_string_equal(r.final_mode, "FAULT");
+    assert_int_equal(r.fw_faults, FW_FAULT_BRINGUP);
+}
+
 static void test_profile_swap_at_heel_strike_and_corrupt_file_refused(void **state)
 {
     (void)state;
@@ -304,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_same_seed_same_bytes),
         cmocka_unit_test(test_faults_reach_the_safe_state_in_time),
         cmocka_unit_test(test_tolerated_faults),
+        cmocka_unit_test(test_silent_bus_ends_in_bringup_fault),
         cmocka_unit_test(test_profile_swap_at_heel_strike_and_corrupt_file_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -4,10 +4,18 @@
 # unless every one of them reports success. This machine's kernel has no CAN.
 #
 # Usage: tools/vm/socketcan-vm.sh OUT_DIR FILE... -- 'CMD' ['CMD'...]
-#   FILE  static binaries, copied to /bin in the VM (*.yaml files go to /data)
+#   FILE  static binaries and *.sh scripts, copied to /bin in the VM (*.yaml
+#         files go to /data)
 #   CMD   shell commands run in order inside the VM; each must exit 0
 # The kernel package and the unpacked kernel are cached in $VM_CACHE
 # (default OUT_DIR/cache).
+#
+# Time in the VM: one vCPU with -icount shift=3,sleep=off. Guest time then
+# advances with the instructions it executes (8 ns each, a 125 MIPS machine)
+# and jumps over idle periods, so a test's timing inside the VM is the same
+# on an idle and on a loaded host; the host's load only changes how long the
+# run takes in wall time. Without it, a 1 kHz loop under TCG misses
+# deadlines whenever the host is busy (VM_QEMU_TIME overrides it).
 set -euo pipefail
 out=${1:?output dir}; shift
 bins=()
@@ -39,7 +47,10 @@ root="$out/initramfs"
 rm -rf "$root"
 mkdir -p "$root"/{bin,proc,sys,dev,tmp,mods,cmds}
 cp /bin/busybox "$root/bin/busybox"
-for app in sh mount insmod ip poweroff echo cat sleep ls grep wc; do ln -s busybox "$root/bin/$app"; done
+for app in $(busybox --list); do [ "$app" = busybox ] || ln -sf busybox "$root/bin/$app"; done
+mkdir -p "$root/etc"
+printf 'root:x:0:0::/:/bin/sh\nnobody:x:65534:65534::/tmp:/bin/sh\n' >"$root/etc/passwd"
+printf 'root:x:0:\nnobody:x:65534:\n' >"$root/etc/group"
 for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
     src="$moddir/kernel/$m"
     if [ -f "$src" ]; then cp "$src" "$root/mods/"
@@ -50,6 +61,7 @@ mkdir -p "$root/data"
 for b in "${bins[@]}"; do
     case "$b" in
     *.yaml) cp "$b" "$root/data/" ;;
+    *.sh) cp "$b" "$root/bin/" && chmod +x "$root/bin/$(basename "$b")" ;;
     *) cp "$b" "$root/bin/" ;;
     esac
 done
@@ -75,7 +87,7 @@ chmod +x "$root/init"
 # ---- boot --------------------------------------------------------------------
 log="$out/console.log"
 set +e
-timeout "${VM_TIMEOUT:-240}" qemu-system-x86_64 -m 512 -smp 2 -nographic -no-reboot \
+timeout "${VM_TIMEOUT:-240}" qemu-system-x86_64 -m 512 ${VM_QEMU_TIME:--smp 1 -icount shift=3,sleep=off} -nographic -no-reboot \
     -kernel "$vmlinuz" -initrd "$out/initramfs.gz" \
     -append "console=ttyS0 quiet panic=-1 oops=panic" </dev/null >"$log" 2>&1
 qrc=$?

@@ -1,0 +1,176 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "firmware/linux/rt_loop.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+#include <time.h>
+
+#define NS_PER_S             1000000000L
+#define NS_PER_US            1000L
+#define PREFAULT_STACK_BYTES (64 * 1024)
+
+uint64_t rt_mono_us(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (uint64_t)t.tv_sec * 1000000u + (uint64_t)t.tv_nsec / 1000u;
+}
+
+static int64_t ts_ns(const struct timespec *t)
+{
+    return (int64_t)t->tv_sec * NS_PER_S + t->tv_nsec;
+}
+
+static void ts_add_ns(struct timespec *t, int64_t ns)
+{
+    const int64_t total = ts_ns(t) + ns;
+    t->tv_sec = (time_t)(total / NS_PER_S);
+    t->tv_nsec = (long)(total % NS_PER_S);
+}
+
+/* Sleep until the absolute deadline, whatever signals arrive. */
+static void sleep_until(const struct timespec *deadline)
+{
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, deadline, NULL) == EINTR)
+        ;
+}
+
+void rt_loop_init(rt_loop *l, fw_state *fw, profile_mailbox *mb, double rate_hz, double duration_s,
+                  bool activate)
+{
+    memset(l, 0, sizeof *l);
+    l->rate_hz = rate_hz;
+    l->duration_s = duration_s;
+    l->activate = activate;
+    l->fw = fw;
+    l->mailbox = mb;
+    spsc_init(&l->events, l->event_storage, sizeof l->event_storage[0], RT_EVENT_RING);
+    atomic_init(&l->stop_requested, false);
+    atomic_init(&l->finished, false);
+}
+
+static void hist_add(uint32_t *hist, uint64_t us, uint64_t *max_us)
+{
+    hist[us > RT_HIST_US ? RT_HIST_US : us]++;
+    if (us > *max_us)
+        *max_us = us;
+}
+
+uint64_t rt_hist_quantile(const uint32_t *hist, uint64_t n, double q)
+{
+    const uint64_t want = (uint64_t)ceil(q * (double)n);
+    uint64_t acc = 0;
+    for (int i = 0; i <= RT_HIST_US; i++) {
+        acc += hist[i];
+        if (acc >= want && want > 0)
+            return (uint64_t)i;
+    }
+    return RT_HIST_US;
+}
+
+static void push_event(rt_loop *l, rt_event_kind kind, fw_mode from)
+{
+    const fw_state *fw = l->fw;
+    rt_event e = {.kind = kind,
+                  .t_us = fw->rec.t_us,
+                  .from = from,
+                  .to = fw->mode,
+                  .faults = fw->out.faults,
+                  .fw_faults = fw->fw_faults,
+                  .profile_swaps = fw->n.profile_swaps,
+                  .n = fw->n};
+    memcpy(e.profile_name, fw_active_profile(fw)->name, sizeof e.profile_name);
+    if (!spsc_push(&l->events, &e))
+        l->stats.events_lost++;
+}
+
+/* Wake at the deadline; measure; apply the late-cycle rule. Returns now. */
+static uint64_t wake(rt_loop *l, struct timespec *deadline, int64_t period_ns)
+{
+    sleep_until(deadline);
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const int64_t late_ns = ts_ns(&now) - ts_ns(deadline);
+    hist_add(l->stats.wake_hist, late_ns > 0 ? (uint64_t)(late_ns / NS_PER_US) : 0,
+             &l->stats.wake_max_us);
+    if (late_ns > period_ns) {
+        const int64_t missed = late_ns / period_ns;
+        l->stats.misses += (uint64_t)missed;
+        ts_add_ns(deadline, missed * period_ns);
+    }
+    return (uint64_t)(ts_ns(&now) / NS_PER_US);
+}
+
+static void tick(rt_loop *l, const struct timespec *deadline, int64_t period_ns, uint64_t now_us)
+{
+    fw_state *fw = l->fw;
+    const fw_mode before = fw->mode;
+    const uint64_t swaps = fw->n.profile_swaps;
+    fw_tick(fw, now_us);
+    const uint64_t end_us = rt_mono_us();
+    const uint64_t deadline_us = (uint64_t)(ts_ns(deadline) / NS_PER_US);
+    hist_add(l->stats.cycle_hist, end_us > deadline_us ? end_us - deadline_us : 0,
+             &l->stats.cycle_max_us);
+    if ((int64_t)(end_us - now_us) * NS_PER_US > period_ns)
+        l->stats.overruns++;
+    l->stats.cycles++;
+    l->stats.faults_seen |= fw->out.faults;
+    if (fw->mode != before)
+        push_event(l, RT_EV_MODE, before);
+    if (fw->n.profile_swaps != swaps)
+        push_event(l, RT_EV_SWAP, fw->mode);
+    pmb_take(l->mailbox, fw);
+}
+
+static bool stop_due(rt_loop *l, uint64_t now_us, uint64_t start_us)
+{
+    const double elapsed_s = (double)(now_us - start_us) * 1e-6;
+    return atomic_load_explicit(&l->stop_requested, memory_order_relaxed) ||
+           (l->duration_s > 0 && elapsed_s >= l->duration_s) || l->fw->fw_faults != 0;
+}
+
+static void prefault_stack(void)
+{
+    volatile unsigned char buf[PREFAULT_STACK_BYTES];
+    for (size_t i = 0; i < sizeof buf; i += 4096)
+        buf[i] = 0;
+}
+
+void *rt_loop_run(void *arg)
+{
+    rt_loop *l = arg;
+    prefault_stack();
+    const int64_t period_ns = (int64_t)llround(1e9 / l->rate_hz);
+    const uint64_t damp_cycles = (uint64_t)llround(RT_STOP_DAMP_S * l->rate_hz);
+    struct timespec deadline;
+    clock_gettime(CLOCK_MONOTONIC, &deadline);
+    const uint64_t start_us = (uint64_t)(ts_ns(&deadline) / NS_PER_US);
+    fw_request_mode(l->fw, FW_REQ_START);
+    bool stopping = false;
+    uint64_t stop_cycle = 0;
+    for (;;) {
+        ts_add_ns(&deadline, period_ns);
+        const uint64_t now_us = wake(l, &deadline, period_ns);
+        tick(l, &deadline, period_ns, now_us);
+        const fw_mode m = l->fw->mode;
+        if (!stopping && stop_due(l, now_us, start_us)) {
+            stopping = true;
+            stop_cycle = l->stats.cycles;
+            fw_request_mode(l->fw, FW_REQ_STANDBY);
+        } else if (!stopping && l->activate && m == FW_STANDBY) {
+            fw_request_mode(l->fw, FW_REQ_ACTIVATE);
+        }
+        const bool damping = m != FW_FAULT && m != FW_IDLE;
+        if (stopping && damping && l->stats.cycles - stop_cycle < damp_cycles)
+            continue;
+        if (stopping) {
+            fw_request_mode(l->fw, FW_REQ_STOP); /* the exit command goes out in this tick */
+            ts_add_ns(&deadline, period_ns);
+            tick(l, &deadline, period_ns, wake(l, &deadline, period_ns));
+            break;
+        }
+    }
+    atomic_store_explicit(&l->finished, true, memory_order_release);
+    return NULL;
+}

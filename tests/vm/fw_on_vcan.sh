@@ -1,0 +1,26 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# Inside the SocketCAN VM (tools/vm/socketcan-vm.sh): ankle-fw at 1 kHz on
+# vcan0 against the drive emulator process. The VM runs with -icount, so
+# guest time follows the guest's instruction count, not the host's speed:
+# a loaded host makes the run slower, never late. Every check is strict.
+fail() { echo "VMTEST FAIL ankle-fw-on-vcan0: $*"; exit 1; }
+ankle-mitemu --can vcan0 --duration 6 >/tmp/emu.out &
+ankle-fw --can vcan0 --profile /data/pow.yaml --activate --duration 3 --log /tmp/fw.log \
+    >/tmp/fw.out 2>/tmp/fw.err
+rc=$?
+wait
+cat /tmp/fw.out /tmp/fw.err /tmp/emu.out
+[ $rc -eq 0 ] || fail "exit status $rc"
+grep -q "faults seen: none" /tmp/fw.out || fail "a fault latched"
+grep -q "deadline misses 0," /tmp/fw.out || fail "deadline misses"
+grep -q "STANDBY -> ACTIVE" /tmp/fw.err || fail "never ACTIVE"
+grep -q "ACTIVE -> STANDBY" /tmp/fw.err || fail "no damping before the stop"
+n=$(grep -c " 001#" /tmp/fw.log)
+# 3 s at 1 kHz from the first tick, the 100 ms of damping, the exit command
+[ "$n" -ge 3050 ] && [ "$n" -le 3110 ] || fail "$n frames to the drive (expected 3050..3110)"
+tail -n 1 /tmp/fw.log | grep -q " 001#FFFFFFFFFFFFFFFD$" || fail "the last frame is not the exit command"
+disorder=$(awk '{ t = substr($1, 2, length($1) - 2) + 0; if (n++ && t < p) bad++; p = t }
+               END { print bad + 0 }' /tmp/fw.log)
+[ "$disorder" -eq 0 ] || fail "$disorder log lines earlier than the line before"
+echo "VMTEST PASS ankle-fw-on-vcan0 ($n frames to the drive, exit $rc)"

@@ -110,7 +110,8 @@ static void report_event(const rt_event *e)
         return;
     }
     fprintf(stderr, "ankle-fw: %s -> %s", fw_mode_name(e->from), fw_mode_name(e->to));
-    print_faults(stderr, e->to == FW_FAULT ? e->faults : 0, e->fw_faults);
+    if (e->to == FW_FAULT)
+        print_faults(stderr, e->faults, e->fw_faults);
     fputc('\n', stderr);
 }
 

@@ -5,6 +5,7 @@
 # guest time follows the guest's instruction count, not the host's speed:
 # a loaded host makes the run slower, never late. Every check is strict.
 fail() { echo "VMTEST FAIL ankle-fw-on-vcan0: $*"; exit 1; }
+
 ankle-mitemu --can vcan0 --duration 6 >/tmp/emu.out &
 ankle-fw --can vcan0 --profile /data/pow.yaml --activate --duration 3 --log /tmp/fw.log \
     >/tmp/fw.out 2>/tmp/fw.err
@@ -24,3 +25,30 @@ disorder=$(awk '{ t = substr($1, 2, length($1) - 2) + 0; if (n++ && t < p) bad++
                END { print bad + 0 }' /tmp/fw.log)
 [ "$disorder" -eq 0 ] || fail "$disorder log lines earlier than the line before"
 echo "VMTEST PASS ankle-fw-on-vcan0 ($n frames to the drive, exit $rc)"
+
+
+# The drive powered after the host: the enter command is repeated until it answers.
+ankle-fw --can vcan0 --profile /data/pow.yaml --activate --duration 2 >/tmp/late.out 2>/tmp/late.err &
+fw=$!
+sleep 0.5
+ankle-mitemu --can vcan0 --duration 4 >/tmp/late.emu &
+wait $fw
+rc=$?
+wait
+cat /tmp/late.out /tmp/late.err
+[ $rc -eq 0 ] || fail "drive started late: exit status $rc"
+grep -q "STANDBY -> ACTIVE" /tmp/late.err || fail "drive started late: never ACTIVE"
+echo "VMTEST PASS ankle-fw-drive-started-late"
+
+# A wrong motor ID: bring-up ends in a named fault with what was heard, exit 4.
+ankle-mitemu --can vcan0 --id 1 --duration 5 >/tmp/wrong.emu &
+timeout 10 ankle-fw --can vcan0 --profile /data/pow.yaml --id 2 --activate >/tmp/wrong.out 2>/tmp/wrong.err
+rc=$?
+kill %1 2>/dev/null
+wait
+cat /tmp/wrong.out /tmp/wrong.err
+[ $rc -eq 4 ] || fail "wrong motor ID: exit status $rc, expected 4"
+grep -q "bring-up failed: no reply from the drive (motor ID 2" /tmp/wrong.err ||
+    fail "wrong motor ID: no bring-up message"
+grep -q "CALIBRATE -> FAULT.* bringup" /tmp/wrong.err || fail "wrong motor ID: no FAULT"
+echo "VMTEST PASS ankle-fw-wrong-motor-id"

@@ -51,7 +51,7 @@ TESTS := control/test_risefall control/test_pd control/test_gait control/test_sa
          control/test_controller control/test_profile firmware/test_profile_yaml \
          firmware/test_spsc firmware/test_profile_mailbox firmware/test_fw \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
-         hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
+         hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump hal/test_loadcell \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
          sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes
 test_risefall_SRC   := control/risefall.c
@@ -73,6 +73,7 @@ test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
 test_motor_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 test_candump_SRC := hal/candump.c hal/can.c
+test_loadcell_SRC := hal/loadcell.c hal/can.c
 test_sil_SRC = $(SIL_SRC)
 test_sil_LIBS := -lyaml
 test_sil_OBJS := $(B)/san/gen/refdata_bovi.o
@@ -265,7 +266,7 @@ $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.
 FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_SMOKE_SECONDS ?= 8
-FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump
+FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump fuzz_loadcell
 fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml
@@ -275,6 +276,8 @@ fuzz_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 fuzz_cia402_SEEDS := tests/fuzz/seeds/cia402/*
 fuzz_candump_SRC := hal/candump.c hal/can.c
 fuzz_candump_SEEDS := tests/fuzz/seeds/candump/*
+fuzz_loadcell_SRC := hal/loadcell.c hal/can.c
+fuzz_loadcell_SEEDS := tests/fuzz/seeds/loadcell/*
 
 define fuzz_rule
 $(B)/fuzz/$(1): tests/fuzz/$(1).c $($(1)_SRC)

@@ -183,6 +183,101 @@ static void test_nan_angle_safe_in_same_cycle(void **state)
     assert_false(rig_step(&r, &r.prof).cmd.safe);
 }
 
+/* Plantarflexion pattern torque never exceeds ff_load_lever_m x the foot
+ * load (the ankle can only push against the ground); dorsiflexion pattern
+ * torque is not capped. The cap must bind somewhere in a stride, or the test
+ * would prove nothing. */
+static void test_load_lever_caps_plantarflexion_pattern_torque(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.cfg.ff_load_lever_m = 0.05f;
+    int bound = 0, negative = 0, checked = 0;
+    for (int i = 0; i < 11000; i++) {
+        const ctl_output out = rig_step(&r, &r.prof);
+        if (!out.walking || !out.stance)
+            continue;
+        const double load = fmax(0.0, (double)r.in.load_n);
+        const double uncapped = (double)prof_ff_torque_nm(&r.prof, out.phase);
+        const double cap = 0.05 * load;
+        if (uncapped > 0.0) {
+            assert_near(out.torque_ff_nm, fmin(uncapped, cap), 1e-3);
+            bound += uncapped > cap + 1e-3;
+        } else {
+            assert_near(out.torque_ff_nm, uncapped, 1e-4);
+            negative += uncapped < 0.0;
+        }
+        checked++;
+    }
+    assert_true(checked > 4000);
+    assert_true(bound > 100);
+    assert_true(negative > 10);
+}
+
+/* A non-finite or negative load never lifts the cap: the cap is then 0. */
+static void test_load_lever_with_bad_load_gives_no_push(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.cfg.ff_load_lever_m = 0.2f;
+    for (int i = 0; i < 6000; i++)
+        rig_step(&r, &r.prof);
+    /* find a stance cycle with plantarflexion pattern torque */
+    for (int i = 0; i < 2000; i++) {
+        const ctl_output out = rig_step(&r, &r.prof);
+        if (out.walking && out.stance && out.torque_ff_nm > 5.0f)
+            break;
+    }
+    const float bad_loads[] = {-500.0f, NAN};
+    for (int k = 0; k < 2; k++) {
+        rig b = r;
+        b.in.load_n = bad_loads[k];
+        b.in.load_age_cycles = 1; /* not fresh: the gait holds its state, the cap sees it */
+        ctl_output out;
+        ctl_step(&b.st, &b.cfg, &b.prof, &b.in, &out);
+        assert_near(out.torque_ff_nm, 0.0, 0.0); /* neither a push nor a pull */
+    }
+}
+
+/* With no toe-off ramp the pattern torque stops in the cycle of toe-off. */
+static void test_no_toe_off_ramp_stops_at_once(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    r.cfg.toe_off_ramp_s = 0.0f;
+    r.prof.patterns[2] = (rf_pattern){0.55f, 0.2f, 0.2f, 1.0f};
+    int swing = 0;
+    for (int i = 0; i < 8800; i++) {
+        const ctl_output out = rig_step(&r, &r.prof);
+        if (out.walking && !out.stance) {
+            assert_near(out.torque_ff_nm, 0.0, 0.0);
+            swing++;
+        }
+    }
+    assert_true(swing > 1000);
+}
+
+/* A load sample older than max_load_age_cycles is a fault in that cycle;
+ * younger ones are tolerated. */
+static void test_stale_load_is_a_fault_in_the_same_cycle(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    for (int i = 0; i < 3000; i++)
+        rig_step(&r, &r.prof);
+    r.in.load_age_cycles = r.cfg.safety.max_load_age_cycles;
+    ctl_output out = rig_step(&r, &r.prof);
+    assert_false(out.cmd.safe);
+    r.in.load_age_cycles++;
+    out = rig_step(&r, &r.prof);
+    assert_true(out.cmd.safe);
+    assert_true(out.causes & SAFE_F_STALE_LOAD);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -193,6 +288,10 @@ int main(void)
         cmocka_unit_test(test_missing_or_bad_profile_is_a_fault),
         cmocka_unit_test(test_bad_gait_config_is_a_fault),
         cmocka_unit_test(test_nan_angle_safe_in_same_cycle),
+        cmocka_unit_test(test_load_lever_caps_plantarflexion_pattern_torque),
+        cmocka_unit_test(test_load_lever_with_bad_load_gives_no_push),
+        cmocka_unit_test(test_no_toe_off_ramp_stops_at_once),
+        cmocka_unit_test(test_stale_load_is_a_fault_in_the_same_cycle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,7 +4,7 @@
 # Usage: tools/deps.sh run|test|bench
 set -euo pipefail
 
-run_pkgs=(gcc make libc6-dev libyaml-dev)
+run_pkgs=(gcc make libc6-dev libyaml-dev libjansson-dev)
 test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-eabi
            clang libclang-rt-14-dev clang-format cppcheck
            qemu-system-x86 busybox-static cpio gzip)

@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: Apache-2.0 */
+#include <stdio.h>
 #include <string.h>
 
 #include "hal/candump.h"
@@ -72,11 +73,125 @@ static void test_parse_refuses_malformed(void **state)
     assert_int_equal(f.data[0], 0xAB);
 }
 
+/* Seconds * 1e6 + microseconds must fit the frame's uint64 t_us: the last
+ * representable time is accepted, one microsecond later is refused (it
+ * used to wrap to a time near zero). */
+static void test_parse_refuses_time_stamps_that_wrap(void **state)
+{
+    (void)state;
+    can_frame f;
+    char iface[CANDUMP_IFACE_MAX];
+    static const char last[] = "(18446744073709.551615) can0 001#00";
+    assert_true(candump_parse(last, strlen(last), &f, iface));
+    assert_true(f.t_us == UINT64_MAX);
+    static const char *const wrap[] = {
+        "(18446744073709.551616) can0 001#00",
+        "(18446744073709.999999) can0 001#00",
+        "(18446744073710.000000) can0 001#00",
+        "(184467440737095516.000000) can0 001#00",
+    };
+    for (size_t i = 0; i < sizeof wrap / sizeof wrap[0]; i++)
+        if (candump_parse(wrap[i], strlen(wrap[i]), &f, iface))
+            fail_msg("'%s' accepted as t_us %llu", wrap[i], (unsigned long long)f.t_us);
+}
+
+/* What format writes, parse reads back: an interface name that parse
+ * refuses (blank, control or non-ASCII bytes, too long) is refused by
+ * format too, and nothing is written past n. */
+static void test_format_refuses_what_parse_refuses(void **state)
+{
+    (void)state;
+    const can_frame f = {.id = 0x123, .len = 1, .data = {0xAB}, .t_us = UINT64_MAX};
+    char line[CANDUMP_LINE_MAX];
+    static const char *const bad_iface[] = {"",          "a b",         "can\n0",          "can0\n",
+                                            "tab\there", "caf\xc3\xa9", "sixteen-chars-xx"};
+    for (size_t i = 0; i < sizeof bad_iface / sizeof bad_iface[0]; i++)
+        if (candump_format(&f, bad_iface[i], line, sizeof line) != 0)
+            fail_msg("format accepted interface '%s'", bad_iface[i]);
+    /* odd but printable names are candump's business: they round-trip */
+    static const char *const odd[] = {"a\"b\\c", "{}[]:,", "fifteen-chars-x"};
+    for (size_t i = 0; i < sizeof odd / sizeof odd[0]; i++) {
+        const size_t n = candump_format(&f, odd[i], line, sizeof line);
+        can_frame g;
+        char iface[CANDUMP_IFACE_MAX];
+        assert_true(n > 0 && n < sizeof line);
+        assert_true(candump_parse(line, n, &g, iface));
+        assert_string_equal(iface, odd[i]);
+        assert_true(g.t_us == UINT64_MAX);
+    }
+    assert_int_equal(candump_format(&f, "can0", line, CANDUMP_LINE_MAX - 1), 0);
+}
+
+typedef struct {
+    candump_line_status st;
+    const char *text; /* what buf holds */
+    size_t len;
+} read_case;
+
+/* One call per line, whatever its length: a long line is reported once,
+ * with its start, and its tail never comes back as a line of its own. */
+static void test_read_line_one_call_per_line(void **state)
+{
+    (void)state;
+    char input[600];
+    size_t n_in = 0;
+    const char *const parts[] = {"short\n", "fits 13 bytes\r\n", "fifteen bytes..\n"};
+    for (size_t i = 0; i < 3; i++)
+        n_in += (size_t)snprintf(input + n_in, sizeof input - n_in, "%s", parts[i]);
+    memset(input + n_in, 'x', 200); /* a 200-byte line */
+    n_in += 200;
+    input[n_in++] = '\n';
+    n_in += (size_t)snprintf(input + n_in, sizeof input - n_in, "#%s(1.000000) can0 001#00\n",
+                             "a comment longer than the buffer ");
+    memcpy(input + n_in, "a\0b\n", 4); /* a NUL byte inside a line */
+    n_in += 4;
+    n_in += (size_t)snprintf(input + n_in, sizeof input - n_in, "no newline at end");
+    const read_case want[] = {
+        {CANDUMP_LINE_OK, "short\n", 6},
+        {CANDUMP_LINE_OK, "fits 13 bytes\r\n", 15},
+        {CANDUMP_LINE_TOO_LONG, "fifteen bytes..", 15},
+        {CANDUMP_LINE_TOO_LONG, "xxxxxxxxxxxxxxx", 15},
+        {CANDUMP_LINE_TOO_LONG, "#a comment long", 15},
+        {CANDUMP_LINE_OK, "a\0b\n", 4},
+        {CANDUMP_LINE_TOO_LONG, "no newline at e", 15},
+        {CANDUMP_LINE_EOF, "", 0},
+        {CANDUMP_LINE_EOF, "", 0},
+    };
+    FILE *in = fmemopen(input, n_in, "r");
+    assert_non_null(in);
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        char buf[16];
+        size_t len = 99;
+        const candump_line_status st = candump_read_line(in, buf, sizeof buf, &len);
+        if (st != want[i].st || len != want[i].len || memcmp(buf, want[i].text, len) != 0 ||
+            buf[len] != '\0')
+            fail_msg("line %zu: status %d length %zu, expected %d length %zu", i + 1, (int)st, len,
+                     (int)want[i].st, want[i].len);
+    }
+    fclose(in);
+}
+
+static void test_read_line_reports_read_errors(void **state)
+{
+    (void)state;
+    FILE *out = fopen("/dev/null", "w"); /* not readable: getc fails */
+    assert_non_null(out);
+    char buf[8];
+    size_t len;
+    assert_int_equal(candump_read_line(out, buf, sizeof buf, &len), CANDUMP_LINE_ERROR);
+    assert_int_equal(candump_read_line(out, buf, 0, &len), CANDUMP_LINE_ERROR);
+    fclose(out);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_format_and_parse_round_trip),
         cmocka_unit_test(test_parse_refuses_malformed),
+        cmocka_unit_test(test_parse_refuses_time_stamps_that_wrap),
+        cmocka_unit_test(test_format_refuses_what_parse_refuses),
+        cmocka_unit_test(test_read_line_one_call_per_line),
+        cmocka_unit_test(test_read_line_reports_read_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

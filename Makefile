@@ -49,7 +49,8 @@ TESTS := control/test_risefall control/test_pd control/test_gait control/test_sa
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
-         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes
+         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes \
+         tools/test_candecode_json
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -63,6 +64,8 @@ test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
 test_motor_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 test_candump_SRC := hal/candump.c hal/can.c
+test_candecode_json_SRC = $(CANDECODE_SRC)
+test_candecode_json_LIBS := -ljansson
 test_sil_SRC = $(SIL_SRC)
 test_sil_LIBS := -lyaml
 test_sil_OBJS := $(B)/san/gen/refdata_bovi.o
@@ -146,9 +149,10 @@ $(B)/ankle-walkopt: $(call rel_objs,tools/walker_opt.c tools/cmaes.c $(SIL_SRC))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
-$(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(HAL_CODEC_SRC))
+CANDECODE_SRC := tools/candecode.c tools/json_out.c tools/output.c $(HAL_CODEC_SRC)
+$(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(CANDECODE_SRC))
 	@echo "LD      $@"
-	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -ljansson $(LDLIBS)
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
 VM_BINS := $(B)/vm/bin/vmtest $(B)/vm/bin/ankle-fw $(B)/vm/bin/ankle-mitemu
@@ -248,7 +252,7 @@ $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.
 FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_SMOKE_SECONDS ?= 8
-FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump
+FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump fuzz_candecode
 fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml
@@ -258,6 +262,9 @@ fuzz_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 fuzz_cia402_SEEDS := tests/fuzz/seeds/cia402/*
 fuzz_candump_SRC := hal/candump.c hal/can.c
 fuzz_candump_SEEDS := tests/fuzz/seeds/candump/*
+fuzz_candecode_SRC = $(CANDECODE_SRC)
+fuzz_candecode_LIBS := -ljansson
+fuzz_candecode_SEEDS := tests/fuzz/seeds/candump/*
 
 define fuzz_rule
 $(B)/fuzz/$(1): tests/fuzz/$(1).c $($(1)_SRC)

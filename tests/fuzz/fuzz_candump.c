@@ -1,7 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0 */
-/* libFuzzer target: the candump line parser. What it accepts must format
- * back to a line that parses to the same frame. */
+/* libFuzzer target: the candump line parser and the line reader.
+ *  - What candump_parse accepts must format back to a line that parses to
+ *    the same frame.
+ *  - Read line by line (candump_read_line, a buffer smaller than many
+ *    lines), the input gives exactly one call per line whatever the line
+ *    lengths, every byte is seen once, nothing is written past the buffer,
+ *    and every whole line that parses round-trips too. */
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -9,21 +15,68 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+#define SMALL_BUF 24 /* shorter than most candump lines: long lines are common */
+
+static void check_round_trip(const char *line, size_t len)
 {
     can_frame f;
     char iface[CANDUMP_IFACE_MAX];
-    if (!candump_parse((const char *)data, size, &f, iface))
-        return 0;
-    char line[CANDUMP_LINE_MAX];
-    const size_t n = candump_format(&f, iface, line, sizeof line);
-    if (n == 0)
+    if (!candump_parse(line, len, &f, iface))
+        return;
+    if (memchr(line, '\0', len))
+        abort(); /* a NUL byte is never part of a frame line */
+    char out[CANDUMP_LINE_MAX];
+    const size_t n = candump_format(&f, iface, out, sizeof out);
+    if (n == 0 || n >= sizeof out)
         abort();
     can_frame g;
     char iface2[CANDUMP_IFACE_MAX];
-    if (!candump_parse(line, n, &g, iface2) || g.id != f.id || g.len != f.len ||
+    if (!candump_parse(out, n, &g, iface2) || g.id != f.id || g.len != f.len ||
         g.extended != f.extended || g.error != f.error || g.t_us != f.t_us ||
         memcmp(g.data, f.data, f.len) != 0 || strcmp(iface, iface2) != 0)
         abort();
+}
+
+static size_t count_lines(const uint8_t *data, size_t size)
+{
+    size_t lines = 0;
+    for (size_t i = 0; i < size; i++)
+        lines += data[i] == '\n';
+    return lines + (size > 0 && data[size - 1] != '\n');
+}
+
+static void check_reader(const uint8_t *data, size_t size, size_t buf_size)
+{
+    FILE *in = fmemopen((void *)data, size, "r");
+    if (!in)
+        abort();
+    char buf[CANDUMP_LINE_MAX + 1];
+    size_t lines = 0, bytes = 0, len;
+    candump_line_status st;
+    while ((st = candump_read_line(in, buf, buf_size, &len)) != CANDUMP_LINE_EOF) {
+        if (st == CANDUMP_LINE_ERROR || len >= buf_size || buf[len] != '\0' ||
+            memcmp(buf, data + bytes, len) != 0)
+            abort();
+        const char *nl = memchr(buf, '\n', len);
+        if (nl && (nl != buf + len - 1 || st != CANDUMP_LINE_OK))
+            abort(); /* a newline only ends a whole line */
+        const uint8_t *end = memchr(data + bytes, '\n', size - bytes);
+        bytes = end ? (size_t)(end - data) + 1 : size; /* the call consumed the whole line */
+        if (st == CANDUMP_LINE_OK)
+            check_round_trip(buf, len);
+        lines++;
+    }
+    fclose(in);
+    if (lines != count_lines(data, size) || bytes != size)
+        abort();
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    check_round_trip((const char *)data, size);
+    if (size == 0)
+        return 0;
+    check_reader(data, size, SMALL_BUF);
+    check_reader(data, size, CANDUMP_LINE_MAX);
     return 0;
 }

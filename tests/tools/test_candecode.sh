@@ -27,14 +27,76 @@ echo "$out" | grep -q '"state": "operation_enabled", "torque_permille": 10' || f
 echo "$out" | grep -q '"code": "0x8130"' || fail "emcy"
 echo "$out" | grep -q '"kind": "heartbeat", "node": 5, "nmt_state": 5' || fail "heartbeat"
 
-err=$(mktemp)
-trap 'rm -f "$err"' EXIT
+tmp=$(mktemp -d)
+err=$tmp/err
+trap 'rm -rf "$tmp"' EXIT
 set +e
 printf '(1.000000) can0 001#00\nnot a line\n' | $tool --driver mit >/dev/null 2>"$err"
 rc=$?
 set -e
 [ $rc -eq 1 ] || fail "malformed line: exit $rc"
 grep -q '<stdin>:2: error' "$err" || fail "malformed line position"
+# ---- hostile logs ----------------------------------------------------------
+# A comment or a junk prefix of any length never lets a frame out of its
+# line, whatever the reader's buffer size: 600 lines, every prefix length.
+log="$tmp/long.log"
+pad=$(head -c 300 /dev/zero | tr '\0' x)
+for n in $(seq 1 300); do
+    printf '#%s(1.000000) can0 001#00\ny%s(1.000000) can0 001#00\n' "${pad:0:n}" "${pad:0:n}"
+done >"$log"
+set +e
+out=$($tool --driver mit "$log" 2>"$err")
+rc=$?
+set -e
+[ -z "$out" ] || fail "a frame decoded from the tail of a long line: $(echo "$out" | head -n 2)"
+[ $rc -eq 1 ] || fail "long junk lines: exit $rc"
+[ "$(grep -c 'error' "$err")" -eq 300 ] || fail "300 junk lines, $(grep -c error "$err") errors"
+grep -q "^$log:600: error: " "$err" || fail "line numbers after long lines: $(tail -n 1 "$err")"
+grep -q "^$log:601:" "$err" && fail "line numbers run past the file"
+
+# a long line is one error with its own number; the next line keeps its number
+{ head -c 5000 /dev/zero | tr '\0' z; printf '\n(1.000000) can0 001#0\n'; } >"$log"
+set +e
+$tool --driver mit "$log" >/dev/null 2>"$err"
+set -e
+grep -q "^$log:1: error: line longer than" "$err" || fail "long line: $(head -n 1 "$err")"
+grep -q "^$log:2: error: not a candump line" "$err" || fail "line after a long line: $(cat "$err")"
+[ "$(wc -l <"$err")" -eq 2 ] || fail "two bad lines, $(wc -l <"$err") messages"
+
+# a NUL byte ends nothing: the line is refused, not cut short
+set +e
+printf '(1.000000) can0 001#00\0 trailing\n' | $tool --driver mit >"$tmp/out" 2>"$err"
+rc=$?
+set -e
+[ $rc -eq 1 ] && [ ! -s "$tmp/out" ] || fail "NUL inside a line: exit $rc, $(cat "$tmp/out")"
+
+# time stamps: exact to the microsecond as JSON numbers, or refused with FILE:LINE
+out=$(printf '(1700000000.123456) can0 001#00\n(4294967295.999999) can0 001#00\n(9.950000) can0 001#00\n' |
+      $tool --driver mit)
+for t in 1700000000.123456 4294967295.999999 9.95; do
+    echo "$out" | grep -qF "{\"t_s\": $t, " || fail "t_s $t printed as: $out"
+done
+for t in 4294967296.000000 18446744073709.551615 18446744073709.999999 99999999999999.000000; do
+    set +e
+    out=$(printf '(1.000000) can0 001#00\n(%s) can0 001#00\n' "$t" | $tool --driver mit 2>"$err")
+    rc=$?
+    set -e
+    [ $rc -eq 1 ] || fail "time stamp $t: exit $rc, printed $out"
+    [ "$(echo "$out" | wc -l)" -eq 1 ] || fail "time stamp $t printed: $out"
+    grep -q '^<stdin>:2: error: ' "$err" || fail "time stamp $t: $(cat "$err")"
+done
+
+# the interface name is a JSON string whatever it holds
+out=$(printf '(1.000000) a"b\\c{ 001#00\n' | $tool --driver cia402)
+echo "$out" | grep -qF '"iface": "a\"b\\c{"' || fail "interface name not escaped: $out"
+
+# a result that cannot be written is an error
+set +e
+printf '(1.000000) can0 001#00\n' | $tool --driver mit >/dev/full 2>"$err"
+rc=$?
+set -e
+[ $rc -ne 0 ] || fail "writing to a full device: exit 0"
+grep -q 'standard output' "$err" || fail "no message for a failed write: $(cat "$err")"
 set +e
 $tool --driver can-fd </dev/null >/dev/null 2>&1; [ $? -eq 2 ] || fail "bad --driver"
 set -e

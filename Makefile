@@ -50,7 +50,7 @@ TESTS := control/test_risefall control/test_pd control/test_gait control/test_sa
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
          sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes \
-         tools/test_candecode_json
+         tools/test_candecode_json tools/test_output
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -66,6 +66,8 @@ test_motor_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 test_candump_SRC := hal/candump.c hal/can.c
 test_candecode_json_SRC = $(CANDECODE_SRC)
 test_candecode_json_LIBS := -ljansson
+test_output_SRC := tools/output.c tools/json_out.c
+test_output_LIBS := -ljansson
 test_sil_SRC = $(SIL_SRC)
 test_sil_LIBS := -lyaml
 test_sil_OBJS := $(B)/san/gen/refdata_bovi.o
@@ -78,7 +80,7 @@ test_mbody_SRC := sim_plant/mbody.c
 test_contact_SRC := sim_plant/contact.c
 test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
-test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c
+test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c tools/output.c
 test_walker_params_LIBS := -lyaml
 test_table_SRC :=
 test_table_LIBS := -lyaml
@@ -138,12 +140,12 @@ WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/
               sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
-           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
+           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/output.c tools/profile_metrics.c \
            $(FW_CORE_SRC) $(REFDATA_SRC) $(WALKER_SRC)
 
-$(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
+$(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c tools/json_out.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
 	@echo "LD      $@"
-	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml -ljansson $(LDLIBS)
 
 $(B)/ankle-walkopt: $(call rel_objs,tools/walker_opt.c tools/cmaes.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
 	@echo "LD      $@"
@@ -170,7 +172,7 @@ $(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mi
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
 
 TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/tools/test_candecode.sh tests/tools/test_walkopt.sh \
-                tests/firmware/test_ankle_fw.sh \
+                tests/sim_plant/test_ankle_sil.sh tests/firmware/test_ankle_fw.sh \
                 tests/vm/test_socketcan.sh \
                 tests/vm/test_vm_harness.sh
 

@@ -21,6 +21,7 @@
 #include "sim_plant/motor_emulator.h"
 #include "sim_plant/refdata.h"
 #include "sim_plant/walker_report.h"
+#include "tools/output.h"
 #include "tools/profile_metrics.h"
 #include "tools/svg.h"
 
@@ -29,6 +30,7 @@
 #define WALKER_MAX_STEP_S 0.0005 /* the walker sub-step, at most */
 #define MAX_STRIDES       100000
 #define SPEED_RAMP_S      2.0
+#define SIL_PATH_MAX      600 /* an --out file name */
 
 static const char *const fault_names[SIL_F_NUM] = {
     "can-drop",     "can-delay",    "driver-silent",   "busoff",
@@ -197,10 +199,35 @@ typedef struct {
     binstat tau_cmd, tau_del, angle, power;
 } report_bins;
 
-static int write_report(const char *path, const report_bins *rb, double mass, const char *name,
-                        double stride_s)
+/* The path of an output file in --out DIR; false (and a message) if it does not fit. */
+static bool out_path(const char *dir, const char *file, char *path, size_t path_n, char *err,
+                     size_t n)
 {
+    const int k = snprintf(path, path_n, "%s/%s", dir, file);
+    if (k < 0 || (size_t)k >= path_n) {
+        snprintf(err, n, "--out %s: the path is too long", dir);
+        return false;
+    }
+    return true;
+}
+
+/* Open DIR/file for writing; NULL with "cannot write PATH: REASON" in err. */
+static FILE *open_out(const char *dir, const char *file, char *path, size_t path_n, char *err,
+                      size_t n)
+{
+    if (!out_path(dir, file, path, path_n, err, n))
+        return NULL;
     FILE *f = fopen(path, "w");
+    if (!f)
+        snprintf(err, n, "cannot write %s: %s", path, strerror(errno));
+    return f;
+}
+
+static int write_report(const char *dir, const report_bins *rb, double mass, const char *name,
+                        double stride_s, char *err, size_t n)
+{
+    char path[SIL_PATH_MAX];
+    FILE *f = open_out(dir, "report.svg", path, sizeof path, err, n);
     if (!f)
         return -1;
     double ref_t[NBIN], ref_tl[NBIN], ref_th[NBIN], ref_a[NBIN], ref_al[NBIN], ref_ah[NBIN];
@@ -227,7 +254,67 @@ static int write_report(const char *path, const report_bins *rb, double mass, co
           "prosthesis", NULL);
     panel(f, 715, "ankle power (W)", &rb->power, ref_p, ref_pl, ref_ph, NULL, "prosthesis", NULL);
     svg_end(f);
-    return fclose(f);
+    return out_close(f, path, err, n);
+}
+
+/* The files --out DIR writes while the run goes (NULL: not written). */
+typedef struct {
+    FILE *log, *can, *walker;
+    char log_path[SIL_PATH_MAX], can_path[SIL_PATH_MAX], walker_path[SIL_PATH_MAX];
+} out_files;
+
+/* Close them all; 0, or -1 with the first failure in err (every file is closed). */
+static int close_outputs(out_files *of, char *err, size_t n)
+{
+    char e[3][SIL_PATH_MAX + 100];
+    const int rc[3] = {out_close(of->log, of->log_path, e[0], sizeof e[0]),
+                       out_close(of->can, of->can_path, e[1], sizeof e[1]),
+                       out_close(of->walker, of->walker_path, e[2], sizeof e[2])};
+    of->log = of->can = of->walker = NULL;
+    for (int i = 0; i < 3; i++)
+        if (rc[i] != 0) {
+            snprintf(err, n, "%s", e[i]);
+            return -1;
+        }
+    return 0;
+}
+
+static void walker_csv_header(FILE *f)
+{
+    fprintf(f, "t_s,x_m,y_m,tilt_deg,hip_r_deg,knee_r_deg,ankle_r_deg,hip_l_deg,"
+               "knee_l_deg,ankle_l_deg,grf_x_r_n,grf_y_r_n,grf_x_l_n,grf_y_l_n,"
+               "state_r,state_l,knee_load_r_n,knee_load_l_n");
+    wk_params wkp;
+    wk_default_params(&wkp);
+    for (int m = 0; m < WK_MUSCLES; m++)
+        fprintf(f, ",u_%s_%s", wkp.muscle[m].name, wkp.muscle[m].leg ? "l" : "r");
+    fprintf(f, "\n");
+}
+
+/* Create --out DIR if needed and open its streaming files; -1 with a
+ * message naming the path that failed. */
+static int open_outputs(const sil_options *o, bool walker, out_files *of, char *err, size_t n)
+{
+    memset(of, 0, sizeof *of);
+    if (!o->out_dir)
+        return 0;
+    if (mkdir(o->out_dir, 0777) != 0 && errno != EEXIST) {
+        snprintf(err, n, "cannot create %s: %s", o->out_dir, strerror(errno));
+        return -1;
+    }
+    if (!(of->log = open_out(o->out_dir, "log.csv", of->log_path, SIL_PATH_MAX, err, n)) ||
+        !(of->can = open_out(o->out_dir, "can.log", of->can_path, SIL_PATH_MAX, err, n)) ||
+        (walker && !(of->walker = open_out(o->out_dir, "walker.csv", of->walker_path, SIL_PATH_MAX,
+                                           err, n)))) {
+        char ignored[SIL_PATH_MAX + 100];
+        close_outputs(of, ignored, sizeof ignored);
+        return -1;
+    }
+    fprintf(of->log, "t_s,phase,phase_true,state,walking,torque_cmd_nm,torque_delivered_nm,"
+                     "angle_rad,velocity_rad_s,load_n,vgrf_n,faults\n");
+    if (walker)
+        walker_csv_header(of->walker);
+    return 0;
 }
 
 /* ---- the run ----------------------------------------------------------------- */
@@ -324,45 +411,12 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         snprintf(err, n, "out of memory");
         return -1;
     }
-    FILE *log = NULL, *canlog = NULL, *wlog = NULL;
-    char path[600];
-    if (o->out_dir) {
-        mkdir(o->out_dir, 0777);
-        snprintf(path, sizeof path, "%s/log.csv", o->out_dir);
-        log = fopen(path, "w");
-        snprintf(path, sizeof path, "%s/can.log", o->out_dir);
-        canlog = fopen(path, "w");
-        if (!log || !canlog) {
-            snprintf(err, n, "cannot write to %s: %s", o->out_dir, strerror(errno));
-            if (log)
-                fclose(log);
-            if (canlog)
-                fclose(canlog);
-            free(w);
-            return -1;
-        }
-        fprintf(log, "t_s,phase,phase_true,state,walking,torque_cmd_nm,torque_delivered_nm,"
-                     "angle_rad,velocity_rad_s,load_n,vgrf_n,faults\n");
-        if (walker) {
-            snprintf(path, sizeof path, "%s/walker.csv", o->out_dir);
-            wlog = fopen(path, "w");
-            if (!wlog) {
-                snprintf(err, n, "cannot write to %s: %s", path, strerror(errno));
-                fclose(log);
-                fclose(canlog);
-                free(w);
-                return -1;
-            }
-            fprintf(wlog, "t_s,x_m,y_m,tilt_deg,hip_r_deg,knee_r_deg,ankle_r_deg,hip_l_deg,"
-                          "knee_l_deg,ankle_l_deg,grf_x_r_n,grf_y_r_n,grf_x_l_n,grf_y_l_n,"
-                          "state_r,state_l,knee_load_r_n,knee_load_l_n");
-            wk_params wkp;
-            wk_default_params(&wkp);
-            for (int m = 0; m < WK_MUSCLES; m++)
-                fprintf(wlog, ",u_%s_%s", wkp.muscle[m].name, wkp.muscle[m].leg ? "l" : "r");
-            fprintf(wlog, "\n");
-        }
+    out_files of;
+    if (open_outputs(o, walker, &of, err, n) != 0) {
+        free(w);
+        return -1;
     }
+    FILE *const log = of.log, *const canlog = of.can, *const wlog = of.walker;
 
     /* the bus: host, drive, load cell ADC, and a logger that sees everything */
     canlb_init(&w->bus, o->seed);
@@ -687,29 +741,18 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         pt_finish(&w->ps, &w->pp, &r->pt);
     }
 
-    int rc = 0;
-    if (log && fclose(log) != 0)
-        rc = -1;
-    if (canlog && fclose(canlog) != 0)
-        rc = -1;
-    if (wlog && fclose(wlog) != 0)
-        rc = -1;
-    if (o->out_dir) {
-        snprintf(path, sizeof path, "%s/report.svg", o->out_dir);
-        if (write_report(path, &w->rb, w->bp.body_mass_kg, prof.name, o->stride_s) != 0)
-            rc = -1;
-        if (walker) {
-            char title[300];
-            snprintf(title, sizeof title, "ankle-sil, walker: %s, %s, %.2f m/s%s", prof.name,
-                     o->walker_set ? "(optimiser candidate)" : o->walker_params,
-                     r->pt.walking_speed_m_s, r->pt.fell ? ", FELL" : "");
-            snprintf(path, sizeof path, "%s/walker.svg", o->out_dir);
-            if (wr_write_svg(path, &w->ps, &w->pp, poses_last, WR_SNAPSHOTS, title) != 0)
-                rc = -1;
-        }
+    int rc = close_outputs(&of, err, n);
+    if (rc == 0 && o->out_dir)
+        rc = write_report(o->out_dir, &w->rb, w->bp.body_mass_kg, prof.name, o->stride_s, err, n);
+    if (rc == 0 && o->out_dir && walker) {
+        char title[300], path[SIL_PATH_MAX];
+        snprintf(title, sizeof title, "ankle-sil, walker: %s, %s, %.2f m/s%s", prof.name,
+                 o->walker_set ? "(optimiser candidate)" : o->walker_params,
+                 r->pt.walking_speed_m_s, r->pt.fell ? ", FELL" : "");
+        rc = out_path(o->out_dir, "walker.svg", path, sizeof path, err, n)
+                 ? wr_write_svg(path, &w->ps, &w->pp, poses_last, WR_SNAPSHOTS, title, err, n)
+                 : -1;
     }
-    if (rc)
-        snprintf(err, n, "writing to %s failed", o->out_dir);
     free(w);
     return rc;
 }

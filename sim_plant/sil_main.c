@@ -9,6 +9,8 @@
 
 #include "control/safety.h"
 #include "sim_plant/sil.h"
+#include "tools/json_out.h"
+#include "tools/output.h"
 
 static const char usage[] =
     "usage: ankle-sil [--plant walker|bench] [--walker-params FILE] [--driver mit|cia402]\n"
@@ -53,88 +55,91 @@ static bool num(const char *s, double lo, double hi, double *v)
     return e != s && !*e && !errno && isfinite(*v) && *v >= lo && *v <= hi;
 }
 
-static void json_faults(uint32_t mask)
+static json_t *json_faults(uint32_t mask)
 {
-    printf("[");
-    int first = 1;
+    json_t *a = json_array();
     for (int i = 0; i < SAFE_NUM_FAULTS; i++)
-        if (mask & (1u << i)) {
-            printf("%s\"%s\"", first ? "" : ", ", safe_fault_name(1u << i));
-            first = 0;
-        }
-    printf("]");
+        if ((mask & (1u << i)) && json_array_append_new(a, json_string(safe_fault_name(1u << i))))
+            return jo_merge(a, NULL);
+    return a;
 }
 
-static void print_json(const sil_options *o, const sil_result *r)
+/* Per injected fault: when it was asked for, and the time to the safe state. */
+static json_t *json_fault_times(const sil_options *o, const sil_result *r)
 {
-    printf("{\"plant\": \"%s\", \"driver\": \"%s\", \"profile\": \"%s\", \"rate_hz\": %g, "
-           "\"seed\": %llu,\n",
-           o->plant, o->driver, o->profile_path, o->rate_hz, (unsigned long long)o->seed);
-    printf(" \"strides\": %d, \"heel_strikes_detected\": %u, \"stride_time_s\": %.4f,\n",
-           r->strides, r->heel_strikes, r->stride_time_s);
-    printf(" \"peak_torque_nm\": %.3f, \"profile_peak_nm\": %.3f,\n", r->peak_torque_nm,
-           r->profile_peak_nm);
-    printf(" \"net_work_j_per_stride\": %.3f, \"positive_work_j_per_stride\": %.3f, "
-           "\"negative_work_j_per_stride\": %.3f,\n",
-           r->net_work_j_per_stride, r->positive_work_j_per_stride, r->negative_work_j_per_stride);
-    printf(" \"torque_tracking_rmse_nm\": %.4f, \"max_abs_torque_nm\": %.3f, "
-           "\"max_abs_delivered_torque_nm\": %.3f, \"nonfinite_torque\": %s,\n",
-           r->torque_tracking_rmse_nm, r->max_abs_torque_nm, r->max_abs_delivered_nm,
-           r->nonfinite_torque ? "true" : "false");
-    printf(" \"walking_fraction\": %.4f, \"deadline_misses\": %llu, \"faults\": ",
-           r->walking_fraction, (unsigned long long)r->deadline_misses);
-    json_faults(r->faults);
-    printf(",\n \"time_to_safe_ms\": [");
+    json_t *a = json_array();
     for (int i = 0; i < o->n_faults; i++) {
-        printf("%s{\"fault\": \"%s\", \"t_s\": %g, \"ms\": ", i ? ", " : "",
-               sil_fault_name(o->faults[i].kind), o->faults[i].t_s);
-        if (r->time_to_safe_ms[i] >= 0)
-            printf("%.3f}", r->time_to_safe_ms[i]);
-        else
-            printf("null}");
+        const double ms = r->time_to_safe_ms[i];
+        json_t *e = json_pack("{s:s, s:o, s:o}", "fault", sil_fault_name(o->faults[i].kind), "t_s",
+                              jo_sig(o->faults[i].t_s, JO_PRECISION), "ms",
+                              ms >= 0 ? jo_fixed(ms, 3) : json_null());
+        if (json_array_append_new(a, e) != 0)
+            return jo_merge(a, NULL);
     }
-    printf("],\n \"glitches_tolerated\": %llu, \"frames_faulted_by_injection\": %llu, "
-           "\"profile_swaps\": %llu, \"profile_rejects\": %llu, \"final_state\": \"%s\",\n",
-           (unsigned long long)r->glitches, (unsigned long long)r->frames_dropped,
-           (unsigned long long)r->profile_swaps, (unsigned long long)r->profile_rejects,
-           r->final_mode);
-    if (r->walker) {
-        const pt_result *p = &r->pt;
-        printf(" \"walker_params\": \"%s\", \"fell\": %s, \"metabolic_model\": \"%s\",\n",
-               o->walker_params, p->fell ? "true" : "false", p->metabolic_model);
-        const struct {
-            const char *key;
-            double v;
-            int digits;
-        } f[] = {
-            {"t_fell_s", p->fell ? p->t_fell_s : NAN, 3},
-            {"walking_speed_m_s", p->walking_speed_m_s, 4},
-            {"metabolic_cost_j_per_kg_m", p->metabolic_cost_j_per_kg_m, 4},
-            {"knee_load_peak_bw_intact", p->knee_load_peak_bw_intact, 4},
-            {"knee_load_peak_bw_residual", p->knee_load_peak_bw_residual, 4},
-            {"wbam_range_first_half", p->wbam_range_first_half, 5},
-            {"wbam_range_second_half", p->wbam_range_second_half, 5},
-            {"wbam_range_difference", p->wbam_range_difference, 5},
-            {"kinematics_rmse_deg", p->kinematics_rmse_deg, 3},
-            {"grf_rmse_bw", p->grf_rmse_bw, 4},
-            {"step_length_asymmetry", p->step_length_asymmetry, 4},
-            {"stride_time_intact_s", p->stride_time_intact_s, 4},
-            {"stride_time_residual_s", p->stride_time_residual_s, 4},
-            {"strides_intact", p->strides_intact, 0},
-            {"strides_residual", p->strides_residual, 0},
-        };
-        for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
-            printf(" \"%s\": ", f[i].key);
-            if (isfinite(f[i].v)) /* JSON has no NaN or Inf: what is not known is null */
-                printf("%.*f,", f[i].digits, f[i].v);
-            else
-                printf("null,");
-            if (i % 4 == 3 || i + 1 == sizeof f / sizeof f[0])
-                printf("\n");
-        }
-    }
-    printf(" \"sim_s\": %.3f, \"wall_s\": %.3f, \"realtime_factor\": %.1f}\n", r->sim_s, r->wall_s,
-           r->realtime_factor);
+    return a;
+}
+
+static json_t *json_walker(const sil_options *o, const pt_result *p)
+{
+    return json_pack(
+        "{s:o, s:b, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:i, "
+        "s:i}",
+        "walker_params", jo_str(o->walker_set ? "(optimiser candidate)" : o->walker_params), "fell",
+        p->fell, "metabolic_model", jo_str(p->metabolic_model), "t_fell_s",
+        p->fell ? jo_fixed(p->t_fell_s, 3) : json_null(), "walking_speed_m_s",
+        jo_fixed(p->walking_speed_m_s, 4), "metabolic_cost_j_per_kg_m",
+        jo_fixed(p->metabolic_cost_j_per_kg_m, 4), "knee_load_peak_bw_intact",
+        jo_fixed(p->knee_load_peak_bw_intact, 4), "knee_load_peak_bw_residual",
+        jo_fixed(p->knee_load_peak_bw_residual, 4), "wbam_range_first_half",
+        jo_fixed(p->wbam_range_first_half, 5), "wbam_range_second_half",
+        jo_fixed(p->wbam_range_second_half, 5), "wbam_range_difference",
+        jo_fixed(p->wbam_range_difference, 5), "kinematics_rmse_deg",
+        jo_fixed(p->kinematics_rmse_deg, 3), "grf_rmse_bw", jo_fixed(p->grf_rmse_bw, 4),
+        "step_length_asymmetry", jo_fixed(p->step_length_asymmetry, 4), "stride_time_intact_s",
+        jo_fixed(p->stride_time_intact_s, 4), "stride_time_residual_s",
+        jo_fixed(p->stride_time_residual_s, 4), "strides_intact", p->strides_intact,
+        "strides_residual", p->strides_residual);
+}
+
+/* The results as one JSON object (NULL when out of memory). */
+static json_t *run_json(const sil_options *o, const sil_result *r)
+{
+    json_t *j = json_pack(
+        "{s:o, s:o, s:o, s:o, s:o, s:i, s:I, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
+        "plant", jo_str(o->plant), "driver", jo_str(o->driver), "profile", jo_str(o->profile_path),
+        "rate_hz", jo_sig(o->rate_hz, 6), "seed", jo_uint(o->seed), "strides", r->strides,
+        "heel_strikes_detected", (json_int_t)r->heel_strikes, "stride_time_s",
+        jo_fixed(r->stride_time_s, 4), "peak_torque_nm", jo_fixed(r->peak_torque_nm, 3),
+        "profile_peak_nm", jo_fixed(r->profile_peak_nm, 3), "net_work_j_per_stride",
+        jo_fixed(r->net_work_j_per_stride, 3), "positive_work_j_per_stride",
+        jo_fixed(r->positive_work_j_per_stride, 3), "negative_work_j_per_stride",
+        jo_fixed(r->negative_work_j_per_stride, 3), "torque_tracking_rmse_nm",
+        jo_fixed(r->torque_tracking_rmse_nm, 4), "max_abs_torque_nm",
+        jo_fixed(r->max_abs_torque_nm, 3), "max_abs_delivered_torque_nm",
+        jo_fixed(r->max_abs_delivered_nm, 3), "nonfinite_torque", r->nonfinite_torque);
+    j = jo_merge(j, json_pack("{s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o}", "walking_fraction",
+                              jo_fixed(r->walking_fraction, 4), "deadline_misses",
+                              jo_uint(r->deadline_misses), "faults", json_faults(r->faults),
+                              "time_to_safe_ms", json_fault_times(o, r), "glitches_tolerated",
+                              jo_uint(r->glitches), "frames_faulted_by_injection",
+                              jo_uint(r->frames_dropped), "profile_swaps",
+                              jo_uint(r->profile_swaps), "profile_rejects",
+                              jo_uint(r->profile_rejects), "final_state", jo_str(r->final_mode)));
+    if (r->walker)
+        j = jo_merge(j, json_walker(o, &r->pt));
+    return jo_merge(j, json_pack("{s:o, s:o, s:o}", "sim_s", jo_fixed(r->sim_s, 3), "wall_s",
+                                 jo_fixed(r->wall_s, 3), "realtime_factor",
+                                 jo_fixed(r->realtime_factor, 1)));
+}
+
+static int print_json(const sil_options *o, const sil_result *r)
+{
+    json_t *j = run_json(o, r);
+    const int rc = jo_write(stdout, j, 0);
+    json_decref(j);
+    if (rc != 0 && !j)
+        fprintf(stderr, "ankle-sil: --json: out of memory\n");
+    return rc;
 }
 
 static void print_summary(const sil_options *o, const sil_result *r)
@@ -196,7 +201,7 @@ int main(int argc, char **argv)
         double d;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             fputs(usage, stdout);
-            return 0;
+            return out_close_stdout("ankle-sil") == 0 ? 0 : 1;
         } else if (strcmp(a, "--json") == 0) {
             json = true;
         } else if (strcmp(a, "--driver") == 0 && v) {
@@ -276,5 +281,6 @@ int main(int argc, char **argv)
         print_json(&o, &r);
     else
         print_summary(&o, &r);
-    return r.nonfinite_torque ? 1 : 0;
+    const int out_rc = out_close_stdout("ankle-sil");
+    return r.nonfinite_torque || out_rc != 0 ? 1 : 0;
 }

@@ -11,6 +11,8 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "tools/output.h"
+
 static const char *const kinds[7] = {"hams", "gmax", "ilps", "vas", "gas", "sol", "ta"};
 static const char *const gain_names[WP_GAINS] = {"C0", "KF", "KL", "L0",
                                                  "KV", "KP", "P0", "knee_max"};
@@ -235,11 +237,13 @@ int wp_load(const char *path, wp_set *w, char *err, size_t n)
     return rc;
 }
 
-int wp_save(const char *path, const wp_set *w, const char *header)
+int wp_save(const char *path, const wp_set *w, const char *header, char *err, size_t n)
 {
     FILE *f = fopen(path, "w");
-    if (!f)
+    if (!f) {
+        snprintf(err, n, "cannot write %s: %s", path, strerror(errno));
         return -1;
+    }
     fprintf(f, "# SPDX-License-Identifier: Apache-2.0\n");
     for (const char *h = header; h && *h;) {
         const char *e = strchr(h, '\n');
@@ -273,7 +277,7 @@ int wp_save(const char *path, const wp_set *w, const char *header)
                 fprintf(f, ", %s: %.17g", gain_names[g], r->gain[g]);
         fprintf(f, "}\n");
     }
-    return fclose(f) == 0 ? 0 : -1;
+    return out_close(f, path, err, n);
 }
 
 int wp_vector(const wp_set *w, double *x, char names[][40])

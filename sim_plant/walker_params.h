@@ -43,8 +43,9 @@ typedef struct {
 
 /* 0, or -1 with "file:line:col: error: ..." (or "file: error: ...") in err. */
 int wp_load(const char *path, wp_set *w, char *err, size_t n);
-/* 0, or -1 if the file cannot be written. `header` is written as comment lines. */
-int wp_save(const char *path, const wp_set *w, const char *header);
+/* Write w to path, `header` as comment lines; 0, or -1 with "cannot write
+ * PATH: REASON" in err (any failed write, also one found only at close). */
+int wp_save(const char *path, const wp_set *w, const char *header, char *err, size_t n);
 
 /* The tunable numbers: count, values, and a name for each (static storage). */
 int wp_vector(const wp_set *w, double *x, char names[][40]);

@@ -1,10 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "sim_plant/walker_report.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "sim_plant/refdata.h"
+#include "tools/output.h"
 #include "tools/svg.h"
 
 void wr_capture(wr_pose *o, const pt_state *s, const pt_params *p, double phase)
@@ -90,11 +93,13 @@ static void seg(svg_panel *p, const double *a, const double *b, const char *colo
 }
 
 int wr_write_svg(const char *path, const pt_state *s, const pt_params *p, const wr_pose *poses,
-                 int n, const char *title)
+                 int n, const char *title, char *err, size_t err_n)
 {
     FILE *f = fopen(path, "w");
-    if (!f)
+    if (!f) {
+        snprintf(err, err_n, "cannot write %s: %s", path, strerror(errno));
         return -1;
+    }
     svg_begin(f, 900, 1120, title);
     cycle_panel(f, 10, 35, "hip flexion (deg)", s, 0, 1.0, REF_FIELD(hip_angle_deg),
                 REF_FIELD(hip_angle_sd), 0);
@@ -132,5 +137,5 @@ int wr_write_svg(const char *path, const pt_state *s, const pt_params *p, const 
         svg_legend(&pn, "residual leg + prosthesis", svg_color(1), false);
     }
     svg_end(f);
-    return fclose(f);
+    return out_close(f, path, err, err_n);
 }

@@ -8,6 +8,8 @@
 #ifndef SIM_PLANT_WALKER_REPORT_H
 #define SIM_PLANT_WALKER_REPORT_H
 
+#include <stddef.h>
+
 #include "sim_plant/patient.h"
 
 #define WR_SNAPSHOTS 5
@@ -21,7 +23,8 @@ typedef struct {
 
 void wr_capture(wr_pose *pose, const pt_state *s, const pt_params *p, double phase);
 
+/* Write walker.svg to path; 0, or -1 with "cannot write PATH: REASON" in err. */
 int wr_write_svg(const char *path, const pt_state *s, const pt_params *p, const wr_pose *poses,
-                 int n_poses, const char *title);
+                 int n_poses, const char *title, char *err, size_t err_n);
 
 #endif

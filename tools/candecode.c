@@ -31,18 +31,6 @@ static json_t *set(json_t *j, const char *key, json_t *v)
     return j;
 }
 
-/* j with the fields of `more` added; both consumed; NULL if either is NULL. */
-static json_t *with(json_t *j, json_t *more)
-{
-    if (!j || !more || json_object_update(j, more) != 0) {
-        json_decref(j);
-        json_decref(more);
-        return NULL;
-    }
-    json_decref(more);
-    return j;
-}
-
 /* The head and the payload as hex, for frames without a decoder. */
 static json_t *raw(const can_frame *f, const char *iface, const char *kind)
 {
@@ -86,12 +74,12 @@ static json_t *decode_mit(const cd_options *o, const can_frame *f, const char *i
                     : sp == MIT_SPECIAL_EXIT ? "exit"
                                              : "zero");
     if (f->id == o->id && mit_decode_command(&o->ranges, f->data, f->len, &c))
-        return with(head(f, iface, "command"),
-                    json_pack("{s:o, s:o, s:o, s:o, s:o}", "p_des_rad", val(c.p_des_rad),
-                              "v_des_rad_s", val(c.v_des_rad_s), "kp", val(c.kp), "kd", val(c.kd),
-                              "t_ff_nm", val(c.t_ff_nm)));
+        return jo_merge(head(f, iface, "command"),
+                        json_pack("{s:o, s:o, s:o, s:o, s:o}", "p_des_rad", val(c.p_des_rad),
+                                  "v_des_rad_s", val(c.v_des_rad_s), "kp", val(c.kp), "kd",
+                                  val(c.kd), "t_ff_nm", val(c.t_ff_nm)));
     if (f->id == o->reply_id && mit_decode_reply(&o->ranges, f->data, f->len, &r))
-        return with(head(f, iface, "reply"), mit_reply_fields(&r));
+        return jo_merge(head(f, iface, "reply"), mit_reply_fields(&r));
     return raw(f, iface, "other");
 }
 
@@ -113,28 +101,28 @@ static json_t *decode_cia402(const cd_options *o, const can_frame *f, const char
     if (f->error || f->extended)
         return raw(f, iface, f->error ? "error_frame" : "other");
     if (f->id == 0x000 && f->len == 2)
-        return with(head(f, iface, "nmt"),
-                    json_pack("{s:i, s:i}", "command", f->data[0], "node", f->data[1]));
+        return jo_merge(head(f, iface, "nmt"),
+                        json_pack("{s:i, s:i}", "command", f->data[0], "node", f->data[1]));
     if (f->id == 0x080 && f->len == 0)
         return head(f, iface, "sync");
     if (f->id == 0x080 + node && cia402_decode_emcy(f->data, f->len, &e))
-        return with(head(f, iface, "emcy"), json_pack("{s:o, s:i}", "code", hex16(e.code),
-                                                      "error_register", e.error_register));
+        return jo_merge(head(f, iface, "emcy"), json_pack("{s:o, s:i}", "code", hex16(e.code),
+                                                          "error_register", e.error_register));
     if (f->id == 0x180 + node && cia402_decode_tpdo1(f->data, f->len, &sw, &pm))
-        return with(head(f, iface, "tpdo1"),
-                    json_pack("{s:o, s:s, s:i}", "statusword", hex16(sw), "state",
-                              cia402_state_name(cia402_decode_statusword(sw)), "torque_permille",
-                              pm));
+        return jo_merge(head(f, iface, "tpdo1"),
+                        json_pack("{s:o, s:s, s:i}", "statusword", hex16(sw), "state",
+                                  cia402_state_name(cia402_decode_statusword(sw)),
+                                  "torque_permille", pm));
     if (f->id == 0x280 + node && cia402_decode_tpdo2(f->data, f->len, &pos, &vel))
-        return with(head(f, iface, "tpdo2"),
-                    json_pack("{s:I, s:I}", "position_counts", (json_int_t)pos, "velocity_units",
-                              (json_int_t)vel));
+        return jo_merge(head(f, iface, "tpdo2"),
+                        json_pack("{s:I, s:I}", "position_counts", (json_int_t)pos,
+                                  "velocity_units", (json_int_t)vel));
     if (f->id == 0x200 + node && cia402_decode_rpdo1(f->data, f->len, &cw, &pm))
-        return with(head(f, iface, "rpdo1"), json_pack("{s:o, s:i}", "controlword", hex16(cw),
-                                                       "target_torque_permille", pm));
+        return jo_merge(head(f, iface, "rpdo1"), json_pack("{s:o, s:i}", "controlword", hex16(cw),
+                                                           "target_torque_permille", pm));
     if (f->id >= 0x700 && f->id <= 0x77F && cia402_decode_heartbeat(f->data, f->len, &hb))
-        return with(head(f, iface, "heartbeat"),
-                    json_pack("{s:i, s:i}", "node", (int)(f->id - 0x700), "nmt_state", hb));
+        return jo_merge(head(f, iface, "heartbeat"),
+                        json_pack("{s:i, s:i}", "node", (int)(f->id - 0x700), "nmt_state", hb));
     if (f->id == 0x600 + node || f->id == 0x580 + node)
         return raw(f, iface, f->id == 0x600 + node ? "sdo_request" : "sdo_response");
     return raw(f, iface, "other");

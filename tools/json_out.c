@@ -65,6 +65,17 @@ json_t *jo_str(const char *s)
     return j;
 }
 
+json_t *jo_merge(json_t *j, json_t *more)
+{
+    if (!j || !more || json_object_update(j, more) != 0) {
+        json_decref(j);
+        json_decref(more);
+        return NULL;
+    }
+    json_decref(more);
+    return j;
+}
+
 int jo_write(FILE *f, const json_t *v, size_t flags)
 {
     if (!v)

@@ -31,6 +31,11 @@ json_t *jo_uint(uint64_t v);
  * becomes U+FFFD, so any C string (a path, a name) gives valid JSON. */
 json_t *jo_str(const char *s);
 
+/* j with the members of `more` added after its own (both consumed: one
+ * reference each); NULL, with both released, if either is NULL or the
+ * merge fails. jo_merge(j, NULL) releases j. */
+json_t *jo_merge(json_t *j, json_t *more);
+
 /* Dump v to f with JO_PRECISION and `flags` (JSON_INDENT(n), JSON_EMBED, ...),
  * then a newline unless flags has JSON_EMBED. -1 if v is NULL (a value
  * could not be built) or a write failed; the stream's own error state is

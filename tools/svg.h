@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* Minimal SVG line plots: panels with axes, ticks, labels, bands, lines and
- * a legend. Enough for profile plots and SIL reports; no dependencies. */
+ * a legend. Enough for profile plots and SIL reports; no dependencies.
+ * Writes go to the caller's stream unchecked: the caller checks the stream
+ * where it closes it (out_close, tools/output.h), which sees any failed write. */
 #ifndef TOOLS_SVG_H
 #define TOOLS_SVG_H
 

@@ -31,6 +31,7 @@
 #include "sim_plant/sil.h"
 #include "sim_plant/walker_params.h"
 #include "tools/cmaes.h"
+#include "tools/output.h"
 
 static const char usage[] =
     "usage: ankle-walkopt --init FILE --out FILE [--profile FILE] [--seed N] [--jobs N]\n"
@@ -146,6 +147,18 @@ static int cmp(const void *a, const void *b)
     return isnan(x) ? 1 : isnan(y) ? -1 : (x > y) - (x < y);
 }
 
+/* The optimiser state to path; 0, or -1 with "cannot write PATH: REASON" in err. */
+static int save_state(const cmaes *c, const char *path, char *err, size_t n)
+{
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        snprintf(err, n, "cannot write %s: %s", path, strerror(errno));
+        return -1;
+    }
+    cmaes_save(c, f); /* a failed write stays in f's error state: out_close sees it */
+    return out_close(f, path, err, n);
+}
+
 static bool num(const char *s, double lo, double hi, double *v)
 {
     char *e;
@@ -174,7 +187,7 @@ int main(int argc, char **argv)
         double d;
         if (!strcmp(a, "--help")) {
             fputs(usage, stdout);
-            return 0;
+            return out_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
         } else if (!strcmp(a, "--resume")) {
             o.resume = true;
         } else if (!strcmp(a, "--init") && v) {
@@ -287,13 +300,9 @@ int main(int argc, char **argv)
                  cmaes_generation(c), best, o.init, o.out, o.profile, (unsigned long long)o.seed,
                  o.generations, lambda, o.duration_s, o.v_lo, o.v_hi, o.std_factor, o.kin_weight,
                  o.grf_weight, o.w_effort_extra, o.w_knee_intact, o.w_knee_residual, o.w_wbam);
-        if (wp_save(o.out, &w, header) != 0) {
-            fprintf(stderr, "ankle-walkopt: cannot write %s\n", o.out);
-            return 1;
-        }
-        FILE *f = fopen(o.state, "w");
-        if (!f || cmaes_save(c, f) != 0 || fclose(f) != 0) {
-            fprintf(stderr, "ankle-walkopt: cannot write %s\n", o.state);
+        if (wp_save(o.out, &w, header, err, sizeof err) != 0 ||
+            save_state(c, o.state, err, sizeof err) != 0) {
+            fprintf(stderr, "ankle-walkopt: %s\n", err);
             return 1;
         }
         clock_gettime(CLOCK_MONOTONIC, &t1);
@@ -303,11 +312,12 @@ int main(int argc, char **argv)
         printf("gen %4d/%d  best %9.4f  this gen best %9.4f median %9.4f  sigma %.3f  %5.0f s, "
                "about %.0f s left\n",
                g + 1, o.generations, best, sorted[0], sorted[lambda / 2], cmaes_sigma(c), el, left);
-        fflush(stdout);
+        if (fflush(stdout) != 0 || ferror(stdout))
+            break; /* progress cannot be shown: stop here, out_close_stdout says why */
     }
     free(pop);
     free(cost);
     free(sorted);
     cmaes_free(c);
-    return 0;
+    return out_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
 }

@@ -32,7 +32,7 @@ static void test_shipped_files_load_and_round_trip(void **state)
         assert_true(a.n >= 10);
         char tmp[] = "/tmp/wp_rt_XXXXXX";
         close(mkstemp(tmp));
-        assert_int_equal(wp_save(tmp, &a, "round trip\nsecond line"), 0);
+        assert_int_equal(wp_save(tmp, &a, "round trip\nsecond line", err, sizeof err), 0);
         if (wp_load(tmp, &b, err, sizeof err) != 0)
             fail_msg("%s", err);
         remove(tmp);

@@ -30,6 +30,24 @@ cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/d.yaml") && fail "seed
 build/ankle-sil --plant walker --walker-params "$tmp/a.yaml" --duration 1 --json | grep -q '"walker_params"' ||
     fail "result does not load"
 
+# results that cannot be written: an error naming what and why, non-zero exit
+one=(--generations 1 --jobs 1 --pop 2 --duration 1)
+if $opt "${common[@]}" "${one[@]}" --out "$tmp/e.yaml" >/dev/full 2>"$tmp/err"; then
+    fail "stdout to /dev/full: exit 0"
+fi
+grep -q 'ankle-walkopt: cannot write standard output: ' "$tmp/err" || fail "stdout to /dev/full: $(cat "$tmp/err")"
+ln -s /dev/full "$tmp/full.yaml"
+if $opt "${common[@]}" "${one[@]}" --out "$tmp/full.yaml" >/dev/null 2>"$tmp/err"; then
+    fail "--out on a full device: exit 0"
+fi
+grep -qF "cannot write $tmp/full.yaml: No space left on device" "$tmp/err" ||
+    fail "--out on a full device: $(cat "$tmp/err")"
+if $opt "${common[@]}" "${one[@]}" --out "$tmp/f.yaml" --state "$tmp/full.yaml" >/dev/null 2>"$tmp/err"; then
+    fail "--state on a full device: exit 0"
+fi
+grep -qF "cannot write $tmp/full.yaml: No space left on device" "$tmp/err" ||
+    fail "--state on a full device: $(cat "$tmp/err")"
+
 if $opt --init /nonexistent.yaml --out "$tmp/x.yaml" 2>"$tmp/err"; then fail "missing init accepted"; fi
 grep -q '/nonexistent.yaml: error: cannot open' "$tmp/err" || fail "bad message: $(cat "$tmp/err")"
 if $opt --init sim_plant/params/walker.yaml --out "$tmp/x.yaml" --jobs 0 2>/dev/null; then fail "--jobs 0 accepted"; fi

@@ -59,15 +59,66 @@ void sil_default_options(sil_options *o)
     o->warmup_strides = 3;
 }
 
-static bool parse_num(const char *s, const char **end, double *v)
+/* A number at s within [lo, hi] (NaN and infinities are not); *end after it. */
+static bool parse_in(const char *s, double lo, double hi, const char **end, double *v)
 {
     char *e;
     errno = 0;
     *v = strtod(s, &e);
-    if (e == s || errno || !isfinite(*v))
-        return false;
     *end = e;
+    return e != s && !errno && isfinite(*v) && *v >= lo && *v <= hi;
+}
+
+/* can-drop=P, can-delay=CYCLES (p after the name) */
+static bool parse_continuous(sil_fault *f, const char *spec, const char *p, char *err, size_t n)
+{
+    const char *end;
+    const bool drop = f->kind == SIL_F_CAN_DROP;
+    const bool ok =
+        *p == '=' &&
+        parse_in(p + 1, drop ? 0 : 1, drop ? 1 : SIL_MAX_DELAY_CYCLES, &end, &f->value) && !*end &&
+        (drop ? f->value > 0 : f->value == floor(f->value));
+    if (!ok && drop)
+        snprintf(err, n, "%s: expected can-drop=P with P in (0, 1]", spec);
+    else if (!ok)
+        snprintf(err, n, "%s: expected can-delay=CYCLES with CYCLES a whole number in [1, %d]",
+                 spec, SIL_MAX_DELAY_CYCLES);
+    return ok;
+}
+
+/* NAME@T, busoff@T+DUR, profile-swap@T=FILE (p after the name) */
+static bool parse_timed(sil_fault *f, const char *spec, const char *p, char *err, size_t n)
+{
+    const char *end;
+    if (*p != '@' || !parse_in(p + 1, 0, SIL_MAX_TIME_S, &end, &f->t_s)) {
+        snprintf(err, n, "%s: expected %s@T with T in [0, %g] s", spec, sil_fault_name(f->kind),
+                 SIL_MAX_TIME_S);
+        return false;
+    }
+    if (f->kind == SIL_F_BUSOFF) {
+        if (*end != '+' || !parse_in(end + 1, SIL_MIN_BUSOFF_S, SIL_MAX_TIME_S, &end, &f->value) ||
+            *end) {
+            snprintf(err, n, "%s: expected busoff@T+DUR with DUR in [%g, %g] s", spec,
+                     SIL_MIN_BUSOFF_S, SIL_MAX_TIME_S);
+            return false;
+        }
+    } else if (f->kind == SIL_F_PROFILE_SWAP) {
+        if (*end != '=' || end[1] == '\0' || strlen(end + 1) >= sizeof f->file) {
+            snprintf(err, n, "%s: expected profile-swap@T=FILE (FILE at most %zu bytes)", spec,
+                     sizeof f->file - 1);
+            return false;
+        }
+        snprintf(f->file, sizeof f->file, "%s", end + 1);
+    } else if (*end) {
+        snprintf(err, n, "%s: unexpected '%s'", spec, end);
+        return false;
+    }
     return true;
+}
+
+static bool continuous(sil_fault_kind k)
+{
+    return k == SIL_F_CAN_DROP || k == SIL_F_CAN_DELAY;
 }
 
 bool sil_parse_fault(sil_options *o, const char *spec, char *err, size_t n)
@@ -92,38 +143,53 @@ bool sil_parse_fault(sil_options *o, const char *spec, char *err, size_t n)
         return false;
     }
     f.kind = (sil_fault_kind)k;
-    const char *p = spec + name_len, *end;
-    if (f.kind == SIL_F_CAN_DROP || f.kind == SIL_F_CAN_DELAY) {
-        if (*p != '=' || !parse_num(p + 1, &end, &f.value) || *end || f.value < 0 ||
-            (f.kind == SIL_F_CAN_DROP && f.value > 1) ||
-            (f.kind == SIL_F_CAN_DELAY && f.value > 50)) {
-            snprintf(err, n, "%s: expected %s", spec,
-                     f.kind == SIL_F_CAN_DROP ? "can-drop=P with P in [0, 1]"
-                                              : "can-delay=CYCLES with 0..50 cycles");
-            return false;
-        }
-    } else {
-        if (*p != '@' || !parse_num(p + 1, &end, &f.t_s) || f.t_s < 0) {
-            snprintf(err, n, "%s: expected %s@T with T in seconds", spec, fault_names[k]);
-            return false;
-        }
-        if (f.kind == SIL_F_BUSOFF) {
-            if (*end != '+' || !parse_num(end + 1, &end, &f.value) || *end || f.value <= 0) {
-                snprintf(err, n, "%s: expected busoff@T+DUR (seconds)", spec);
+    const char *p = spec + name_len;
+    if (continuous(f.kind)) {
+        for (int i = 0; i < o->n_faults; i++)
+            if (o->faults[i].kind == f.kind) {
+                snprintf(err, n, "%s: one %s per run (the bus has one setting)", spec,
+                         fault_names[k]);
                 return false;
             }
-        } else if (f.kind == SIL_F_PROFILE_SWAP) {
-            if (*end != '=' || end[1] == '\0' || strlen(end + 1) >= sizeof f.file) {
-                snprintf(err, n, "%s: expected profile-swap@T=FILE", spec);
-                return false;
-            }
-            snprintf(f.file, sizeof f.file, "%s", end + 1);
-        } else if (*end) {
-            snprintf(err, n, "%s: unexpected '%s'", spec, end);
+        if (!parse_continuous(&f, spec, p, err, n))
+            return false;
+    } else if (!parse_timed(&f, spec, p, err, n)) {
+        return false;
+    }
+    o->faults[o->n_faults++] = f;
+    return true;
+}
+
+/* What sil_parse_fault accepts, for faults built without it. */
+static bool fault_in_range(const sil_fault *f)
+{
+    if ((unsigned)f->kind >= SIL_F_NUM)
+        return false;
+    if (f->kind == SIL_F_CAN_DROP)
+        return f->value > 0 && f->value <= 1;
+    if (f->kind == SIL_F_CAN_DELAY)
+        return f->value >= 1 && f->value <= SIL_MAX_DELAY_CYCLES && f->value == floor(f->value);
+    if (!(f->t_s >= 0 && f->t_s <= SIL_MAX_TIME_S))
+        return false;
+    return f->kind != SIL_F_BUSOFF || (f->value >= SIL_MIN_BUSOFF_S && f->value <= SIL_MAX_TIME_S);
+}
+
+bool sil_check_faults(const sil_options *o, char *err, size_t n)
+{
+    for (int i = 0; i < o->n_faults; i++) {
+        const sil_fault *f = &o->faults[i];
+        if (!fault_in_range(f)) {
+            snprintf(err, n, "fault %d (%s): an argument out of range", i + 1,
+                     sil_fault_name(f->kind));
+            return false;
+        }
+        /* with --strides the run's length is not known: a fault it does not reach is reported */
+        if (o->strides == 0 && !continuous(f->kind) && !(f->t_s < o->duration_s)) {
+            snprintf(err, n, "%s@%g: beyond the run: T in [0, %g) s (--duration %g)",
+                     fault_names[f->kind], f->t_s, o->duration_s, o->duration_s);
             return false;
         }
     }
-    o->faults[o->n_faults++] = f;
     return true;
 }
 
@@ -361,6 +427,173 @@ static void view_walker(const pt_state *s, const pt_params *p, plant_view *v, bo
                       (uint32_t)s->strikes[0]};
 }
 
+/* ---- fault injection during the run ------------------------------------------- */
+
+#define SPIKE_MIT_RAD   8.0f /* added to one MIT reply's position */
+#define SPIKE_JOINT_RAD 1.0f /* CiA 402: at the joint, added to one TPDO2 */
+
+/* The fault schedule's state. */
+typedef struct {
+    bool due[SIL_MAX_FAULTS]; /* its time came: applied, or (an angle spike) armed */
+    int spike;                /* the armed angle spike, -1: none */
+    bool stuck;
+    float stuck_load;
+} fault_sched;
+
+static uint64_t fault_at_us(const sil_fault *f)
+{
+    return (uint64_t)llround(f->t_s * 1e6); /* t_s within [0, SIL_MAX_TIME_S]: exact enough */
+}
+
+/* A bus-off window from t_us; one that overlaps the current window extends it. */
+static void busoff_from(canlb_faults *bf, uint64_t t_us, double dur_s)
+{
+    const long long dur_us = llround(dur_s * 1e6);
+    const uint64_t until = t_us + (uint64_t)(dur_us < 1 ? 1 : dur_us);
+    if (t_us >= bf->busoff_from_us && t_us < bf->busoff_until_us) {
+        bf->busoff_until_us = until > bf->busoff_until_us ? until : bf->busoff_until_us;
+    } else {
+        bf->busoff_from_us = t_us;
+        bf->busoff_until_us = until;
+    }
+}
+
+/* Apply a timed fault now; false for an angle spike, which is only armed here. */
+static bool apply_fault(sil_world *w, const sil_fault *f, canlb_node *drive, fault_sched *fs,
+                        const plant_view *pv, uint64_t t_us, float hw_torque_max_nm)
+{
+    prof_profile np;
+    prof_yaml_error ye;
+    switch (f->kind) {
+    case SIL_F_DRIVER_SILENT:
+        drive->silent = true;
+        return true;
+    case SIL_F_BUSOFF:
+        busoff_from(&w->bus.faults, t_us, f->value);
+        return true;
+    case SIL_F_ANGLE_SPIKE:
+        w->cs.p_spike_rad = w->cp.tx.ratio * SPIKE_JOINT_RAD; /* CiA 402: the next TPDO2 */
+        return false;                                         /* MIT: the next reply */
+    case SIL_F_ANGLE_NAN:
+        w->drv.nan_angle = true;
+        return true;
+    case SIL_F_LOAD_STUCK:
+        fs->stuck = true;
+        fs->stuck_load = (float)pv->load_n;
+        return true;
+    case SIL_F_DRIVER_OVERTEMP:
+        /* MIT reports 95 deg C (above the 85 deg C limit); the CiA 402
+         * drive reaches its own fault temperature and faults */
+        w->es.act.temp_c = w->ep.act.fault_c - 5.0f;
+        w->cs.act.temp_c = w->cp.act.fault_c;
+        return true;
+    case SIL_F_DRIVER_ERROR:
+        w->es.forced_error = 2;
+        w->cs.forced_emcy = 0x2310; /* over-current */
+        return true;
+    case SIL_F_PROFILE_SWAP: /* applied: the file is offered, whether it loads or not */
+        if (prof_yaml_load_file(f->file, hw_torque_max_nm, &np, &ye) == 0)
+            fw_stage_profile(&w->fw, &np);
+        else
+            w->fw.n.profile_rejects++;
+        return true;
+    case SIL_F_PROFILE_CORRUPT:
+        /* a flipped exponent bit in the active profile's memory */
+        w->fw.profiles[w->fw.active].patterns[3].fall = -1.0f;
+        return true;
+    default:
+        return false;
+    }
+}
+
+/* The faults whose time has come at t_us; applied ones get their time in r. */
+static void faults_due(sil_world *w, const sil_options *o, fault_sched *fs, canlb_node *drive,
+                       const plant_view *pv, uint64_t t_us, float hw_torque_max_nm, sil_result *r)
+{
+    const double t_s = (double)t_us * 1e-6;
+    for (int i = 0; i < o->n_faults; i++) {
+        const sil_fault *f = &o->faults[i];
+        if (fs->due[i] || f->kind == SIL_F_CAN_DROP) /* can-drop: at its first dropped frame */
+            continue;
+        if (f->kind == SIL_F_CAN_DELAY) { /* set before the first tick: every delivery */
+            fs->due[i] = true;
+            r->fault_applied_s[i] = t_s;
+            continue;
+        }
+        if (t_us < fault_at_us(f) || (f->kind == SIL_F_ANGLE_SPIKE && fs->spike >= 0))
+            continue; /* not yet, or another spike is still armed */
+        fs->due[i] = true;
+        if (apply_fault(w, f, drive, fs, pv, t_us, hw_torque_max_nm))
+            r->fault_applied_s[i] = t_s;
+        else
+            fs->spike = i;
+    }
+}
+
+/* Frames queued or delayed for node n: this grows when a send reached it. */
+static int pending_for(const canlb_bus *b, const canlb_node *n)
+{
+    const int idx = (int)(n - b->nodes);
+    int k = n->count;
+    for (int i = 0; i < b->n_delayed; i++)
+        k += b->delayed[i].dst == idx;
+    return k;
+}
+
+/* Send a drive frame; one carrying the armed spike applies it only if it
+ * reached the firmware (not lost to bus-off, a silent drive or a drop). */
+static void drive_send(sil_world *w, canlb_node *drive, const canlb_node *host, const can_frame *f,
+                       bool spiked, fault_sched *fs, double t_s, sil_result *r)
+{
+    const int before = spiked ? pending_for(&w->bus, host) : 0;
+    can_send(&drive->port, f);
+    if (spiked && pending_for(&w->bus, host) > before) {
+        r->fault_applied_s[fs->spike] = t_s;
+        fs->spike = -1;
+    }
+}
+
+/* CiA 402: the frames of one emulator call; the TPDO2 carries the spike if
+ * the call consumed it, and a lost one re-arms it for the next TPDO2. */
+static void c4_send_all(sil_world *w, canlb_node *drive, const canlb_node *host,
+                        const can_frame *out, int n, bool spike_consumed, fault_sched *fs,
+                        double t_s, sil_result *r)
+{
+    const uint32_t tpdo2 = 0x280u + w->cp.cfg.node;
+    for (int j = 0; j < n; j++)
+        drive_send(w, drive, host, &out[j], spike_consumed && out[j].id == tpdo2, fs, t_s, r);
+    if (spike_consumed && fs->spike >= 0)
+        w->cs.p_spike_rad = w->cp.tx.ratio * SPIKE_JOINT_RAD;
+}
+
+/* The drive answers what reached it this tick. */
+static void drive_answers(sil_world *w, canlb_node *drive, const canlb_node *host, bool c4,
+                          uint64_t t_us, fault_sched *fs, sil_result *r)
+{
+    const double t_s = (double)t_us * 1e-6;
+    can_frame in, reply, outf[4];
+    while (can_recv(&drive->port, &in, 0) == CAN_OK) {
+        if (c4) {
+            const bool armed = fs->spike >= 0 && w->cs.p_spike_rad != 0.0f;
+            const int k2 = c4emu_receive(&w->cs, &w->cp, &in, t_us, outf, 4);
+            c4_send_all(w, drive, host, outf, k2, armed && w->cs.p_spike_rad == 0.0f, fs, t_s, r);
+        } else if (mitemu_receive(&w->es, &w->ep, &in, t_us, &reply)) {
+            const bool spiked = fs->spike >= 0;
+            if (spiked) {
+                mit_reply rp;
+                mit_decode_reply(&w->ep.ranges, reply.data, reply.len, &rp);
+                rp.p_rad += SPIKE_MIT_RAD;
+                mit_encode_reply(&w->ep.ranges, &rp, reply.data);
+            }
+            drive_send(w, drive, host, &reply, spiked, fs, t_s, r);
+        }
+    }
+    if (c4) {
+        const int k2 = c4emu_poll(&w->cs, &w->cp, t_us, outf, 4);
+        c4_send_all(w, drive, host, outf, k2, false, fs, t_s, r);
+    }
+}
+
 static double wall_s(void)
 {
     struct timespec ts;
@@ -371,6 +604,8 @@ static double wall_s(void)
 int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 {
     memset(r, 0, sizeof *r);
+    if (!sil_check_faults(o, err, n))
+        return -1;
     const bool walker = strcmp(o->plant, "walker") == 0;
     if (!walker && strcmp(o->plant, "bench") != 0) {
         snprintf(err, n, "plant '%s' is not available (bench or walker)", o->plant);
@@ -472,12 +707,15 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     r->profile_peak_nm = pm.peak_torque_nm;
 
     double stride_s = o->stride_s;
-    bool fault_done[SIL_MAX_FAULTS] = {false};
+    fault_sched fs = {.spike = -1};
     for (int i = 0; i < SIL_MAX_FAULTS; i++)
-        r->time_to_safe_ms[i] = -1.0;
-    bool stuck = false;
-    float stuck_load = 0;
-    bool spike_next = false;
+        r->time_to_safe_ms[i] = r->fault_applied_s[i] = -1.0;
+    for (int i = 0; i < o->n_faults; i++) {
+        if (o->faults[i].kind == SIL_F_CAN_DROP)
+            w->bus.faults.drop_prob = o->faults[i].value;
+        else if (o->faults[i].kind == SIL_F_CAN_DELAY)
+            w->bus.faults.delay_cycles = (uint32_t)o->faults[i].value;
+    }
     uint32_t seen_faults = 0;
     double sq_track = 0;
     long n_track = 0, walking_cycles = 0, measured_cycles = 0;
@@ -503,60 +741,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
             stride_s = from + u * (o->speed_stride_s[i] - from);
             from = o->speed_stride_s[i];
         }
-        for (int i = 0; i < o->n_faults; i++) {
-            const sil_fault *f = &o->faults[i];
-            if (f->kind == SIL_F_CAN_DROP)
-                w->bus.faults.drop_prob = f->value;
-            else if (f->kind == SIL_F_CAN_DELAY)
-                w->bus.faults.delay_cycles = (uint32_t)f->value;
-            if (fault_done[i] || t_s < f->t_s || f->kind <= SIL_F_CAN_DELAY)
-                continue;
-            fault_done[i] = true;
-            switch (f->kind) {
-            case SIL_F_DRIVER_SILENT:
-                drive->silent = true;
-                break;
-            case SIL_F_BUSOFF:
-                w->bus.faults.busoff_from_us = t_us;
-                w->bus.faults.busoff_until_us = t_us + (uint64_t)(f->value * 1e6);
-                break;
-            case SIL_F_ANGLE_SPIKE:
-                spike_next = true;                         /* MIT: the next reply */
-                w->cs.p_spike_rad = w->cp.tx.ratio * 1.0f; /* CiA 402: the next TPDO2 */
-                break;
-            case SIL_F_ANGLE_NAN:
-                w->drv.nan_angle = true;
-                break;
-            case SIL_F_LOAD_STUCK:
-                stuck = true;
-                stuck_load = (float)pv.load_n;
-                break;
-            case SIL_F_DRIVER_OVERTEMP:
-                /* MIT reports 95 deg C (above the 85 deg C limit); the CiA 402
-                 * drive reaches its own fault temperature and faults */
-                w->es.act.temp_c = w->ep.act.fault_c - 5.0f;
-                w->cs.act.temp_c = w->cp.act.fault_c;
-                break;
-            case SIL_F_DRIVER_ERROR:
-                w->es.forced_error = 2;
-                w->cs.forced_emcy = 0x2310; /* over-current */
-                break;
-            case SIL_F_PROFILE_SWAP: {
-                prof_profile np;
-                if (prof_yaml_load_file(f->file, cfg.ctl.safety.hw_torque_max_nm, &np, &ye) == 0)
-                    fw_stage_profile(&w->fw, &np);
-                else
-                    w->fw.n.profile_rejects++;
-                break;
-            }
-            case SIL_F_PROFILE_CORRUPT:
-                /* a flipped exponent bit in the active profile's memory */
-                w->fw.profiles[w->fw.active].patterns[3].fall = -1.0f;
-                break;
-            default:
-                break;
-            }
-        }
+        faults_due(w, o, &fs, drive, &pv, t_us, cfg.ctl.safety.hw_torque_max_nm, r);
 
         /* the firmware tick, timed in wall-clock time */
         if (k == 2)
@@ -570,37 +755,14 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         const fw_record *rec = &w->fw.rec;
         seen_faults |= rec->faults;
         for (int i = 0; i < o->n_faults; i++)
-            if (fault_done[i] && r->time_to_safe_ms[i] < 0 &&
-                (w->fw.out.cmd.safe || rec->mode == FW_FAULT) &&
-                o->faults[i].kind > SIL_F_CAN_DELAY)
-                r->time_to_safe_ms[i] = (t_s - o->faults[i].t_s) * 1e3;
+            if (r->fault_applied_s[i] >= 0 && r->time_to_safe_ms[i] < 0 &&
+                (w->fw.out.cmd.safe || rec->mode == FW_FAULT) && !continuous(o->faults[i].kind))
+                r->time_to_safe_ms[i] = (t_s - r->fault_applied_s[i]) * 1e3;
         if (!isfinite(rec->torque_cmd_nm))
             r->nonfinite_torque = true;
         r->max_abs_torque_nm = fmax(r->max_abs_torque_nm, fabs((double)rec->torque_cmd_nm));
 
-        /* the drive answers what reached it */
-        can_frame in, reply, outf[4];
-        while (can_recv(&drive->port, &in, 0) == CAN_OK) {
-            if (c4) {
-                const int k2 = c4emu_receive(&w->cs, &w->cp, &in, t_us, outf, 4);
-                for (int j = 0; j < k2; j++)
-                    can_send(&drive->port, &outf[j]);
-            } else if (mitemu_receive(&w->es, &w->ep, &in, t_us, &reply)) {
-                if (spike_next) {
-                    mit_reply rp;
-                    mit_decode_reply(&w->ep.ranges, reply.data, reply.len, &rp);
-                    rp.p_rad += 8.0f; /* one joint-angle spike of 1 rad */
-                    mit_encode_reply(&w->ep.ranges, &rp, reply.data);
-                    spike_next = false;
-                }
-                can_send(&drive->port, &reply);
-            }
-        }
-        if (c4) {
-            const int k2 = c4emu_poll(&w->cs, &w->cp, t_us, outf, 4);
-            for (int j = 0; j < k2; j++)
-                can_send(&drive->port, &outf[j]);
-        }
+        drive_answers(w, drive, host, c4, t_us, &fs, r);
 
         /* the plant, in sub-steps, driven by the emulated actuator */
         if (walker && release_s < 0 && w->fw.mode == FW_ACTIVE)
@@ -650,8 +812,12 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 
         /* the load cell reports */
         can_frame lf;
-        loadcell_encode(&cfg.loadcell, stuck ? stuck_load : (float)pv.load_n, t_us, &lf);
+        loadcell_encode(&cfg.loadcell, fs.stuck ? fs.stuck_load : (float)pv.load_n, t_us, &lf);
         can_send(&adc->port, &lf);
+        for (int i = 0; i < o->n_faults; i++) /* can-drop takes effect with its first drop */
+            if (o->faults[i].kind == SIL_F_CAN_DROP && r->fault_applied_s[i] < 0 &&
+                host->injected + drive->injected + adc->injected > 0)
+                r->fault_applied_s[i] = t_s;
 
         /* log and statistics */
         can_frame lg;

@@ -20,6 +20,15 @@
 #define SIL_MAX_FAULTS 16
 #define SIL_MAX_SPEEDS 8
 
+/* Fault arguments (sil_parse_fault refuses anything outside, NaN included):
+ *   T       [0, SIL_MAX_TIME_S] s, and before the end of a --duration run
+ *   DUR     [SIL_MIN_BUSOFF_S, SIL_MAX_TIME_S] s
+ *   P       (0, 1]
+ *   CYCLES  a whole number in [1, SIL_MAX_DELAY_CYCLES] */
+#define SIL_MAX_TIME_S       36000.0 /* the longest --duration */
+#define SIL_MIN_BUSOFF_S     1e-6    /* one tick of the microsecond clock */
+#define SIL_MAX_DELAY_CYCLES 50
+
 typedef enum {
     SIL_F_CAN_DROP,        /* can-drop=P */
     SIL_F_CAN_DELAY,       /* can-delay=CYCLES */
@@ -37,7 +46,7 @@ typedef enum {
 
 typedef struct {
     sil_fault_kind kind;
-    double t_s;
+    double t_s;   /* when (0 for can-drop and can-delay: the whole run) */
     double value; /* probability, cycles or duration */
     char file[256];
 } sil_fault;
@@ -69,12 +78,19 @@ typedef struct {
     double peak_torque_nm; /* mean over strides of the delivered peak */
     double net_work_j_per_stride, positive_work_j_per_stride, negative_work_j_per_stride;
     double torque_tracking_rmse_nm;
-    double max_abs_torque_nm;               /* commanded, whole run */
-    double max_abs_delivered_nm;            /* delivered at the joint, whole run */
-    bool nonfinite_torque;                  /* any commanded torque not finite */
-    uint64_t deadline_misses;               /* ticks whose wall time exceeded the period */
-    uint32_t faults;                        /* latched at the end or ever: mask of all seen */
-    double time_to_safe_ms[SIL_MAX_FAULTS]; /* per injected fault, < 0: never safe */
+    double max_abs_torque_nm;    /* commanded, whole run */
+    double max_abs_delivered_nm; /* delivered at the joint, whole run */
+    bool nonfinite_torque;       /* any commanded torque not finite */
+    uint64_t deadline_misses;    /* ticks whose wall time exceeded the period */
+    uint32_t faults;             /* latched at the end or ever: mask of all seen */
+    /* Per --fault, in order. When it took effect (< 0: never: the run ended
+     * first, or nothing was ever affected): the first tick at or after T; an
+     * angle spike when a spiked reply reached the firmware's bus queue (a
+     * lost one is spiked again on the next); can-drop when the first frame
+     * was dropped; can-delay from the first tick. A fault that did not take
+     * effect has no verdict: it was neither tolerated nor handled. */
+    double fault_applied_s[SIL_MAX_FAULTS];
+    double time_to_safe_ms[SIL_MAX_FAULTS]; /* from taking effect; < 0: never safe */
     double realtime_factor;
     double sim_s, wall_s;
     uint64_t glitches, profile_swaps, profile_rejects, frames_dropped;
@@ -87,10 +103,16 @@ typedef struct {
 
 void sil_default_options(sil_options *o);
 
-/* Parse one --fault SPEC into o; false with a message in err. */
+/* Parse one --fault SPEC into o; false with a message in err naming the
+ * argument and its allowed range. At most one can-drop and one can-delay. */
 bool sil_parse_fault(sil_options *o, const char *spec, char *err, size_t n);
 
-/* Run; 0 on success, -1 with a message (bad profile, cannot write output). */
+/* The faults of o against the run's length: with a --duration run (strides
+ * 0), every T must come before its end. false with a message in err. */
+bool sil_check_faults(const sil_options *o, char *err, size_t n);
+
+/* Run; 0 on success, -1 with a message (bad profile, a fault the run
+ * cannot reach (sil_check_faults), cannot write output). */
 int sil_run(const sil_options *o, sil_result *r, char *err, size_t n);
 
 const char *sil_fault_name(sil_fault_kind k);

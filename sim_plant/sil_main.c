@@ -34,8 +34,13 @@ static const char usage[] =
     "  --stop-at T         stop walking at mid-stance after time T\n"
     "  --fault SPEC        can-drop=P, can-delay=CYCLES, driver-silent@T, busoff@T+DUR,\n"
     "                      angle-spike@T, angle-nan@T, load-stuck@T, driver-overtemp@T,\n"
-    "                      driver-error@T, profile-swap@T=FILE, profile-corrupt@T\n"
-    "  --out DIR           write log.csv, can.log (candump format) and report.svg\n"
+    "                      driver-error@T, profile-swap@T=FILE, profile-corrupt@T;\n"
+    "                      T in [0, 36000] s and before the end of --duration, DUR in\n"
+    "                      [1e-06, 36000] s, P in (0, 1], CYCLES 1..50. Each fault is\n"
+    "                      reported with the time it took effect, or as not applied\n"
+    "  --out DIR           write log.csv, can.log (candump format) and report.svg, with\n"
+    "                      the walker also walker.csv and walker.svg (any failed write is\n"
+    "                      an error naming the file)\n"
     "  --json              print the results as one JSON object\n";
 
 static int bad(const char *fmt, const char *a)
@@ -64,15 +69,17 @@ static json_t *json_faults(uint32_t mask)
     return a;
 }
 
-/* Per injected fault: when it was asked for, and the time to the safe state. */
+/* Per injected fault: when it was asked for, whether and when it took
+ * effect, and the time from then to the safe state. */
 static json_t *json_fault_times(const sil_options *o, const sil_result *r)
 {
     json_t *a = json_array();
     for (int i = 0; i < o->n_faults; i++) {
-        const double ms = r->time_to_safe_ms[i];
-        json_t *e = json_pack("{s:s, s:o, s:o}", "fault", sil_fault_name(o->faults[i].kind), "t_s",
-                              jo_sig(o->faults[i].t_s, JO_PRECISION), "ms",
-                              ms >= 0 ? jo_fixed(ms, 3) : json_null());
+        const double ms = r->time_to_safe_ms[i], at = r->fault_applied_s[i];
+        json_t *e = json_pack(
+            "{s:s, s:o, s:b, s:o, s:o}", "fault", sil_fault_name(o->faults[i].kind), "t_s",
+            jo_sig(o->faults[i].t_s, JO_PRECISION), "applied", at >= 0, "t_applied_s",
+            at >= 0 ? jo_fixed(at, 6) : json_null(), "ms", ms >= 0 ? jo_fixed(ms, 3) : json_null());
         if (json_array_append_new(a, e) != 0)
             return jo_merge(a, NULL);
     }
@@ -142,6 +149,28 @@ static int print_json(const sil_options *o, const sil_result *r)
     return rc;
 }
 
+/* One line per fault. Only a fault that took effect gets a verdict. */
+static void print_fault(const sil_fault *f, const sil_result *r, int i)
+{
+    const char *name = sil_fault_name(f->kind);
+    const double at = r->fault_applied_s[i], ms = r->time_to_safe_ms[i];
+    if (f->kind == SIL_F_CAN_DROP || f->kind == SIL_F_CAN_DELAY) {
+        if (at < 0)
+            printf("  %s=%g: not applied (%s)\n", name, f->value,
+                   f->kind == SIL_F_CAN_DROP ? "no frame was dropped" : "no tick ran");
+        else if (r->faults == 0)
+            printf("  %s=%g from %.3f s: no fault latched (tolerated)\n", name, f->value, at);
+        else
+            printf("  %s=%g from %.3f s: faults latched (above)\n", name, f->value, at);
+    } else if (at < 0) {
+        printf("  %s at %.3f s: not applied (the run ended at %.3f s)\n", name, f->t_s, r->sim_s);
+    } else if (ms >= 0) {
+        printf("  %s at %.3f s (applied at %.3f s): safe after %.1f ms\n", name, f->t_s, at, ms);
+    } else {
+        printf("  %s at %.3f s (applied at %.3f s): no safe state (tolerated)\n", name, f->t_s, at);
+    }
+}
+
 static void print_summary(const sil_options *o, const sil_result *r)
 {
     printf("ankle-sil: %s on the %s plant, %.0f Hz, %.1f s simulated in %.2f s (%.0fx real time)\n",
@@ -162,14 +191,8 @@ static void print_summary(const sil_options *o, const sil_result *r)
         if (r->faults & (1u << i))
             printf("%s ", safe_fault_name(1u << i));
     printf("; final state %s\n", r->final_mode);
-    for (int i = 0; i < o->n_faults; i++) {
-        if (r->time_to_safe_ms[i] >= 0)
-            printf("  %s at %.3f s: safe after %.1f ms\n", sil_fault_name(o->faults[i].kind),
-                   o->faults[i].t_s, r->time_to_safe_ms[i]);
-        else
-            printf("  %s at %.3f s: no safe state (tolerated)\n", sil_fault_name(o->faults[i].kind),
-                   o->faults[i].t_s);
-    }
+    for (int i = 0; i < o->n_faults; i++)
+        print_fault(&o->faults[i], r, i);
     if (r->walker) {
         const pt_result *p = &r->pt;
         if (p->fell)
@@ -183,10 +206,13 @@ static void print_summary(const sil_options *o, const sil_result *r)
                p->wbam_range_first_half, p->wbam_range_second_half, p->wbam_range_difference,
                p->kinematics_rmse_deg, p->grf_rmse_bw, p->step_length_asymmetry);
     }
-    if (o->out_dir)
-        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg%s%s%s\n", o->out_dir, o->out_dir,
-               o->out_dir, r->walker ? ", " : "", r->walker ? o->out_dir : "",
-               r->walker ? "/walker.svg" : "");
+    if (o->out_dir) {
+        const char *d = o->out_dir;
+        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg", d, d, d);
+        if (r->walker)
+            printf(", %s/walker.svg, %s/walker.csv", d, d);
+        printf("\n");
+    }
 }
 
 int main(int argc, char **argv)
@@ -261,6 +287,10 @@ int main(int argc, char **argv)
         } else {
             return bad("unknown or incomplete option", a);
         }
+    }
+    if (!sil_check_faults(&o, err, sizeof err)) {
+        fprintf(stderr, "ankle-sil: --fault %s\n", err);
+        return 2;
     }
     /* the parameter set optimised for this profile, if there is one */
     char derived[512];

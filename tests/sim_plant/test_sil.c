@@ -210,6 +210,7 @@ static void test_faults_reach_the_safe_state_in_time(void **state)
         if (r.time_to_safe_ms[0] < 0 || r.time_to_safe_ms[0] > cases[i].bound_ms)
             fail_msg("%s: safe after %.1f ms, bound %.1f ms", cases[i].spec, r.time_to_safe_ms[0],
                      cases[i].bound_ms);
+        assert_near(r.fault_applied_s[0], 8.0, 1e-9);
         assert_string_equal(r.final_mode, "FAULT");
         assert_true(r.max_abs_delivered_nm <= LIMIT_NM + 10.0);
     }
@@ -228,6 +229,7 @@ static void test_tolerated_faults(void **state)
     assert_int_equal(r.faults, 0);
     assert_true(r.glitches >= 1);
     assert_true(r.time_to_safe_ms[0] < 0);
+    assert_near(r.fault_applied_s[0], 8.0, 1e-9); /* tolerated, and it was applied */
 
     sil_default_options(&o);
     o.duration_s = 11;
@@ -241,6 +243,7 @@ static void test_tolerated_faults(void **state)
     assert_true(sil_parse_fault(&o, "can-drop=0.01", err, sizeof err));
     r = run(&o);
     assert_true(r.frames_dropped > 100);
+    assert_true(r.fault_applied_s[0] > 0); /* at the first dropped frame */
     assert_int_equal(r.faults & ~(uint32_t)(SAFE_F_STALE_DRIVER | SAFE_F_STALE_LOAD), 0);
 }
 
@@ -291,10 +294,121 @@ static void test_fault_spec_parsing(void **state)
             fail_msg("accepted '%s'", bad[i]);
 }
 
+/* Arguments the microsecond clock cannot hold, or that would inject
+ * nothing, are refused naming the argument and its range (they used to
+ * overflow and silently skip the fault). */
+static void test_fault_arguments_out_of_range_refused(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *spec, *range;
+    } bad[] = {
+        {"busoff@1e300+1", "T in [0, 36000] s"},
+        {"busoff@1+1e300", "DUR in [1e-06, 36000] s"},
+        {"busoff@1+1e14", "DUR in [1e-06, 36000] s"},
+        {"busoff@1+1e-9", "DUR in [1e-06, 36000] s"},
+        {"busoff@1+0", "DUR in [1e-06, 36000] s"},
+        {"busoff@1+nan", "DUR in [1e-06, 36000] s"},
+        {"driver-silent@1e19", "T in [0, 36000] s"},
+        {"driver-silent@36000.001", "T in [0, 36000] s"},
+        {"angle-nan@nan", "T in [0, 36000] s"},
+        {"angle-spike@-inf", "T in [0, 36000] s"},
+        {"load-stuck@-0.001", "T in [0, 36000] s"},
+        {"can-drop=nan", "P in (0, 1]"},
+        {"can-drop=0", "P in (0, 1]"},
+        {"can-drop=1.0000001", "P in (0, 1]"},
+        {"can-delay=2.5", "CYCLES a whole number in [1, 50]"},
+        {"can-delay=0", "CYCLES a whole number in [1, 50]"},
+        {"can-delay=51", "CYCLES a whole number in [1, 50]"},
+    };
+    char err[300];
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        sil_options o;
+        sil_default_options(&o);
+        if (sil_parse_fault(&o, bad[i].spec, err, sizeof err))
+            fail_msg("accepted '%s' as t %g value %g", bad[i].spec, o.faults[0].t_s,
+                     o.faults[0].value);
+        if (!strstr(err, bad[i].spec) || !strstr(err, bad[i].range))
+            fail_msg("'%s': message '%s' lacks the argument or '%s'", bad[i].spec, err,
+                     bad[i].range);
+    }
+    static const char *const edges[] = {"can-drop=1",        "can-delay=50", "driver-silent@36000",
+                                        "busoff@0+0.000001", "angle-nan@0",  "busoff@36000+36000"};
+    for (size_t i = 0; i < sizeof edges / sizeof edges[0]; i++) {
+        sil_options o;
+        sil_default_options(&o);
+        if (!sil_parse_fault(&o, edges[i], err, sizeof err))
+            fail_msg("refused '%s': %s", edges[i], err);
+    }
+    sil_options o;
+    sil_default_options(&o);
+    assert_true(sil_parse_fault(&o, "can-drop=0.1", err, sizeof err));
+    assert_false(sil_parse_fault(&o, "can-drop=0.2", err, sizeof err)); /* one per run */
+}
+
+/* A fault time at or beyond the end of a --duration run is refused before it runs. */
+static void test_fault_beyond_the_run_refused(void **state)
+{
+    (void)state;
+    sil_options o;
+    sil_default_options(&o);
+    o.duration_s = 5;
+    char err[300];
+    assert_true(sil_parse_fault(&o, "driver-silent@5", err, sizeof err));
+    assert_false(sil_check_faults(&o, err, sizeof err));
+    assert_non_null(strstr(err, "beyond the run: T in [0, 5) s"));
+    sil_result r;
+    assert_int_equal(sil_run(&o, &r, err, sizeof err), -1);
+    o.faults[0].t_s = 4.999;
+    assert_true(sil_check_faults(&o, err, sizeof err));
+    o.faults[0].t_s = NAN; /* built without the parser: still refused */
+    assert_false(sil_check_faults(&o, err, sizeof err));
+}
+
+/* A fault the run never reached, or whose only frame never reached the
+ * firmware, is not applied: no verdict, never "tolerated". */
+static void test_fault_not_applied_has_no_verdict(void **state)
+{
+    (void)state;
+    char err[300];
+    sil_options o;
+    sil_default_options(&o);
+    o.strides = 1; /* ends after about 4.4 s */
+    assert_true(sil_parse_fault(&o, "driver-silent@300", err, sizeof err));
+    sil_result r = run(&o);
+    assert_true(r.fault_applied_s[0] < 0);
+    assert_true(r.time_to_safe_ms[0] < 0);
+
+    for (int c4 = 0; c4 < 2; c4++) {
+        sil_default_options(&o);
+        o.duration_s = 9;
+        o.driver = c4 ? "cia402" : "mit";
+        assert_true(sil_parse_fault(&o, "driver-silent@7.9", err, sizeof err));
+        assert_true(sil_parse_fault(&o, "angle-spike@8", err, sizeof err));
+        r = run(&o);
+        assert_near(r.fault_applied_s[0], 7.9, 1e-9);
+        if (r.fault_applied_s[1] >= 0) /* the drive is silent: no spiked reply gets out */
+            fail_msg("%s: spike applied at %.3f s", o.driver, r.fault_applied_s[1]);
+
+        sil_default_options(&o);
+        o.duration_s = 9;
+        o.driver = c4 ? "cia402" : "mit";
+        assert_true(sil_parse_fault(&o, "busoff@7.99+0.1", err, sizeof err));
+        assert_true(sil_parse_fault(&o, "angle-spike@8", err, sizeof err));
+        r = run(&o);
+        if (!(r.fault_applied_s[1] >= 8.09 - 1e-9)) /* the first frame after the bus-off */
+            fail_msg("%s: spike applied at %.4f s, in the bus-off window", o.driver,
+                     r.fault_applied_s[1]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fault_spec_parsing),
+        cmocka_unit_test(test_fault_arguments_out_of_range_refused),
+        cmocka_unit_test(test_fault_beyond_the_run_refused),
+        cmocka_unit_test(test_fault_not_applied_has_no_verdict),
         cmocka_unit_test(test_pow_walks_with_positive_work),
         cmocka_unit_test(test_pass_has_negative_work),
         cmocka_unit_test(test_cia402_drive_walks_too),

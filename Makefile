@@ -53,7 +53,8 @@ TESTS := control/test_risefall control/test_pd control/test_gait control/test_sa
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump hal/test_loadcell \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
-         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes
+         sim_plant/test_contact sim_plant/test_walker sim_plant/test_reflex sim_plant/test_walker_params sim_plant/test_walker_sil tools/test_cmaes \
+         tools/test_candecode_json tools/test_output
 test_risefall_SRC   := control/risefall.c
 test_pd_SRC         := control/pd.c
 test_gait_SRC       := control/gait.c
@@ -74,6 +75,10 @@ test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c
 test_motor_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
 test_candump_SRC := hal/candump.c hal/can.c
 test_loadcell_SRC := hal/loadcell.c hal/can.c
+test_candecode_json_SRC = $(CANDECODE_SRC)
+test_candecode_json_LIBS := -ljansson
+test_output_SRC := tools/output.c tools/json_out.c
+test_output_LIBS := -ljansson
 test_sil_SRC = $(SIL_SRC)
 test_sil_LIBS := -lyaml
 test_sil_OBJS := $(B)/san/gen/refdata_bovi.o
@@ -86,7 +91,7 @@ test_mbody_SRC := sim_plant/mbody.c
 test_contact_SRC := sim_plant/contact.c
 test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
-test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c
+test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c tools/output.c
 test_walker_params_LIBS := -lyaml
 test_table_SRC :=
 test_table_LIBS := -lyaml
@@ -146,20 +151,21 @@ WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/
               sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
-           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
+           sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/output.c tools/profile_metrics.c \
            $(FW_CORE_SRC) $(REFDATA_SRC) $(WALKER_SRC)
 
-$(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
+$(B)/ankle-sil: $(call rel_objs,sim_plant/sil_main.c tools/json_out.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
 	@echo "LD      $@"
-	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml -ljansson $(LDLIBS)
 
 $(B)/ankle-walkopt: $(call rel_objs,tools/walker_opt.c tools/cmaes.c $(SIL_SRC)) $(B)/rel/gen/refdata_bovi.o
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
-$(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(HAL_CODEC_SRC))
+CANDECODE_SRC := tools/candecode.c tools/json_out.c tools/output.c $(HAL_CODEC_SRC)
+$(B)/ankle-candecode: $(call rel_objs,tools/ankle_candecode.c $(CANDECODE_SRC))
 	@echo "LD      $@"
-	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
+	@$(CC) $(CFLAGS_REL) $^ -o $@ -ljansson $(LDLIBS)
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
 VM_BINS := $(B)/vm/bin/vmtest $(B)/vm/bin/ankle-fw $(B)/vm/bin/ankle-mitemu
@@ -177,7 +183,7 @@ $(B)/vm/bin/vmtest: tests/vm/vmtest.c hal/can_socketcan.c hal/can.c hal/motor_mi
 	@$(CC) -I. $(CSTD) $(WARN) -O2 -static $^ -o $@ -lm
 
 TEST_SCRIPTS := tests/purity_test.sh tests/tools/test_ankle_profile.sh tests/tools/test_candecode.sh tests/tools/test_walkopt.sh \
-                tests/firmware/test_ankle_fw.sh \
+                tests/sim_plant/test_ankle_sil.sh tests/firmware/test_ankle_fw.sh \
                 tests/vm/test_socketcan.sh \
                 tests/vm/test_vm_harness.sh
 
@@ -266,7 +272,7 @@ $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.
 FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_SMOKE_SECONDS ?= 8
-FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump fuzz_loadcell
+FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump fuzz_candecode fuzz_loadcell
 fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml
@@ -278,6 +284,9 @@ fuzz_candump_SRC := hal/candump.c hal/can.c
 fuzz_candump_SEEDS := tests/fuzz/seeds/candump/*
 fuzz_loadcell_SRC := hal/loadcell.c hal/can.c
 fuzz_loadcell_SEEDS := tests/fuzz/seeds/loadcell/*
+fuzz_candecode_SRC = $(CANDECODE_SRC)
+fuzz_candecode_LIBS := -ljansson
+fuzz_candecode_SEEDS := tests/fuzz/seeds/candump/*
 
 define fuzz_rule
 $(B)/fuzz/$(1): tests/fuzz/$(1).c $($(1)_SRC)

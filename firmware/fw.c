@@ -16,6 +16,15 @@ const char *fw_mode_name(fw_mode m)
     return (unsigned)m <= FW_FAULT ? names[m] : "UNKNOWN";
 }
 
+const char *fw_fault_name(uint32_t bit)
+{
+    static const char *const names[FW_NUM_FAULTS] = {"bringup"};
+    for (int i = 0; i < FW_NUM_FAULTS; i++)
+        if (bit == (1u << i))
+            return names[i];
+    return "unknown";
+}
+
 void fw_default_config(fw_config *c, float rate_hz)
 {
     memset(c, 0, sizeof *c);

@@ -66,6 +66,11 @@ typedef enum {
     FW_FAULT_BRINGUP = 1u << 0, /* the drive did not come up within calibrate_timeout_s */
 } fw_fault;
 
+#define FW_NUM_FAULTS 1
+
+/* Short lower-case name of one fw_fault bit ("bringup"), or "unknown". */
+const char *fw_fault_name(uint32_t bit);
+
 /* One cycle, for the log. */
 typedef struct {
     uint64_t t_us;

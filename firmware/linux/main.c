@@ -98,8 +98,9 @@ static void print_faults(FILE *f, uint32_t faults, uint32_t fw_faults)
     for (int i = 0; i < SAFE_NUM_FAULTS; i++)
         if (faults & (1u << i))
             fprintf(f, " %s", safe_fault_name(1u << i));
-    if (fw_faults & FW_FAULT_BRINGUP)
-        fputs(" bringup", f);
+    for (int i = 0; i < FW_NUM_FAULTS; i++)
+        if (fw_faults & (1u << i))
+            fprintf(f, " %s", fw_fault_name(1u << i));
 }
 
 static void report_event(const rt_event *e)

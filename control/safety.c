@@ -37,7 +37,9 @@ bool safe_params_valid(const safe_params *p)
     return pos_finite(p->hw_torque_max_nm) && pos_finite(p->velocity_max_rad_s) &&
            isfinite(p->temp_max_c) && pos_finite(p->kd_safe_nm_s_per_rad) &&
            pos_finite(p->safe_torque_max_nm) && isfinite(p->soft_start_s) &&
-           p->soft_start_s >= 0.0f && pos_finite(p->max_dt_s) && p->glitch_cycles <= 2;
+           p->soft_start_s >= 0.0f && pos_finite(p->max_dt_s) && p->glitch_cycles <= 2 &&
+           p->glitch_window_cycles >= 1 && p->glitch_window_cycles <= SAFE_GLITCH_WINDOW_MAX &&
+           p->glitch_cycles < p->glitch_window_cycles;
 }
 
 bool safe_limits_valid(const safe_limits *l, float hw_torque_max_nm)
@@ -59,8 +61,10 @@ void safe_init(safe_state *s)
     s->t_enable_us = 0;
     s->last_good_angle_rad = 0.0f;
     s->last_good_velocity_rad_s = 0.0f;
-    s->angle_bad_cycles = 0;
-    s->velocity_bad_cycles = 0;
+    s->angle_bad_hist = 0;
+    s->velocity_bad_hist = 0;
+    s->angle_bad_in_window = 0;
+    s->velocity_bad_in_window = 0;
     s->last_load_n = 0.0f;
     s->load_same_cycles = 0;
     s->torque_prev_nm = 0.0f;
@@ -80,22 +84,40 @@ static void set_command(safe_command *c, float tau_nm, float kp, float kd, float
     c->safe = safe;
 }
 
-/* Tolerate an excursion for `allowed` cycles, replacing it with the last
- * good value; return the fault bit once it lasts longer. */
-static uint32_t filter_excursion(bool bad, float value, float *last_good, uint16_t *bad_cycles,
-                                 uint16_t allowed, uint32_t *glitches, float *used, uint32_t bit)
+/* One signal's excursion history: the last `window` cycles, one bit each, and
+ * how many of them were bad. O(1) per cycle: the bit leaving the window is
+ * subtracted, the new one added. */
+typedef struct {
+    uint32_t *hist;
+    uint16_t *in_window;
+    float *last_good;
+} excursion;
+
+static void window_push(const excursion *e, bool bad, uint16_t window)
 {
-    if (!bad) {
-        *bad_cycles = 0;
-        *last_good = value;
+    const uint32_t leaving = (*e->hist >> (window - 1u)) & 1u;
+    const uint32_t mask = window >= SAFE_GLITCH_WINDOW_MAX ? UINT32_MAX : (1u << window) - 1u;
+    *e->hist = ((*e->hist << 1) | (bad ? 1u : 0u)) & mask;
+    *e->in_window = (uint16_t)(*e->in_window - leaving + (bad ? 1u : 0u));
+}
+
+/* A bad sample is replaced by the last good value. The fault bit is a cause
+ * while more than `allowed` of the last `window` samples were bad, so a reset
+ * needs the window clear again. With invalid parameters (window out of
+ * range) the history is not kept: SAFE_F_CONFIG already holds. */
+static uint32_t filter_excursion(const excursion *e, bool bad, float value, uint16_t allowed,
+                                 uint16_t window, uint32_t *glitches, float *used, uint32_t bit)
+{
+    if (window >= 1 && window <= SAFE_GLITCH_WINDOW_MAX)
+        window_push(e, bad, window);
+    if (bad) {
+        (*glitches)++;
+        *used = *e->last_good;
+    } else {
+        *e->last_good = value;
         *used = value;
-        return 0;
     }
-    if (*bad_cycles < UINT16_MAX)
-        (*bad_cycles)++;
-    (*glitches)++;
-    *used = *last_good;
-    return *bad_cycles > allowed ? bit : 0;
+    return *e->in_window > allowed ? bit : 0;
 }
 
 void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
@@ -147,13 +169,16 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
     const bool angle_bad =
         !isfinite(in->angle_rad) ||
         (limits_ok && (in->angle_rad < l->angle_min_rad || in->angle_rad > l->angle_max_rad));
-    c |= filter_excursion(angle_bad, in->angle_rad, &s->last_good_angle_rad, &s->angle_bad_cycles,
-                          p->glitch_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
+    const excursion angle = {&s->angle_bad_hist, &s->angle_bad_in_window, &s->last_good_angle_rad};
+    c |= filter_excursion(&angle, angle_bad, in->angle_rad, p->glitch_cycles,
+                          p->glitch_window_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
     const bool vel_bad =
         !isfinite(in->velocity_rad_s) || !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
-    c |= filter_excursion(vel_bad, in->velocity_rad_s, &s->last_good_velocity_rad_s,
-                          &s->velocity_bad_cycles, p->glitch_cycles, &s->glitches,
-                          &chk->velocity_rad_s, SAFE_F_VELOCITY);
+    const excursion velocity = {&s->velocity_bad_hist, &s->velocity_bad_in_window,
+                                &s->last_good_velocity_rad_s};
+    c |= filter_excursion(&velocity, vel_bad, in->velocity_rad_s, p->glitch_cycles,
+                          p->glitch_window_cycles, &s->glitches, &chk->velocity_rad_s,
+                          SAFE_F_VELOCITY);
     /* A non-finite value is already a fault of its own; keep only that bit. */
     if (!isfinite(in->angle_rad))
         c &= ~(uint32_t)SAFE_F_ANGLE;

@@ -18,14 +18,21 @@
  * free-wheel (kd is never 0 in the safe state).
  *
  * Latency: a fault whose cause is visible in this cycle's inputs gives the
- * safe output in this same cycle, except an out-of-range angle or velocity,
- * which is tolerated for glitch_cycles consecutive cycles (a single spike
- * is counted and replaced by the last good value) and latches on the next
- * one. So every fault reaches the safe output at most glitch_cycles (0..2)
- * cycles after its cause is visible in the inputs.
+ * safe output in this same cycle, except an out-of-range angle or velocity.
+ * Each bad sample of these is replaced by the last good value and counted
+ * in a window of the last glitch_window_cycles (W) cycles; the fault latches
+ * in the cycle of the (glitch_cycles + 1)-th bad sample within that window
+ * (N = glitch_cycles). So a sustained excursion latches at most N cycles
+ * after it becomes visible, and any pattern of bad samples at most k cycles
+ * apart (N * k < W) latches at most N * k cycles after its first bad
+ * sample: a signal bad every other cycle within 2 N cycles. A lone spike
+ * (no other bad sample of that signal within W cycles) never latches. With
+ * the device defaults (N = 1, W = 16) the bounds are 1 cycle (sustained) and
+ * k cycles (bad samples k <= 15 cycles apart).
  *
- * Reset: only by reset_request in a cycle where no fault cause is present;
- * the soft start then begins again.
+ * Reset: only by reset_request in a cycle where no fault cause is present
+ * (an excursion stays a cause until its window holds at most N bad samples
+ * again); the soft start then begins again.
  */
 #ifndef CONTROL_SAFETY_H
 #define CONTROL_SAFETY_H
@@ -51,6 +58,9 @@ typedef enum {
 
 #define SAFE_NUM_FAULTS 12
 
+/* Longest excursion window (cycles): one bit per cycle in a uint32_t. */
+#define SAFE_GLITCH_WINDOW_MAX 32u
+
 typedef struct {
     float hw_torque_max_nm;     /* actuator limit at the joint, > 0 */
     float velocity_max_rad_s;   /* > 0 */
@@ -61,8 +71,11 @@ typedef struct {
     float max_dt_s;             /* a time step longer than this is a fault */
     uint16_t max_driver_age_cycles;
     uint16_t max_load_age_cycles;
-    uint16_t glitch_cycles;     /* 0..2: cycles an angle/velocity excursion is tolerated */
-    uint16_t load_stuck_cycles; /* 0 disables the check */
+    /* Angle/velocity excursion filter: more than glitch_cycles bad samples of one
+     * signal within the last glitch_window_cycles cycles latch. */
+    uint16_t glitch_cycles;        /* 0..2, < glitch_window_cycles */
+    uint16_t glitch_window_cycles; /* 1..SAFE_GLITCH_WINDOW_MAX */
+    uint16_t load_stuck_cycles;    /* 0 disables the check */
 } safe_params;
 
 /* Per-profile limits (from the profile file). */
@@ -96,8 +109,10 @@ typedef struct {
     uint64_t t_enable_us;
     float last_good_angle_rad;
     float last_good_velocity_rad_s;
-    uint16_t angle_bad_cycles;
-    uint16_t velocity_bad_cycles;
+    uint32_t angle_bad_hist;    /* bit i: the angle was bad i cycles ago */
+    uint32_t velocity_bad_hist; /* the same for the velocity */
+    uint16_t angle_bad_in_window;
+    uint16_t velocity_bad_in_window;
     float last_load_n;
     uint16_t load_same_cycles;
     float torque_prev_nm; /* last torque output, for the rate limit */

@@ -27,7 +27,13 @@ void device_default_config(ctl_config *cfg, float rate_hz)
                 .max_dt_s = 5.0f / rate_hz,
                 .max_driver_age_cycles = 2, /* 3 cycles without a reply is a fault */
                 .max_load_age_cycles = 5,
+                /* One bad angle or velocity sample in 16 cycles is a glitch (replaced by
+                 * the last good value); a second one latches. A sensor wrong every
+                 * other cycle thus latches in 2 cycles, one wrong every 15th in 15;
+                 * a lone spike (a bit error that passed the CAN CRC, an encoder
+                 * read error) does not. */
                 .glitch_cycles = 1,
+                .glitch_window_cycles = 16,
                 .load_stuck_cycles = (uint16_t)(2.0f * rate_hz), /* 2 s bit-identical */
             },
         .dt_nominal_s = 1.0f / rate_hz,

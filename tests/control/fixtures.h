@@ -52,6 +52,7 @@ static inline ctl_config fixture_config(void)
                    .max_driver_age_cycles = 2,
                    .max_load_age_cycles = 5,
                    .glitch_cycles = 1,
+                   .glitch_window_cycles = 16,
                    .load_stuck_cycles = 0},
         .dt_nominal_s = 0.001f,
         .toe_off_ramp_s = 0.02f,

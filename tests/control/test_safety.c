@@ -13,6 +13,7 @@ static const safe_params P = {
     .max_driver_age_cycles = 2,
     .max_load_age_cycles = 5,
     .glitch_cycles = 1,
+    .glitch_window_cycles = 16,
     .load_stuck_cycles = 500,
 };
 static const safe_limits L = {
@@ -131,12 +132,14 @@ static void test_clamp_to_limit(void **state)
     assert_int_equal(r.st.latched, 0);
 }
 
-/* How to cause each fault, and within how many cycles the output must be safe. */
+/* How to cause each fault, and within how many cycles the output must be safe.
+ * The cause is injected every period_cycles cycles (0 or 1: every cycle). */
 typedef struct {
     const char *name;
     uint32_t bit;
     int bound_cycles;
     void (*inject)(safe_input *in);
+    int period_cycles;
 } fault_case;
 
 static void inj_stale_driver(safe_input *in)
@@ -197,56 +200,86 @@ static void inj_comms(safe_input *in)
 }
 
 static const fault_case faults[] = {
-    {"stale driver", SAFE_F_STALE_DRIVER, 0, inj_stale_driver},
-    {"stale load", SAFE_F_STALE_LOAD, 0, inj_stale_load},
-    {"nan angle", SAFE_F_NONFINITE, 0, inj_nan_angle},
-    {"inf velocity", SAFE_F_NONFINITE, 0, inj_inf_velocity},
-    {"nan load", SAFE_F_NONFINITE, 0, inj_nan_load},
-    {"angle out of range", SAFE_F_ANGLE, 1, inj_angle_range},
-    {"velocity too high", SAFE_F_VELOCITY, 1, inj_velocity},
-    {"driver error", SAFE_F_DRIVER, 0, inj_driver_error},
-    {"over temperature", SAFE_F_OVERTEMP, 0, inj_overtemp},
-    {"time backwards", SAFE_F_TIME, 0, inj_time_back},
-    {"time jump", SAFE_F_TIME, 0, inj_time_jump},
-    {"profile invalid", SAFE_F_PROFILE, 0, inj_profile},
-    {"config invalid", SAFE_F_CONFIG, 0, inj_config},
-    {"comms fault", SAFE_F_COMMS, 0, inj_comms},
+    {"stale driver", SAFE_F_STALE_DRIVER, 0, inj_stale_driver, 1},
+    {"stale load", SAFE_F_STALE_LOAD, 0, inj_stale_load, 1},
+    {"nan angle", SAFE_F_NONFINITE, 0, inj_nan_angle, 1},
+    {"inf velocity", SAFE_F_NONFINITE, 0, inj_inf_velocity, 1},
+    {"nan load", SAFE_F_NONFINITE, 0, inj_nan_load, 1},
+    {"angle out of range", SAFE_F_ANGLE, 1, inj_angle_range, 1},
+    {"velocity too high", SAFE_F_VELOCITY, 1, inj_velocity, 1},
+    {"driver error", SAFE_F_DRIVER, 0, inj_driver_error, 1},
+    {"over temperature", SAFE_F_OVERTEMP, 0, inj_overtemp, 1},
+    {"time backwards", SAFE_F_TIME, 0, inj_time_back, 1},
+    {"time jump", SAFE_F_TIME, 0, inj_time_jump, 1},
+    {"profile invalid", SAFE_F_PROFILE, 0, inj_profile, 1},
+    {"config invalid", SAFE_F_CONFIG, 0, inj_config, 1},
+    {"comms fault", SAFE_F_COMMS, 0, inj_comms, 1},
+    /* intermittent: more than glitch_cycles (1) bad samples within glitch_window_cycles (16)
+     * latch at the second bad sample */
+    {"velocity bad every other cycle", SAFE_F_VELOCITY, 2, inj_velocity, 2},
+    {"angle bad every other cycle", SAFE_F_ANGLE, 2, inj_angle_range, 2},
+    {"velocity bad every 15th cycle", SAFE_F_VELOCITY, 15, inj_velocity, 15},
 };
+
+/* Run one fault case from the steady active state; 0 if it behaves, else a message is printed. */
+static int run_fault_case(const fault_case *f)
+{
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    r.in.velocity_rad_s = 1.0f; /* so the damping torque is visible */
+    int safe_after = -1;
+    for (int c = 0; c < 20; c++) {
+        const safe_input saved = r.in;
+        if (f->period_cycles <= 1 || c % f->period_cycles == 0)
+            f->inject(&r.in);
+        const safe_command out = rig_cycle(&r, 60.0f, true, false);
+        /* keep the cause present; restore the rest (time keeps advancing) */
+        const uint64_t t = r.in.t_us;
+        r.in = saved;
+        r.in.t_us =
+            (f->inject == inj_time_back || f->inject == inj_time_jump) ? saved.t_us + 1000u : t;
+        if (out.safe && safe_after < 0) {
+            safe_after = c;
+            /* the safe state: damping on the last good velocity, never the last torque */
+            assert_near(out.kd_nm_s_per_rad, 3.0, 0.0);
+            assert_near(out.kp_nm_per_rad, 0.0, 0.0);
+            assert_true(fabsf(out.torque_nm) <= 30.0f);
+            assert_true(fabsf(out.torque_nm - 60.0f) > 1.0f);
+        }
+    }
+    if (safe_after < 0 || safe_after > f->bound_cycles) {
+        print_error("%s: safe after %d cycles, bound %d\n", f->name, safe_after, f->bound_cycles);
+        return 1;
+    }
+    if ((r.st.latched & f->bit) == 0) {
+        print_error("%s: bit %s not latched (mask 0x%x)\n", f->name, safe_fault_name(f->bit),
+                    r.st.latched);
+        return 1;
+    }
+    /* latched with the cause gone, until a reset in a cycle with no cause */
+    if (r.in.t_us <= r.st.t_prev_us) /* after a time jump, time goes on from there */
+        r.in.t_us = r.st.t_prev_us + 1000u;
+    for (int c = 0; c < 40; c++)
+        if (!rig_cycle(&r, 60.0f, true, false).safe) {
+            print_error("%s: left the safe state without a reset\n", f->name);
+            return 1;
+        }
+    rig_cycle(&r, 60.0f, true, true);
+    if (r.st.latched != 0 || rig_cycle(&r, 60.0f, true, false).safe) {
+        print_error("%s: reset with no cause present refused (mask 0x%x)\n", f->name, r.st.latched);
+        return 1;
+    }
+    return 0;
+}
 
 static void test_each_fault_reaches_safe_state_within_bound(void **state)
 {
     (void)state;
-    for (size_t k = 0; k < sizeof faults / sizeof faults[0]; k++) {
-        const fault_case *f = &faults[k];
-        rig r;
-        rig_init(&r);
-        rig_run_active(&r);
-        r.in.velocity_rad_s = 1.0f; /* so the damping torque is visible */
-        int safe_after = -1;
-        for (int c = 0; c < 10; c++) {
-            const safe_input saved = r.in;
-            f->inject(&r.in);
-            const safe_command out = rig_cycle(&r, 60.0f, true, false);
-            /* keep the cause present; restore the rest (time keeps advancing) */
-            const uint64_t t = r.in.t_us;
-            r.in = saved;
-            r.in.t_us =
-                (f->inject == inj_time_back || f->inject == inj_time_jump) ? saved.t_us + 1000u : t;
-            if (out.safe && safe_after < 0) {
-                safe_after = c;
-                /* the safe state: damping on the last good velocity, never the last torque */
-                assert_near(out.kd_nm_s_per_rad, 3.0, 0.0);
-                assert_near(out.kp_nm_per_rad, 0.0, 0.0);
-                assert_true(fabsf(out.torque_nm) <= 30.0f);
-                assert_true(fabsf(out.torque_nm - 60.0f) > 1.0f);
-            }
-        }
-        if (safe_after < 0 || safe_after > f->bound_cycles)
-            fail_msg("%s: safe after %d cycles, bound %d", f->name, safe_after, f->bound_cycles);
-        if ((r.st.latched & f->bit) == 0)
-            fail_msg("%s: bit %s not latched (mask 0x%x)", f->name, safe_fault_name(f->bit),
-                     r.st.latched);
-    }
+    int failed = 0;
+    for (size_t k = 0; k < sizeof faults / sizeof faults[0]; k++)
+        failed += run_fault_case(&faults[k]);
+    assert_int_equal(failed, 0);
 }
 
 static void test_faults_latch_until_reset_when_clear(void **state)
@@ -291,6 +324,52 @@ static void test_single_spike_tolerated(void **state)
     r.in.angle_rad = 0.1f;
     assert_false(rig_cycle(&r, 60.0f, true, false).safe);
     assert_int_equal(r.st.latched, 0);
+}
+
+/* The window is exact: bad samples 16 cycles apart never share a 16-cycle
+ * window and are each tolerated, for as long as they come; 15 apart latch. */
+static void test_spikes_outside_the_window_tolerated(void **state)
+{
+    (void)state;
+    for (int gap = 15; gap <= 16; gap++) {
+        rig r;
+        rig_init(&r);
+        rig_run_active(&r);
+        r.in.velocity_rad_s = 1.0f;
+        bool safe = false;
+        for (int c = 0; c < 50 * gap && !safe; c++) {
+            r.in.velocity_rad_s = c % gap == 0 ? 40.0f : 1.0f;
+            safe = rig_cycle(&r, 60.0f, true, false).safe;
+        }
+        if (gap == 16) {
+            assert_false(safe);
+            assert_int_equal(r.st.latched, 0);
+            assert_int_equal(r.st.glitches, 50);
+        } else {
+            assert_true(safe);
+            assert_int_equal(r.st.latched, SAFE_F_VELOCITY);
+        }
+    }
+}
+
+static void test_glitch_window_params_validated(void **state)
+{
+    (void)state;
+    safe_params p = P;
+    assert_true(safe_params_valid(&p));
+    p.glitch_window_cycles = 0;
+    assert_false(safe_params_valid(&p));
+    p.glitch_window_cycles = SAFE_GLITCH_WINDOW_MAX + 1;
+    assert_false(safe_params_valid(&p));
+    p.glitch_window_cycles = SAFE_GLITCH_WINDOW_MAX;
+    assert_true(safe_params_valid(&p));
+    p.glitch_window_cycles = 1; /* nothing can be tolerated within one cycle... */
+    assert_false(safe_params_valid(&p));
+    p.glitch_cycles = 0; /* ...unless nothing is */
+    assert_true(safe_params_valid(&p));
+    p.glitch_window_cycles = 16;
+    p.glitch_cycles = 3;
+    assert_false(safe_params_valid(&p));
 }
 
 static void test_load_stuck_detected(void **state)
@@ -387,6 +466,8 @@ int main(void)
         cmocka_unit_test(test_each_fault_reaches_safe_state_within_bound),
         cmocka_unit_test(test_faults_latch_until_reset_when_clear),
         cmocka_unit_test(test_single_spike_tolerated),
+        cmocka_unit_test(test_spikes_outside_the_window_tolerated),
+        cmocka_unit_test(test_glitch_window_params_validated),
         cmocka_unit_test(test_load_stuck_detected),
         cmocka_unit_test(test_nonfinite_request_latches),
         cmocka_unit_test(test_invalid_params_still_finite_and_damped),

@@ -28,6 +28,8 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
                            .velocity_rad_s = in->velocity_rad_s,
                            .load_n = in->load_n,
                            .temp_c = in->temp_c,
+                           .torque_meas_nm = in->torque_meas_nm,
+                           .torque_cmd_prev_nm = in->torque_cmd_prev_nm,
                            .driver_age_cycles = in->driver_age_cycles,
                            .load_age_cycles = in->load_age_cycles,
                            .driver_error = in->driver_error,

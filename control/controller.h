@@ -43,6 +43,8 @@ typedef struct {
     float velocity_rad_s;
     float temp_c;               /* driver temperature */
     float load_n;               /* axial foot load, compression positive */
+    float torque_meas_nm;       /* the drive's torque estimate from its last reply, joint side */
+    float torque_cmd_prev_nm;   /* out->cmd.torque_nm of the previous step (0 if none) */
     uint16_t driver_age_cycles; /* cycles since the last driver reply (0 = this cycle) */
     uint16_t load_age_cycles;   /* cycles since the last load sample */
     bool driver_error;          /* the driver reports a fault */

@@ -10,8 +10,8 @@
 #define SAFE_FALLBACK_KD_NM_S_PER_RAD 2.0f
 
 static const char *const fault_names[SAFE_NUM_FAULTS] = {
-    "stale_driver", "stale_load", "nonfinite", "angle",      "velocity", "driver_error",
-    "overtemp",     "time",       "profile",   "load_stuck", "config",   "comms",
+    "stale_driver", "stale_load", "nonfinite",  "angle",  "velocity", "driver_error", "overtemp",
+    "time",         "profile",    "load_stuck", "config", "comms",    "driver_stuck",
 };
 
 const char *safe_fault_name(uint32_t bit)
@@ -35,6 +35,7 @@ static bool pos_finite(float x)
 bool safe_params_valid(const safe_params *p)
 {
     return pos_finite(p->hw_torque_max_nm) && pos_finite(p->velocity_max_rad_s) &&
+           isfinite(p->driver_stuck_torque_nm) && p->driver_stuck_torque_nm >= 0.0f &&
            isfinite(p->temp_max_c) && pos_finite(p->kd_safe_nm_s_per_rad) &&
            pos_finite(p->safe_torque_max_nm) && isfinite(p->soft_start_s) &&
            p->soft_start_s >= 0.0f && pos_finite(p->max_dt_s) && p->glitch_cycles <= 2 &&
@@ -67,6 +68,10 @@ void safe_init(safe_state *s)
     s->velocity_bad_in_window = 0;
     s->last_load_n = 0.0f;
     s->load_same_cycles = 0;
+    s->have_reply = false;
+    for (int i = 0; i < 3; i++)
+        s->reply_bits[i] = 0;
+    s->reply_same_cycles = 0;
     s->torque_prev_nm = 0.0f;
     s->glitches = 0;
     s->clamps = 0;
@@ -120,6 +125,45 @@ static uint32_t filter_excursion(const excursion *e, bool bad, float value, uint
     return *e->in_window > allowed ? bit : 0;
 }
 
+static uint32_t float_bits(float x)
+{
+    const union {
+        float f;
+        uint32_t u;
+    } v = {.f = x};
+    return v.u;
+}
+
+/* A drive that answers with the same frame over and over (hung firmware, a
+ * CAN controller repeating its last message) keeps the age at 0 and passes
+ * every range check. A live drive under a commanded torque does not repeat
+ * itself: its torque estimate comes from measured phase currents and moves
+ * by a few LSB from one reply to the next even when the joint stands still
+ * and the encoder repeats its position. So only fresh replies under torque
+ * count, and any change (or a command below the threshold) restarts it. */
+static uint32_t check_driver_stuck(safe_state *s, const safe_params *p, const safe_input *in)
+{
+    if (in->driver_age_cycles == 0) {
+        const uint32_t now[3] = {float_bits(in->angle_rad), float_bits(in->velocity_rad_s),
+                                 float_bits(in->torque_meas_nm)};
+        const bool same = s->have_reply && now[0] == s->reply_bits[0] &&
+                          now[1] == s->reply_bits[1] && now[2] == s->reply_bits[2];
+        const bool under_torque = fabsf(in->torque_cmd_prev_nm) > p->driver_stuck_torque_nm;
+        if (same && under_torque) {
+            if (s->reply_same_cycles < UINT16_MAX)
+                s->reply_same_cycles++;
+        } else {
+            s->reply_same_cycles = 0;
+        }
+        for (int i = 0; i < 3; i++)
+            s->reply_bits[i] = now[i];
+        s->have_reply = true;
+    }
+    return p->driver_stuck_replies > 0 && s->reply_same_cycles >= p->driver_stuck_replies
+               ? SAFE_F_DRIVER_STUCK
+               : 0;
+}
+
 void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
                 float dt_nominal_s, safe_checked *chk)
 {
@@ -159,7 +203,8 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
         c |= SAFE_F_COMMS;
 
     const bool finite = isfinite(in->angle_rad) && isfinite(in->velocity_rad_s) &&
-                        isfinite(in->load_n) && isfinite(in->temp_c);
+                        isfinite(in->load_n) && isfinite(in->temp_c) &&
+                        isfinite(in->torque_meas_nm);
     if (!finite)
         c |= SAFE_F_NONFINITE;
     if (isfinite(in->temp_c) && !(in->temp_c <= p->temp_max_c))
@@ -196,6 +241,7 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
     }
     if (p->load_stuck_cycles > 0 && s->load_same_cycles >= p->load_stuck_cycles)
         c |= SAFE_F_LOAD_STUCK;
+    c |= check_driver_stuck(s, p, in);
 
     if (c != 0 && s->latched == 0)
         s->first_fault = c;

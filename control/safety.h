@@ -5,7 +5,8 @@
  * Each cycle it (1) checks the inputs: freshness of the driver state and of
  * the load sample (ages in cycles, counted by the caller), finiteness of
  * every input, the driver's own fault flags and temperature, the joint
- * angle and velocity limits, time running forward; (2) latches any fault in
+ * angle and velocity limits, time running forward, a load sample or a
+ * driver reply that stops changing; (2) latches any fault in
  * a sticky mask; (3) limits the requested torque: finite, clamped to
  * min(profile limit, hardware limit), rate limited, scaled by a soft-start
  * ramp after enabling.
@@ -29,6 +30,16 @@
  * (no other bad sample of that signal within W cycles) never latches. With
  * the device defaults (N = 1, W = 16) the bounds are 1 cycle (sustained) and
  * k cycles (bad samples k <= 15 cycles apart).
+ * Two causes need a run of samples before they are visible: the load stuck
+ * latches at the load_stuck_cycles-th consecutive fresh load sample equal to
+ * its predecessor, and the driver stuck at the driver_stuck_replies-th (K)
+ * consecutive fresh reply whose angle, velocity and measured torque are
+ * bit-identical to its predecessor's while the previous cycle's |commanded
+ * torque| exceeds driver_stuck_torque_nm: a drive that starts repeating
+ * itself under torque is safe at most K replies (K cycles at one reply per
+ * cycle) later. A live drive under torque does not repeat itself, even at
+ * rest: its torque estimate comes from measured phase currents and moves by
+ * a few LSB between replies (defaults: K = 20, 5 N*m; firmware/device.c).
  *
  * Reset: only by reset_request in a cycle where no fault cause is present
  * (an excursion stays a cause until its window holds at most N bad samples
@@ -42,21 +53,22 @@
 
 /* One bit per fault kind; the order here is the order of safe_fault_name. */
 typedef enum {
-    SAFE_F_STALE_DRIVER = 1u << 0, /* driver state older than max_driver_age_cycles */
-    SAFE_F_STALE_LOAD = 1u << 1,   /* load sample older than max_load_age_cycles */
-    SAFE_F_NONFINITE = 1u << 2,    /* NaN or Inf in an input or the torque request */
-    SAFE_F_ANGLE = 1u << 3,        /* angle outside the profile's range */
-    SAFE_F_VELOCITY = 1u << 4,     /* |omega| above velocity_max_rad_s */
-    SAFE_F_DRIVER = 1u << 5,       /* the driver reports an error */
-    SAFE_F_OVERTEMP = 1u << 6,     /* driver temperature above temp_max_c */
-    SAFE_F_TIME = 1u << 7,         /* time did not advance, or jumped by more than max_dt_s */
-    SAFE_F_PROFILE = 1u << 8,      /* no valid profile */
-    SAFE_F_LOAD_STUCK = 1u << 9,   /* load bit-identical for load_stuck_cycles */
-    SAFE_F_CONFIG = 1u << 10,      /* supervisor parameters invalid */
-    SAFE_F_COMMS = 1u << 11,       /* transport reports a comms fault (bus-off, tx full) */
+    SAFE_F_STALE_DRIVER = 1u << 0,  /* driver state older than max_driver_age_cycles */
+    SAFE_F_STALE_LOAD = 1u << 1,    /* load sample older than max_load_age_cycles */
+    SAFE_F_NONFINITE = 1u << 2,     /* NaN or Inf in an input or the torque request */
+    SAFE_F_ANGLE = 1u << 3,         /* angle outside the profile's range */
+    SAFE_F_VELOCITY = 1u << 4,      /* |omega| above velocity_max_rad_s */
+    SAFE_F_DRIVER = 1u << 5,        /* the driver reports an error */
+    SAFE_F_OVERTEMP = 1u << 6,      /* driver temperature above temp_max_c */
+    SAFE_F_TIME = 1u << 7,          /* time did not advance, or jumped by more than max_dt_s */
+    SAFE_F_PROFILE = 1u << 8,       /* no valid profile */
+    SAFE_F_LOAD_STUCK = 1u << 9,    /* load bit-identical for load_stuck_cycles */
+    SAFE_F_CONFIG = 1u << 10,       /* supervisor parameters invalid */
+    SAFE_F_COMMS = 1u << 11,        /* transport reports a comms fault (bus-off, tx full) */
+    SAFE_F_DRIVER_STUCK = 1u << 12, /* driver replies bit-identical under torque (see below) */
 } safe_fault;
 
-#define SAFE_NUM_FAULTS 12
+#define SAFE_NUM_FAULTS 13
 
 /* Longest excursion window (cycles): one bit per cycle in a uint32_t. */
 #define SAFE_GLITCH_WINDOW_MAX 32u
@@ -76,6 +88,11 @@ typedef struct {
     uint16_t glitch_cycles;        /* 0..2, < glitch_window_cycles */
     uint16_t glitch_window_cycles; /* 1..SAFE_GLITCH_WINDOW_MAX */
     uint16_t load_stuck_cycles;    /* 0 disables the check */
+    /* Driver stuck: driver_stuck_replies consecutive fresh replies whose angle,
+     * velocity and torque are bit-identical to the previous reply's, each while
+     * the previous cycle's |commanded torque| > driver_stuck_torque_nm, latch. */
+    float driver_stuck_torque_nm;  /* >= 0, joint side */
+    uint16_t driver_stuck_replies; /* 0 disables the check */
 } safe_params;
 
 /* Per-profile limits (from the profile file). */
@@ -92,6 +109,8 @@ typedef struct {
     float velocity_rad_s;
     float load_n;
     float temp_c;
+    float torque_meas_nm;       /* the drive's own torque estimate from its reply, joint side */
+    float torque_cmd_prev_nm;   /* the torque commanded in the previous cycle (0 if none) */
     uint16_t driver_age_cycles; /* 0: a reply arrived this cycle */
     uint16_t load_age_cycles;
     bool driver_error;
@@ -115,9 +134,12 @@ typedef struct {
     uint16_t velocity_bad_in_window;
     float last_load_n;
     uint16_t load_same_cycles;
-    float torque_prev_nm; /* last torque output, for the rate limit */
-    uint32_t glitches;    /* tolerated angle/velocity excursions */
-    uint32_t clamps;      /* cycles in which the request was clamped or rate limited */
+    bool have_reply;            /* a fresh reply has been seen: reply_bits holds it */
+    uint32_t reply_bits[3];     /* angle, velocity, torque of the last fresh reply, as bits */
+    uint16_t reply_same_cycles; /* consecutive identical fresh replies under torque */
+    float torque_prev_nm;       /* last torque output, for the rate limit */
+    uint32_t glitches;          /* tolerated angle/velocity excursions */
+    uint32_t clamps;            /* cycles in which the request was clamped or rate limited */
 } safe_state;
 
 /* Inputs after the check: the values the control law may use. */

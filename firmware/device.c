@@ -35,6 +35,12 @@ void device_default_config(ctl_config *cfg, float rate_hz)
                 .glitch_cycles = 1,
                 .glitch_window_cycles = 16,
                 .load_stuck_cycles = (uint16_t)(2.0f * rate_hz), /* 2 s bit-identical */
+                /* 5 N*m at the joint is 0.6 N*m at an AK80-9 behind 8:1, about 70 LSB of
+                 * its 12-bit torque field: far above the current noise, which moves the
+                 * torque estimate by a few LSB per reply, so 20 identical replies in a
+                 * row (20 ms at 1 kHz) do not come from a live drive, even at rest. */
+                .driver_stuck_torque_nm = 5.0f,
+                .driver_stuck_replies = 20,
             },
         .dt_nominal_s = 1.0f / rate_hz,
         .toe_off_ramp_s = 0.020f,

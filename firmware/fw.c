@@ -219,6 +219,9 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                               .velocity_rad_s = fw->joint.velocity_rad_s,
                               .temp_c = fw->joint.temp_c,
                               .load_n = fw->load_n,
+                              .torque_meas_nm = fw->joint.torque_nm,
+                              /* what the last tick commanded (cleared when it did not run) */
+                              .torque_cmd_prev_nm = fw->out.cmd.torque_nm,
                               .driver_age_cycles = fw->driver_age,
                               .load_age_cycles = fw->load_age,
                               .driver_error = fw->joint.error != 0,

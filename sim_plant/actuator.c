@@ -15,13 +15,26 @@ void act_default_params(act_params *p, float t_max_nm)
                       .thermal_c_j_per_c = 400.0f,
                       .ambient_c = 30.0f,
                       .derate_start_c = 80.0f,
-                      .fault_c = 100.0f};
+                      .fault_c = 100.0f,
+                      /* 0.2 % of the limit: 0.036 N*m on an AK80-9, about 4 LSB of its
+                       * 12-bit torque field (current noise of some 40 mA behind its 9:1) */
+                      .torque_noise_nm = 0.002f * t_max_nm};
 }
 
 void act_init(act_state *s, const act_params *p)
 {
     s->tau_nm = 0.0f;
     s->temp_c = p->ambient_c;
+    s->rng = 0x2545F4914F6CDD1Dull;
+}
+
+float act_torque_estimate(act_state *s, const act_params *p)
+{
+    s->rng ^= s->rng >> 12;
+    s->rng ^= s->rng << 25;
+    s->rng ^= s->rng >> 27;
+    const double u = (double)((s->rng * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
+    return s->tau_nm + p->torque_noise_nm * (float)(2.0 * u - 1.0);
 }
 
 bool act_overtemp(const act_state *s, const act_params *p)

@@ -4,12 +4,15 @@
  * torque limit that derates linearly from derate_start_c to 0 at fault_c
  * (where it reports over-temperature), a first-order current-loop lag, a
  * one-node thermal model with copper loss k * tau^2, and Coulomb plus
- * viscous friction. Rotor inertia is reported for the plant to add.
+ * viscous friction. Rotor inertia is reported for the plant to add. The
+ * torque a drive reports is its estimate from measured phase currents:
+ * the delivered torque plus sensor noise (deterministic, uniform).
  */
 #ifndef SIM_PLANT_ACTUATOR_H
 #define SIM_PLANT_ACTUATOR_H
 
 #include <stdbool.h>
+#include <stdint.h>
 
 typedef struct {
     float t_max_nm;           /* the drive's torque limit at its output */
@@ -23,11 +26,13 @@ typedef struct {
     float ambient_c;
     float derate_start_c;
     float fault_c;
+    float torque_noise_nm; /* +- bound of the noise on the reported torque */
 } act_params;
 
 typedef struct {
     float tau_nm; /* delivered (after the lag), before friction */
     float temp_c;
+    uint64_t rng; /* the noise of the torque estimate */
 } act_state;
 
 void act_default_params(act_params *p, float t_max_nm);
@@ -36,6 +41,10 @@ void act_init(act_state *s, const act_params *p);
 /* Advance dt_s with the requested torque and the output speed; returns the
  * torque at the output after friction. */
 float act_step(act_state *s, const act_params *p, float tau_ref_nm, float v_rad_s, float dt_s);
+
+/* The torque the drive reports: tau_nm plus the current-sensing noise. It
+ * affects only what is reported, never the delivered torque. */
+float act_torque_estimate(act_state *s, const act_params *p);
 
 /* True at or above the fault temperature. */
 bool act_overtemp(const act_state *s, const act_params *p);

@@ -126,7 +126,8 @@ int c4emu_receive(c4emu_state *s, const c4emu_params *p, const can_frame *in, ui
     if (in->id == 0x080 && in->len == 0 && s->operational && max >= 2) {
         s->syncs++;
         uint8_t d1[4], d2[8];
-        const int16_t actual = (int16_t)lroundf(s->act.tau_nm / p->cfg.rated_torque_nm * 1000.0f);
+        const float tau_nm = act_torque_estimate(&s->act, &p->act);
+        const int16_t actual = (int16_t)lroundf(tau_nm / p->cfg.rated_torque_nm * 1000.0f);
         cia402_encode_rpdo1(cia402_encode_statusword(s->state), actual,
                             d1); /* same layout as TPDO1 */
         can_frame_make(&out[0], 0x180u + node, false, d1, 4, t);

@@ -22,13 +22,12 @@ void mitemu_init(mitemu_state *s, const mitemu_params *p)
     act_init(&s->act, &p->act);
 }
 
-static void make_reply(const mitemu_state *s, const mitemu_params *p, uint64_t t_us,
-                       can_frame *reply)
+static void make_reply(mitemu_state *s, const mitemu_params *p, uint64_t t_us, can_frame *reply)
 {
     const mit_reply rep = {.id = p->id,
                            .p_rad = s->p_rad - s->p_offset_rad,
                            .v_rad_s = s->v_rad_s,
-                           .t_nm = s->act.tau_nm,
+                           .t_nm = act_torque_estimate(&s->act, &p->act),
                            .temp_c = s->act.temp_c,
                            .error = s->error ? s->error : s->forced_error};
     memset(reply, 0, sizeof *reply);

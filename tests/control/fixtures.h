@@ -53,7 +53,9 @@ static inline ctl_config fixture_config(void)
                    .max_load_age_cycles = 5,
                    .glitch_cycles = 1,
                    .glitch_window_cycles = 16,
-                   .load_stuck_cycles = 0},
+                   .load_stuck_cycles = 0,
+                   .driver_stuck_torque_nm = 5.0f,
+                   .driver_stuck_replies = 20},
         .dt_nominal_s = 0.001f,
         .toe_off_ramp_s = 0.02f,
     };

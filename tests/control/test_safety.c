@@ -15,6 +15,8 @@ static const safe_params P = {
     .glitch_cycles = 1,
     .glitch_window_cycles = 16,
     .load_stuck_cycles = 500,
+    .driver_stuck_torque_nm = 5.0f,
+    .driver_stuck_replies = 20,
 };
 static const safe_limits L = {
     .torque_max_nm = 110.0f,
@@ -58,6 +60,9 @@ static safe_command rig_cycle(rig *r, float tau_nm, bool enable, bool reset)
     assert_true(fabsf(out.torque_nm) <= fminf(L.torque_max_nm, P.hw_torque_max_nm));
     r->in.t_us += 1000u;
     r->in.load_n = 300.0f + (float)rng_uniform(&r->rng, -5, 5);
+    /* a live drive: its torque estimate follows the command, with current noise */
+    r->in.torque_cmd_prev_nm = out.torque_nm;
+    r->in.torque_meas_nm = out.torque_nm + (float)rng_uniform(&r->rng, -0.2, 0.2);
     r->cycle++;
     return out;
 }
@@ -77,6 +82,8 @@ static void test_names(void **state)
     (void)state;
     assert_string_equal(safe_fault_name(SAFE_F_STALE_DRIVER), "stale_driver");
     assert_string_equal(safe_fault_name(SAFE_F_COMMS), "comms");
+    assert_string_equal(safe_fault_name(SAFE_F_DRIVER_STUCK), "driver_stuck");
+    assert_int_equal(SAFE_F_DRIVER_STUCK, 1u << (SAFE_NUM_FAULTS - 1));
     assert_string_equal(safe_fault_name(1u << SAFE_NUM_FAULTS), "unknown");
     assert_string_equal(safe_fault_name(3u), "unknown");
 }
@@ -198,6 +205,15 @@ static void inj_comms(safe_input *in)
 {
     in->comms_fault = true;
 }
+/* The drive repeats one reply (the rig's angle and velocity stand still). */
+static void inj_frozen_reply(safe_input *in)
+{
+    in->torque_meas_nm = 58.25f;
+}
+static void inj_nan_torque(safe_input *in)
+{
+    in->torque_meas_nm = NAN;
+}
 
 static const fault_case faults[] = {
     {"stale driver", SAFE_F_STALE_DRIVER, 0, inj_stale_driver, 1},
@@ -219,6 +235,9 @@ static const fault_case faults[] = {
     {"velocity bad every other cycle", SAFE_F_VELOCITY, 2, inj_velocity, 2},
     {"angle bad every other cycle", SAFE_F_ANGLE, 2, inj_angle_range, 2},
     {"velocity bad every 15th cycle", SAFE_F_VELOCITY, 15, inj_velocity, 15},
+    {"nan measured torque", SAFE_F_NONFINITE, 0, inj_nan_torque, 1},
+    /* 20 replies identical to the one before, under 60 N*m */
+    {"driver replies frozen under torque", SAFE_F_DRIVER_STUCK, 20, inj_frozen_reply, 1},
 };
 
 /* Run one fault case from the steady active state; 0 if it behaves, else a message is printed. */
@@ -229,7 +248,7 @@ static int run_fault_case(const fault_case *f)
     rig_run_active(&r);
     r.in.velocity_rad_s = 1.0f; /* so the damping torque is visible */
     int safe_after = -1;
-    for (int c = 0; c < 20; c++) {
+    for (int c = 0; c < 40; c++) {
         const safe_input saved = r.in;
         if (f->period_cycles <= 1 || c % f->period_cycles == 0)
             f->inject(&r.in);
@@ -390,6 +409,42 @@ static void test_load_stuck_detected(void **state)
     assert_int_equal(safe_at, 500);
 }
 
+/* Frozen replies count only under torque and only when fresh; a change restarts the count. */
+static void test_driver_stuck_needs_torque_and_fresh_replies(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    safe_checked chk;
+    r.in.torque_meas_nm = 3.0f;
+    r.in.torque_cmd_prev_nm = 4.9f; /* below driver_stuck_torque_nm */
+    for (int i = 0; i < 100; i++) {
+        r.in.load_n = 300.0f + (float)(i % 7);
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        r.in.t_us += 1000u;
+        assert_int_equal(chk.causes, 0);
+    }
+    r.in.torque_cmd_prev_nm = -5.1f; /* the magnitude counts */
+    int at = -1;
+    for (int i = 0; i < 60 && at < 0; i++) {
+        r.in.load_n = 300.0f + (float)(i % 7);
+        /* every other cycle without a reply: held, neither counted nor cleared */
+        r.in.driver_age_cycles = (uint16_t)(i % 2);
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        r.in.t_us += 1000u;
+        if (chk.causes & SAFE_F_DRIVER_STUCK)
+            at = i;
+    }
+    assert_int_equal(at, 2 * 20 - 2); /* the 20th fresh identical reply */
+    /* one changed reply and the cause is gone */
+    r.in.driver_age_cycles = 0;
+    r.in.angle_rad += 1e-6f;
+    safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+    assert_int_equal(chk.causes & SAFE_F_DRIVER_STUCK, 0);
+    assert_true(r.st.latched & SAFE_F_DRIVER_STUCK);
+}
+
 static void test_nonfinite_request_latches(void **state)
 {
     (void)state;
@@ -469,6 +524,7 @@ int main(void)
         cmocka_unit_test(test_spikes_outside_the_window_tolerated),
         cmocka_unit_test(test_glitch_window_params_validated),
         cmocka_unit_test(test_load_stuck_detected),
+        cmocka_unit_test(test_driver_stuck_needs_torque_and_fresh_replies),
         cmocka_unit_test(test_nonfinite_request_latches),
         cmocka_unit_test(test_invalid_params_still_finite_and_damped),
         cmocka_unit_test(test_random_inputs_never_escape_limits),

@@ -45,7 +45,7 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 
 # Each test names exactly the sources it links.
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
-         control/test_controller control/test_profile firmware/test_profile_yaml \
+         control/test_controller control/test_profile firmware/test_profile_yaml firmware/test_fw \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
@@ -58,6 +58,8 @@ test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control
 test_controller_SRC := $(CONTROL_SRC)
 test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
 test_profile_yaml_LIBS := -lyaml
+test_fw_SRC := firmware/fw.c firmware/device.c hal/loadcell.c hal/can_loopback.c hal/can.c \
+               hal/motor.c hal/motor_mit.c $(CONTROL_SRC)
 test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c

@@ -354,7 +354,7 @@ int main(int argc, char **argv)
         can_close(rt.can);
         return 2;
     }
-    mit_driver_init(&rt.mit, &ranges, (uint8_t)o->id, &tx);
+    mit_driver_init(&rt.mit, &ranges, (uint8_t)o->id, o->reply_id, &tx);
     fw_init(&rt.fw, &cfg, &rt.mit.base, &rt.log.port, &prof);
 
     struct sigaction sa = {.sa_handler = on_signal};

@@ -290,6 +290,8 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         st->error &= ~(uint32_t)MOTOR_ERR_HEARTBEAT;
         return false;
     }
+    /* the COB-IDs are node-based: a frame on any other ID is not this drive's */
+    d->foreign_frames++;
     return false;
 }
 

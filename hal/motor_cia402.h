@@ -95,6 +95,7 @@ typedef struct {
     bool heartbeat_seen;
     cia402_emcy last_emcy;
     uint32_t emcy_count, bad_frames, refused_commands, clamped_commands;
+    uint32_t foreign_frames; /* frames on no COB-ID of this node (another node's PDOs...) */
 } cia402_driver;
 
 void cia402_driver_init(cia402_driver *d, const cia402_config *cfg, const motor_transmission *tx);

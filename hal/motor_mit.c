@@ -300,6 +300,10 @@ static bool mit_receive(motor_driver *base, const can_frame *f)
     mit_driver *d = (mit_driver *)base;
     if (f->error || f->extended)
         return false;
+    if (f->id != d->reply_id) {
+        d->foreign_ids++;
+        return false;
+    }
     mit_reply rep;
     if (!mit_decode_reply(&d->ranges, f->data, f->len, &rep)) {
         d->bad_replies++;
@@ -330,11 +334,13 @@ static const motor_driver_ops mit_ops = {
     .receive = mit_receive,
 };
 
-void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, const motor_transmission *tx)
+void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, uint32_t reply_id,
+                     const motor_transmission *tx)
 {
     memset(d, 0, sizeof *d);
     d->base.ops = &mit_ops;
     d->base.tx = *tx;
     d->ranges = *r;
     d->id = id;
+    d->reply_id = reply_id;
 }

@@ -95,18 +95,25 @@ const char *mit_error_name(uint8_t code);
 uint32_t mit_float_to_uint(float x, float min, float max, int bits);
 float mit_uint_to_float(uint32_t u, float min, float max, int bits);
 
-/* The MIT driver behind hal/motor.h. */
+/* The MIT driver behind hal/motor.h. A reply is this drive's only when it
+ * arrives on reply_id (the drives answer on their master's ID, 0 by
+ * default) and its byte 0 is id: a transport without a kernel filter (a
+ * unix: link, the loopback bus) hands the driver every frame on the bus, and
+ * another node's frame must never refresh this drive's state. */
 typedef struct {
     motor_driver base; /* first: a mit_driver is a motor_driver */
     mit_ranges ranges;
-    uint8_t id; /* CAN ID of the drive; also byte 0 of its replies */
+    uint8_t id;        /* CAN ID of the drive's commands; also byte 0 of its replies */
+    uint32_t reply_id; /* standard (11-bit) arbitration ID of its replies */
     bool entered;
     uint32_t clamped_commands;
     uint32_t refused_commands; /* non-finite */
-    uint32_t foreign_replies;  /* replies carrying another motor ID */
+    uint32_t foreign_ids;      /* frames on another arbitration ID than reply_id */
+    uint32_t foreign_replies;  /* replies on reply_id carrying another motor ID */
     uint32_t bad_replies;      /* wrong length */
 } mit_driver;
 
-void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, const motor_transmission *tx);
+void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, uint32_t reply_id,
+                     const motor_transmission *tx);
 
 #endif

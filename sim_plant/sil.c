@@ -388,7 +388,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         cia402_driver_init(&w->c4, &w->cp.cfg, &w->cp.tx);
         fault_driver_init(&w->drv, &w->c4.base);
     } else {
-        mit_driver_init(&w->mit, &w->ep.ranges, 1, &w->ep.tx);
+        mit_driver_init(&w->mit, &w->ep.ranges, 1, w->ep.reply_can_id, &w->ep.tx);
         fault_driver_init(&w->drv, &w->mit.base);
     }
     fw_init(&w->fw, &cfg, &w->drv.base, &host->port, &prof);

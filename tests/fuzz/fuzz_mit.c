@@ -26,8 +26,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     mit_driver d;
     const motor_transmission tx = {8.0f, 1.0f, 0.0f};
-    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), size > 8 ? data[8] : 1, &tx);
-    can_frame f = {.id = 0, .len = (uint8_t)len};
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), size > 8 ? data[8] : 1, 0x000, &tx);
+    can_frame f = {.id = size > 9 ? data[9] & 0x3u : 0, .len = (uint8_t)len};
     memcpy(f.data, data, len);
     motor_state st = {0};
     if (motor_receive(&d.base, &f, &st) && !isfinite(st.angle_rad))

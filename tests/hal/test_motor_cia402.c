@@ -227,6 +227,37 @@ static void test_position_transmission_and_heartbeat_timeout(void **state)
     assert_true(d.base.state.error & MOTOR_ERR_OTHER);
 }
 
+/* The COB-IDs are node-based: another node's PDOs, heartbeat or EMCY (or
+ * this node's payload on any other ID) never refresh this drive's state. */
+static void test_frames_of_other_nodes_are_not_this_drives(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    motor_state joint = {0};
+    const uint8_t tpdo2[8] = {0x00, 0x10, 0, 0, 0x10, 0, 0, 0};
+    const uint8_t tpdo1[4] = {0x27, 0x00, 0x08, 0xFF}; /* operation enabled, -248 pm */
+    const uint32_t node6[] = {0x280 + 6, 0x180 + 6, 0x080 + 6, 0x700 + 6, 0x281, 0x205};
+    for (size_t i = 0; i < sizeof node6 / sizeof node6[0]; i++) {
+        can_frame f = {.id = node6[i], .len = 8, .t_us = 10};
+        memcpy(f.data, i == 1 ? tpdo1 : tpdo2, i == 1 ? 4 : 8);
+        f.len = i == 1 ? 4 : (i == 3 ? 1 : 8);
+        if (motor_receive(&d.base, &f, &joint))
+            fail_msg("node %u accepted a frame on 0x%03x", cfg.node, (unsigned)node6[i]);
+    }
+    assert_int_equal(d.base.state.replies, 0);
+    assert_int_equal(d.state, CIA402_UNKNOWN);
+    assert_near(d.base.state.torque_nm, 0.0, 0.0);
+    assert_int_equal(d.emcy_count, 0);
+    assert_false(d.heartbeat_seen);
+    assert_int_equal(d.foreign_frames, 6);
+    can_frame f = {.id = 0x280 + cfg.node, .len = 8, .t_us = 11};
+    memcpy(f.data, tpdo2, 8);
+    assert_true(motor_receive(&d.base, &f, &joint));
+    assert_int_equal(joint.replies, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -236,6 +267,7 @@ int main(void)
         cmocka_unit_test(test_decoders_check_length),
         cmocka_unit_test(test_enable_sequence_and_fault_reset),
         cmocka_unit_test(test_position_transmission_and_heartbeat_timeout),
+        cmocka_unit_test(test_frames_of_other_nodes_are_not_this_drives),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

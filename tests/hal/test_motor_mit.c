@@ -242,7 +242,7 @@ static void test_driver_ignores_and_counts_foreign_ids(void **state)
     (void)state;
     mit_driver d;
     const motor_transmission tx = {.ratio = 8.0f, .direction = -1.0f, .zero_rad = 0.5f};
-    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 1, &tx);
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 1, 0x000, &tx);
     const mit_reply mine = {.id = 1,
                             .p_rad = 0.5f - 8.0f * 0.1f,
                             .v_rad_s = -8.0f * 0.5f,
@@ -271,12 +271,47 @@ static void test_driver_ignores_and_counts_foreign_ids(void **state)
     assert_int_equal(joint.replies, 1);
 }
 
+/* Without a kernel filter (unix:, the loopback bus) the driver sees every
+ * frame: the drive's payload (byte 0 = its ID) on another arbitration ID is
+ * some other node's frame and must not refresh the drive's state. */
+static void test_driver_checks_the_reply_arbitration_id(void **state)
+{
+    (void)state;
+    const motor_transmission tx = {.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    const uint32_t reply_ids[] = {0x000, 0x010};
+    for (size_t k = 0; k < 2; k++) {
+        mit_driver d;
+        mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 1, reply_ids[k], &tx);
+        const mit_reply mine = {.id = 1, .p_rad = 0.8f, .v_rad_s = 2.0f, .t_nm = 1.0f};
+        can_frame f = {.len = 8, .t_us = 5};
+        mit_encode_reply(&d.ranges, &mine, f.data);
+        motor_state joint = {0};
+        const uint32_t others[] = {0x001, 0x002, 0x7FF, reply_ids[k] ^ 0x010u};
+        for (size_t i = 0; i < sizeof others / sizeof others[0]; i++) {
+            f.id = others[i];
+            if (motor_receive(&d.base, &f, &joint))
+                fail_msg("reply ID 0x%03x: accepted the drive's payload on ID 0x%03x",
+                         (unsigned)reply_ids[k], (unsigned)others[i]);
+        }
+        assert_int_equal(joint.replies, 0);
+        assert_int_equal(d.base.state.replies, 0);
+        assert_int_equal(d.foreign_ids, 4);
+        f.extended = true; /* an extended frame with the same number is another frame too */
+        f.id = reply_ids[k];
+        assert_false(motor_receive(&d.base, &f, &joint));
+        f.extended = false;
+        assert_true(motor_receive(&d.base, &f, &joint));
+        assert_int_equal(joint.replies, 1);
+        assert_near(joint.angle_rad, 0.1, 25.0 / 65535 / 8);
+    }
+}
+
 static void test_driver_command_transmission_and_refusal(void **state)
 {
     (void)state;
     mit_driver d;
     const motor_transmission tx = {.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f};
-    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 7, &tx);
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 7, 0x000, &tx);
     can_frame f;
     const motor_command joint = {.torque_nm = 80.0f,
                                  .pd = true,
@@ -317,6 +352,7 @@ int main(void)
         cmocka_unit_test(test_models_by_name),
         cmocka_unit_test(test_ranges_override_per_firmware_version),
         cmocka_unit_test(test_driver_ignores_and_counts_foreign_ids),
+        cmocka_unit_test(test_driver_checks_the_reply_arbitration_id),
         cmocka_unit_test(test_driver_command_transmission_and_refusal),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

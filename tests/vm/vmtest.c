@@ -190,7 +190,7 @@ static void exchange(const char *ifname, int cycles)
     can_port *host = open_or_die(ifname, ids, 1);
     mit_driver drv;
     const motor_transmission tx = {8.0f, 1.0f, 0.0f};
-    mit_driver_init(&drv, mit_model_ranges(MIT_AK80_9), id, &tx);
+    mit_driver_init(&drv, mit_model_ranges(MIT_AK80_9), id, 0x000, &tx);
     can_frame out[2], got;
     bool ready = false;
     drv.base.ops->start(&drv.base, now_us(), out, 2, &ready);

@@ -59,7 +59,7 @@ test_controller_SRC := $(CONTROL_SRC)
 test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
 test_profile_yaml_LIBS := -lyaml
 test_fw_SRC := firmware/fw.c firmware/device.c hal/loadcell.c hal/can_loopback.c hal/can.c \
-               hal/motor.c hal/motor_mit.c $(CONTROL_SRC)
+               hal/motor.c hal/motor_mit.c hal/motor_cia402.c $(CONTROL_SRC)
 test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 test_can_loopback_SRC := hal/can_loopback.c hal/can.c
 test_can_socketcan_SRC := hal/can_socketcan.c hal/can.c

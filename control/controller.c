@@ -33,6 +33,9 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
                            .driver_age_cycles = in->driver_age_cycles,
                            .load_age_cycles = in->load_age_cycles,
                            .driver_error = in->driver_error,
+                           .angle_saturated = in->angle_saturated,
+                           .velocity_saturated = in->velocity_saturated,
+                           .torque_saturated = in->torque_saturated,
                            .comms_fault = in->comms_fault,
                            .profile_valid = prof_ok,
                            .config_valid =

@@ -48,9 +48,12 @@ typedef struct {
     uint16_t driver_age_cycles; /* cycles since the last driver reply (0 = this cycle) */
     uint16_t load_age_cycles;   /* cycles since the last load sample */
     bool driver_error;          /* the driver reports a fault */
-    bool comms_fault;           /* the transport reports a fault */
-    bool enable;                /* request torque (ACTIVE); false = damping */
-    bool reset;                 /* request to clear latched faults */
+    bool angle_saturated;       /* the reply's angle, velocity, torque field sat at the */
+    bool velocity_saturated;    /* end of what the drive can encode (safe_input) */
+    bool torque_saturated;
+    bool comms_fault; /* the transport reports a fault */
+    bool enable;      /* request torque (ACTIVE); false = damping */
+    bool reset;       /* request to clear latched faults */
 } ctl_input;
 
 typedef struct {

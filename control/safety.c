@@ -140,13 +140,16 @@ static uint32_t float_bits(float x)
  * itself: its torque estimate comes from measured phase currents and moves
  * by a few LSB from one reply to the next even when the joint stands still
  * and the encoder repeats its position. So only fresh replies under torque
- * count, and any change (or a command below the threshold) restarts it. */
+ * count, and any change (or a command below the threshold) restarts it. A
+ * saturated torque reading is pinned at its end code and says nothing about
+ * liveness (a drive at its own limit against a resting joint): it restarts
+ * the count too. */
 static uint32_t check_driver_stuck(safe_state *s, const safe_params *p, const safe_input *in)
 {
     if (in->driver_age_cycles == 0) {
         const uint32_t now[3] = {float_bits(in->angle_rad), float_bits(in->velocity_rad_s),
                                  float_bits(in->torque_meas_nm)};
-        const bool same = s->have_reply && now[0] == s->reply_bits[0] &&
+        const bool same = s->have_reply && !in->torque_saturated && now[0] == s->reply_bits[0] &&
                           now[1] == s->reply_bits[1] && now[2] == s->reply_bits[2];
         const bool under_torque = fabsf(in->torque_cmd_prev_nm) > p->driver_stuck_torque_nm;
         if (same && under_torque) {
@@ -199,6 +202,14 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
         c |= SAFE_F_STALE_LOAD;
     if (in->driver_error)
         c |= SAFE_F_DRIVER;
+    /* A torque reading at the end of the drive's range means at least that
+     * much torque. Beyond min(profile, hardware) limit no command of ours
+     * explains it: uncommanded torque. Inside it (a limit above what the
+     * drive can encode) it is the drive at its own limit. */
+    const float permitted_nm =
+        limits_ok ? fminf(l->torque_max_nm, p->hw_torque_max_nm) : p->hw_torque_max_nm;
+    if (in->torque_saturated && !(fabsf(in->torque_meas_nm) <= permitted_nm))
+        c |= SAFE_F_DRIVER;
     if (in->comms_fault)
         c |= SAFE_F_COMMS;
 
@@ -212,13 +223,13 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
 
     /* Without valid limits the profile fault already holds; do not add an angle one. */
     const bool angle_bad =
-        !isfinite(in->angle_rad) ||
+        !isfinite(in->angle_rad) || in->angle_saturated ||
         (limits_ok && (in->angle_rad < l->angle_min_rad || in->angle_rad > l->angle_max_rad));
     const excursion angle = {&s->angle_bad_hist, &s->angle_bad_in_window, &s->last_good_angle_rad};
     c |= filter_excursion(&angle, angle_bad, in->angle_rad, p->glitch_cycles,
                           p->glitch_window_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
-    const bool vel_bad =
-        !isfinite(in->velocity_rad_s) || !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
+    const bool vel_bad = !isfinite(in->velocity_rad_s) || in->velocity_saturated ||
+                         !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
     const excursion velocity = {&s->velocity_bad_hist, &s->velocity_bad_in_window,
                                 &s->last_good_velocity_rad_s};
     c |= filter_excursion(&velocity, vel_bad, in->velocity_rad_s, p->glitch_cycles,

@@ -6,10 +6,21 @@
  * the load sample (ages in cycles, counted by the caller), finiteness of
  * every input, the driver's own fault flags and temperature, the joint
  * angle and velocity limits, time running forward, a load sample or a
- * driver reply that stops changing; (2) latches any fault in
- * a sticky mask; (3) limits the requested torque: finite, clamped to
- * min(profile limit, hardware limit), rate limited, scaled by a soft-start
- * ramp after enabling.
+ * driver reply that stops changing, and reply fields at the end of what the
+ * drive can encode; (2) latches any fault in a sticky mask; (3) limits the
+ * requested torque: finite, clamped to min(profile limit, hardware limit),
+ * rate limited, scaled by a soft-start ramp after enabling.
+ *
+ * Saturated fields: a reply field at the end code of its range says only
+ * that the true value is at least that far out. A saturated angle or
+ * velocity is therefore an out-of-range sample (as below), whatever the
+ * decoded number. A saturated torque beyond the permitted torque
+ * (min(profile, hardware) limit) is SAFE_F_DRIVER: no command of ours
+ * explains it; inside it, it is the drive at its own limit (a permitted
+ * torque above what the drive can encode). velocity_max_rad_s must be
+ * strictly inside what the drive can report at the joint, or the velocity
+ * check could never trigger: the firmware refuses such a configuration
+ * before the first cycle (fw_config_check).
  *
  * Safe state (any latched fault): joint damping, tau = -kd_safe * omega,
  * clamped to +-safe_torque_max_nm; for a driver that closes PD itself the
@@ -18,32 +29,39 @@
  * driver-side damping remains. It is never the last torque and never
  * free-wheel (kd is never 0 in the safe state).
  *
- * Latency: a fault whose cause is visible in this cycle's inputs gives the
- * safe output in this same cycle, except an out-of-range angle or velocity.
- * Each bad sample of these is replaced by the last good value and counted
- * in a window of the last glitch_window_cycles (W) cycles; the fault latches
- * in the cycle of the (glitch_cycles + 1)-th bad sample within that window
- * (N = glitch_cycles). So a sustained excursion latches at most N cycles
- * after it becomes visible, and any pattern of bad samples at most k cycles
- * apart (N * k < W) latches at most N * k cycles after its first bad
- * sample: a signal bad every other cycle within 2 N cycles. A lone spike
- * (no other bad sample of that signal within W cycles) never latches. With
- * the device defaults (N = 1, W = 16) the bounds are 1 cycle (sustained) and
- * k cycles (bad samples k <= 15 cycles apart).
- * Two causes need a run of samples before they are visible: the load stuck
- * latches at the load_stuck_cycles-th consecutive fresh load sample equal to
- * its predecessor, and the driver stuck at the driver_stuck_replies-th (K)
- * consecutive fresh reply whose angle, velocity and measured torque are
- * bit-identical to its predecessor's while the previous cycle's |commanded
- * torque| exceeds driver_stuck_torque_nm: a drive that starts repeating
- * itself under torque is safe at most K replies (K cycles at one reply per
- * cycle) later. A live drive under torque does not repeat itself, even at
- * rest: its torque estimate comes from measured phase currents and moves by
- * a few LSB between replies (defaults: K = 20, 5 N*m; firmware/device.c).
+ * Latency (every bound is from the cycle whose inputs first show the cause
+ * to the cycle whose output is the safe state):
+ *  - a cause visible in one cycle's inputs (stale, non-finite, driver error
+ *    or saturated torque beyond the limit, over-temperature, time, profile,
+ *    config, comms): the same cycle;
+ *  - an angle or velocity out of range or saturated: each bad sample is
+ *    replaced by the last good value and counted over the last
+ *    glitch_window_cycles (W) cycles; the fault latches in the cycle of the
+ *    (glitch_cycles + 1)-th bad sample within that window (N =
+ *    glitch_cycles). A sustained excursion latches at most N cycles after it
+ *    becomes visible; bad samples at most k cycles apart (N * k < W) latch
+ *    at most N * k cycles after the first; a lone spike (no other bad sample
+ *    of that signal within W cycles) never latches. Defaults N = 1, W = 16:
+ *    1 cycle sustained, k cycles for bad samples k <= 15 cycles apart (2 for
+ *    every other cycle);
+ *  - load stuck: the load_stuck_cycles-th consecutive fresh load sample
+ *    equal to its predecessor;
+ *  - driver stuck: the driver_stuck_replies-th (K) consecutive fresh reply
+ *    whose angle, velocity and measured torque are bit-identical to its
+ *    predecessor's while the previous cycle's |commanded torque| exceeds
+ *    driver_stuck_torque_nm. A drive that starts repeating itself under
+ *    torque is safe K replies later (K cycles at one reply per cycle;
+ *    defaults K = 20, 5 N*m). A live drive under torque does not repeat
+ *    itself, even at rest: its torque estimate comes from measured phase
+ *    currents and moves by a few LSB between replies. A saturated torque
+ *    reading restarts the count (pinned at its end code, it says nothing
+ *    about liveness), so a drive that freezes with its torque reading
+ *    saturated inside the permitted torque is not seen as stuck.
  *
  * Reset: only by reset_request in a cycle where no fault cause is present
  * (an excursion stays a cause until its window holds at most N bad samples
- * again); the soft start then begins again.
+ * again, a stuck driver until a reply changes); the soft start then begins
+ * again.
  */
 #ifndef CONTROL_SAFETY_H
 #define CONTROL_SAFETY_H
@@ -58,7 +76,8 @@ typedef enum {
     SAFE_F_NONFINITE = 1u << 2,     /* NaN or Inf in an input or the torque request */
     SAFE_F_ANGLE = 1u << 3,         /* angle outside the profile's range */
     SAFE_F_VELOCITY = 1u << 4,      /* |omega| above velocity_max_rad_s */
-    SAFE_F_DRIVER = 1u << 5,        /* the driver reports an error */
+    SAFE_F_DRIVER = 1u << 5,        /* the driver reports an error, or a saturated torque
+                                       reading beyond the permitted torque */
     SAFE_F_OVERTEMP = 1u << 6,      /* driver temperature above temp_max_c */
     SAFE_F_TIME = 1u << 7,          /* time did not advance, or jumped by more than max_dt_s */
     SAFE_F_PROFILE = 1u << 8,       /* no valid profile */
@@ -75,7 +94,8 @@ typedef enum {
 
 typedef struct {
     float hw_torque_max_nm;     /* actuator limit at the joint, > 0 */
-    float velocity_max_rad_s;   /* > 0 */
+    float velocity_max_rad_s;   /* > 0; strictly inside what the drive can report (the
+                                   firmware's fw_config_check), or it could never trigger */
     float temp_max_c;           /* driver temperature limit */
     float kd_safe_nm_s_per_rad; /* > 0: damping of the safe state */
     float safe_torque_max_nm;   /* > 0: bound of the safe damping torque */
@@ -117,6 +137,11 @@ typedef struct {
     bool comms_fault;
     bool profile_valid;
     bool config_valid; /* the caller's other parameters (e.g. gait) are valid */
+    /* The reply's field sat at the end of what the drive can encode: the true
+     * value is at least that far out, whatever the decoded number says. */
+    bool angle_saturated;    /* an angle excursion, like one out of the limits */
+    bool velocity_saturated; /* a velocity excursion, like one above the limit */
+    bool torque_saturated;   /* SAFE_F_DRIVER if beyond the permitted torque */
 } safe_input;
 
 typedef struct {

@@ -19,7 +19,14 @@ void device_default_config(ctl_config *cfg, float rate_hz)
         .safety =
             {
                 .hw_torque_max_nm = DEVICE_HW_TORQUE_MAX_NM,
-                .velocity_max_rad_s = 15.0f,
+                /* Able-bodied ankles peak at 4..6 rad/s in push-off (Bovi 2011 at a
+                 * 1.1 s stride: 5.1 rad/s); 6 rad/s clears that and is still inside
+                 * what the default drive can report: an AK80-9 encodes +-50 rad/s at
+                 * its output, +-6.25 rad/s at the joint behind 8:1 (fw_config_check
+                 * refuses a limit the drive cannot report). It is also where that
+                 * drive runs out of speed: its no-load speed at 48 V is about 56
+                 * rad/s, 7 rad/s at the joint. */
+                .velocity_max_rad_s = 6.0f,
                 .temp_max_c = 85.0f,
                 .kd_safe_nm_s_per_rad = 4.0f,
                 .safe_torque_max_nm = 40.0f,

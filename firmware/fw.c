@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "firmware/fw.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "firmware/device.h"
@@ -25,6 +26,33 @@ void fw_default_config(fw_config *c, float rate_hz)
     c->zero_on_calibrate = false;
     c->driver_pd = false;
     c->max_tx_full = 3;
+}
+
+bool fw_config_check(const fw_config *c, const motor_driver *drv, char *err, size_t n)
+{
+    const safe_params *s = &c->ctl.safety;
+    if (!safe_params_valid(s)) {
+        snprintf(err, n, "supervisor parameters out of range (control/safety.h)");
+        return false;
+    }
+    if (!motor_transmission_valid(&drv->tx)) {
+        snprintf(err, n, "transmission invalid: ratio %g, direction %g", (double)drv->tx.ratio,
+                 (double)drv->tx.direction);
+        return false;
+    }
+    motor_range joint;
+    motor_joint_range(drv, &joint);
+    if (!(s->velocity_max_rad_s < joint.velocity_rad_s)) {
+        snprintf(
+            err, n,
+            "velocity limit %.3g rad/s is not inside what the drive can report at the "
+            "joint (+-%.4g rad/s: +-%.4g rad/s at the drive / ratio %g), so it could never "
+            "trigger; lower the limit or the ratio, or use a drive with a wider velocity range",
+            (double)s->velocity_max_rad_s, (double)joint.velocity_rad_s,
+            (double)drv->range.velocity_rad_s, (double)drv->tx.ratio);
+        return false;
+    }
+    return true;
 }
 
 void fw_init(fw_state *fw, const fw_config *cfg, motor_driver *drv, can_port *can,
@@ -225,6 +253,9 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                               .driver_age_cycles = fw->driver_age,
                               .load_age_cycles = fw->load_age,
                               .driver_error = fw->joint.error != 0,
+                              .angle_saturated = (fw->joint.saturated & MOTOR_SAT_ANGLE) != 0,
+                              .velocity_saturated = (fw->joint.saturated & MOTOR_SAT_VELOCITY) != 0,
+                              .torque_saturated = (fw->joint.saturated & MOTOR_SAT_TORQUE) != 0,
                               .comms_fault = fw->comms_fault,
                               .enable = enable,
                               .reset = reset};

@@ -26,6 +26,7 @@
 #define FIRMWARE_FW_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "control/controller.h"
@@ -103,6 +104,14 @@ typedef struct {
 
 /* The defaults for rate_hz (device_default_config plus the load cell). */
 void fw_default_config(fw_config *c, float rate_hz);
+
+/* Before the first tick: refuse a configuration the supervisor cannot keep
+ * its promises with on this drive. False, with the reason in err, when the
+ * supervisor parameters or the transmission are invalid, or the velocity
+ * limit is not strictly inside what the drive's replies can carry at the
+ * joint (drv->range.velocity_rad_s / ratio): a limit the drive cannot
+ * report could never trigger. */
+bool fw_config_check(const fw_config *c, const motor_driver *drv, char *err, size_t n);
 
 /* initial must be a valid profile (prof_validate); if it is not, the
  * controller latches SAFE_F_PROFILE at the first ACTIVE-capable tick. */

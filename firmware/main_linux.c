@@ -355,6 +355,11 @@ int main(int argc, char **argv)
         return 2;
     }
     mit_driver_init(&rt.mit, &ranges, (uint8_t)o->id, o->reply_id, &tx);
+    if (!fw_config_check(&cfg, &rt.mit.base, err, sizeof err)) {
+        fprintf(stderr, "ankle-fw: %s\n", err);
+        can_close(rt.can);
+        return 2;
+    }
     fw_init(&rt.fw, &cfg, &rt.mit.base, &rt.log.port, &prof);
 
     struct sigaction sa = {.sa_handler = on_signal};

@@ -31,6 +31,14 @@ void motor_state_to_joint(const motor_transmission *t, const motor_state *drv, m
     joint->torque_nm = s * r * drv->torque_nm;
 }
 
+void motor_joint_range(const motor_driver *d, motor_range *joint)
+{
+    const float r = d->tx.ratio;
+    joint->angle_rad = fmaxf(0.0f, (d->range.angle_rad - fabsf(d->tx.zero_rad)) / r);
+    joint->velocity_rad_s = d->range.velocity_rad_s / r;
+    joint->torque_nm = d->range.torque_nm * r;
+}
+
 int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_frame *out, int max)
 {
     motor_command drv;

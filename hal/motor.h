@@ -36,14 +36,24 @@ enum {
     MOTOR_ERR_HEARTBEAT = 1u << 9,   /* the drive's heartbeat stopped */
 };
 
+/* Fields of a reply that sat at the end of their encodable range (the raw
+ * code saturated, so the true value is at least that far out): MOTOR_SAT_*
+ * bits, set afresh from each reply. */
+enum {
+    MOTOR_SAT_ANGLE = 1u << 0,
+    MOTOR_SAT_VELOCITY = 1u << 1,
+    MOTOR_SAT_TORQUE = 1u << 2,
+};
+
 typedef struct {
     float angle_rad;
     float velocity_rad_s;
     float torque_nm;
     float temp_c;
-    uint32_t error;   /* MOTOR_ERR_* bits */
-    uint64_t t_us;    /* time of the reply that set this state */
-    uint32_t replies; /* accepted replies so far: a change means fresh data */
+    uint32_t error;     /* MOTOR_ERR_* bits */
+    uint32_t saturated; /* MOTOR_SAT_* bits of the fields of the last reply */
+    uint64_t t_us;      /* time of the reply that set this state */
+    uint32_t replies;   /* accepted replies so far: a change means fresh data */
 } motor_state;
 
 typedef struct {
@@ -68,13 +78,25 @@ typedef struct {
     bool (*receive)(motor_driver *d, const can_frame *f);
 } motor_driver_ops;
 
+/* The largest magnitudes a reply can carry without its code saturating. */
+typedef struct {
+    float angle_rad;
+    float velocity_rad_s;
+    float torque_nm;
+} motor_range;
+
 struct motor_driver {
     const motor_driver_ops *ops;
     motor_transmission tx;
     motor_state state; /* last decoded state, driver units */
+    motor_range range; /* of the replies, at the drive output (set by the driver's init) */
 };
 
 bool motor_transmission_valid(const motor_transmission *t);
+
+/* d->range seen at the joint through d->tx: velocity / ratio, torque *
+ * ratio, angle (range - |zero|) / ratio (at the present zero; 0 if none). */
+void motor_joint_range(const motor_driver *d, motor_range *joint);
 
 /* Joint-side command to driver-side frames (transmission applied). */
 int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_frame *out, int max);

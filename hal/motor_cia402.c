@@ -249,6 +249,9 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         d->statusword = sw;
         d->state = cia402_decode_statusword(sw);
         st->torque_nm = (float)pm * d->cfg.rated_torque_nm / 1000.0f;
+        st->saturated &= ~(uint32_t)MOTOR_SAT_TORQUE;
+        if (pm == INT16_MIN || pm == INT16_MAX)
+            st->saturated |= MOTOR_SAT_TORQUE;
         st->error &= ~(uint32_t)(MOTOR_ERR_FAULT_STATE | MOTOR_ERR_NOT_ENABLED);
         if (d->state == CIA402_FAULT || d->state == CIA402_FAULT_REACTION_ACTIVE)
             st->error |= MOTOR_ERR_FAULT_STATE;
@@ -264,6 +267,11 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         }
         st->angle_rad = (float)pos / d->cfg.counts_per_rad;
         st->velocity_rad_s = (float)vel / d->cfg.velocity_units_per_rad_s;
+        st->saturated &= ~(uint32_t)(MOTOR_SAT_ANGLE | MOTOR_SAT_VELOCITY);
+        if (pos == INT32_MIN || pos == INT32_MAX)
+            st->saturated |= MOTOR_SAT_ANGLE;
+        if (vel == INT32_MIN || vel == INT32_MAX)
+            st->saturated |= MOTOR_SAT_VELOCITY;
         st->t_us = f->t_us;
         st->replies++;
         return true;
@@ -304,4 +312,9 @@ void cia402_driver_init(cia402_driver *d, const cia402_config *cfg, const motor_
     d->base.tx = *tx;
     d->cfg = *cfg;
     d->state = CIA402_UNKNOWN;
+    /* 32-bit position and velocity, 16-bit torque in per mille of the rated torque */
+    d->base.range =
+        (motor_range){.angle_rad = (float)INT32_MAX / cfg->counts_per_rad,
+                      .velocity_rad_s = (float)INT32_MAX / cfg->velocity_units_per_rad_s,
+                      .torque_nm = (float)INT16_MAX / 1000.0f * cfg->rated_torque_nm};
 }

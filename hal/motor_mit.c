@@ -190,6 +190,9 @@ bool mit_decode_reply(const mit_ranges *r, const uint8_t *data, size_t len, mit_
     const uint32_t v = ((uint32_t)data[3] << 4) | (data[4] >> 4);
     const uint32_t t = ((uint32_t)(data[4] & 0xFu) << 8) | data[5];
     out->id = data[0];
+    out->saturated = (uint8_t)((p == 0 || p == 0xFFFFu ? MIT_SAT_P : 0) |
+                               (v == 0 || v == 0xFFFu ? MIT_SAT_V : 0) |
+                               (t == 0 || t == 0xFFFu ? MIT_SAT_T : 0));
     out->p_rad = mit_uint_to_float(p, r->p_min_rad, r->p_max_rad, 16);
     out->v_rad_s = mit_uint_to_float(v, r->v_min_rad_s, r->v_max_rad_s, 12);
     out->t_nm = mit_uint_to_float(t, r->t_min_nm, r->t_max_nm, 12);
@@ -322,9 +325,18 @@ static bool mit_receive(motor_driver *base, const can_frame *f)
     if (rep.has_error)
         st->error = rep.error < sizeof error_bits / sizeof error_bits[0] ? error_bits[rep.error]
                                                                          : MOTOR_ERR_OTHER;
+    st->saturated = (rep.saturated & MIT_SAT_P ? MOTOR_SAT_ANGLE : 0u) |
+                    (rep.saturated & MIT_SAT_V ? MOTOR_SAT_VELOCITY : 0u) |
+                    (rep.saturated & MIT_SAT_T ? MOTOR_SAT_TORQUE : 0u);
     st->t_us = f->t_us;
     st->replies++;
     return true;
+}
+
+/* Magnitudes inside [lo, hi] on both sides of 0; 0 if 0 itself is not inside. */
+static float symmetric_range(float lo, float hi)
+{
+    return lo < 0.0f && hi > 0.0f ? fminf(-lo, hi) : 0.0f;
 }
 
 static const motor_driver_ops mit_ops = {
@@ -343,4 +355,7 @@ void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, uint32_t re
     d->ranges = *r;
     d->id = id;
     d->reply_id = reply_id;
+    d->base.range = (motor_range){.angle_rad = symmetric_range(r->p_min_rad, r->p_max_rad),
+                                  .velocity_rad_s = symmetric_range(r->v_min_rad_s, r->v_max_rad_s),
+                                  .torque_nm = symmetric_range(r->t_min_nm, r->t_max_nm)};
 }

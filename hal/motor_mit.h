@@ -53,12 +53,17 @@ typedef struct {
     float p_des_rad, v_des_rad_s, kp, kd, t_ff_nm;
 } mit_command;
 
+/* Bits of mit_reply.saturated: the field's code is 0 or 2^n - 1, the ends
+ * of its range, so the drive's value may lie anywhere beyond. */
+enum { MIT_SAT_P = 1, MIT_SAT_V = 2, MIT_SAT_T = 4 };
+
 typedef struct {
     uint8_t id;
     float p_rad, v_rad_s, t_nm;
     bool has_temp, has_error;
     float temp_c;
-    uint8_t error; /* 0 none, 1..6 see mit_error_name */
+    uint8_t error;     /* 0 none, 1..6 see mit_error_name */
+    uint8_t saturated; /* MIT_SAT_* (decoding only) */
 } mit_reply;
 
 /* Bits of *clamped: which fields were outside their range and clamped. */

@@ -39,6 +39,7 @@ void fault_driver_init(fault_driver *d, motor_driver *inner)
     d->base.ops = &fd_ops;
     d->base.tx = inner->tx;
     d->base.state = inner->state;
+    d->base.range = inner->range;
     d->inner = inner;
     d->nan_angle = false;
 }

@@ -29,6 +29,15 @@
 #define WALKER_MAX_STEP_S 0.0005 /* the walker sub-step, at most */
 #define MAX_STRIDES       100000
 #define SPEED_RAMP_S      2.0
+/* The emulated actuators have no speed limit (no back-EMF), and the walker's
+ * start swings the prosthetic foot at up to 38 rad/s (MC; the soft start
+ * winds the stand PD up against the held walker); in gait the powered
+ * profiles reach 7..9 rad/s. Neither fits an AK80-9 behind 8:1 (+-50 rad/s
+ * at the drive, 6.25 at the joint) or the device's 6 rad/s limit, so the SIL
+ * emulates a velocity field of +-SIL_DRIVE_V_RAD_S (50 rad/s at the joint)
+ * and supervises at SIL_VELOCITY_MAX_RAD_S (README, Safety). */
+#define SIL_DRIVE_V_RAD_S      400.0f
+#define SIL_VELOCITY_MAX_RAD_S 45.0f
 
 static const char *const fault_names[SIL_F_NUM] = {
     "can-drop",     "can-delay",    "driver-silent",   "busoff",
@@ -367,6 +376,9 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     /* the bus: host, drive, load cell ADC, and a logger that sees everything */
     canlb_init(&w->bus, o->seed);
     mitemu_default_params(&w->ep, MIT_AK80_9, 1);
+    w->ep.ranges.v_min_rad_s = -SIL_DRIVE_V_RAD_S;
+    w->ep.ranges.v_max_rad_s = SIL_DRIVE_V_RAD_S;
+    cfg.ctl.safety.velocity_max_rad_s = SIL_VELOCITY_MAX_RAD_S;
     mitemu_init(&w->es, &w->ep);
     c4emu_default_params(&w->cp, 1);
     c4emu_init(&w->cs, &w->cp);
@@ -390,6 +402,16 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     } else {
         mit_driver_init(&w->mit, &w->ep.ranges, 1, w->ep.reply_can_id, &w->ep.tx);
         fault_driver_init(&w->drv, &w->mit.base);
+    }
+    if (!fw_config_check(&cfg, &w->drv.base, err, n)) {
+        if (log)
+            fclose(log);
+        if (canlog)
+            fclose(canlog);
+        if (wlog)
+            fclose(wlog);
+        free(w);
+        return -1;
     }
     fw_init(&w->fw, &cfg, &w->drv.base, &host->port, &prof);
     bench_default_params(&w->bp);

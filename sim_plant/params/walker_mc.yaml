@@ -1,36 +1,37 @@
 # SPDX-License-Identifier: Apache-2.0
-# Walker parameters found by ankle-walkopt (generation 300, cost 7.5575).
-# Reproduce: build/ankle-walkopt --init sim_plant/params/walker_base.yaml --out sim_plant/params/walker_mc.yaml --profile profiles/mc.yaml --seed 13
-#   --generations 300 --pop 15 --duration 20 --speed 1.2:1.35 --std-factor 0.1
+# Walker parameters found by ankle-walkopt: the generation-300 set of commit 19ec570 continued
+# for 50 generations (cost 7.5417) once the SIL stopped reading a saturated velocity.
+# Reproduce: git show 19ec570:sim_plant/params/walker_mc.yaml >build/walker_mc_g300.yaml; build/ankle-walkopt --init build/walker_mc_g300.yaml --out sim_plant/params/walker_mc.yaml --profile profiles/mc.yaml --seed 13
+#   --generations 50 --pop 15 --duration 20 --speed 1.2:1.35 --std-factor 0.1
 #   --kin-weight 0.1 --grf-weight 5 --w-effort 0.29 --w-knee-intact 0 --w-knee-residual 0
 #   --w-wbam 0 (any --jobs)
 state:
-  stance_load_threshold: 0.0058655361940409129
-  swing_load_threshold: 0.083649271895618355
-  late_stance_threshold: -0.24319085560725026
+  stance_load_threshold: 0.036140316357104185
+  swing_load_threshold: 0.050621054561640254
+  late_stance_threshold: -0.13455203951558978
   liftoff_threshold: -1
-  landing_threshold: -0.11624588548921932
+  landing_threshold: -0.1219690880933753
 init_offsets_rad:
-  tilt: -0.13531401284983058
-  hip_r: 0.28633091442462022
-  knee_r: 0.021629875589590064
-  ankle_r: 0.38538735755815401
-  hip_l: -0.093915935620119545
-  knee_l: 0.10591020542226466
-  ankle_l: 0.15946257826237048
+  tilt: -0.13047402700300975
+  hip_r: 0.27609782966426671
+  knee_r: 0.06206655081672223
+  ankle_r: 0.4595434448405375
+  hip_l: -0.035061176934803914
+  knee_l: 0.19417474577831301
+  ankle_l: 0.15414554543747802
 reflexes:
-  - {states: "11111", target: ta, delay_s: 0.020, KL: 0.47991155644197259, L0: 0.54037663689539261}
-  - {states: "11111", target: ta, source: sol, delay_s: 0.020, KF: -0.49314883199393289}
-  - {states: "11100", target: sol, delay_s: 0.020, KF: 1.5408159261722449}
-  - {states: "11100", target: gas, delay_s: 0.020, KF: 1.0894112189915073}
-  - {states: "11000", target: vas, delay_s: 0.010, C0: 0.1750529300082907, KF: 1.1771848017125532, knee_max: -0.10278556809469647}
-  - {states: "11000", target: hams, trunk: 1, delay_s: 0.005, C0: 0.018006446940536935, KV: 0.8927969858871232, KP: 4.4364336440154197, P0: -0.15948726907638905}
-  - {states: "11000", target: gmax, trunk: 1, delay_s: 0.005, C0: -0.15545312655245197, KV: 0.67996179801698153, KP: 1.4239710554708385, P0: -0.11119813912503623}
-  - {states: "11000", target: ilps, trunk: 1, delay_s: 0.005, C0: 0.27853418147192788, KV: -0.95702740881928161, KP: -1.5291532701933892, P0: -0.053731861980405506}
-  - {states: "00100", target: ilps, delay_s: 0.005, C0: 1.1394787638031949}
-  - {states: "00100", target: gmax, delay_s: 0.005, C0: -0.25674470979417563}
-  - {states: "00011", target: ilps, delay_s: 0.005, KL: 0.44686727124521042, L0: 0.6658369471727249}
-  - {states: "00011", target: ilps, trunk: 1, delay_s: 0.005, KV: -0.0043009212955865198, KP: 2.9651282442219289, P0: 0.042582130841936433}
-  - {states: "00011", target: ilps, source: hams, delay_s: 0.005, KL: -2.1913125950818286, L0: 0.50210644963946593}
-  - {states: "00011", target: hams, delay_s: 0.005, KF: 0.14523056269144186}
-  - {states: "00011", target: gmax, delay_s: 0.005, KF: 0.23154307611093916}
+  - {states: "11111", target: ta, delay_s: 0.020, KL: 0.43978526481569186, L0: 0.51784515614222215}
+  - {states: "11111", target: ta, source: sol, delay_s: 0.020, KF: -0.67429749111982373}
+  - {states: "11100", target: sol, delay_s: 0.020, KF: 1.5113516120227934}
+  - {states: "11100", target: gas, delay_s: 0.020, KF: 1.017319057022863}
+  - {states: "11000", target: vas, delay_s: 0.010, C0: 0.17324099739422499, KF: 1.1856874702499223, knee_max: -0.069358742825140457}
+  - {states: "11000", target: hams, trunk: 1, delay_s: 0.005, C0: 0.0043053916126083117, KV: 1.0588493087447146, KP: 2.7079383965534021, P0: -0.10252721039398299}
+  - {states: "11000", target: gmax, trunk: 1, delay_s: 0.005, C0: -0.12562409469619626, KV: 0.85469361709888048, KP: 1.9676982961279212, P0: -0.17131471126709732}
+  - {states: "11000", target: ilps, trunk: 1, delay_s: 0.005, C0: 0.36060791724895708, KV: -0.96666415413576856, KP: -1.8189526820116748, P0: -0.032201048845238778}
+  - {states: "00100", target: ilps, delay_s: 0.005, C0: 1.1999800887337801}
+  - {states: "00100", target: gmax, delay_s: 0.005, C0: -0.23922367748926876}
+  - {states: "00011", target: ilps, delay_s: 0.005, KL: 0.35117676048755458, L0: 0.61052268622583283}
+  - {states: "00011", target: ilps, trunk: 1, delay_s: 0.005, KV: -0.025996608332029186, KP: 3.6609083162035589, P0: 0.028194067054777894}
+  - {states: "00011", target: ilps, source: hams, delay_s: 0.005, KL: -1.5254714660631197, L0: 0.35825973674759887}
+  - {states: "00011", target: hams, delay_s: 0.005, KF: 0.24625577080362848}
+  - {states: "00011", target: gmax, delay_s: 0.005, KF: 0.14723826989422331}

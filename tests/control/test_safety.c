@@ -214,6 +214,20 @@ static void inj_nan_torque(safe_input *in)
 {
     in->torque_meas_nm = NAN;
 }
+/* The reply's field at the end of its code range; the decoded values look fine. */
+static void inj_velocity_saturated(safe_input *in)
+{
+    in->velocity_saturated = true;
+}
+static void inj_angle_saturated(safe_input *in)
+{
+    in->angle_saturated = true;
+}
+static void inj_torque_saturated(safe_input *in)
+{
+    in->torque_saturated = true;
+    in->torque_meas_nm = -115.0f; /* at least that much: beyond the 110 N*m permitted */
+}
 
 static const fault_case faults[] = {
     {"stale driver", SAFE_F_STALE_DRIVER, 0, inj_stale_driver, 1},
@@ -236,6 +250,11 @@ static const fault_case faults[] = {
     {"angle bad every other cycle", SAFE_F_ANGLE, 2, inj_angle_range, 2},
     {"velocity bad every 15th cycle", SAFE_F_VELOCITY, 15, inj_velocity, 15},
     {"nan measured torque", SAFE_F_NONFINITE, 0, inj_nan_torque, 1},
+    /* saturated codes are excursions (like values out of range), torque beyond the limit at once */
+    {"velocity code saturated", SAFE_F_VELOCITY, 1, inj_velocity_saturated, 1},
+    {"velocity code saturated every other cycle", SAFE_F_VELOCITY, 2, inj_velocity_saturated, 2},
+    {"angle code saturated", SAFE_F_ANGLE, 1, inj_angle_saturated, 1},
+    {"torque saturated beyond the permitted torque", SAFE_F_DRIVER, 0, inj_torque_saturated, 1},
     /* 20 replies identical to the one before, under 60 N*m */
     {"driver replies frozen under torque", SAFE_F_DRIVER_STUCK, 20, inj_frozen_reply, 1},
 };
@@ -445,6 +464,25 @@ static void test_driver_stuck_needs_torque_and_fresh_replies(void **state)
     assert_true(r.st.latched & SAFE_F_DRIVER_STUCK);
 }
 
+/* A torque reading saturated inside the permitted torque is the drive at its
+ * own limit (a profile limit above what the drive can encode): no fault. */
+static void test_torque_saturated_inside_the_limit_is_no_fault(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    for (int i = 0; i < 50; i++) {
+        r.in.torque_saturated = true;
+        r.in.torque_meas_nm = 110.0f; /* min(profile 110, hardware 120) */
+        safe_checked chk;
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        r.in.t_us += 1000u;
+        r.in.load_n += i % 2 ? 1.0f : -1.0f;
+        assert_int_equal(chk.causes, 0);
+    }
+}
+
 static void test_nonfinite_request_latches(void **state)
 {
     (void)state;
@@ -525,6 +563,7 @@ int main(void)
         cmocka_unit_test(test_glitch_window_params_validated),
         cmocka_unit_test(test_load_stuck_detected),
         cmocka_unit_test(test_driver_stuck_needs_torque_and_fresh_replies),
+        cmocka_unit_test(test_torque_saturated_inside_the_limit_is_no_fault),
         cmocka_unit_test(test_nonfinite_request_latches),
         cmocka_unit_test(test_invalid_params_still_finite_and_damped),
         cmocka_unit_test(test_random_inputs_never_escape_limits),

@@ -20,6 +20,9 @@ echo "$out" | grep -Eq "no CAN support|no such CAN interface 'can9'" || fail "in
 printf 'format: 1\nname: x\n' >"$tmp/bad.yaml"
 out=$(build/ankle-fw --can can9 --profile "$tmp/bad.yaml" 2>&1); rc=$?
 [ $rc -eq 1 ] && echo "$out" | grep -q "$tmp/bad.yaml:1:1: error: missing required key" || fail "bad profile: $out"
+# behind 9:1 an AK80-9 reports at most 5.6 rad/s at the joint: the 6 rad/s limit could never trigger
+out=$(build/ankle-fw --can "unix:$tmp/nobody" --profile profiles/pow.yaml --ratio 9 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "velocity limit 6 rad/s is not inside" || fail "--ratio 9: $rc $out"
 
 build/ankle-mitemu --can "unix:$tmp/bus" --duration 20 >"$tmp/emu.out" &
 emu=$!

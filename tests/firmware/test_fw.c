@@ -9,6 +9,7 @@
 
 #include "firmware/fw.h"
 #include "hal/can_loopback.h"
+#include "hal/motor_cia402.h"
 #include "hal/motor_mit.h"
 #include "tests/control/fixtures.h"
 #include "tests/test_util.h"
@@ -34,6 +35,8 @@ typedef struct {
     bool moving;                /* the joint swings; false: it stands still */
     float torque_noise_nm;      /* drive side: the current estimate's noise */
     float velocity_drive_rad_s; /* the velocity the drive reports; NAN: from the joint */
+    float torque_reply_nm;      /* the torque the drive reports; NAN: what it produces */
+    float angle_drive_rad;      /* the position the drive reports; NAN: from the joint */
     bool neighbour;             /* a node on NEIGHBOUR_ID sends the drive's payload each cycle */
     float tau_drive_nm;         /* what the drive produces (drive side), from the last command */
     can_frame last_reply;
@@ -61,6 +64,8 @@ static rig *rig_new(void)
     r->moving = true;
     r->torque_noise_nm = 0.03f; /* about 3 LSB of the 12-bit torque field */
     r->velocity_drive_rad_s = NAN;
+    r->torque_reply_nm = NAN;
+    r->angle_drive_rad = NAN;
     return r;
 }
 
@@ -92,12 +97,14 @@ static void field_sends(rig *r)
     float q, w;
     joint_at(r, &q, &w);
     const float v = isnan(r->velocity_drive_rad_s) ? RATIO * w : r->velocity_drive_rad_s;
+    const double noise = (double)r->torque_noise_nm;
+    const float t = r->tau_drive_nm + (float)rng_uniform(&r->rng, -noise, noise);
+    const float zero = r->mit.base.tx.zero_rad;
     const mit_reply rep = {.id = DRIVE_ID,
-                           .p_rad = RATIO * q,
+                           .p_rad =
+                               isnan(r->angle_drive_rad) ? zero + RATIO * q : r->angle_drive_rad,
                            .v_rad_s = v,
-                           .t_nm = r->tau_drive_nm + (float)rng_uniform(&r->rng,
-                                                                        -(double)r->torque_noise_nm,
-                                                                        (double)r->torque_noise_nm),
+                           .t_nm = isnan(r->torque_reply_nm) ? t : r->torque_reply_nm,
                            .temp_c = 40.0f};
     can_frame f = {.id = REPLY_ID, .len = 8, .t_us = r->t_us};
     mit_encode_reply(&r->mit.ranges, &rep, f.data);
@@ -171,6 +178,8 @@ static void assert_latched_until_reset(rig *r, uint32_t bit)
     r->mode = DRIVE_LIVE;
     r->neighbour = false;
     r->velocity_drive_rad_s = NAN;
+    r->torque_reply_nm = NAN;
+    r->angle_drive_rad = NAN;
     for (int i = 0; i < 100; i++) {
         tick(r);
         assert_int_equal(r->fw.mode, FW_FAULT);
@@ -224,6 +233,74 @@ static void test_frozen_replies_under_torque_latch_driver_stuck(void **state)
     assert_latched_until_reset(r, SAFE_F_DRIVER_STUCK);
 }
 
+/* The drive reports the top code of its velocity field: the joint moves at
+ * least v_max / ratio, whatever the decoded value says. */
+static void test_saturated_velocity_code_latches(void **state)
+{
+    (void)state;
+    rig *r = rig_new();
+    run_active(r);
+    r->velocity_drive_rad_s = 80.0f; /* beyond +-50 rad/s: encoded as 4095 */
+    const uint16_t n = r->fw.cfg.ctl.safety.glitch_cycles;
+    const int c = cycles_to_fault(r, 100);
+    if (c < 0 || c > n)
+        fail_msg("saturated velocity: FAULT after %d cycles, bound %u", c, n);
+    assert_true(r->fw.out.faults & SAFE_F_VELOCITY);
+    assert_damping_sent(r);
+    assert_latched_until_reset(r, SAFE_F_VELOCITY);
+}
+
+/* Defence in depth: even with a velocity limit the drive cannot report (a
+ * caller that skipped fw_config_check), a saturated velocity latches. */
+static void test_saturated_velocity_latches_above_an_unreachable_limit(void **state)
+{
+    (void)state;
+    rig *r = rig_new();
+    r->fw.cfg.ctl.safety.velocity_max_rad_s = 15.0f; /* the old default: never reached */
+    run_active(r);
+    r->velocity_drive_rad_s = 200.0f; /* 25 rad/s at the joint; decoded as 6.25 */
+    const int c = cycles_to_fault(r, 100);
+    if (c < 0 || c > r->fw.cfg.ctl.safety.glitch_cycles)
+        fail_msg("saturated velocity above an unreachable limit: FAULT after %d cycles", c);
+    assert_true(r->fw.out.faults & SAFE_F_VELOCITY);
+    assert_damping_sent(r);
+}
+
+/* With the joint zero far from the drive's, the end of the position field
+ * decodes inside the profile's angle limits: only the saturation says the
+ * joint is beyond. */
+static void test_saturated_angle_latches_inside_the_limits(void **state)
+{
+    (void)state;
+    rig *r = rig_new();
+    r->mit.base.tx.zero_rad = 11.0f; /* the top code, 12.5 rad, is 0.1875 rad at the joint */
+    run_active(r);
+    r->angle_drive_rad = 13.0f;
+    const int c = cycles_to_fault(r, 100);
+    if (c < 0 || c > r->fw.cfg.ctl.safety.glitch_cycles)
+        fail_msg("saturated angle: FAULT after %d cycles", c);
+    assert_true(r->fw.out.faults & SAFE_F_ANGLE);
+    assert_true(r->fw.joint.angle_rad < r->prof.limits.angle_max_rad);
+    assert_damping_sent(r);
+    assert_latched_until_reset(r, SAFE_F_ANGLE);
+}
+
+/* The drive reports the end code of its torque field, 18 N*m = 144 N*m at the
+ * joint, beyond the profile's 130 N*m: torque no command of ours explains. */
+static void test_saturated_torque_beyond_the_limit_latches(void **state)
+{
+    (void)state;
+    rig *r = rig_new();
+    run_active(r);
+    r->torque_reply_nm = -25.0f; /* encoded as code 0: -18 N*m */
+    const int c = cycles_to_fault(r, 100);
+    if (c != 0)
+        fail_msg("saturated torque: FAULT after %d cycles, bound 0", c);
+    assert_true(r->fw.out.faults & SAFE_F_DRIVER);
+    assert_damping_sent(r);
+    assert_latched_until_reset(r, SAFE_F_DRIVER);
+}
+
 /* The drive goes silent while a neighbour keeps sending the drive's payload
  * (byte 0 = the drive's ID) on another arbitration ID: the driver state must
  * age and the firmware fault stale_driver within max_driver_age_cycles + 1. */
@@ -245,13 +322,75 @@ static void test_foreign_id_does_not_refresh_the_driver(void **state)
     assert_latched_until_reset(r, SAFE_F_STALE_DRIVER);
 }
 
+/* The velocity limit must be strictly inside what the drive can report at
+ * the joint, or the velocity check could never trigger: refused before the
+ * first tick, with the numbers in the message. */
+static void test_config_check_refuses_an_unreachable_velocity_limit(void **state)
+{
+    (void)state;
+    fw_config cfg;
+    fw_default_config(&cfg, 1000.0f);
+    char err[300];
+    static const struct {
+        mit_model model;
+        float ratio, limit_rad_s;
+        bool ok;
+    } cases[] = {
+        {MIT_AK80_9, 8.0f, 6.0f, true},   /* the defaults: 6 < 50 / 8 = 6.25 */
+        {MIT_AK80_9, 8.0f, 6.25f, false}, /* not strictly inside */
+        {MIT_AK80_9, 8.0f, 15.0f, false}, /* the old default */
+        {MIT_AK80_9, 9.0f, 6.0f, false},  /* 5.56 rad/s */
+        {MIT_AK80_64, 1.0f, 6.0f, true},  /* +-8 rad/s */
+        {MIT_AK80_64, 2.0f, 6.0f, false}, /* 4 rad/s */
+        {MIT_AK80_6, 12.0f, 6.0f, true},  /* 76 / 12 = 6.33 */
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        mit_driver d;
+        const motor_transmission tx = {cases[i].ratio, 1.0f, 0.0f};
+        mit_driver_init(&d, mit_model_ranges(cases[i].model), 1, 0x000, &tx);
+        cfg.ctl.safety.velocity_max_rad_s = cases[i].limit_rad_s;
+        const bool ok = fw_config_check(&cfg, &d.base, err, sizeof err);
+        if (ok != cases[i].ok)
+            fail_msg("%s, ratio %g, limit %g: %s (%s)", mit_model_name(cases[i].model),
+                     (double)cases[i].ratio, (double)cases[i].limit_rad_s,
+                     ok ? "accepted" : "refused", ok ? "" : err);
+        if (!ok)
+            assert_non_null(strstr(err, "is not inside what the drive can report"));
+    }
+    /* CiA 402: 32-bit velocity in 0.1 rpm at the motor, behind 100:1 */
+    fw_default_config(&cfg, 1000.0f);
+    const cia402_config c4 = {.node = 1,
+                              .host_node = 0x7F,
+                              .rated_torque_nm = 1.5f,
+                              .max_torque_pm = 1000,
+                              .counts_per_rad = 2607.6f,
+                              .velocity_units_per_rad_s = 95.49f,
+                              .heartbeat_period_us = 100000,
+                              .heartbeat_timeout_us = 300000};
+    cia402_driver cd;
+    const motor_transmission tx100 = {100.0f, 1.0f, 0.0f};
+    cia402_driver_init(&cd, &c4, &tx100);
+    assert_true(fw_config_check(&cfg, &cd.base, err, sizeof err));
+    /* and the rest of the supervisor's parameters and the transmission */
+    cfg.ctl.safety.glitch_window_cycles = 0;
+    assert_false(fw_config_check(&cfg, &cd.base, err, sizeof err));
+    fw_default_config(&cfg, 1000.0f);
+    cd.base.tx.ratio = 0.0f;
+    assert_false(fw_config_check(&cfg, &cd.base, err, sizeof err));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_live_drive_runs_without_faults),
         cmocka_unit_test(test_standstill_under_torque_is_not_stuck),
         cmocka_unit_test(test_frozen_replies_under_torque_latch_driver_stuck),
+        cmocka_unit_test(test_saturated_velocity_code_latches),
+        cmocka_unit_test(test_saturated_velocity_latches_above_an_unreachable_limit),
+        cmocka_unit_test(test_saturated_angle_latches_inside_the_limits),
+        cmocka_unit_test(test_saturated_torque_beyond_the_limit_latches),
         cmocka_unit_test(test_foreign_id_does_not_refresh_the_driver),
+        cmocka_unit_test(test_config_check_refuses_an_unreachable_velocity_limit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

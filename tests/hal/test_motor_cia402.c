@@ -258,6 +258,51 @@ static void test_frames_of_other_nodes_are_not_this_drives(void **state)
     assert_int_equal(joint.replies, 1);
 }
 
+/* Position and velocity at the ends of int32, torque actual at the ends of
+ * int16, are reported as saturated; the range follows the configured units. */
+static void test_saturation_and_range(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    assert_near(d.base.range.velocity_rad_s, 2147483647.0 / 1000.0, 1.0);
+    assert_near(d.base.range.torque_nm, 32.767 * 0.5, 1e-3);
+    motor_range joint;
+    motor_joint_range(&d.base, &joint);
+    assert_near(joint.velocity_rad_s, 2147483647.0 / 1000.0 / 100.0, 0.01);
+    static const struct {
+        int32_t pos, vel;
+        int16_t pm;
+        uint32_t want;
+    } cases[] = {
+        {0, 0, 0, 0},
+        {INT32_MAX, 0, 0, MOTOR_SAT_ANGLE},
+        {INT32_MIN, 0, 0, MOTOR_SAT_ANGLE},
+        {0, INT32_MAX, 0, MOTOR_SAT_VELOCITY},
+        {0, INT32_MIN, 0, MOTOR_SAT_VELOCITY},
+        {0, INT32_MAX - 1, INT16_MAX - 1, 0},
+        {0, 0, INT16_MAX, MOTOR_SAT_TORQUE},
+        {0, 0, INT16_MIN, MOTOR_SAT_TORQUE},
+        {5, -7, 100, 0}, /* and everything clears again */
+    };
+    motor_state joint_state;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        can_frame f = {.id = 0x180 + cfg.node, .len = 4, .t_us = 1};
+        f.data[0] = 0x27; /* operation enabled */
+        f.data[2] = (uint8_t)((uint16_t)cases[i].pm);
+        f.data[3] = (uint8_t)((uint16_t)cases[i].pm >> 8);
+        assert_false(motor_receive(&d.base, &f, &joint_state));
+        f = (can_frame){.id = 0x280 + cfg.node, .len = 8, .t_us = 2};
+        memcpy(f.data, &cases[i].pos, 4);
+        memcpy(f.data + 4, &cases[i].vel, 4);
+        assert_true(motor_receive(&d.base, &f, &joint_state));
+        if (joint_state.saturated != cases[i].want)
+            fail_msg("case %zu: saturated 0x%x, want 0x%x", i, joint_state.saturated,
+                     cases[i].want);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -268,6 +313,7 @@ int main(void)
         cmocka_unit_test(test_enable_sequence_and_fault_reset),
         cmocka_unit_test(test_position_transmission_and_heartbeat_timeout),
         cmocka_unit_test(test_frames_of_other_nodes_are_not_this_drives),
+        cmocka_unit_test(test_saturation_and_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -183,6 +183,34 @@ static void test_reply_lengths_and_fields(void **state)
     assert_string_equal(mit_error_name(7), "unknown");
 }
 
+/* The end codes of p, v and t are reported as saturated, every other code not. */
+static void test_reply_saturation_codes(void **state)
+{
+    (void)state;
+    const mit_ranges *r = mit_model_ranges(MIT_AK80_9);
+    static const struct {
+        float p, v, t;
+        uint8_t want;
+    } cases[] = {
+        {0.0f, 0.0f, 0.0f, 0},           {12.5f, 0.0f, 0.0f, MIT_SAT_P},
+        {-30.0f, 0.0f, 0.0f, MIT_SAT_P}, {0.0f, 50.0f, 0.0f, MIT_SAT_V},
+        {0.0f, -80.0f, 0.0f, MIT_SAT_V}, {0.0f, 49.95f, 0.0f, 0}, /* one code below the top */
+        {0.0f, 0.0f, 18.0f, MIT_SAT_T},  {0.0f, 0.0f, -18.0f, MIT_SAT_T},
+        {0.0f, 0.0f, 17.99f, 0},         {20.0f, 60.0f, -20.0f, MIT_SAT_P | MIT_SAT_V | MIT_SAT_T},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        const mit_reply rep = {
+            .id = 1, .p_rad = cases[i].p, .v_rad_s = cases[i].v, .t_nm = cases[i].t};
+        uint8_t data[8];
+        mit_encode_reply(r, &rep, data);
+        mit_reply out;
+        assert_true(mit_decode_reply(r, data, 6, &out));
+        if (out.saturated != cases[i].want)
+            fail_msg("p %g v %g t %g: saturated 0x%x, want 0x%x", (double)cases[i].p,
+                     (double)cases[i].v, (double)cases[i].t, out.saturated, cases[i].want);
+    }
+}
+
 static void test_special_frames(void **state)
 {
     (void)state;
@@ -306,6 +334,41 @@ static void test_driver_checks_the_reply_arbitration_id(void **state)
     }
 }
 
+/* The driver reports saturation per field, at the joint, afresh each reply,
+ * and its encodable range (at the drive output and, through the
+ * transmission, at the joint). */
+static void test_driver_saturation_and_range(void **state)
+{
+    (void)state;
+    mit_driver d;
+    const motor_transmission tx = {.ratio = 8.0f, .direction = -1.0f, .zero_rad = 0.5f};
+    mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 1, 0x000, &tx);
+    assert_near(d.base.range.angle_rad, 12.5, 0.0);
+    assert_near(d.base.range.velocity_rad_s, 50.0, 0.0);
+    assert_near(d.base.range.torque_nm, 18.0, 0.0);
+    motor_range joint;
+    motor_joint_range(&d.base, &joint);
+    assert_near(joint.velocity_rad_s, 6.25, 1e-6);
+    assert_near(joint.torque_nm, 144.0, 1e-4);
+    assert_near(joint.angle_rad, (12.5 - 0.5) / 8.0, 1e-6);
+    can_frame f = {.id = 0x000, .len = 8, .t_us = 1};
+    motor_state st;
+    const mit_reply fast = {.id = 1, .v_rad_s = 51.0f, .t_nm = -18.0f};
+    mit_encode_reply(&d.ranges, &fast, f.data);
+    assert_true(motor_receive(&d.base, &f, &st));
+    assert_int_equal(st.saturated, MOTOR_SAT_VELOCITY | MOTOR_SAT_TORQUE);
+    assert_near(st.velocity_rad_s, -6.25, 1e-5); /* the decoded value says only "at least" */
+    const mit_reply ok = {.id = 1, .p_rad = 0.5f, .v_rad_s = 10.0f, .t_nm = 2.0f};
+    mit_encode_reply(&d.ranges, &ok, f.data);
+    assert_true(motor_receive(&d.base, &f, &st));
+    assert_int_equal(st.saturated, 0);
+    /* a range that does not contain 0 carries no magnitude at all */
+    mit_ranges odd = *mit_model_ranges(MIT_AK80_9);
+    odd.v_min_rad_s = 1.0f;
+    mit_driver_init(&d, &odd, 1, 0x000, &tx);
+    assert_near(d.base.range.velocity_rad_s, 0.0, 0.0);
+}
+
 static void test_driver_command_transmission_and_refusal(void **state)
 {
     (void)state;
@@ -348,11 +411,13 @@ int main(void)
         cmocka_unit_test(test_nonfinite_refused),
         cmocka_unit_test(test_round_trip_many_values),
         cmocka_unit_test(test_reply_lengths_and_fields),
+        cmocka_unit_test(test_reply_saturation_codes),
         cmocka_unit_test(test_special_frames),
         cmocka_unit_test(test_models_by_name),
         cmocka_unit_test(test_ranges_override_per_firmware_version),
         cmocka_unit_test(test_driver_ignores_and_counts_foreign_ids),
         cmocka_unit_test(test_driver_checks_the_reply_arbitration_id),
+        cmocka_unit_test(test_driver_saturation_and_range),
         cmocka_unit_test(test_driver_command_transmission_and_refusal),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

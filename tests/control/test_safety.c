@@ -267,11 +267,25 @@ static int run_fault_case(const fault_case *f)
     rig_run_active(&r);
     r.in.velocity_rad_s = 1.0f; /* so the damping torque is visible */
     int safe_after = -1;
+    bool reset_tried = false;
     for (int c = 0; c < 40; c++) {
         const safe_input saved = r.in;
-        if (f->period_cycles <= 1 || c % f->period_cycles == 0)
+        const bool injected = f->period_cycles <= 1 || c % f->period_cycles == 0;
+        if (injected)
             f->inject(&r.in);
-        const safe_command out = rig_cycle(&r, 60.0f, true, false);
+        /* once latched, a reset in a cycle with the cause present is refused (a time
+         * jump is present in one cycle only: after the rig restores the time, the
+         * next injection is no jump) */
+        const bool reset =
+            injected && safe_after >= 0 && !reset_tried && f->inject != inj_time_jump;
+        const safe_command out = rig_cycle(&r, 60.0f, true, reset);
+        if (reset) {
+            reset_tried = true;
+            if (!out.safe || (r.st.latched & f->bit) == 0) {
+                print_error("%s: reset accepted with the cause present\n", f->name);
+                return 1;
+            }
+        }
         /* keep the cause present; restore the rest (time keeps advancing) */
         const uint64_t t = r.in.t_us;
         r.in = saved;

@@ -43,12 +43,17 @@ typedef struct {
     float velocity_rad_s;
     float temp_c;               /* driver temperature */
     float load_n;               /* axial foot load, compression positive */
+    float torque_meas_nm;       /* the drive's torque estimate from its last reply, joint side */
+    float torque_cmd_prev_nm;   /* out->cmd.torque_nm of the previous step (0 if none) */
     uint16_t driver_age_cycles; /* cycles since the last driver reply (0 = this cycle) */
     uint16_t load_age_cycles;   /* cycles since the last load sample */
     bool driver_error;          /* the driver reports a fault */
-    bool comms_fault;           /* the transport reports a fault */
-    bool enable;                /* request torque (ACTIVE); false = damping */
-    bool reset;                 /* request to clear latched faults */
+    bool angle_saturated;       /* the reply's angle, velocity, torque field sat at the */
+    bool velocity_saturated;    /* end of what the drive can encode (safe_input) */
+    bool torque_saturated;
+    bool comms_fault; /* the transport reports a fault */
+    bool enable;      /* request torque (ACTIVE); false = damping */
+    bool reset;       /* request to clear latched faults */
 } ctl_input;
 
 typedef struct {

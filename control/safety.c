@@ -10,8 +10,8 @@
 #define SAFE_FALLBACK_KD_NM_S_PER_RAD 2.0f
 
 static const char *const fault_names[SAFE_NUM_FAULTS] = {
-    "stale_driver", "stale_load", "nonfinite", "angle",      "velocity", "driver_error",
-    "overtemp",     "time",       "profile",   "load_stuck", "config",   "comms",
+    "stale_driver", "stale_load", "nonfinite",  "angle",  "velocity", "driver_error", "overtemp",
+    "time",         "profile",    "load_stuck", "config", "comms",    "driver_stuck",
 };
 
 const char *safe_fault_name(uint32_t bit)
@@ -35,9 +35,12 @@ static bool pos_finite(float x)
 bool safe_params_valid(const safe_params *p)
 {
     return pos_finite(p->hw_torque_max_nm) && pos_finite(p->velocity_max_rad_s) &&
+           isfinite(p->driver_stuck_torque_nm) && p->driver_stuck_torque_nm >= 0.0f &&
            isfinite(p->temp_max_c) && pos_finite(p->kd_safe_nm_s_per_rad) &&
            pos_finite(p->safe_torque_max_nm) && isfinite(p->soft_start_s) &&
-           p->soft_start_s >= 0.0f && pos_finite(p->max_dt_s) && p->glitch_cycles <= 2;
+           p->soft_start_s >= 0.0f && pos_finite(p->max_dt_s) && p->glitch_cycles <= 2 &&
+           p->glitch_window_cycles >= 1 && p->glitch_window_cycles <= SAFE_GLITCH_WINDOW_MAX &&
+           p->glitch_cycles < p->glitch_window_cycles;
 }
 
 bool safe_limits_valid(const safe_limits *l, float hw_torque_max_nm)
@@ -59,10 +62,16 @@ void safe_init(safe_state *s)
     s->t_enable_us = 0;
     s->last_good_angle_rad = 0.0f;
     s->last_good_velocity_rad_s = 0.0f;
-    s->angle_bad_cycles = 0;
-    s->velocity_bad_cycles = 0;
+    s->angle_bad_hist = 0;
+    s->velocity_bad_hist = 0;
+    s->angle_bad_in_window = 0;
+    s->velocity_bad_in_window = 0;
     s->last_load_n = 0.0f;
     s->load_same_cycles = 0;
+    s->have_reply = false;
+    for (int i = 0; i < 3; i++)
+        s->reply_bits[i] = 0;
+    s->reply_same_cycles = 0;
     s->torque_prev_nm = 0.0f;
     s->glitches = 0;
     s->clamps = 0;
@@ -80,22 +89,82 @@ static void set_command(safe_command *c, float tau_nm, float kp, float kd, float
     c->safe = safe;
 }
 
-/* Tolerate an excursion for `allowed` cycles, replacing it with the last
- * good value; return the fault bit once it lasts longer. */
-static uint32_t filter_excursion(bool bad, float value, float *last_good, uint16_t *bad_cycles,
-                                 uint16_t allowed, uint32_t *glitches, float *used, uint32_t bit)
+/* One signal's excursion history: the last `window` cycles, one bit each, and
+ * how many of them were bad. O(1) per cycle: the bit leaving the window is
+ * subtracted, the new one added. */
+typedef struct {
+    uint32_t *hist;
+    uint16_t *in_window;
+    float *last_good;
+} excursion;
+
+static void window_push(const excursion *e, bool bad, uint16_t window)
 {
-    if (!bad) {
-        *bad_cycles = 0;
-        *last_good = value;
+    const uint32_t leaving = (*e->hist >> (window - 1u)) & 1u;
+    const uint32_t mask = window >= SAFE_GLITCH_WINDOW_MAX ? UINT32_MAX : (1u << window) - 1u;
+    *e->hist = ((*e->hist << 1) | (bad ? 1u : 0u)) & mask;
+    *e->in_window = (uint16_t)(*e->in_window - leaving + (bad ? 1u : 0u));
+}
+
+/* A bad sample is replaced by the last good value. The fault bit is a cause
+ * while more than `allowed` of the last `window` samples were bad, so a reset
+ * needs the window clear again. With invalid parameters (window out of
+ * range) the history is not kept: SAFE_F_CONFIG already holds. */
+static uint32_t filter_excursion(const excursion *e, bool bad, float value, uint16_t allowed,
+                                 uint16_t window, uint32_t *glitches, float *used, uint32_t bit)
+{
+    if (window >= 1 && window <= SAFE_GLITCH_WINDOW_MAX)
+        window_push(e, bad, window);
+    if (bad) {
+        (*glitches)++;
+        *used = *e->last_good;
+    } else {
+        *e->last_good = value;
         *used = value;
-        return 0;
     }
-    if (*bad_cycles < UINT16_MAX)
-        (*bad_cycles)++;
-    (*glitches)++;
-    *used = *last_good;
-    return *bad_cycles > allowed ? bit : 0;
+    return *e->in_window > allowed ? bit : 0;
+}
+
+static uint32_t float_bits(float x)
+{
+    const union {
+        float f;
+        uint32_t u;
+    } v = {.f = x};
+    return v.u;
+}
+
+/* A drive that answers with the same frame over and over (hung firmware, a
+ * CAN controller repeating its last message) keeps the age at 0 and passes
+ * every range check. A live drive under a commanded torque does not repeat
+ * itself: its torque estimate comes from measured phase currents and moves
+ * by a few LSB from one reply to the next even when the joint stands still
+ * and the encoder repeats its position. So only fresh replies under torque
+ * count, and any change (or a command below the threshold) restarts it. A
+ * saturated torque reading is pinned at its end code and says nothing about
+ * liveness (a drive at its own limit against a resting joint): it restarts
+ * the count too. */
+static uint32_t check_driver_stuck(safe_state *s, const safe_params *p, const safe_input *in)
+{
+    if (in->driver_age_cycles == 0) {
+        const uint32_t now[3] = {float_bits(in->angle_rad), float_bits(in->velocity_rad_s),
+                                 float_bits(in->torque_meas_nm)};
+        const bool same = s->have_reply && !in->torque_saturated && now[0] == s->reply_bits[0] &&
+                          now[1] == s->reply_bits[1] && now[2] == s->reply_bits[2];
+        const bool under_torque = fabsf(in->torque_cmd_prev_nm) > p->driver_stuck_torque_nm;
+        if (same && under_torque) {
+            if (s->reply_same_cycles < UINT16_MAX)
+                s->reply_same_cycles++;
+        } else {
+            s->reply_same_cycles = 0;
+        }
+        for (int i = 0; i < 3; i++)
+            s->reply_bits[i] = now[i];
+        s->have_reply = true;
+    }
+    return p->driver_stuck_replies > 0 && s->reply_same_cycles >= p->driver_stuck_replies
+               ? SAFE_F_DRIVER_STUCK
+               : 0;
 }
 
 void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
@@ -133,11 +202,20 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
         c |= SAFE_F_STALE_LOAD;
     if (in->driver_error)
         c |= SAFE_F_DRIVER;
+    /* A torque reading at the end of the drive's range means at least that
+     * much torque. Beyond min(profile, hardware) limit no command of ours
+     * explains it: uncommanded torque. Inside it (a limit above what the
+     * drive can encode) it is the drive at its own limit. */
+    const float permitted_nm =
+        limits_ok ? fminf(l->torque_max_nm, p->hw_torque_max_nm) : p->hw_torque_max_nm;
+    if (in->torque_saturated && !(fabsf(in->torque_meas_nm) <= permitted_nm))
+        c |= SAFE_F_DRIVER;
     if (in->comms_fault)
         c |= SAFE_F_COMMS;
 
     const bool finite = isfinite(in->angle_rad) && isfinite(in->velocity_rad_s) &&
-                        isfinite(in->load_n) && isfinite(in->temp_c);
+                        isfinite(in->load_n) && isfinite(in->temp_c) &&
+                        isfinite(in->torque_meas_nm);
     if (!finite)
         c |= SAFE_F_NONFINITE;
     if (isfinite(in->temp_c) && !(in->temp_c <= p->temp_max_c))
@@ -145,15 +223,18 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
 
     /* Without valid limits the profile fault already holds; do not add an angle one. */
     const bool angle_bad =
-        !isfinite(in->angle_rad) ||
+        !isfinite(in->angle_rad) || in->angle_saturated ||
         (limits_ok && (in->angle_rad < l->angle_min_rad || in->angle_rad > l->angle_max_rad));
-    c |= filter_excursion(angle_bad, in->angle_rad, &s->last_good_angle_rad, &s->angle_bad_cycles,
-                          p->glitch_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
-    const bool vel_bad =
-        !isfinite(in->velocity_rad_s) || !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
-    c |= filter_excursion(vel_bad, in->velocity_rad_s, &s->last_good_velocity_rad_s,
-                          &s->velocity_bad_cycles, p->glitch_cycles, &s->glitches,
-                          &chk->velocity_rad_s, SAFE_F_VELOCITY);
+    const excursion angle = {&s->angle_bad_hist, &s->angle_bad_in_window, &s->last_good_angle_rad};
+    c |= filter_excursion(&angle, angle_bad, in->angle_rad, p->glitch_cycles,
+                          p->glitch_window_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
+    const bool vel_bad = !isfinite(in->velocity_rad_s) || in->velocity_saturated ||
+                         !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
+    const excursion velocity = {&s->velocity_bad_hist, &s->velocity_bad_in_window,
+                                &s->last_good_velocity_rad_s};
+    c |= filter_excursion(&velocity, vel_bad, in->velocity_rad_s, p->glitch_cycles,
+                          p->glitch_window_cycles, &s->glitches, &chk->velocity_rad_s,
+                          SAFE_F_VELOCITY);
     /* A non-finite value is already a fault of its own; keep only that bit. */
     if (!isfinite(in->angle_rad))
         c &= ~(uint32_t)SAFE_F_ANGLE;
@@ -171,6 +252,7 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
     }
     if (p->load_stuck_cycles > 0 && s->load_same_cycles >= p->load_stuck_cycles)
         c |= SAFE_F_LOAD_STUCK;
+    c |= check_driver_stuck(s, p, in);
 
     if (c != 0 && s->latched == 0)
         s->first_fault = c;

@@ -53,12 +53,17 @@ typedef struct {
     float p_des_rad, v_des_rad_s, kp, kd, t_ff_nm;
 } mit_command;
 
+/* Bits of mit_reply.saturated: the field's code is 0 or 2^n - 1, the ends
+ * of its range, so the drive's value may lie anywhere beyond. */
+enum { MIT_SAT_P = 1, MIT_SAT_V = 2, MIT_SAT_T = 4 };
+
 typedef struct {
     uint8_t id;
     float p_rad, v_rad_s, t_nm;
     bool has_temp, has_error;
     float temp_c;
-    uint8_t error; /* 0 none, 1..6 see mit_error_name */
+    uint8_t error;     /* 0 none, 1..6 see mit_error_name */
+    uint8_t saturated; /* MIT_SAT_* (decoding only) */
 } mit_reply;
 
 /* Bits of *clamped: which fields were outside their range and clamped. */
@@ -102,21 +107,29 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits);
 
 /* The MIT driver behind hal/motor.h. start sends the enter command, and
  * again every MIT_ENTER_RETRY_US while no reply has arrived since; it is
- * ready once a reply arrived after an enter command. */
+ * ready once a reply arrived after an enter command. A reply is this
+ * drive's only when it arrives on reply_id (the drives answer on their
+ * master's ID, 0 by default) and its byte 0 is id: a transport without a
+ * kernel filter (a unix: link, the loopback bus) hands the driver every
+ * frame on the bus, and another node's frame must never refresh this
+ * drive's state. */
 typedef struct {
     motor_driver base; /* first: a mit_driver is a motor_driver */
     mit_ranges ranges;
-    uint8_t id;                /* CAN ID of the drive; also byte 0 of its replies */
+    uint8_t id;                /* CAN ID of the drive's commands; also byte 0 of its replies */
+    uint32_t reply_id;         /* standard (11-bit) arbitration ID of its replies */
     bool entered;              /* an enter command was sent and not undone by stop */
     uint64_t t_enter_us;       /* when the last enter command was sent */
     uint32_t replies_at_enter; /* base.state.replies then */
     uint32_t enter_commands;   /* enter commands sent (retries included) */
     uint32_t clamped_commands;
     uint32_t refused_commands; /* non-finite */
-    uint32_t foreign_replies;  /* replies carrying another motor ID */
+    uint32_t foreign_ids;      /* frames on another arbitration ID than reply_id */
+    uint32_t foreign_replies;  /* replies on reply_id carrying another motor ID */
     uint32_t bad_replies;      /* wrong length */
 } mit_driver;
 
-void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, const motor_transmission *tx);
+void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, uint32_t reply_id,
+                     const motor_transmission *tx);
 
 #endif

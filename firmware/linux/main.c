@@ -180,21 +180,37 @@ static void configure(runtime *rt)
         rt->cfg.loadcell.scale_n_per_count = (float)o->loadcell_scale;
 }
 
+/* The drive and the configuration, checked together before any I/O. */
+static int set_up_drive(runtime *rt, char *err, size_t n)
+{
+    const fw_options *o = &rt->opt;
+    mit_ranges ranges = *mit_model_ranges(o->model);
+    if (o->ranges && !mit_ranges_override(&ranges, o->ranges, err, n)) {
+        fprintf(stderr, "ankle-fw: --ranges %s: %s\n", o->ranges, err);
+        return EXIT_USAGE;
+    }
+    const motor_transmission tx = {(float)o->ratio, (float)o->direction, 0.0f};
+    mit_driver_init(&rt->mit, &ranges, (uint8_t)o->id, o->reply_id, &tx);
+    if (!fw_config_check(&rt->cfg, &rt->mit.base, err, n)) {
+        fprintf(stderr, "ankle-fw: %s\n", err);
+        return EXIT_USAGE;
+    }
+    return EXIT_OK;
+}
+
 /* Everything before the threads start; an exit status on failure, else 0. */
 static int set_up(runtime *rt)
 {
     const fw_options *o = &rt->opt;
     char err[700];
     configure(rt);
+    int rc = set_up_drive(rt, err, sizeof err);
+    if (rc != EXIT_OK)
+        return rc;
     prof_profile prof;
     if (profile_load_any(o->profile, rt->cfg.ctl.safety.hw_torque_max_nm, &prof, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         return EXIT_SETUP;
-    }
-    mit_ranges ranges = *mit_model_ranges(o->model);
-    if (o->ranges && !mit_ranges_override(&ranges, o->ranges, err, sizeof err)) {
-        fprintf(stderr, "ankle-fw: --ranges %s: %s\n", o->ranges, err);
-        return EXIT_USAGE;
     }
     if (open_can(rt, err, sizeof err)) {
         fprintf(stderr, "ankle-fw: %s: %s\n", o->can, err);
@@ -207,8 +223,6 @@ static int set_up(runtime *rt)
     }
     rt->wall_offset_us = wall_offset_us();
     frame_log_init(&rt->log, rt->can, rt_mono_us);
-    const motor_transmission tx = {(float)o->ratio, (float)o->direction, 0.0f};
-    mit_driver_init(&rt->mit, &ranges, (uint8_t)o->id, &tx);
     fw_init(&rt->fw, &rt->cfg, &rt->mit.base, &rt->log.port, &prof);
     pmb_init(&rt->mailbox);
     rt_loop_init(&rt->rt, &rt->fw, &rt->mailbox, o->rate_hz, o->duration_s, o->activate);

@@ -519,7 +519,7 @@ static void test_safe_state_command_bytes_mit(void **state)
     can.port.ops = &fake_can_ops;
     static mit_driver mit;
     const motor_transmission tx = {8.0f, 1.0f, 0.0f};
-    mit_driver_init(&mit, mit_model_ranges(MIT_AK80_9), 1, &tx);
+    mit_driver_init(&mit, mit_model_ranges(MIT_AK80_9), 1, 0x000, &tx);
     fw_config cfg;
     fw_default_config(&cfg, 1000.0f);
     const prof_profile p = fixture_profile();

@@ -24,7 +24,7 @@ static void rig_init(rig *r)
     canlb_init(&r->bus, 1);
     r->node = canlb_add_node(&r->bus, NULL, 0);
     const motor_transmission tx = {8.0f, 1.0f, 0.0f};
-    mit_driver_init(&r->mit, mit_model_ranges(MIT_AK80_9), 1, &tx);
+    mit_driver_init(&r->mit, mit_model_ranges(MIT_AK80_9), 1, 0x000, &tx);
     fw_config cfg;
     fw_default_config(&cfg, 1000.0f);
     const prof_profile p = fixture_profile();

@@ -91,6 +91,31 @@ static int refuse_decorations(loader *L, const yaml_event_t *ev, const yaml_char
     return 0;
 }
 
+/* Copy a scalar into the arena. Its length is the decoded one: escapes such
+ * as "\L" (2 bytes in the file, 3 in UTF-8) make it longer than its source,
+ * so the space left is checked against what is written. */
+static int add_scalar(loader *L, const yaml_event_t *ev, int *stack, int depth)
+{
+    const int line = (int)ev->start_mark.line + 1, col = (int)ev->start_mark.column + 1;
+    const size_t n = ev->data.scalar.length;
+    if (n > MAX_SCALAR || memchr(ev->data.scalar.value, '\0', n))
+        return fail_at(L, line, col, "scalar too long or contains NUL (at most %d bytes)",
+                       MAX_SCALAR);
+    if (n + 1 > sizeof L->arena - L->n_arena)
+        return fail_at(L, line, col, "too much text (more than %zu bytes after decoding escapes)",
+                       sizeof L->arena);
+    const int idx = add_node(L, N_SCALAR, &ev->start_mark, stack, depth);
+    if (idx < 0)
+        return -1;
+    char *dst = L->arena + L->n_arena;
+    memcpy(dst, ev->data.scalar.value, n);
+    dst[n] = '\0';
+    L->n_arena += n + 1;
+    L->nodes[idx].text = dst;
+    L->nodes[idx].plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+    return 0;
+}
+
 static int build_tree(loader *L, const char *buf, size_t len)
 {
     yaml_parser_t parser;
@@ -127,23 +152,7 @@ static int build_tree(loader *L, const char *buf, size_t len)
                 rc = fail_at(L, line, col, "only one document is allowed");
                 break;
             }
-            const size_t n = ev.data.scalar.length;
-            if (n > MAX_SCALAR || memchr(ev.data.scalar.value, '\0', n)) {
-                rc = fail_at(L, line, col, "scalar too long or contains NUL (at most %d bytes)",
-                             MAX_SCALAR);
-                break;
-            }
-            const int idx = add_node(L, N_SCALAR, &ev.start_mark, stack, depth);
-            if (idx < 0) {
-                rc = -1;
-                break;
-            }
-            char *dst = L->arena + L->n_arena;
-            memcpy(dst, ev.data.scalar.value, n);
-            dst[n] = '\0';
-            L->n_arena += n + 1;
-            L->nodes[idx].text = dst;
-            L->nodes[idx].plain = ev.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+            rc = add_scalar(L, &ev, stack, depth);
             break;
         }
         case YAML_SEQUENCE_START_EVENT:
@@ -315,6 +324,45 @@ static int parse_number(loader *L, const ynode *n, const char *key, double *out)
     return 0;
 }
 
+/* The code point at s[*i] (advancing *i), or -1 for a byte that does not
+ * start a valid UTF-8 sequence (libyaml hands out valid UTF-8; this is
+ * defence in depth). */
+static long utf8_next(const unsigned char *s, size_t len, size_t *i)
+{
+    const unsigned char c = s[*i];
+    int extra = -1; /* continuation bytes after the lead byte */
+    if (c < 0x80)
+        extra = 0;
+    else if ((c & 0xE0) == 0xC0)
+        extra = 1;
+    else if ((c & 0xF0) == 0xE0)
+        extra = 2;
+    else if ((c & 0xF8) == 0xF0)
+        extra = 3;
+    if (extra < 0 || (size_t)extra >= len - *i)
+        return -1;
+    long cp = extra == 0 ? c : (long)(c & (0x3F >> extra));
+    for (int k = 1; k <= extra; k++) {
+        if ((s[*i + (size_t)k] & 0xC0) != 0x80)
+            return -1;
+        cp = (cp << 6) | (s[*i + (size_t)k] & 0x3F);
+    }
+    *i += (size_t)extra + 1;
+    return cp;
+}
+
+/* Printable and written back unchanged by prof_yaml_write: no C0 or C1
+ * control (libyaml refuses C1 in a file), no DEL, no line or paragraph
+ * separator (a line break inside a quoted scalar), no byte-order mark. */
+static bool printable(long cp, bool ascii_only)
+{
+    if (cp < 0x20 || (cp >= 0x7F && cp <= 0x9F))
+        return false;
+    if (ascii_only)
+        return cp < 0x7F;
+    return cp != 0x2028 && cp != 0x2029 && cp != 0xFEFF;
+}
+
 static int get_string(loader *L, const ynode *n, const char *key, size_t max_len, bool ascii_only,
                       char *dst)
 {
@@ -323,11 +371,15 @@ static int get_string(loader *L, const ynode *n, const char *key, size_t max_len
     const size_t len = strlen(n->text);
     if (len > max_len)
         return FAIL(L, n, "%s is too long (%zu bytes, at most %zu)", key, len, max_len);
-    for (size_t i = 0; i < len; i++) {
-        const unsigned char c = (unsigned char)n->text[i];
-        if (c < 0x20 || c == 0x7f || (ascii_only && c > 0x7e))
-            return FAIL(L, n, "%s may hold only printable %s characters", key,
-                        ascii_only ? "ASCII" : "");
+    const unsigned char *s = (const unsigned char *)n->text;
+    for (size_t i = 0; i < len;) {
+        const size_t at = i;
+        const long cp = utf8_next(s, len, &i);
+        if (cp < 0)
+            return FAIL(L, n, "%s is not valid UTF-8 (byte %zu)", key, at + 1);
+        if (!printable(cp, ascii_only))
+            return FAIL(L, n, "%s may hold only printable %scharacters (U+%04lX at byte %zu)", key,
+                        ascii_only ? "ASCII " : "", (unsigned long)cp, at + 1);
     }
     memcpy(dst, n->text, len + 1);
     return 0;

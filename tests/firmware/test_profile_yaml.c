@@ -272,6 +272,144 @@ static void test_random_values_roundtrip(void **state)
     }
 }
 
+/* text + "# crc32: xxxxxxxx\n" over text (caller frees) */
+static char *sign_text(const char *text, size_t len, size_t *out_len)
+{
+    char *out = malloc(len + 32);
+    assert_non_null(out);
+    memcpy(out, text, len);
+    const int n =
+        snprintf(out + len, 32, "# crc32: %08x\n", prof_crc32((const uint8_t *)text, len));
+    *out_len = len + (size_t)n;
+    return out;
+}
+
+/* Load base with `description: <desc>` added (desc as written in YAML). */
+static int load_with_description(const char *desc, prof_profile *p, prof_yaml_error *err)
+{
+    char line[2048];
+    snprintf(line, sizeof line, "name: \"T\"\ndescription: %s\n", desc);
+    char *text = edit("name: \"T\"\n", line);
+    size_t len;
+    char *sig = sign_text(text, strlen(text), &len);
+    const int rc = prof_yaml_load_buffer("d.yaml", sig, len, HW, p, err);
+    free(sig);
+    free(text);
+    return rc;
+}
+
+static char *repeat(const char *unit, int times)
+{
+    const size_t u = strlen(unit);
+    char *out = malloc(u * (size_t)times + 1);
+    assert_non_null(out);
+    for (int i = 0; i < times; i++)
+        memcpy(out + u * (size_t)i, unit, u);
+    out[u * (size_t)times] = '\0';
+    return out;
+}
+
+/* Escapes that decode to more bytes than they take in the file ("\L" is 2
+ * bytes of input, 3 of UTF-8) must not overrun the loader's text store. */
+static void test_expanding_escapes_never_overflow(void **state)
+{
+    (void)state;
+    static const char *const units[] = {"\\L", "\\P", "\\L\\P\\x41", "\\u2028\\L"};
+    for (size_t u = 0; u < sizeof units / sizeof units[0]; u++) {
+        char *scalar = repeat(units[u], 84 / (int)strlen(units[u]) * 2);
+        const size_t cap = PROF_YAML_MAX_BYTES - 64;
+        char *text = malloc(cap + 1);
+        assert_non_null(text);
+        size_t n = 0;
+        text[n++] = '[';
+        while (n + strlen(scalar) + 8 < cap)
+            n += (size_t)snprintf(text + n, cap - n, "\"%s\",\n", scalar);
+        text[n++] = ']';
+        text[n++] = '\n';
+        size_t len;
+        char *sig = sign_text(text, n, &len);
+        assert_true(len <= PROF_YAML_MAX_BYTES);
+        prof_profile p;
+        prof_yaml_error err;
+        assert_int_equal(prof_yaml_load_buffer("esc.yaml", sig, len, HW, &p, &err), -1);
+        assert_true(err.line > 0);
+        free(sig);
+        free(text);
+        free(scalar);
+    }
+}
+
+/* Multi-byte text at every limit: the byte counts are those of the decoded
+ * UTF-8, what is accepted is printable and writes back to the same bytes. */
+static void test_multibyte_text_at_the_limits(void **state)
+{
+    (void)state;
+    prof_profile p;
+    prof_yaml_error err;
+    char *euro53 = repeat("\xE2\x82\xAC", 53); /* 159 bytes */
+    char *esc53 = repeat("\\u20AC", 53);       /* the same, as escapes */
+    char desc[1200];
+    snprintf(desc, sizeof desc, "\"%s\"", euro53);
+    if (load_with_description(desc, &p, &err) != 0)
+        fail_msg("159 bytes of UTF-8: %d:%d %s", err.line, err.col, err.msg);
+    assert_string_equal(p.description, euro53);
+    roundtrip(&p);
+    snprintf(desc, sizeof desc, "\"%s\"", esc53);
+    assert_int_equal(load_with_description(desc, &p, &err), 0);
+    assert_string_equal(p.description, euro53);
+    snprintf(desc, sizeof desc, "\"%sx\"", euro53);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "too long (160 bytes, at most 159)"));
+    char *a158 = repeat("a", 158);
+    snprintf(desc, sizeof desc, "\"%s\\u00E9\"", a158); /* 158 + 2 bytes */
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "too long (160 bytes"));
+    /* NBSP is printable and round-trips */
+    assert_int_equal(load_with_description("\"a\\_b\"", &p, &err), 0);
+    assert_string_equal(p.description, "a\xC2\xA0"
+                                       "b");
+    roundtrip(&p);
+    /* controls, C1 controls, line and paragraph separators, BOM: refused */
+    static const char *const unprintable[] = {"\"a\\x80\"", "\"\\x9F\"",   "\"a\\Nb\"", "\"a\\Lb\"",
+                                              "\"a\\Pb\"",  "\"\\uFEFF\"", "\"a\\tb\"", "\"\\e\""};
+    for (size_t i = 0; i < sizeof unprintable / sizeof unprintable[0]; i++) {
+        if (load_with_description(unprintable[i], &p, &err) != -1)
+            fail_msg("description %s accepted", unprintable[i]);
+        if (err.line != 3 || !strstr(err.msg, "printable"))
+            fail_msg("description %s: %d:%d %s", unprintable[i], err.line, err.col, err.msg);
+    }
+    /* a scalar of 256 decoded bytes reaches the schema; 257 do not */
+    char *s256 = repeat("\\u20AC", 85), *s257;
+    snprintf(desc, sizeof desc, "\"%sa\"", s256);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "description is too long (256 bytes"));
+    snprintf(desc, sizeof desc, "\"%saa\"", s256);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "scalar too long"));
+    s257 = repeat("\\L", 86); /* 172 bytes of input, 258 decoded */
+    snprintf(desc, sizeof desc, "\"%s\"", s257);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "scalar too long"));
+    /* the name is ASCII only, 31 bytes at most */
+    char *text = edit("name: \"T\"", "name: \"0123456789012345678901234567890\"");
+    size_t len;
+    char *sig = sign_text(text, strlen(text), &len);
+    assert_int_equal(prof_yaml_load_buffer("n.yaml", sig, len, HW, &p, &err), 0);
+    free(sig);
+    free(text);
+    text = edit("name: \"T\"", "name: \"012345678901234567890123456789\\u00E9\"");
+    sig = sign_text(text, strlen(text), &len);
+    assert_int_equal(prof_yaml_load_buffer("n.yaml", sig, len, HW, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "name"));
+    free(sig);
+    free(text);
+    free(s257);
+    free(s256);
+    free(a158);
+    free(esc53);
+    free(euro53);
+}
+
 static void test_binary_roundtrip_and_bit_flips(void **state)
 {
     (void)state;
@@ -310,6 +448,8 @@ int main(void)
         cmocka_unit_test(test_shipped_profiles_roundtrip),
         cmocka_unit_test(test_random_values_roundtrip),
         cmocka_unit_test(test_binary_roundtrip_and_bit_flips),
+        cmocka_unit_test(test_expanding_escapes_never_overflow),
+        cmocka_unit_test(test_multibyte_text_at_the_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -25,7 +25,7 @@ FUZZ_SECONDS ?= 20
 
 CONTROL_SRC := $(wildcard control/*.c)
 REFDATA_SRC := sim_plant/refdata.c
-PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c
+PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c firmware/file_read.c firmware/yaml_diag.c
 SOURCES     := $(shell find control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
 
 # ---- release objects and programs -----------------------------------------
@@ -45,7 +45,8 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 
 # Each test names exactly the sources it links.
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
-         control/test_controller control/test_profile firmware/test_profile_yaml \
+         control/test_controller control/test_profile firmware/test_profile_yaml firmware/test_file_read \
+         firmware/test_profile_file \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
@@ -56,7 +57,10 @@ test_gait_SRC       := control/gait.c
 test_safety_SRC     := control/safety.c
 test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control/safety.c
 test_controller_SRC := $(CONTROL_SRC)
-test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
+test_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
+test_file_read_SRC := firmware/file_read.c
+test_profile_file_SRC := firmware/profile_file.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
+test_profile_file_LIBS := -lyaml
 test_profile_yaml_LIBS := -lyaml
 test_motor_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 test_can_loopback_SRC := hal/can_loopback.c hal/can.c
@@ -75,11 +79,12 @@ test_mbody_SRC := sim_plant/mbody.c
 test_contact_SRC := sim_plant/contact.c
 test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
-test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c
+test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c \
+                          firmware/file_read.c firmware/yaml_diag.c
 test_walker_params_LIBS := -lyaml
 test_table_SRC :=
 test_table_LIBS := -lyaml
-test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
+test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) $(PROFILE_IO_SRC) $(CONTROL_SRC)
 test_profile_directions_LIBS := -lyaml
 test_profile_directions_OBJS := $(B)/san/gen/refdata_bovi.o
 
@@ -132,7 +137,8 @@ $(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/reflex.c \
-              sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c
+              sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c \
+              firmware/file_read.c firmware/yaml_diag.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
@@ -249,7 +255,7 @@ FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_SMOKE_SECONDS ?= 8
 FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump
-fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
+fuzz_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml
 fuzz_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c

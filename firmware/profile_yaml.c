@@ -12,6 +12,9 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "firmware/file_read.h"
+#include "firmware/yaml_diag.h"
+
 #define MAX_NODES    1024
 #define MAX_SCALAR   256
 #define PEAK_ABS_MAX 1000.0
@@ -121,6 +124,7 @@ static int build_tree(loader *L, const char *buf, size_t len)
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser))
         return fail_at(L, 0, 0, "out of memory");
+    yaml_parser_set_encoding(&parser, YAML_UTF8_ENCODING);
     yaml_parser_set_input_string(&parser, (const unsigned char *)buf, len);
 
     int stack[PROF_YAML_MAX_DEPTH];
@@ -129,9 +133,10 @@ static int build_tree(loader *L, const char *buf, size_t len)
     while (!done && rc == 0) {
         yaml_event_t ev;
         if (!yaml_parser_parse(&parser, &ev)) {
-            rc = fail_at(L, (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1,
-                         "syntax: %s%s%s", parser.problem ? parser.problem : "invalid YAML",
-                         parser.context ? " " : "", parser.context ? parser.context : "");
+            int ln, cl;
+            char why[200];
+            yaml_diag_problem(&parser, buf, len, &ln, &cl, why, sizeof why);
+            rc = fail_at(L, ln, cl, "%s", why);
             break;
         }
         const int line = (int)ev.start_mark.line + 1, col = (int)ev.start_mark.column + 1;
@@ -702,27 +707,11 @@ int prof_yaml_load_file(const char *path, float hw_torque_max_nm, prof_profile *
                         prof_yaml_error *err)
 {
     set_file(err, path);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err->msg, sizeof err->msg, "cannot open: %s", strerror(errno));
+    char *buf;
+    size_t len;
+    if (file_read_regular(path, PROF_YAML_MAX_BYTES, &buf, &len, err->msg, sizeof err->msg))
         return -1;
-    }
-    char *buf = malloc(PROF_YAML_MAX_BYTES + 1);
-    if (!buf) {
-        fclose(f);
-        snprintf(err->msg, sizeof err->msg, "out of memory");
-        return -1;
-    }
-    const size_t n = fread(buf, 1, PROF_YAML_MAX_BYTES + 1, f);
-    const bool read_error = ferror(f) != 0;
-    fclose(f);
-    int rc;
-    if (read_error) {
-        snprintf(err->msg, sizeof err->msg, "read error");
-        rc = -1;
-    } else {
-        rc = prof_yaml_load_buffer(path, buf, n, hw_torque_max_nm, out, err);
-    }
+    const int rc = prof_yaml_load_buffer(path, buf, len, hw_torque_max_nm, out, err);
     free(buf);
     return rc;
 }

@@ -121,6 +121,17 @@ static const bad_case bad[] = {
     {"name too long", "name: \"T\"", "name: \"0123456789012345678901234567890123\"", 2, 7,
      "too long"},
     {"angle range empty", "angle_max_deg: 30", "angle_max_deg: -40", 25, 18, "greater than"},
+    /* reader errors: at the offending byte, not at 1:1 */
+    {"C1 control", "mode: powered",
+     "mode: pow\xC2\x80"
+     "ered",
+     3, 10, "invalid text: control characters are not allowed (0x80"},
+    {"bad UTF-8", "mode: powered",
+     "mode: pow\xFF"
+     "ered",
+     3, 10, "invalid text: invalid leading UTF-8 octet (0xFF"},
+    {"bad UTF-8 after multi-byte text", "name: \"T\"", "name: \"\xE2\x82\xAC\xE2\x82\"", 2, 10,
+     "invalid text"},
 };
 
 static int check_error_soft(const char *what, const char *text, size_t len, int line, int col,

@@ -254,10 +254,13 @@ $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.
 FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_SMOKE_SECONDS ?= 8
-FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump
+FUZZERS := fuzz_profile_yaml fuzz_walker_params fuzz_mit fuzz_cia402 fuzz_candump
 fuzz_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml
+fuzz_walker_params_SRC := sim_plant/walker_params.c firmware/file_read.c firmware/yaml_diag.c
+fuzz_walker_params_LIBS := -lyaml
+fuzz_walker_params_SEEDS := sim_plant/params/*.yaml tests/fuzz/seeds/walker_params/*
 fuzz_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 fuzz_mit_SEEDS := tests/fuzz/seeds/mit/*
 fuzz_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c

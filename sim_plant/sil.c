@@ -297,10 +297,16 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     }
     wp_set ws;
     if (walker) {
-        if (o->walker_set)
+        if (o->walker_set) {
+            char why[200];
+            if (wp_check(o->walker_set, why, sizeof why) != 0) {
+                snprintf(err, n, "walker parameters out of range: %s", why);
+                return -1;
+            }
             ws = *o->walker_set;
-        else if (wp_load(o->walker_params, &ws, err, n) != 0)
+        } else if (wp_load(o->walker_params, &ws, err, n) != 0) {
             return -1;
+        }
     }
     const bool c4 = strcmp(o->driver, "cia402") == 0;
     if (!c4 && strcmp(o->driver, "mit") != 0) {

@@ -1,15 +1,22 @@
 /* SPDX-License-Identifier: Apache-2.0 */
-/* Strict loader on libyaml's document API (the file is small). */
+/* Strict loader on libyaml's document API (the file is small and read whole
+ * first, with its size bounded). */
 #include "sim_plant/walker_params.h"
 
 #include <errno.h>
-#include <stddef.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdbool.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <yaml.h>
+
+#include "firmware/file_read.h"
+#include "firmware/yaml_diag.h"
+
+#define WP_MAX_SCALAR 256 /* bytes of a decoded scalar */
 
 static const char *const kinds[7] = {"hams", "gmax", "ilps", "vas", "gas", "sol", "ta"};
 static const char *const gain_names[WP_GAINS] = {"C0", "KF", "KL", "L0",
@@ -20,6 +27,33 @@ static const char *const thr_names[5] = {"stance_load_threshold", "swing_load_th
 static const char *const off_names[7] = {"tilt",  "hip_r",  "knee_r", "ankle_r",
                                          "hip_l", "knee_l", "ankle_l"};
 static const char *const leg_names[3] = {"both", "intact", "residual"};
+
+/* The accepted range of a value, inclusive, in the file's units. */
+typedef struct {
+    double lo, hi;
+    const char *unit;
+} wp_range;
+
+/* Thresholds, in thr_names order: loads in body weights; foot positions
+ * relative to the body in leg lengths (a foot cannot be 1.5 leg lengths
+ * away; liftoff_threshold -1 means "never by position"). */
+static const wp_range thr_range[5] = {{0, 1, "BW"},
+                                      {0, 1, "BW"},
+                                      {-1.5, 1.5, "leg lengths"},
+                                      {-1.5, 1.5, "leg lengths"},
+                                      {-1.5, 1.5, "leg lengths"}};
+/* Initial pose offsets: +-0.8 rad (46 deg) from the reference pose. */
+static const wp_range off_range = {-0.8, 0.8, "rad"};
+/* Reflex gains, in gain_names order. C0 is an excitation offset (the sum is
+ * clamped to [0, 1]); KF, KL, KV, KP are excitation per normalised force,
+ * length, velocity or per rad of trunk tilt (the shipped sets, SCONE's
+ * included, stay within +-5); L0 is a normalised fibre length; P0 a trunk
+ * lean; knee_max a knee angle (extension +, full flexion about -2.4 rad). */
+static const wp_range gain_range[WP_GAINS] = {{-3, 3, ""},        {-10, 10, ""},     {-10, 10, ""},
+                                              {0, 2, "l_opt"},    {-10, 10, ""},     {-10, 10, ""},
+                                              {-0.5, 0.5, "rad"}, {-2.5, 0.3, "rad"}};
+/* Neural delays: 0..60 ms (the reflex history holds RX_MAX_DELAY samples). */
+static const wp_range delay_range = {0, 0.06, "s"};
 
 /* Where each threshold lives in rx_state_params, in thr_names order. */
 static const size_t thr_offset[5] = {offsetof(rx_state_params, stance_load_threshold),
@@ -40,12 +74,20 @@ static double thr_value(const rx_state_params *sp, int i)
     return v;
 }
 
+static bool in_range(double v, const wp_range *r)
+{
+    return v >= r->lo && v <= r->hi; /* false for NaN */
+}
+
 typedef struct {
     yaml_document_t doc;
     const char *path;
     char *err;
     size_t n;
 } ctx;
+
+static int fail(ctx *c, const yaml_node_t *nd, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 static int fail(ctx *c, const yaml_node_t *nd, const char *fmt, ...)
 {
@@ -64,16 +106,20 @@ static const char *text(const yaml_node_t *nd)
     return nd->type == YAML_SCALAR_NODE ? (const char *)nd->data.scalar.value : NULL;
 }
 
-static int number(ctx *c, const yaml_node_t *nd, const char *key, double *out)
+/* A plain decimal number in [r->lo, r->hi]. */
+static int number(ctx *c, const yaml_node_t *nd, const char *key, const wp_range *r, double *out)
 {
     const char *s = text(nd);
-    if (!s || !*s)
+    if (!s || !*s || nd->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
         return fail(c, nd, "'%s' must be a number", key);
     char *end;
     errno = 0;
     const double v = strtod(s, &end);
-    if (*end || errno || !isfinite(v) || strpbrk(s, "xXnNiI"))
+    if (*end || errno || !isfinite(v) || strpbrk(s, "xXnNiI") || *s == ' ')
         return fail(c, nd, "'%s' must be a finite decimal number, got '%s'", key, s);
+    if (!in_range(v, r))
+        return fail(c, nd, "'%s' must be in [%g, %g]%s%s, got %s", key, r->lo, r->hi,
+                    *r->unit ? " " : "", r->unit, s);
     *out = v;
     return 0;
 }
@@ -84,6 +130,20 @@ static int index_of(const char *s, const char *const *list, int n)
         if (strcmp(s, list[i]) == 0)
             return i;
     return -1;
+}
+
+/* Every scalar short and without NUL bytes (a "\0" escape would cut a key
+ * or a value short when read as a C string). */
+static int scalars_ok(ctx *c)
+{
+    for (const yaml_node_t *nd = c->doc.nodes.start; nd < c->doc.nodes.top; nd++) {
+        if (nd->type != YAML_SCALAR_NODE)
+            continue;
+        const size_t len = nd->data.scalar.length;
+        if (len > WP_MAX_SCALAR || memchr(nd->data.scalar.value, '\0', len))
+            return fail(c, nd, "scalar too long or contains NUL (at most %d bytes)", WP_MAX_SCALAR);
+    }
+    return 0;
 }
 
 /* Each key of a mapping must be a known, unique scalar. */
@@ -117,7 +177,7 @@ static int reflex(ctx *c, const yaml_node_t *m, wp_reflex *r)
         const char *s = text(v);
         const int g = index_of(k, gain_names, WP_GAINS);
         if (g >= 0) {
-            if (number(c, v, k, &r->gain[g]))
+            if (number(c, v, k, &gain_range[g], &r->gain[g]))
                 return -1;
             r->present |= 1u << g;
         } else if (strcmp(k, "states") == 0) {
@@ -139,16 +199,36 @@ static int reflex(ctx *c, const yaml_node_t *m, wp_reflex *r)
             r->leg = index_of(s, leg_names, 3);
             if (r->leg < 0)
                 return fail(c, v, "'leg' must be both, intact or residual");
-        } else if (number(c, v, k, &r->delay_s)) {
+        } else if (number(c, v, k, &delay_range, &r->delay_s)) {
             return -1;
-        } else if (!(r->delay_s >= 0 && r->delay_s <= 0.06)) {
-            return fail(c, v, "'delay_s' must be in [0, 0.06] s");
         }
     }
     if (r->target < 0 || !r->states || r->delay_s < 0)
         return fail(c, m, "a reflex needs states, target and delay_s");
     if (r->trunk && r->source >= 0)
         return fail(c, m, "a trunk reflex has no source muscle");
+    return 0;
+}
+
+/* `state` or `init_offsets_rad`: a mapping with exactly its keys, all numbers. */
+static int number_map(ctx *c, const yaml_node_t *v, const char *k, int which, wp_set *w)
+{
+    const char *const *names = which == 0 ? thr_names : off_names;
+    const int count = which == 0 ? 5 : 7;
+    if (v->type != YAML_MAPPING_NODE)
+        return fail(c, v, "'%s' must be a mapping", k);
+    if (keys_ok(c, v, k, names, count, NULL, 0))
+        return -1;
+    if ((int)(v->data.mapping.pairs.top - v->data.mapping.pairs.start) != count)
+        return fail(c, v, "'%s' needs all of its %d keys", k, count);
+    for (yaml_node_pair_t *q = v->data.mapping.pairs.start; q < v->data.mapping.pairs.top; q++) {
+        const char *kk = text(yaml_document_get_node(&c->doc, q->key));
+        const int i = index_of(kk, names, count);
+        double *dst = which == 0 ? thr(&w->sp, i) : &w->init_offsets_rad[i];
+        if (number(c, yaml_document_get_node(&c->doc, q->value), kk,
+                   which == 0 ? &thr_range[i] : &off_range, dst))
+            return -1;
+    }
     return 0;
 }
 
@@ -162,7 +242,7 @@ static int document(ctx *c, wp_set *w)
                  c->path);
         return -1;
     }
-    if (keys_ok(c, root, "the top level", top, 3, NULL, 0))
+    if (scalars_ok(c) || keys_ok(c, root, "the top level", top, 3, NULL, 0))
         return -1;
     memset(w, 0, sizeof *w);
     int seen = 0;
@@ -172,33 +252,19 @@ static int document(ctx *c, wp_set *w)
         const yaml_node_t *v = yaml_document_get_node(&c->doc, p->value);
         const int which = index_of(k, top, 3);
         seen |= 1 << which;
-        if (which == 2) {
-            if (v->type != YAML_SEQUENCE_NODE)
-                return fail(c, v, "'reflexes' must be a sequence");
-            for (yaml_node_item_t *it = v->data.sequence.items.start;
-                 it < v->data.sequence.items.top; it++) {
-                const yaml_node_t *m = yaml_document_get_node(&c->doc, *it);
-                if (w->n >= WP_MAX_REFLEXES)
-                    return fail(c, m, "at most %d reflexes", WP_MAX_REFLEXES);
-                if (reflex(c, m, &w->r[w->n++]))
-                    return -1;
-            }
+        if (which != 2) {
+            if (number_map(c, v, k, which, w))
+                return -1;
             continue;
         }
-        const char *const *names = which == 0 ? thr_names : off_names;
-        const int count = which == 0 ? 5 : 7;
-        if (v->type != YAML_MAPPING_NODE)
-            return fail(c, v, "'%s' must be a mapping", k);
-        if (keys_ok(c, v, k, names, count, NULL, 0))
-            return -1;
-        if ((int)(v->data.mapping.pairs.top - v->data.mapping.pairs.start) != count)
-            return fail(c, v, "'%s' needs all of its %d keys", k, count);
-        for (yaml_node_pair_t *q = v->data.mapping.pairs.start; q < v->data.mapping.pairs.top;
-             q++) {
-            const char *kk = text(yaml_document_get_node(&c->doc, q->key));
-            const int i = index_of(kk, names, count);
-            double *dst = which == 0 ? thr(&w->sp, i) : &w->init_offsets_rad[i];
-            if (number(c, yaml_document_get_node(&c->doc, q->value), kk, dst))
+        if (v->type != YAML_SEQUENCE_NODE)
+            return fail(c, v, "'reflexes' must be a sequence");
+        for (yaml_node_item_t *it = v->data.sequence.items.start; it < v->data.sequence.items.top;
+             it++) {
+            const yaml_node_t *m = yaml_document_get_node(&c->doc, *it);
+            if (w->n >= WP_MAX_REFLEXES)
+                return fail(c, m, "at most %d reflexes", WP_MAX_REFLEXES);
+            if (reflex(c, m, &w->r[w->n++]))
                 return -1;
         }
     }
@@ -207,39 +273,107 @@ static int document(ctx *c, wp_set *w)
     return 0;
 }
 
-int wp_load(const char *path, wp_set *w, char *err, size_t n)
+int wp_load_buffer(const char *name, const char *buf, size_t len, wp_set *w, char *err, size_t n)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, n, "%s: error: cannot open: %s", path, strerror(errno));
+    if (len > WP_MAX_BYTES) {
+        snprintf(err, n, "%s: error: too large (%zu bytes, at most %d)", name, len, WP_MAX_BYTES);
         return -1;
     }
     yaml_parser_t parser;
-    ctx c = {.path = path, .err = err, .n = n};
-    yaml_parser_initialize(&parser);
-    yaml_parser_set_input_file(&parser, f);
+    ctx c = {.path = name, .err = err, .n = n};
+    if (!yaml_parser_initialize(&parser)) {
+        snprintf(err, n, "%s: error: out of memory", name);
+        return -1;
+    }
+    yaml_parser_set_encoding(&parser, YAML_UTF8_ENCODING);
+    yaml_parser_set_input_string(&parser, (const unsigned char *)buf, len);
     int rc;
     if (!yaml_parser_load(&parser, &c.doc)) {
-        snprintf(err, n, "%s:%d:%d: error: %s", path, (int)parser.problem_mark.line + 1,
-                 (int)parser.problem_mark.column + 1, parser.problem ? parser.problem : "bad YAML");
+        int line, col;
+        char msg[300];
+        yaml_diag_problem(&parser, buf, len, &line, &col, msg, sizeof msg);
+        if (line > 0)
+            snprintf(err, n, "%s:%d:%d: error: %s", name, line, col, msg);
+        else
+            snprintf(err, n, "%s: error: %s", name, msg);
         rc = -1;
     } else {
-        wp_set tmp;
-        rc = document(&c, &tmp);
+        wp_set *tmp = malloc(sizeof *tmp);
+        rc = tmp ? document(&c, tmp) : -1;
+        if (!tmp)
+            snprintf(err, n, "%s: error: out of memory", name);
         if (rc == 0)
-            *w = tmp;
+            *w = *tmp;
+        free(tmp);
         yaml_document_delete(&c.doc);
     }
     yaml_parser_delete(&parser);
-    fclose(f);
     return rc;
 }
 
-int wp_save(const char *path, const wp_set *w, const char *header)
+int wp_load(const char *path, wp_set *w, char *err, size_t n)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
+    char *buf;
+    size_t len;
+    char why[256];
+    if (file_read_regular(path, WP_MAX_BYTES, &buf, &len, why, sizeof why)) {
+        snprintf(err, n, "%s: error: %s", path, why);
         return -1;
+    }
+    const int rc = wp_load_buffer(path, buf, len, w, err, n);
+    free(buf);
+    return rc;
+}
+
+static int check_fail(char *err, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static int check_fail(char *err, size_t n, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+static bool reflex_shape_ok(const wp_reflex *r)
+{
+    return r->target >= 0 && r->target < 7 && r->source >= -1 && r->source < 7 && r->leg >= 0 &&
+           r->leg <= WP_LEG_RESIDUAL && r->states != 0 && r->states < (1u << RX_STATES) &&
+           !(r->trunk && r->source >= 0);
+}
+
+int wp_check(const wp_set *w, char *err, size_t n)
+{
+    for (int i = 0; i < 5; i++)
+        if (!in_range(thr_value(&w->sp, i), &thr_range[i]))
+            return check_fail(err, n, "%s %g is outside [%g, %g] %s", thr_names[i],
+                              thr_value(&w->sp, i), thr_range[i].lo, thr_range[i].hi,
+                              thr_range[i].unit);
+    for (int i = 0; i < 7; i++)
+        if (!in_range(w->init_offsets_rad[i], &off_range))
+            return check_fail(err, n, "offset %s %g is outside [%g, %g] rad", off_names[i],
+                              w->init_offsets_rad[i], off_range.lo, off_range.hi);
+    if (w->n < 0 || w->n > WP_MAX_REFLEXES)
+        return check_fail(err, n, "%d reflexes (at most %d)", w->n, WP_MAX_REFLEXES);
+    for (int i = 0; i < w->n; i++) {
+        const wp_reflex *r = &w->r[i];
+        if (!reflex_shape_ok(r))
+            return check_fail(err, n, "reflex %d: bad states, muscles, leg or trunk flag", i + 1);
+        if (!in_range(r->delay_s, &delay_range))
+            return check_fail(err, n, "reflex %d: delay_s %g is outside [%g, %g] s", i + 1,
+                              r->delay_s, delay_range.lo, delay_range.hi);
+        for (int g = 0; g < WP_GAINS; g++)
+            if ((r->present & (1u << g)) && !in_range(r->gain[g], &gain_range[g]))
+                return check_fail(err, n, "reflex %d: %s %g is outside [%g, %g]", i + 1,
+                                  gain_names[g], r->gain[g], gain_range[g].lo, gain_range[g].hi);
+    }
+    return 0;
+}
+
+int wp_write(FILE *f, const wp_set *w, const char *header)
+{
     fprintf(f, "# SPDX-License-Identifier: Apache-2.0\n");
     for (const char *h = header; h && *h;) {
         const char *e = strchr(h, '\n');
@@ -273,7 +407,19 @@ int wp_save(const char *path, const wp_set *w, const char *header)
                 fprintf(f, ", %s: %.17g", gain_names[g], r->gain[g]);
         fprintf(f, "}\n");
     }
-    return fclose(f) == 0 ? 0 : -1;
+    return ferror(f) ? -1 : 0;
+}
+
+int wp_save(const char *path, const wp_set *w, const char *header)
+{
+    char why[200];
+    if (wp_check(w, why, sizeof why))
+        return -1;
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    const int rc = wp_write(f, w, header);
+    return (fclose(f) == 0 && rc == 0) ? 0 : -1;
 }
 
 int wp_vector(const wp_set *w, double *x, char names[][40])

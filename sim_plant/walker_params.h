@@ -4,7 +4,8 @@
  * initial-state offsets and a table of reflexes, read from and written to
  * YAML (files in sim_plant/params/; the format is described at the top of
  * sim_plant/params/walker.yaml). Loading is strict: unknown or duplicate
- * keys, unknown muscles, non-numbers and non-finite values are errors given
+ * keys, unknown muscles, non-numbers, non-finite values and values outside
+ * their physiological range (sim_plant/params/README.md) are errors given
  * as file:line:col. wp_vector / wp_from_vector flatten the tunable numbers
  * (all but delays and the liftoff threshold) for an optimiser.
  */
@@ -13,6 +14,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "sim_plant/reflex.h"
 #include "sim_plant/walker.h"
@@ -41,9 +43,22 @@ typedef struct {
     int n;
 } wp_set;
 
-/* 0, or -1 with "file:line:col: error: ..." (or "file: error: ...") in err. */
+#define WP_MAX_BYTES (64 * 1024) /* largest parameter file */
+
+/* Read a parameter file (a regular file of at most WP_MAX_BYTES, read with
+ * file_read_regular). Every value is range-checked (wp_check's ranges).
+ * 0, or -1 with "file:line:col: error: ..." (or "file: error: ...") in err;
+ * *w is written only on success. */
 int wp_load(const char *path, wp_set *w, char *err, size_t n);
-/* 0, or -1 if the file cannot be written. `header` is written as comment lines. */
+/* The same from memory; name is used in messages. */
+int wp_load_buffer(const char *name, const char *buf, size_t len, wp_set *w, char *err, size_t n);
+/* 0 when every value of w is in the range the loader accepts (so a set
+ * that passes can be saved and loaded back), else -1 with the first value
+ * that is not in err. */
+int wp_check(const wp_set *w, char *err, size_t n);
+/* Write w as YAML (`header` as comment lines); 0, or -1 on a write error. */
+int wp_write(FILE *f, const wp_set *w, const char *header);
+/* wp_write to path; -1 if w fails wp_check or the file cannot be written. */
 int wp_save(const char *path, const wp_set *w, const char *header);
 
 /* The tunable numbers: count, values, and a name for each (static storage). */

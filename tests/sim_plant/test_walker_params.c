@@ -1,9 +1,11 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* The walker parameter files: strict loading with file:line:col errors,
  * exact save/load, the optimiser's vector, and the expansion to both legs. */
+#include <glob.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "sim_plant/walker_params.h"
@@ -124,7 +126,36 @@ static void test_bad_files_name_the_place(void **state)
         {"reflexes:", "reflex:", "8:1", "unknown key 'reflex'"},
         {"target: sol, ", "", "9:5", "needs states, target"},
         {"KF: 1.2}", "KF: [1]}", "9:55", "must be a number"},
+        {"KF: 1.2}", "KF: \"1.2\"}", "9:55", "must be a number"},
+        /* every value has a physiological range */
+        {"KF: 1.2", "KF: 1e300", "9:55", "'KF' must be in [-10, 10], got 1e300"},
+        {"KF: 1.2", "KF: 1e30", "9:55", "'KF' must be in [-10, 10]"},
+        {"KF: 1.2", "C0: 5", "9:55", "'C0' must be in [-3, 3]"},
+        {"KF: 1.2", "L0: -0.1", "9:55", "'L0' must be in [0, 2] l_opt"},
+        {"KF: 1.2", "P0: 1", "9:55", "'P0' must be in [-0.5, 0.5] rad"},
+        {"KF: 1.2", "knee_max: 1e30", "9:61", "'knee_max' must be in [-2.5, 0.3] rad"},
+        {"KF: 1.2", "KP: -11", "9:55", "'KP' must be in [-10, 10]"},
+        {"KF: 1.2", "KV: 1e300", "9:55", "'KV' must be in"},
+        {"KF: 1.2", "KL: 1e300", "9:55", "'KL' must be in"},
+        {"liftoff_threshold: -1", "liftoff_threshold: -1e300", "5:22",
+         "'liftoff_threshold' must be in [-1.5, 1.5] leg lengths"},
+        {"stance_load_threshold: 0.1", "stance_load_threshold: 1e30", "2:26",
+         "must be in [0, 1] BW"},
+        {"swing_load_threshold: 0.1", "swing_load_threshold: -0.1", "3:25", "must be in [0, 1] BW"},
+        {"landing_threshold: 0", "landing_threshold: 2", "6:22", "must be in [-1.5, 1.5]"},
+        {"late_stance_threshold: 0", "late_stance_threshold: -1e300", "4:26", "must be in"},
+        {"tilt: 0", "tilt: 1e300", "7:26", "'tilt' must be in [-0.8, 0.8] rad"},
+        {"ankle_l: 0", "ankle_l: -0.9", "7:92", "'ankle_l' must be in [-0.8, 0.8] rad"},
+        {"delay_s: 0.02", "delay_s: 1e300", "9:45", "'delay_s' must be in [0, 0.06] s"},
+        {"delay_s: 0.02", "delay_s: -0.001", "9:45", "'delay_s' must be in [0, 0.06] s"},
+        /* a NUL byte would cut a key or a value short */
+        {"KF: 1.2", "\"KF\\0x\": 1.2", "9:51", "contains NUL"},
+        {"\"11100\"", "\"11100\\0\"", "9:14", "contains NUL"},
+        /* reader errors at their real place, not at 1:1 */
+        {"target: sol", "target: s\xc2\x80ol", "9:32", "invalid text: control characters"},
+        {"target: sol", "target: s\xffol", "9:32", "invalid text: invalid leading UTF-8 octet"},
     };
+    int failures = 0;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char text[2048];
         const char *at = strstr(good, cases[i].edit_from);
@@ -138,14 +169,23 @@ static void test_bad_files_name_the_place(void **state)
         memset(&w, 0x5A, sizeof w);
         const wp_set before = w;
         char err[400] = "";
-        assert_int_equal(wp_load(tmp, &w, err, sizeof err), -1);
+        const int rc = wp_load(tmp, &w, err, sizeof err);
+        remove(tmp);
+        if (rc != -1) {
+            print_error("case %zu (%s): accepted\n", i, cases[i].edit_to);
+            failures++;
+            continue;
+        }
         char where[64];
         snprintf(where, sizeof where, "%s:%s: error:", tmp, cases[i].where);
-        if (!strstr(err, where) || !strstr(err, cases[i].msg))
-            fail_msg("case %zu: got '%s', expected '%s' and '%s'", i, err, where, cases[i].msg);
+        if (!strstr(err, where) || !strstr(err, cases[i].msg)) {
+            print_error("case %zu: got '%s', expected '%s' and '%s'\n", i, err, where,
+                        cases[i].msg);
+            failures++;
+        }
         assert_memory_equal(&w, &before, sizeof w); /* untouched */
-        remove(tmp);
     }
+    assert_int_equal(failures, 0);
     /* the good text loads */
     char tmp[] = "/tmp/wp_good_XXXXXX";
     close(mkstemp(tmp));
@@ -160,6 +200,54 @@ static void test_bad_files_name_the_place(void **state)
     char missing[400];
     assert_int_equal(wp_load("/nonexistent/w.yaml", &w, missing, sizeof missing), -1);
     assert_non_null(strstr(missing, "/nonexistent/w.yaml: error: cannot open"));
+    /* a directory or a FIFO is named, and does not block */
+    char dir[] = "/tmp/wp_dir_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    assert_int_equal(wp_load(dir, &w, err, sizeof err), -1);
+    assert_non_null(strstr(err, ": error: is a directory"));
+    char fifo[64];
+    snprintf(fifo, sizeof fifo, "%s/w.yaml", dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    assert_int_equal(wp_load(fifo, &w, err, sizeof err), -1);
+    assert_non_null(strstr(err, ": error: is not a regular file (a FIFO)"));
+    unlink(fifo);
+    rmdir(dir);
+}
+
+/* Every shipped set loads and is inside the ranges; one outside them is
+ * neither saved nor run. */
+static void test_every_shipped_set_is_in_range(void **state)
+{
+    (void)state;
+    glob_t g;
+    assert_int_equal(glob("sim_plant/params/*.yaml", 0, NULL, &g), 0);
+    assert_true(g.gl_pathc >= 9);
+    int bad = 0;
+    for (size_t i = 0; i < g.gl_pathc; i++) {
+        wp_set w;
+        char err[400];
+        const int loaded = wp_load(g.gl_pathv[i], &w, err, sizeof err) == 0;
+        if (!loaded || wp_check(&w, err, sizeof err) != 0) {
+            print_error("%s: %s\n", g.gl_pathv[i], err);
+            bad++;
+        }
+    }
+    globfree(&g);
+    assert_int_equal(bad, 0);
+    wp_set w;
+    char err[400];
+    assert_int_equal(wp_load(shipped[1], &w, err, sizeof err), 0);
+    w.r[2].gain[WP_KF] = 1e300;
+    assert_int_equal(wp_check(&w, err, sizeof err), -1);
+    assert_non_null(strstr(err, "reflex 3: KF 1e+300 is outside [-10, 10]"));
+    char tmp[] = "/tmp/wp_out_XXXXXX";
+    close(mkstemp(tmp));
+    assert_int_equal(wp_save(tmp, &w, NULL), -1);
+    remove(tmp);
+    assert_int_equal(wp_load(shipped[1], &w, err, sizeof err), 0);
+    w.sp.liftoff_threshold = -1e300;
+    assert_int_equal(wp_check(&w, err, sizeof err), -1);
+    assert_non_null(strstr(err, "liftoff_threshold"));
 }
 
 int main(void)
@@ -169,6 +257,7 @@ int main(void)
         cmocka_unit_test(test_vector_round_trip_and_names),
         cmocka_unit_test(test_build_leaves_out_missing_residual_muscles),
         cmocka_unit_test(test_bad_files_name_the_place),
+        cmocka_unit_test(test_every_shipped_set_is_in_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

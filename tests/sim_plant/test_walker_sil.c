@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "sim_plant/sil.h"
+#include "sim_plant/walker_params.h"
 #include "tests/test_util.h"
 
 static sil_result walk_at(const char *profile, const char *params, double duration_s,
@@ -215,6 +216,17 @@ static void test_bad_parameter_file_is_refused(void **state)
     snprintf(where, sizeof where, "%s:1:8: error:", tmp);
     if (!strstr(err, where))
         fail_msg("got '%s'", err);
+    /* a value no walker would have (the file case is test_walker_params):
+     * refused, never run as if it walked */
+    wp_set w;
+    assert_int_equal(wp_load("sim_plant/params/walker_pow.yaml", &w, err, sizeof err), 0);
+    w.sp.liftoff_threshold = -1e300;
+    sil_default_options(&o);
+    o.plant = "walker";
+    o.walker_set = &w;
+    o.duration_s = 2.0;
+    assert_int_equal(sil_run(&o, &r, err, sizeof err), -1);
+    assert_non_null(strstr(err, "walker parameters out of range: liftoff_threshold"));
 }
 
 int main(void)

@@ -419,6 +419,13 @@ static int read_number_field(loader *L, const ynode *map, const num_field *f, co
                         f->min, f->max, f->max_open ? ')' : ']', n->text);
     }
     const float fv = (float)(v * f->scale);
+    /* The controller checks the float: a value just inside an open bound
+     * (start_pct 99.9999999, peak_torque_nm 1e-50) must not round onto it. */
+    if (vi >= 0 && ((f->min_open && !(fv > (float)(f->min * f->scale))) ||
+                    (f->max_open && !(fv < (float)(f->max * f->scale)))))
+        return FAIL(L, node(L, vi), "%s must be in %c%g, %g%c, found %s (%g in single precision)",
+                    f->key, f->min_open ? '(' : '[', f->min, f->max, f->max_open ? ')' : ']',
+                    node(L, vi)->text, (double)fv / f->scale);
     memcpy((char *)dst + f->offset, &fv, sizeof fv);
     return 0;
 }
@@ -564,6 +571,26 @@ static int read_walk(loader *L, const ynode *seq, prof_profile *p)
     return 0;
 }
 
+/* Index of item i of a sequence, or -1. */
+static int seq_item(const loader *L, const ynode *seq, int i)
+{
+    int c = seq->first;
+    for (int k = 0; k < i && c >= 0; k++)
+        c = L->nodes[c].next;
+    return c;
+}
+
+/* The node prof_validate's verdict is about: at[e] is the key's value node
+ * (or -1), and in a sequence the pattern or segment `where`. */
+static const ynode *rejected_node(const loader *L, prof_error e, int where,
+                                  const int at[PROF_E_PASSIVE + 1])
+{
+    const ynode *n = node(L, (unsigned)e <= PROF_E_PASSIVE ? at[e] : -1);
+    if (n && n->kind == N_SEQ && where >= 0)
+        n = node(L, seq_item(L, n, where));
+    return n;
+}
+
 static int read_enum(loader *L, const ynode *n, const char *key, const char *const *names,
                      int n_names, int *out)
 {
@@ -655,9 +682,17 @@ static int read_profile(loader *L, prof_profile *p)
 
     int where;
     const prof_error e = prof_validate(p, L->hw_max_nm, &where);
-    if (e != PROF_OK)
-        return FAIL(L, root, "profile rejected: %s (item %d)", prof_error_text(e), where + 1);
-    return 0;
+    if (e == PROF_OK)
+        return 0;
+    const int at[PROF_E_PASSIVE + 1] = {
+        [PROF_E_NAME] = ni,    [PROF_E_MODE] = mi,
+        [PROF_E_UNITS] = ui,   [PROF_E_MASS] = bi >= 0 ? bi : ui,
+        [PROF_E_PATTERN] = pi, [PROF_E_PATTERN_PEAK] = pi,
+        [PROF_E_WALK] = wi,    [PROF_E_STAND] = si,
+        [PROF_E_LIMITS] = li,  [PROF_E_PASSIVE] = where >= 0 ? pi : mi,
+    };
+    const ynode *n = rejected_node(L, e, where, at);
+    return FAIL(L, n ? n : root, "profile rejected: %s", prof_error_text(e));
 }
 
 /* ---- public ---------------------------------------------------------------- */

@@ -121,6 +121,20 @@ static const bad_case bad[] = {
     {"name too long", "name: \"T\"", "name: \"0123456789012345678901234567890123\"", 2, 7,
      "too long"},
     {"angle range empty", "angle_max_deg: 30", "angle_max_deg: -40", 25, 18, "greater than"},
+    /* a value just inside an open bound that rounds onto it in single
+     * precision: at the value, not at the root */
+    {"start rounds to 100", "start_pct: 10,", "start_pct: 99.9999999,", 7, 17,
+     "start_pct must be in [0, 100), found 99.9999999 (100 in single precision)"},
+    {"phase start rounds to 100", "theta_ref_deg: 0}\nstand_pd",
+     "theta_ref_deg: 0}\n  - {phase_start_pct: 99.99999999, kp_nm_per_rad: 10, "
+     "kd_nm_s_per_rad: 1, theta_ref_deg: 0}\nstand_pd",
+     20, 23, "phase_start_pct must be in [0, 100)"},
+    {"peak torque limit rounds to 0", "peak_torque_nm: 120", "peak_torque_nm: 1e-50", 22, 19,
+     "peak_torque_nm must be in (0, 150], found 1e-50 (0 in single precision)"},
+    {"torque rate rounds to 0", "torque_rate_nm_per_s: 3000", "torque_rate_nm_per_s: 1e-46", 23, 25,
+     "torque_rate_nm_per_s must be in (0, 100000]"},
+    {"body mass rounds to 0", "body_mass_kg: 70", "body_mass_kg: 1e-50", 5, 15,
+     "body_mass_kg must be in (0, 250]"},
     /* reader errors: at the offending byte, not at 1:1 */
     {"C1 control", "mode: powered",
      "mode: pow\xC2\x80"

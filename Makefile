@@ -238,7 +238,8 @@ $(B)/san/gen/%.o: $(B)/gen/%.c
 REFDATA_REL := $(call rel_objs,$(REFDATA_SRC)) $(B)/rel/gen/refdata_bovi.o
 REFDATA_SAN := $(call san_objs,$(REFDATA_SRC)) $(B)/san/gen/refdata_bovi.o
 
-$(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
+$(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c firmware/file_replace.c \
+                  $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
@@ -246,7 +247,8 @@ $(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c $(P
 profiles: $(B)/ankle-fit
 	$(B)/ankle-fit profiles
 
-$(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.c tools/svg.c firmware/device.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
+$(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.c tools/svg.c firmware/device.c \
+                      firmware/file_replace.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
@@ -257,7 +259,7 @@ FUZZ_SMOKE_SECONDS ?= 8
 FUZZERS := fuzz_profile_yaml fuzz_walker_params fuzz_mit fuzz_cia402 fuzz_candump
 fuzz_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
-fuzz_profile_yaml_SEEDS := profiles/*.yaml
+fuzz_profile_yaml_SEEDS := profiles/*.yaml tests/fuzz/seeds/profile_yaml/*
 fuzz_walker_params_SRC := sim_plant/walker_params.c firmware/file_read.c firmware/yaml_diag.c
 fuzz_walker_params_LIBS := -lyaml
 fuzz_walker_params_SEEDS := sim_plant/params/*.yaml tests/fuzz/seeds/walker_params/*
@@ -285,7 +287,8 @@ fuzz-run: $(FUZZ_BINS)
 	  eval "seeds=\"$$(make -s --no-print-directory print-seeds-$$f)\""; \
 	  cp $$seeds $$corpus/ 2>/dev/null || true; \
 	  echo "fuzz: $$f for $(SECONDS) s"; \
-	  $(B)/fuzz/$$f -max_total_time=$(SECONDS) -max_len=70000 -print_final_stats=1 \
+	  dict=; [ -f tests/fuzz/$$f.dict ] && dict=-dict=tests/fuzz/$$f.dict; \
+	  $(B)/fuzz/$$f -max_total_time=$(SECONDS) -max_len=70000 -print_final_stats=1 $$dict \
 	    -artifact_prefix=$(B)/fuzz/ $$corpus >$(B)/fuzz/$$f.log 2>&1 \
 	    || { tail -n 40 $(B)/fuzz/$$f.log; exit 1; }; \
 	  grep -E 'stat::number_of_executed_units|Done' $(B)/fuzz/$$f.log | tr '\n' ' '; echo; \

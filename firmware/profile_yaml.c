@@ -13,6 +13,7 @@
 #include <yaml.h>
 
 #include "firmware/file_read.h"
+#include "firmware/profile_bin.h"
 #include "firmware/yaml_diag.h"
 
 #define MAX_NODES    1024
@@ -705,8 +706,65 @@ static void set_file(prof_yaml_error *err, const char *name)
     err->msg[0] = '\0';
 }
 
-int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float hw_torque_max_nm,
-                          prof_profile *out, prof_yaml_error *err)
+/* ---- checksum trailer ------------------------------------------------------ */
+
+#define TRAILER_HINT "if you edited the file by hand, check it and run `ankle-profile sign FILE`"
+
+static bool is_lower_hex(const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!((s[i] >= '0' && s[i] <= '9') || (s[i] >= 'a' && s[i] <= 'f')))
+            return false;
+    return true;
+}
+
+/* Offset of the first byte of the last line (the line holding the last byte). */
+static size_t last_line_start(const char *buf, size_t len)
+{
+    size_t i = len > 0 && buf[len - 1] == '\n' ? len - 1 : len;
+    while (i > 0 && buf[i - 1] != '\n')
+        i--;
+    return i;
+}
+
+prof_yaml_crc prof_yaml_check_trailer(const char *buf, size_t len, prof_yaml_error *err)
+{
+    static const char prefix[] = PROF_YAML_TRAILER_PREFIX;
+    const size_t plen = sizeof prefix - 1, hex = PROF_YAML_TRAILER_LEN - plen - 1;
+    const size_t start = last_line_start(buf, len), n = len - start;
+    yaml_diag_position(buf, len, start, &err->line, &err->col);
+    if (n < sizeof "# crc32:" - 1 || memcmp(buf + start, prefix, sizeof "# crc32:" - 1) != 0) {
+        snprintf(err->msg, sizeof err->msg,
+                 "no checksum: the last line must be '%s' and 8 hex digits (is the file cut "
+                 "short?); " TRAILER_HINT,
+                 prefix);
+        return PROF_YAML_CRC_MISSING;
+    }
+    if (n != PROF_YAML_TRAILER_LEN || buf[start + plen - 1] != ' ' ||
+        !is_lower_hex(buf + start + plen, hex) || buf[len - 1] != '\n') {
+        snprintf(err->msg, sizeof err->msg,
+                 "malformed checksum line: it must be exactly '%s', 8 lowercase hex digits and a "
+                 "newline; " TRAILER_HINT,
+                 prefix);
+        return PROF_YAML_CRC_MALFORMED;
+    }
+    char want[16];
+    snprintf(want, sizeof want, "%08x", (unsigned)prof_crc32((const uint8_t *)buf, start));
+    if (memcmp(want, buf + start + plen, hex) != 0) {
+        snprintf(err->msg, sizeof err->msg,
+                 "checksum mismatch: the file says %.8s, its content gives %s (changed or cut "
+                 "short); " TRAILER_HINT,
+                 buf + start + plen, want);
+        return PROF_YAML_CRC_MISMATCH;
+    }
+    err->line = err->col = 0;
+    err->msg[0] = '\0';
+    return PROF_YAML_CRC_VALID;
+}
+
+int prof_yaml_load_buffer_ex(const char *name, const char *buf, size_t len, float hw_torque_max_nm,
+                             unsigned flags, prof_profile *out, prof_yaml_error *err,
+                             prof_yaml_crc *crc)
 {
     set_file(err, name);
     if (len > PROF_YAML_MAX_BYTES) {
@@ -718,6 +776,19 @@ int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float h
         snprintf(err->msg, sizeof err->msg, "hardware torque limit must be > 0");
         return -1;
     }
+    if (len == 0) {
+        err->line = err->col = 1;
+        snprintf(err->msg, sizeof err->msg, "empty file: expected a profile mapping");
+        return -1;
+    }
+    /* The trailer first: a file cut short is reported as that, whatever
+     * its prefix happens to parse as. */
+    const prof_yaml_crc c = prof_yaml_check_trailer(buf, len, err);
+    if (crc)
+        *crc = c;
+    if (c != PROF_YAML_CRC_VALID && !(flags & PROF_YAML_ACCEPT_UNSIGNED))
+        return -1;
+    set_file(err, name);
     loader *L = calloc(1, sizeof *L);
     if (!L) {
         snprintf(err->msg, sizeof err->msg, "out of memory");
@@ -738,17 +809,29 @@ int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float h
     return rc;
 }
 
-int prof_yaml_load_file(const char *path, float hw_torque_max_nm, prof_profile *out,
-                        prof_yaml_error *err)
+int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float hw_torque_max_nm,
+                          prof_profile *out, prof_yaml_error *err)
+{
+    return prof_yaml_load_buffer_ex(name, buf, len, hw_torque_max_nm, 0, out, err, NULL);
+}
+
+int prof_yaml_load_file_ex(const char *path, float hw_torque_max_nm, unsigned flags,
+                           prof_profile *out, prof_yaml_error *err, prof_yaml_crc *crc)
 {
     set_file(err, path);
     char *buf;
     size_t len;
     if (file_read_regular(path, PROF_YAML_MAX_BYTES, &buf, &len, err->msg, sizeof err->msg))
         return -1;
-    const int rc = prof_yaml_load_buffer(path, buf, len, hw_torque_max_nm, out, err);
+    const int rc = prof_yaml_load_buffer_ex(path, buf, len, hw_torque_max_nm, flags, out, err, crc);
     free(buf);
     return rc;
+}
+
+int prof_yaml_load_file(const char *path, float hw_torque_max_nm, prof_profile *out,
+                        prof_yaml_error *err)
+{
+    return prof_yaml_load_file_ex(path, hw_torque_max_nm, 0, out, err, NULL);
 }
 
 void prof_yaml_format_error(const prof_yaml_error *err, char *buf, size_t n)
@@ -801,7 +884,8 @@ static void write_gains(FILE *f, const pd_segment *s)
         fprintf(f, ", omega_ref_deg_s: %s", om);
 }
 
-int prof_yaml_write(FILE *f, const prof_profile *p)
+/* The canonical text, without header or trailer. */
+static int write_body(FILE *f, const prof_profile *p)
 {
     char a[32], b[32], c[32], d[32];
     fprintf(f, "format: %d\nname: ", PROF_FORMAT_VERSION);
@@ -843,4 +927,38 @@ int prof_yaml_write(FILE *f, const prof_profile *p)
             "  angle_max_deg: %s\n",
             a, b, c, d);
     return ferror(f) ? -1 : 0;
+}
+
+/* Comment lines only, each '#' first; a missing last newline is added. */
+static int write_header(FILE *f, const char *header)
+{
+    for (const char *h = header; h && *h;) {
+        if (*h != '#')
+            return -1;
+        const char *e = strchr(h, '\n');
+        const size_t n = e ? (size_t)(e - h) : strlen(h);
+        if (fwrite(h, 1, n, f) != n || fputc('\n', f) == EOF)
+            return -1;
+        h += n + (e ? 1 : 0);
+    }
+    return 0;
+}
+
+int prof_yaml_write(FILE *f, const char *header, const prof_profile *p)
+{
+    /* The trailer is a checksum of everything before it: build it in memory. */
+    char *text = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&text, &len);
+    if (!m)
+        return -1;
+    const int hrc = write_header(m, header), brc = write_body(m, p);
+    const int mrc = fclose(m);
+    int rc = (hrc || brc || mrc) ? -1 : 0;
+    if (rc == 0 && (fwrite(text, 1, len, f) != len ||
+                    fprintf(f, PROF_YAML_TRAILER_PREFIX "%08x\n",
+                            (unsigned)prof_crc32((const uint8_t *)text, len)) < 0))
+        rc = -1;
+    free(text);
+    return rc == 0 && !ferror(f) ? 0 : -1;
 }

@@ -29,3 +29,4 @@ limits:
   torque_rate_nm_per_s: 4000
   angle_min_deg: -30
   angle_max_deg: 35
+# crc32: 7e5b09e5

@@ -26,3 +26,4 @@ limits:
   torque_rate_nm_per_s: 10000
   angle_min_deg: -30
   angle_max_deg: 35
+# crc32: d3d4a64f

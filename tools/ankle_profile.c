@@ -1,5 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0 */
-/* ankle-profile: check, show, tabulate, plot and format torque profiles. */
+/* ankle-profile: check, show, tabulate, plot, format and sign torque profiles.
+ * Every output is checked: a write, flush or close that fails (a full disk,
+ * /dev/full as standard output) ends the command with exit status 1, and a
+ * rewritten file is replaced atomically (firmware/file_replace.h). */
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -8,6 +11,8 @@
 #include <string.h>
 
 #include "firmware/device.h"
+#include "firmware/file_read.h"
+#include "firmware/file_replace.h"
 #include "firmware/profile_yaml.h"
 #include "sim_plant/refdata.h"
 #include "tools/profile_metrics.h"
@@ -26,7 +31,9 @@ static const char usage[] =
     "theta_ref_rad\n"
     "  plot FILE... -o OUT.svg [--mass KG] [--ff]\n"
     "                                torque vs %% gait cycle with the able-bodied band\n"
-    "  fmt FILE [--stdout]           rewrite FILE in canonical form\n"
+    "  fmt FILE [--stdout]           rewrite FILE in canonical form (its checksum must be valid)\n"
+    "  sign FILE                     after a hand edit: check FILE, rewrite it in canonical form\n"
+    "                                with a fresh checksum line, and say what was signed\n"
     "--hw-max NM: hardware torque limit to validate against (default %.0f N*m).\n"
     "Exit status: 0 ok, 1 invalid profile or I/O error, 2 usage error.\n";
 
@@ -59,15 +66,91 @@ static int parse_num(const char *opt, const char *s, double lo, double hi, doubl
     return 0;
 }
 
+static void print_load_error(const prof_yaml_error *err)
+{
+    char msg[600];
+    prof_yaml_format_error(err, msg, sizeof msg);
+    fprintf(stderr, "%s\n", msg);
+}
+
 static int load(const char *path, prof_profile *p)
 {
     prof_yaml_error err;
     if (prof_yaml_load_file(path, hw_max_nm, p, &err) == 0)
         return 0;
-    char msg[600];
-    prof_yaml_format_error(&err, msg, sizeof msg);
-    fprintf(stderr, "%s\n", msg);
+    print_load_error(&err);
     return -1;
+}
+
+/* A profile file read whole: its bytes (for the header) and what it holds. */
+typedef struct {
+    char *buf;
+    size_t len;
+    prof_profile p;
+    prof_yaml_crc crc;
+} profile_file;
+
+static int load_whole(const char *path, unsigned flags, profile_file *pf)
+{
+    prof_yaml_error err;
+    snprintf(err.file, sizeof err.file, "%s", path);
+    err.line = 0;
+    if (file_read_regular(path, PROF_YAML_MAX_BYTES, &pf->buf, &pf->len, err.msg, sizeof err.msg)) {
+        print_load_error(&err);
+        return -1;
+    }
+    if (prof_yaml_load_buffer_ex(path, pf->buf, pf->len, hw_max_nm, flags, &pf->p, &err,
+                                 &pf->crc) != 0) {
+        print_load_error(&err);
+        free(pf->buf);
+        pf->buf = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+/* The comment lines at the top of the file (licence, provenance), byte for
+ * byte and whatever their length; a UTF-8 byte-order mark before them is
+ * dropped. Malloc'd, NUL-terminated; NULL when out of memory. */
+static char *leading_comments(const char *buf, size_t len)
+{
+    size_t start = 0;
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        start = 3;
+    size_t end = start;
+    while (end < len && buf[end] == '#') {
+        const char *nl = memchr(buf + end, '\n', len - end);
+        end = nl ? (size_t)(nl - buf) + 1 : len;
+    }
+    char *h = malloc(end - start + 1);
+    if (h) {
+        memcpy(h, buf + start, end - start);
+        h[end - start] = '\0';
+    }
+    return h;
+}
+
+/* Write header + p canonically over path, atomically. 0, or -1 after a message. */
+static int replace_profile(const char *path, const char *header, const prof_profile *p)
+{
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, path, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s; %s is unchanged\n", err, path);
+        return -1;
+    }
+    if (prof_yaml_write(r.f, header, p) != 0) {
+        file_replace_abort(&r);
+        fprintf(stderr, "ankle-profile: cannot write a new %s: write error; it is unchanged\n",
+                path);
+        return -1;
+    }
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s%s\n", err,
+                strstr(err, "replaced, but") ? "" : "; the file is unchanged");
+        return -1;
+    }
+    return 0;
 }
 
 static int cmd_check(int argc, char **argv)
@@ -240,11 +323,13 @@ static int cmd_plot(int argc, char **argv)
         }
     }
     svg_nice_range(&ymin, &ymax);
-    FILE *f = fopen(out, "w");
-    if (!f) {
-        fprintf(stderr, "ankle-profile: %s: %s\n", out, strerror(errno));
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, out, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
         return 1;
     }
+    FILE *f = r.f;
     char title[160];
     snprintf(title, sizeof title, "Ankle torque over the gait cycle (%s, %.1f kg)",
              ff_only ? "rise-fall patterns only" : "patterns + PD on the able-bodied trajectory",
@@ -261,8 +346,8 @@ static int cmd_plot(int argc, char **argv)
         svg_legend(&panel, profs[i].name, svg_color(i), false);
     }
     svg_end(f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "ankle-profile: %s: write error\n", out);
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
         return 1;
     }
     return 0;
@@ -282,37 +367,79 @@ static int cmd_fmt(int argc, char **argv)
     }
     if (!file)
         return usage_error("fmt needs a FILE");
-    prof_profile p;
-    if (load(file, &p))
+    profile_file pf;
+    if (load_whole(file, 0, &pf))
         return 1;
-    /* Keep the comment lines at the top of the file (licence, provenance). */
-    char header[4096] = "";
-    FILE *in = fopen(file, "r");
-    if (in) {
-        char line[512];
-        while (fgets(line, sizeof line, in) && line[0] == '#')
-            strncat(header, line, sizeof header - strlen(header) - 1);
-        fclose(in);
+    char *header = leading_comments(pf.buf, pf.len);
+    free(pf.buf);
+    int rc;
+    if (!header) {
+        fprintf(stderr, "ankle-profile: out of memory\n");
+        rc = 1;
+    } else if (to_stdout) {
+        rc = prof_yaml_write(stdout, header, &pf.p) ? 1 : 0; /* flush checked in main */
+    } else {
+        rc = replace_profile(file, header, &pf.p) ? 1 : 0;
     }
-    if (to_stdout) {
-        fputs(header, stdout);
-        return prof_yaml_write(stdout, &p) ? 1 : 0;
+    free(header);
+    return rc;
+}
+
+static const char *crc_was(prof_yaml_crc c)
+{
+    switch (c) {
+    case PROF_YAML_CRC_VALID:
+        return "was valid";
+    case PROF_YAML_CRC_MISSING:
+        return "was missing";
+    case PROF_YAML_CRC_MALFORMED:
+        return "was malformed";
+    case PROF_YAML_CRC_MISMATCH:
+        return "was wrong (the content changed after it was signed)";
     }
-    char tmp[1024];
-    snprintf(tmp, sizeof tmp, "%s.tmp", file);
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        fprintf(stderr, "ankle-profile: %s: %s\n", tmp, strerror(errno));
+    return "was unknown";
+}
+
+/* The only command that accepts a missing or stale checksum: the file is
+ * validated in full, rewritten canonically with a fresh trailer, and what
+ * was signed is printed so that the user can check it is what they meant. */
+static int cmd_sign(int argc, char **argv)
+{
+    if (argc != 1 || argv[0][0] == '-')
+        return usage_error("sign takes one FILE");
+    const char *file = argv[0];
+    profile_file pf;
+    if (load_whole(file, PROF_YAML_ACCEPT_UNSIGNED, &pf))
+        return 1;
+    char *header = leading_comments(pf.buf, pf.len);
+    free(pf.buf);
+    if (!header) {
+        fprintf(stderr, "ankle-profile: out of memory\n");
         return 1;
     }
-    fputs(header, f);
-    const int rc = prof_yaml_write(f, &p);
-    if (fclose(f) != 0 || rc != 0 || rename(tmp, file) != 0) {
-        fprintf(stderr, "ankle-profile: could not rewrite %s\n", file);
-        remove(tmp);
+    const int rc = replace_profile(file, header, &pf.p);
+    free(header);
+    if (rc != 0)
         return 1;
-    }
+    const prof_profile *p = &pf.p;
+    printf("%s: signed \"%s\", mode %s, peak torque limit %g N*m, angle limits %g..%g deg; the "
+           "checksum %s\n",
+           file, p->name, p->mode == PROF_MODE_POWERED ? "powered" : "passive",
+           (double)p->limits.torque_max_nm,
+           round((double)p->limits.angle_min_rad * 1800.0 / M_PI) / 10.0,
+           round((double)p->limits.angle_max_rad * 1800.0 / M_PI) / 10.0, crc_was(pf.crc));
     return 0;
+}
+
+/* Standard output is checked once at the end: a buffered write to a full
+ * device only fails when it is flushed. */
+static int finish_stdout(int rc)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "ankle-profile: error writing standard output: %s\n", strerror(errno));
+        return rc ? rc : 1;
+    }
+    return rc;
 }
 
 int main(int argc, char **argv)
@@ -321,7 +448,7 @@ int main(int argc, char **argv)
     while (i < argc && argv[i][0] == '-') {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             printf(usage, (double)DEVICE_HW_TORQUE_MAX_NM);
-            return 0;
+            return finish_stdout(0);
         }
         if (strcmp(argv[i], "--hw-max") == 0) {
             double v;
@@ -338,13 +465,10 @@ int main(int argc, char **argv)
     static const struct {
         const char *name;
         int (*fn)(int, char **);
-    } cmds[] = {{"check", cmd_check},
-                {"show", cmd_show},
-                {"table", cmd_table},
-                {"plot", cmd_plot},
-                {"fmt", cmd_fmt}};
+    } cmds[] = {{"check", cmd_check}, {"show", cmd_show}, {"table", cmd_table},
+                {"plot", cmd_plot},   {"fmt", cmd_fmt},   {"sign", cmd_sign}};
     for (size_t c = 0; c < sizeof cmds / sizeof cmds[0]; c++)
         if (strcmp(argv[i], cmds[c].name) == 0)
-            return cmds[c].fn(argc - i - 1, argv + i + 1);
+            return finish_stdout(cmds[c].fn(argc - i - 1, argv + i + 1));
     return usage_error("unknown command %s", argv[i]);
 }

@@ -17,9 +17,18 @@ build/ankle-fw --can can0 --profile profiles/pow.yaml --rate 5000 >/dev/null 2>&
 out=$(build/ankle-fw --can can9 --profile profiles/pow.yaml 2>&1); rc=$?
 [ $rc -eq 1 ] || fail "a missing interface must exit 1 (got $rc)"
 echo "$out" | grep -Eq "no CAN support|no such CAN interface 'can9'" || fail "interface error: $out"
+# CRC-32 (zlib's) of stdin as 8 lowercase hex digits: the gzip trailer holds it
+crc32_hex() { gzip -c | tail -c 8 | head -c 4 | od -An -tx1 | awk '{print $4 $3 $2 $1}'; }
+sign() { printf '# crc32: %s\n' "$(crc32_hex <"$1")" >>"$1"; }
 printf 'format: 1\nname: x\n' >"$tmp/bad.yaml"
+sign "$tmp/bad.yaml"
 out=$(build/ankle-fw --can can9 --profile "$tmp/bad.yaml" 2>&1); rc=$?
 [ $rc -eq 1 ] && echo "$out" | grep -q "$tmp/bad.yaml:1:1: error: missing required key" || fail "bad profile: $out"
+# a half-written profile (cut inside its last number) is refused, with the hint
+head -c -20 profiles/pow.yaml >"$tmp/cut.yaml"
+out=$(build/ankle-fw --can can9 --profile "$tmp/cut.yaml" 2>&1); rc=$?
+[ $rc -eq 1 ] && echo "$out" | grep -q "$tmp/cut.yaml:31:1: error: no checksum.*ankle-profile sign FILE" ||
+    fail "cut profile: $out"
 
 build/ankle-mitemu --can "unix:$tmp/bus" --duration 20 >"$tmp/emu.out" &
 emu=$!

@@ -49,12 +49,35 @@ static char *edit(const char *find, const char *repl)
     return out;
 }
 
+/* text + "# crc32: xxxxxxxx\n" over text (caller frees) */
+static char *sign_text(const char *text, size_t len, size_t *out_len)
+{
+    char *out = malloc(len + 32);
+    assert_non_null(out);
+    memcpy(out, text, len);
+    const int n =
+        snprintf(out + len, 32, "# crc32: %08x\n", prof_crc32((const uint8_t *)text, len));
+    *out_len = len + (size_t)n;
+    return out;
+}
+
+/* prof_yaml_load_buffer on text with a valid trailer appended. */
+static int load_signed(const char *name, const char *text, size_t len, prof_profile *p,
+                       prof_yaml_error *err)
+{
+    size_t n;
+    char *sig = sign_text(text, len, &n);
+    const int rc = prof_yaml_load_buffer(name, sig, n, HW, p, err);
+    free(sig);
+    return rc;
+}
+
 static void test_base_loads(void **state)
 {
     (void)state;
     prof_profile p;
     prof_yaml_error err;
-    if (prof_yaml_load_buffer("base.yaml", base, strlen(base), HW, &p, &err) != 0)
+    if (load_signed("base.yaml", base, strlen(base), &p, &err) != 0)
         fail_msg("%d:%d: %s", err.line, err.col, err.msg);
     assert_string_equal(p.name, "T");
     assert_near(p.body_mass_kg, 70.0, 0.0);
@@ -153,7 +176,7 @@ static int check_error_soft(const char *what, const char *text, size_t len, int 
 {
     prof_profile p;
     prof_yaml_error err;
-    if (prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err) == 0) {
+    if (load_signed("t.yaml", text, len, &p, &err) == 0) {
         print_error("%s: accepted\n", what);
         return 1;
     }
@@ -166,7 +189,8 @@ static int check_error_soft(const char *what, const char *text, size_t len, int 
 }
 
 /* The strict form: the position and message, plus the caller's profile left
- * untouched and the formatted "FILE:LINE:COL: error: " prefix. */
+ * untouched and the formatted "FILE:LINE:COL: error: " prefix. The text gets
+ * a valid checksum trailer, so the error found is the one in the text. */
 static void check_error(const char *what, const char *text, size_t len, int line, int col,
                         const char *msg)
 {
@@ -176,7 +200,7 @@ static void check_error(const char *what, const char *text, size_t len, int line
     memset(&p, 0x5a, sizeof p);
     memcpy(&before, &p, sizeof p);
     prof_yaml_error err;
-    assert_int_equal(prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err), -1);
+    assert_int_equal(load_signed("t.yaml", text, len, &p, &err), -1);
     assert_memory_equal(&p, &before, sizeof p);
     char formatted[600];
     prof_yaml_format_error(&err, formatted, sizeof formatted);
@@ -249,7 +273,7 @@ static void roundtrip(const prof_profile *p)
     char *buf = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&buf, &len);
-    assert_int_equal(prof_yaml_write(f, p), 0);
+    assert_int_equal(prof_yaml_write(f, NULL, p), 0);
     fclose(f);
     prof_profile q;
     prof_yaml_error err;
@@ -277,7 +301,7 @@ static void test_random_values_roundtrip(void **state)
     test_rng rng = {7};
     prof_profile p;
     prof_yaml_error err;
-    assert_int_equal(prof_yaml_load_buffer("base", base, strlen(base), HW, &p, &err), 0);
+    assert_int_equal(load_signed("base", base, strlen(base), &p, &err), 0);
     for (int n = 0; n < 300; n++) {
         for (int i = 0; i < RF_NUM_PATTERNS; i++) {
             const double rise = rng_uniform(&rng, 0, 0.5);
@@ -295,18 +319,6 @@ static void test_random_values_roundtrip(void **state)
         assert_int_equal(prof_validate(&p, HW, &where), PROF_OK);
         roundtrip(&p);
     }
-}
-
-/* text + "# crc32: xxxxxxxx\n" over text (caller frees) */
-static char *sign_text(const char *text, size_t len, size_t *out_len)
-{
-    char *out = malloc(len + 32);
-    assert_non_null(out);
-    memcpy(out, text, len);
-    const int n =
-        snprintf(out + len, 32, "# crc32: %08x\n", prof_crc32((const uint8_t *)text, len));
-    *out_len = len + (size_t)n;
-    return out;
 }
 
 /* Load base with `description: <desc>` added (desc as written in YAML). */
@@ -435,6 +447,144 @@ static void test_multibyte_text_at_the_limits(void **state)
     free(euro53);
 }
 
+/* The whole file, read for the tests (caller frees). */
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    char *buf = malloc(PROF_YAML_MAX_BYTES + 1);
+    assert_non_null(buf);
+    *len = fread(buf, 1, PROF_YAML_MAX_BYTES + 1, f);
+    fclose(f);
+    return buf;
+}
+
+/* A half-written profile is never accepted: every strict prefix of every
+ * shipped profile is refused, the whole file loads. */
+static void test_every_strict_prefix_is_refused(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
+        size_t len;
+        char *buf = slurp(shipped[i], &len);
+        prof_profile p;
+        prof_yaml_error err;
+        if (prof_yaml_load_buffer(shipped[i], buf, len, HW, &p, &err) != 0)
+            fail_msg("%s:%d:%d: %s", shipped[i], err.line, err.col, err.msg);
+        for (size_t n = 0; n < len; n++) {
+            /* a copy of exactly n bytes, so ASan sees any read past the end */
+            char *cut = malloc(n ? n : 1);
+            memcpy(cut, buf, n);
+            const int rc = prof_yaml_load_buffer(shipped[i], cut, n, HW, &p, &err);
+            free(cut);
+            if (rc == 0)
+                fail_msg("%s cut to %zu of %zu bytes was accepted", shipped[i], n, len);
+        }
+        free(buf);
+    }
+}
+
+static void expect_trailer_error(const char *what, const char *text, prof_yaml_crc want, int line,
+                                 const char *msg)
+{
+    prof_profile p;
+    prof_yaml_error err;
+    prof_yaml_crc crc = PROF_YAML_CRC_VALID;
+    const size_t len = strlen(text);
+    if (prof_yaml_load_buffer_ex("c.yaml", text, len, HW, 0, &p, &err, &crc) != -1)
+        fail_msg("%s: accepted", what);
+    if ((int)crc != (int)want || err.line != line || err.col != 1 || !strstr(err.msg, msg) ||
+        !strstr(err.msg, "if you edited the file by hand, check it and run `ankle-profile sign "
+                         "FILE`"))
+        fail_msg("%s: got %d at %d:%d '%s', want %d at %d:1 '...%s...'", what, (int)crc, err.line,
+                 err.col, err.msg, (int)want, line, msg);
+    /* the one relaxed caller loads it and is told what the trailer was */
+    crc = PROF_YAML_CRC_VALID;
+    if (prof_yaml_load_buffer_ex("c.yaml", text, len, HW, PROF_YAML_ACCEPT_UNSIGNED, &p, &err,
+                                 &crc) != 0)
+        fail_msg("%s: not accepted unsigned: %d:%d %s", what, err.line, err.col, err.msg);
+    assert_int_equal(crc, want);
+}
+
+static void test_trailer_missing_malformed_or_stale(void **state)
+{
+    (void)state;
+    size_t n;
+    char *good = sign_text(base, strlen(base), &n);
+    const int last = 25, trailer = 26; /* base has 25 lines */
+    expect_trailer_error("unsigned", base, PROF_YAML_CRC_MISSING, last, "no checksum");
+    char text[4096];
+    snprintf(text, sizeof text, "%s# a comment\n", good);
+    expect_trailer_error("comment after the trailer", text, PROF_YAML_CRC_MISSING, trailer + 1,
+                         "no checksum");
+    const size_t t = n - PROF_YAML_TRAILER_LEN; /* where the trailer starts */
+    const unsigned crc = prof_crc32((const uint8_t *)base, strlen(base));
+    char hex[16], hex_upper[16];
+    snprintf(hex, sizeof hex, "%08x", crc);
+    snprintf(hex_upper, sizeof hex_upper, "%08X", crc);
+    const struct {
+        const char *what, *before, *digits, *after;
+    } malformed[] = {
+        {"upper-case hex", "# crc32: ", hex_upper, "\n"},
+        {"no newline", "# crc32: ", hex, ""},
+        {"CR LF", "# crc32: ", hex, "\r\n"},
+        {"two spaces", "# crc32:  ", hex, "\n"},
+        {"7 digits", "# crc32: ", hex + 1, "\n"},
+        {"0x", "# crc32: 0x", hex, "\n"},
+        {"no space", "# crc32:", hex, "\n"},
+        {"9 digits", "# crc32: 0", hex, "\n"},
+    };
+    for (size_t i = 0; i < sizeof malformed / sizeof malformed[0]; i++) {
+        snprintf(text, sizeof text, "%.*s%s%s%s", (int)t, good, malformed[i].before,
+                 malformed[i].digits, malformed[i].after);
+        expect_trailer_error(malformed[i].what, text, PROF_YAML_CRC_MALFORMED, trailer,
+                             "malformed checksum line");
+    }
+    /* one changed byte in the content, or a stale trailer */
+    snprintf(text, sizeof text, "%s", good);
+    char *peak = strstr(text, "peak_torque_nm: 120");
+    peak[17] = '3';
+    expect_trailer_error("edited", text, PROF_YAML_CRC_MISMATCH, trailer, "checksum mismatch");
+    snprintf(text, sizeof text, "%.*s# crc32: %08x\n", (int)t, good, crc ^ 1u);
+    expect_trailer_error("stale", text, PROF_YAML_CRC_MISMATCH, trailer, "checksum mismatch");
+    /* the relaxed flag relaxes nothing else */
+    prof_profile p;
+    prof_yaml_error err;
+    char *turbo = edit("mode: powered", "mode: turbo");
+    assert_int_equal(prof_yaml_load_buffer_ex("b.yaml", turbo, strlen(turbo), HW,
+                                              PROF_YAML_ACCEPT_UNSIGNED, &p, &err, NULL),
+                     -1);
+    assert_non_null(strstr(err.msg, "powered or passive"));
+    free(turbo);
+    free(good);
+}
+
+static void test_writer_header_and_trailer(void **state)
+{
+    (void)state;
+    prof_profile p;
+    prof_yaml_error err;
+    assert_int_equal(load_signed("base", base, strlen(base), &p, &err), 0);
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    assert_int_equal(prof_yaml_write(f, "# one\n# two, no newline", &p), 0);
+    fclose(f);
+    assert_memory_equal(buf, "# one\n# two, no newline\nformat: 1\n", 34);
+    prof_yaml_crc crc = PROF_YAML_CRC_MISSING;
+    assert_int_equal(prof_yaml_check_trailer(buf, len, &err), PROF_YAML_CRC_VALID);
+    assert_int_equal(prof_yaml_load_buffer_ex("w", buf, len, HW, 0, &p, &err, &crc), 0);
+    assert_int_equal(crc, PROF_YAML_CRC_VALID);
+    free(buf);
+    /* a header line that is not a comment would not load back: refused, nothing written */
+    buf = NULL;
+    f = open_memstream(&buf, &len);
+    assert_int_equal(prof_yaml_write(f, "# fine\nnot a comment\n", &p), -1);
+    fclose(f);
+    assert_int_equal(len, 0);
+    free(buf);
+}
+
 static void test_binary_roundtrip_and_bit_flips(void **state)
 {
     (void)state;
@@ -475,6 +625,9 @@ int main(void)
         cmocka_unit_test(test_binary_roundtrip_and_bit_flips),
         cmocka_unit_test(test_expanding_escapes_never_overflow),
         cmocka_unit_test(test_multibyte_text_at_the_limits),
+        cmocka_unit_test(test_every_strict_prefix_is_refused),
+        cmocka_unit_test(test_trailer_missing_malformed_or_stale),
+        cmocka_unit_test(test_writer_header_and_trailer),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

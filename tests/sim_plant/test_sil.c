@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "control/safety.h"
+#include "firmware/profile_yaml.h"
 #include "sim_plant/sil.h"
 #include "tests/test_util.h"
 
@@ -256,11 +257,18 @@ static void test_profile_swap_at_heel_strike_and_corrupt_file_refused(void **sta
     assert_int_equal(r.faults, 0);
     assert_int_equal(r.profile_swaps, 1);
 
+    /* a half-written file: irjl.yaml cut inside its last number, which
+     * parses as a profile with other limits; refused by its checksum */
     char path[] = "/tmp/ankle-corrupt-XXXXXX";
     const int fd = mkstemp(path);
     assert_true(fd >= 0);
-    const char text[] = "format: 1\nname: \"broken\"\npatterns: [1, 2\n";
-    assert_int_equal(write(fd, text, sizeof text - 1), (ssize_t)(sizeof text - 1));
+    FILE *in = fopen("profiles/irjl.yaml", "rb");
+    assert_non_null(in);
+    char text[8192];
+    const size_t n = fread(text, 1, sizeof text, in);
+    fclose(in);
+    const size_t cut = n - PROF_YAML_TRAILER_LEN - 2; /* "angle_max_deg: 3" */
+    assert_int_equal(write(fd, text, cut), (ssize_t)cut);
     close(fd);
     sil_default_options(&o);
     o.duration_s = 11;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 state: {stance_load_threshold: 0.1, swing_load_threshold: 0.1, late_stance_threshold: 0, liftoff_threshold: -1, landing_threshold: 0}
 init_offsets_rad: {tilt: 0, hip_r: "\L\P", knee_r: 0, ankle_r: 0, hip_l: 0, knee_l: 0, ankle_l: 0}
 reflexes:

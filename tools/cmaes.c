@@ -2,6 +2,7 @@
 #include "tools/cmaes.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -81,7 +82,8 @@ static cmaes *alloc(int n, int lambda)
 
 cmaes *cmaes_new(int n, const double *x0, double sigma0, int lambda, uint64_t seed)
 {
-    if (n < 1 || n > 2000 || !(sigma0 > 0) || lambda == 1 || lambda < 0)
+    if (n < 1 || n > CMAES_MAX_DIM || !(sigma0 > 0) || !isfinite(sigma0) || lambda == 1 ||
+        lambda < 0 || lambda > CMAES_MAX_LAMBDA)
         return NULL;
     if (lambda == 0)
         lambda = 4 + (int)floor(3 * log((double)n));
@@ -335,12 +337,34 @@ int cmaes_save(const cmaes *c, FILE *f)
     return ferror(f) ? -1 : 0;
 }
 
+static bool all_finite(const double *v, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(v[i]))
+            return false;
+    return true;
+}
+
+/* What the algorithm relies on in a loaded state. */
+static bool state_ok(const cmaes *c)
+{
+    const int n = c->n;
+    if (!(c->sigma > 0) || !isfinite(c->sigma) || isnan(c->best_cost))
+        return false;
+    for (int i = 0; i < n; i++)
+        if (!(c->D[i] > 0) || !isfinite(c->D[i]))
+            return false;
+    return all_finite(c->mean, n) && all_finite(c->pc, n) && all_finite(c->ps, n) &&
+           all_finite(c->C, n * n) && all_finite(c->B, n * n) && all_finite(c->best, n);
+}
+
 cmaes *cmaes_load(FILE *f)
 {
     int version, n, lambda, gen, eg;
     unsigned long long rng;
     if (fscanf(f, "cmaes %d %d %d %d %d %llu", &version, &n, &lambda, &gen, &eg, &rng) != 6 ||
-        version != 1 || n < 1 || n > 2000 || lambda < 2)
+        version != 1 || n < 1 || n > CMAES_MAX_DIM || lambda < 2 || lambda > CMAES_MAX_LAMBDA ||
+        gen < 0 || eg < 0 || eg > gen)
         return NULL;
     cmaes *c = alloc(n, lambda);
     if (!c)
@@ -353,7 +377,7 @@ cmaes *cmaes_load(FILE *f)
         get_vec(f, "mean", c->mean, n) || get_vec(f, "pc", c->pc, n) ||
         get_vec(f, "ps", c->ps, n) || get_vec(f, "C", c->C, n * n) ||
         get_vec(f, "B", c->B, n * n) || get_vec(f, "D", c->D, n) ||
-        get_vec(f, "best", c->best, n)) {
+        get_vec(f, "best", c->best, n) || !state_ok(c)) {
         cmaes_free(c);
         return NULL;
     }

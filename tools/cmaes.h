@@ -14,8 +14,12 @@
 
 typedef struct cmaes cmaes;
 
-/* n >= 1 parameters, start x0 (n), initial step sigma0 > 0, lambda >= 2
- * (0: the default 4 + floor(3 ln n)). NULL on bad arguments or no memory. */
+#define CMAES_MAX_DIM    2000
+#define CMAES_MAX_LAMBDA 10000
+
+/* 1..CMAES_MAX_DIM parameters, start x0 (n), initial step sigma0 > 0,
+ * lambda in 2..CMAES_MAX_LAMBDA (0: the default 4 + floor(3 ln n)). NULL on
+ * bad arguments or no memory. */
 cmaes *cmaes_new(int n, const double *x0, double sigma0, int lambda, uint64_t seed);
 void cmaes_free(cmaes *c);
 
@@ -36,7 +40,10 @@ const double *cmaes_mean(const cmaes *c);
 /* The best point seen so far and its cost. */
 const double *cmaes_best(const cmaes *c, double *cost);
 
-/* Save the whole state (text, exact: doubles as hex floats); load it back. */
+/* Save the whole state (text, exact: doubles as hex floats); load it back.
+ * A loaded state is input: sizes out of the ranges above, generation
+ * counters out of order, and non-finite or non-positive numbers where the
+ * algorithm needs them (sigma, axis lengths, the mean, C, B) give NULL. */
 int cmaes_save(const cmaes *c, FILE *f);
 cmaes *cmaes_load(FILE *f);
 

@@ -128,6 +128,65 @@ static void test_nan_costs_rank_last_and_bad_arguments(void **state)
     cmaes_free(c);
 }
 
+/* A state file is input: its sizes and numbers are checked before use. */
+static void test_load_refuses_bad_sizes_and_numbers(void **state)
+{
+    (void)state;
+    double x0[2] = {0.5, -0.5};
+    cmaes *c = cmaes_new(2, x0, 0.3, 6, 3);
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    assert_int_equal(cmaes_save(c, f), 0);
+    fclose(f);
+    cmaes_free(c);
+    f = fmemopen(buf, len, "r");
+    c = cmaes_load(f);
+    fclose(f);
+    assert_non_null(c);
+    cmaes_free(c);
+    const char *body = strchr(buf, '\n') + 1;
+    static const char *const heads[] = {
+        "cmaes 1 2 2147483647 0 0 1\n", /* a population nothing could hold */
+        "cmaes 1 2 10001 0 0 1\n",      /* above CMAES_MAX_LAMBDA */
+        "cmaes 1 2000 2000 0 0 1\n",    /* fine sizes, but the vectors are missing */
+        "cmaes 1 2 6 -1 0 1\n",         /* negative generation */
+        "cmaes 1 2 6 3 4 1\n",          /* eigen decomposition from the future */
+    };
+    for (size_t i = 0; i < sizeof heads / sizeof heads[0]; i++) {
+        char text[4096];
+        snprintf(text, sizeof text, "%s%s", heads[i], body);
+        f = fmemopen(text, strlen(text), "r");
+        c = cmaes_load(f);
+        fclose(f);
+        if (c)
+            fail_msg("accepted '%s'", heads[i]);
+    }
+    /* a non-finite or non-positive step size or axis length */
+    static const char *const bad_lines[][2] = {
+        {"sigma ", "sigma nan\n"}, {"sigma ", "sigma -0x1p+0\n"}, {"D ", "D 0x1p+0 -inf\n"},
+        {"mean ", "mean nan 0\n"}, {"C ", "C inf 0 0 1\n"},
+    };
+    for (size_t i = 0; i < sizeof bad_lines / sizeof bad_lines[0]; i++) {
+        char text[4096] = "";
+        for (const char *line = buf; *line;) {
+            const char *nl = strchr(line, '\n');
+            const size_t n = nl ? (size_t)(nl - line) + 1 : strlen(line);
+            if (strncmp(line, bad_lines[i][0], strlen(bad_lines[i][0])) == 0)
+                strncat(text, bad_lines[i][1], sizeof text - strlen(text) - 1);
+            else
+                strncat(text, line, n < sizeof text - strlen(text) - 1 ? n : 0);
+            line += n;
+        }
+        f = fmemopen(text, strlen(text), "r");
+        c = cmaes_load(f);
+        fclose(f);
+        if (c)
+            fail_msg("accepted '%s'", bad_lines[i][1]);
+    }
+    free(buf);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -135,6 +194,7 @@ int main(void)
         cmocka_unit_test(test_rosenbrock_converges),
         cmocka_unit_test(test_same_seed_same_run_and_resume_is_exact),
         cmocka_unit_test(test_nan_costs_rank_last_and_bad_arguments),
+        cmocka_unit_test(test_load_refuses_bad_sizes_and_numbers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -80,7 +80,7 @@ test_contact_SRC := sim_plant/contact.c
 test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
 test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c \
-                          firmware/file_read.c firmware/yaml_diag.c
+                          firmware/file_read.c firmware/file_replace.c firmware/yaml_diag.c
 test_walker_params_LIBS := -lyaml
 test_table_SRC :=
 test_table_LIBS := -lyaml
@@ -138,7 +138,7 @@ $(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/reflex.c \
               sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c \
-              firmware/file_read.c firmware/yaml_diag.c
+              firmware/file_read.c firmware/file_replace.c firmware/yaml_diag.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/profile_metrics.c \
@@ -260,7 +260,8 @@ FUZZERS := fuzz_profile_yaml fuzz_walker_params fuzz_mit fuzz_cia402 fuzz_candum
 fuzz_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
 fuzz_profile_yaml_SEEDS := profiles/*.yaml tests/fuzz/seeds/profile_yaml/*
-fuzz_walker_params_SRC := sim_plant/walker_params.c firmware/file_read.c firmware/yaml_diag.c
+fuzz_walker_params_SRC := sim_plant/walker_params.c firmware/file_read.c firmware/file_replace.c \
+                          firmware/yaml_diag.c
 fuzz_walker_params_LIBS := -lyaml
 fuzz_walker_params_SEEDS := sim_plant/params/*.yaml tests/fuzz/seeds/walker_params/*
 fuzz_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c

@@ -14,6 +14,7 @@
 #include <yaml.h>
 
 #include "firmware/file_read.h"
+#include "firmware/file_replace.h"
 #include "firmware/yaml_diag.h"
 
 #define WP_MAX_SCALAR 256 /* bytes of a decoded scalar */
@@ -412,14 +413,17 @@ int wp_write(FILE *f, const wp_set *w, const char *header)
 
 int wp_save(const char *path, const wp_set *w, const char *header)
 {
-    char why[200];
+    char why[4400];
     if (wp_check(w, why, sizeof why))
         return -1;
-    FILE *f = fopen(path, "w");
-    if (!f)
+    file_replace r;
+    if (file_replace_begin(&r, path, why, sizeof why) != 0)
         return -1;
-    const int rc = wp_write(f, w, header);
-    return (fclose(f) == 0 && rc == 0) ? 0 : -1;
+    if (wp_write(r.f, w, header) != 0) {
+        file_replace_abort(&r);
+        return -1;
+    }
+    return file_replace_commit(&r, why, sizeof why);
 }
 
 int wp_vector(const wp_set *w, double *x, char names[][40])

@@ -58,7 +58,9 @@ int wp_load_buffer(const char *name, const char *buf, size_t len, wp_set *w, cha
 int wp_check(const wp_set *w, char *err, size_t n);
 /* Write w as YAML (`header` as comment lines); 0, or -1 on a write error. */
 int wp_write(FILE *f, const wp_set *w, const char *header);
-/* wp_write to path; -1 if w fails wp_check or the file cannot be written. */
+/* wp_write to path, replacing it atomically (firmware/file_replace.h: a
+ * reader never sees half a file); -1 if w fails wp_check or the file cannot
+ * be written (then path is untouched). */
 int wp_save(const char *path, const wp_set *w, const char *header);
 
 /* The tunable numbers: count, values, and a name for each (static storage). */

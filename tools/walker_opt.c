@@ -28,6 +28,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "firmware/file_read.h"
+#include "firmware/file_replace.h"
 #include "sim_plant/sil.h"
 #include "sim_plant/walker_params.h"
 #include "tools/cmaes.h"
@@ -140,6 +142,50 @@ static int evaluate_all(const opts *o, const problem *pb, const double *pop, int
     return rc;
 }
 
+/* Far above the largest walker state: WP_MAX_VECTOR parameters give C and B
+ * 2 x 300^2 hex floats, about 5 MB. */
+#define STATE_MAX_BYTES (64u << 20)
+
+/* The optimiser state: a regular file, read whole, then checked by cmaes_load. */
+static cmaes *load_state(const char *path)
+{
+    char *buf, why[256];
+    size_t len;
+    if (file_read_regular(path, STATE_MAX_BYTES, &buf, &len, why, sizeof why) != 0) {
+        fprintf(stderr, "ankle-walkopt: cannot resume from %s: %s\n", path, why);
+        return NULL;
+    }
+    FILE *f = len > 0 ? fmemopen(buf, len, "r") : NULL;
+    cmaes *c = f ? cmaes_load(f) : NULL;
+    if (f)
+        fclose(f);
+    free(buf);
+    if (!c)
+        fprintf(stderr, "ankle-walkopt: cannot resume from %s: not a valid optimiser state\n",
+                path);
+    return c;
+}
+
+static int save_state(const char *path, const cmaes *c)
+{
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, path, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-walkopt: %s\n", err);
+        return -1;
+    }
+    if (cmaes_save(c, r.f) != 0) {
+        file_replace_abort(&r);
+        fprintf(stderr, "ankle-walkopt: cannot write %s\n", path);
+        return -1;
+    }
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-walkopt: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
 static int cmp(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
@@ -236,12 +282,9 @@ int main(int argc, char **argv)
         pb.std[i] = o.std_factor * fabs(pb.x0[i]) + 0.01;
     cmaes *c = NULL;
     if (o.resume) {
-        FILE *f = fopen(o.state, "r");
-        if (!f || !(c = cmaes_load(f))) {
-            fprintf(stderr, "ankle-walkopt: cannot resume from %s\n", o.state);
+        c = load_state(o.state);
+        if (!c)
             return 1;
-        }
-        fclose(f);
         if (cmaes_dim(c) != pb.n) {
             fprintf(stderr, "ankle-walkopt: %s has %d parameters, %s has %d\n", o.state,
                     cmaes_dim(c), o.init, pb.n);
@@ -291,11 +334,8 @@ int main(int argc, char **argv)
             fprintf(stderr, "ankle-walkopt: cannot write %s\n", o.out);
             return 1;
         }
-        FILE *f = fopen(o.state, "w");
-        if (!f || cmaes_save(c, f) != 0 || fclose(f) != 0) {
-            fprintf(stderr, "ankle-walkopt: cannot write %s\n", o.state);
+        if (save_state(o.state, c) != 0)
             return 1;
-        }
         clock_gettime(CLOCK_MONOTONIC, &t1);
         const double el =
             (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);

@@ -9,6 +9,8 @@
 #   make format     rewrite sources with clang-format
 
 B        := build
+# `make` alone builds the tools (the first rule below would otherwise be a benchmark).
+.DEFAULT_GOAL := all
 CC       ?= cc
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
             -Wformat=2 -Wvla -Wundef

@@ -357,16 +357,18 @@ static long utf8_next(const unsigned char *s, size_t len, size_t *i)
     return cp;
 }
 
-/* Printable and written back unchanged by prof_yaml_write: no C0 or C1
- * control (libyaml refuses C1 in a file), no DEL, no line or paragraph
- * separator (a line break inside a quoted scalar), no byte-order mark. */
+/* Printable and written back unchanged by prof_yaml_write, i.e. what
+ * libyaml's reader accepts raw in a file (an escape can produce more): no C0
+ * or C1 control, no DEL, no U+FFFE/U+FFFF, no line or paragraph separator (a
+ * line break inside a quoted scalar), no byte-order mark. */
 static bool printable(long cp, bool ascii_only)
 {
     if (cp < 0x20 || (cp >= 0x7F && cp <= 0x9F))
         return false;
     if (ascii_only)
         return cp < 0x7F;
-    return cp != 0x2028 && cp != 0x2029 && cp != 0xFEFF;
+    return cp != 0x2028 && cp != 0x2029 && cp != 0xFEFF && cp != 0xFFFE && cp != 0xFFFF &&
+           !(cp >= 0xD800 && cp <= 0xDFFF) && cp <= 0x10FFFF;
 }
 
 static int get_string(loader *L, const ynode *n, const char *key, size_t max_len, bool ascii_only,

@@ -406,9 +406,14 @@ static void test_multibyte_text_at_the_limits(void **state)
     assert_string_equal(p.description, "a\xC2\xA0"
                                        "b");
     roundtrip(&p);
+    /* so is a character outside the BMP, escaped or not */
+    assert_int_equal(load_with_description("\"\\U0001F600 \xF0\x9F\x98\x80\"", &p, &err), 0);
+    assert_string_equal(p.description, "\xF0\x9F\x98\x80 \xF0\x9F\x98\x80");
+    roundtrip(&p);
     /* controls, C1 controls, line and paragraph separators, BOM: refused */
-    static const char *const unprintable[] = {"\"a\\x80\"", "\"\\x9F\"",   "\"a\\Nb\"", "\"a\\Lb\"",
-                                              "\"a\\Pb\"",  "\"\\uFEFF\"", "\"a\\tb\"", "\"\\e\""};
+    static const char *const unprintable[] = {
+        "\"a\\x80\"",  "\"\\x9F\"", "\"a\\Nb\"", "\"a\\Lb\"",   "\"a\\Pb\"",
+        "\"\\uFEFF\"", "\"a\\tb\"", "\"\\e\"",   "\"\\uFFFF\"", "\"\\uFFFE\""};
     for (size_t i = 0; i < sizeof unprintable / sizeof unprintable[0]; i++) {
         if (load_with_description(unprintable[i], &p, &err) != -1)
             fail_msg("description %s accepted", unprintable[i]);

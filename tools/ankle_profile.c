@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "firmware/device.h"
 #include "firmware/file_read.h"
@@ -94,7 +95,7 @@ static int load_whole(const char *path, unsigned flags, profile_file *pf)
 {
     prof_yaml_error err;
     snprintf(err.file, sizeof err.file, "%s", path);
-    err.line = 0;
+    err.line = err.col = 0;
     if (file_read_regular(path, PROF_YAML_MAX_BYTES, &pf->buf, &pf->len, err.msg, sizeof err.msg)) {
         print_load_error(&err);
         return -1;
@@ -269,12 +270,103 @@ static int cmd_table(int argc, char **argv)
 
 #define PLOT_N 201
 
+/* What the plot shows: the able-bodied band and mean, one line per profile. */
+typedef struct {
+    int nf;
+    const prof_profile *profs;
+    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N];
+    double ymin, ymax, m_kg;
+    bool ff_only;
+} plot_data;
+
+static void plot_compute(plot_data *d, double mass_override_kg)
+{
+    d->m_kg = mass_of(&d->profs[0], mass_override_kg);
+    d->ymin = d->ymax = 0;
+    for (int k = 0; k < PLOT_N; k++) {
+        const double ph = k / (PLOT_N - 1.0);
+        d->x[k] = 100.0 * ph;
+        d->mean[k] = d->m_kg * ref_ankle_moment_nm_kg(ph);
+        const double sd = d->m_kg * ref_ankle_moment_sd_nm_kg(ph);
+        d->lo[k] = d->mean[k] - sd;
+        d->hi[k] = d->mean[k] + sd;
+        d->ymin = fmin(d->ymin, d->lo[k]);
+        d->ymax = fmax(d->ymax, d->hi[k]);
+        for (int i = 0; i < d->nf; i++) {
+            prof_profile q = d->profs[i];
+            if (mass_override_kg > 0 && q.units == PROF_UNITS_NM_PER_KG)
+                q.body_mass_kg = (float)mass_override_kg;
+            d->y[i][k] = d->ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
+                                    : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
+            d->ymin = fmin(d->ymin, d->y[i][k]);
+            d->ymax = fmax(d->ymax, d->y[i][k]);
+        }
+    }
+    svg_nice_range(&d->ymin, &d->ymax);
+}
+
+static void plot_write(FILE *f, const plot_data *d)
+{
+    char title[160];
+    snprintf(title, sizeof title, "Ankle torque over the gait cycle (%s, %.1f kg)",
+             d->ff_only ? "rise-fall patterns only" : "patterns + PD on the able-bodied trajectory",
+             d->m_kg);
+    svg_begin(f, 900, 520, title);
+    svg_panel panel;
+    svg_panel_begin(&panel, f, 10, 35, 880, 480, 0, 100, d->ymin, d->ymax, "gait cycle (%)",
+                    "ankle torque, plantarflexion + (N*m)");
+    svg_band(&panel, d->x, d->lo, d->hi, PLOT_N, "#888888", 0.3);
+    svg_line(&panel, d->x, d->mean, PLOT_N, "#555555", 1.0, "4 3");
+    svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
+    for (int i = 0; i < d->nf; i++) {
+        svg_line(&panel, d->x, d->y[i], PLOT_N, svg_color(i), 2.0, NULL);
+        svg_legend(&panel, d->profs[i].name, svg_color(i), false);
+    }
+    svg_end(f);
+}
+
+/* A device or a pipe (-o /dev/stdout) is written in place, every write checked. */
+static int plot_in_place(const char *out, const plot_data *d)
+{
+    FILE *f = fopen(out, "w");
+    if (!f) {
+        fprintf(stderr, "ankle-profile: cannot open %s: %s\n", out, strerror(errno));
+        return 1;
+    }
+    plot_write(f, d);
+    const bool bad = ferror(f) != 0;
+    if (fclose(f) != 0 || bad) {
+        fprintf(stderr, "ankle-profile: %s: write error\n", out);
+        return 1;
+    }
+    return 0;
+}
+
+/* A regular file (or a new one) is replaced atomically. */
+static int plot_replace(const char *out, const plot_data *d)
+{
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, out, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
+        return 1;
+    }
+    plot_write(r.f, d);
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
+        return 1;
+    }
+    return 0;
+}
+
 static int cmd_plot(int argc, char **argv)
 {
     const char *files[MAX_PLOT], *out = NULL;
-    int nf = 0;
+    static plot_data d;
+    static prof_profile profs[MAX_PLOT];
     double mass = 0;
-    bool ff_only = false;
+    d.nf = 0;
+    d.ff_only = false;
     for (int i = 0; i < argc; i++) {
         if (strcmp(argv[i], "-o") == 0) {
             if (i + 1 >= argc)
@@ -284,73 +376,26 @@ static int cmd_plot(int argc, char **argv)
             if (parse_num("--mass", i + 1 < argc ? argv[++i] : NULL, 0, PROF_MASS_MAX_KG, &mass))
                 return 2;
         } else if (strcmp(argv[i], "--ff") == 0) {
-            ff_only = true;
+            d.ff_only = true;
         } else if (argv[i][0] == '-') {
             return usage_error("plot: unknown option %s", argv[i]);
-        } else if (nf < MAX_PLOT) {
-            files[nf++] = argv[i];
+        } else if (d.nf < MAX_PLOT) {
+            files[d.nf++] = argv[i];
         } else {
             return usage_error("plot: at most 16 files");
         }
     }
-    if (nf == 0 || !out)
+    if (d.nf == 0 || !out)
         return usage_error("plot needs FILE... and -o OUT.svg");
-    static prof_profile profs[MAX_PLOT];
-    for (int i = 0; i < nf; i++)
+    for (int i = 0; i < d.nf; i++)
         if (load(files[i], &profs[i]))
             return 1;
-    const double m_kg = mass_of(&profs[0], mass);
-
-    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N];
-    double ymin = 0, ymax = 0;
-    for (int k = 0; k < PLOT_N; k++) {
-        const double ph = k / (PLOT_N - 1.0);
-        x[k] = 100.0 * ph;
-        mean[k] = m_kg * ref_ankle_moment_nm_kg(ph);
-        const double sd = m_kg * ref_ankle_moment_sd_nm_kg(ph);
-        lo[k] = mean[k] - sd;
-        hi[k] = mean[k] + sd;
-        ymin = fmin(ymin, lo[k]);
-        ymax = fmax(ymax, hi[k]);
-        for (int i = 0; i < nf; i++) {
-            prof_profile q = profs[i];
-            if (mass > 0 && q.units == PROF_UNITS_NM_PER_KG)
-                q.body_mass_kg = (float)mass;
-            y[i][k] = ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
-                              : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
-            ymin = fmin(ymin, y[i][k]);
-            ymax = fmax(ymax, y[i][k]);
-        }
-    }
-    svg_nice_range(&ymin, &ymax);
-    char err[4400];
-    file_replace r;
-    if (file_replace_begin(&r, out, err, sizeof err) != 0) {
-        fprintf(stderr, "ankle-profile: %s\n", err);
-        return 1;
-    }
-    FILE *f = r.f;
-    char title[160];
-    snprintf(title, sizeof title, "Ankle torque over the gait cycle (%s, %.1f kg)",
-             ff_only ? "rise-fall patterns only" : "patterns + PD on the able-bodied trajectory",
-             m_kg);
-    svg_begin(f, 900, 520, title);
-    svg_panel panel;
-    svg_panel_begin(&panel, f, 10, 35, 880, 480, 0, 100, ymin, ymax, "gait cycle (%)",
-                    "ankle torque, plantarflexion + (N*m)");
-    svg_band(&panel, x, lo, hi, PLOT_N, "#888888", 0.3);
-    svg_line(&panel, x, mean, PLOT_N, "#555555", 1.0, "4 3");
-    svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
-    for (int i = 0; i < nf; i++) {
-        svg_line(&panel, x, y[i], PLOT_N, svg_color(i), 2.0, NULL);
-        svg_legend(&panel, profs[i].name, svg_color(i), false);
-    }
-    svg_end(f);
-    if (file_replace_commit(&r, err, sizeof err) != 0) {
-        fprintf(stderr, "ankle-profile: %s\n", err);
-        return 1;
-    }
-    return 0;
+    d.profs = profs;
+    plot_compute(&d, mass);
+    struct stat st;
+    if (stat(out, &st) == 0 && !S_ISREG(st.st_mode))
+        return plot_in_place(out, &d);
+    return plot_replace(out, &d);
 }
 
 static int cmd_fmt(int argc, char **argv)

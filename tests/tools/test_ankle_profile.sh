@@ -183,4 +183,6 @@ head -c 200 "$tmp/p.svg" | grep -q '<svg' || fail "no svg element"
 tail -n 1 "$tmp/p.svg" | grep -q '</svg>' || fail "svg not closed"
 grep -q '>POW</text>' "$tmp/p.svg" && grep -q '>PASS</text>' "$tmp/p.svg" || fail "legend"
 grep -q 'gait cycle (%)' "$tmp/p.svg" || fail "axis label"
+# to a pipe it is written in place (a regular file is replaced atomically)
+$tool plot profiles/pow.yaml profiles/pass.yaml -o /dev/stdout | cmp -s - "$tmp/p.svg" || fail "plot -o /dev/stdout"
 echo "test_ankle_profile: ok"

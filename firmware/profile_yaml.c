@@ -779,6 +779,8 @@ int prof_yaml_load_buffer_ex(const char *name, const char *buf, size_t len, floa
         return -1;
     }
     if (len == 0) {
+        if (crc)
+            *crc = PROF_YAML_CRC_MISSING;
         err->line = err->col = 1;
         snprintf(err->msg, sizeof err->msg, "empty file: expected a profile mapping");
         return -1;

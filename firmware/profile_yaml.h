@@ -2,11 +2,14 @@
 /*
  * Profile files: YAML (schema in profiles/README.md) to prof_profile and back.
  *
- * The loader is strict: unknown, duplicate or missing keys, wrong types,
- * numbers that do not parse in full, NaN/Inf, values out of range, anchors,
- * aliases, tags, more than one document, too deep or too large input are all
- * errors. An error names the node: FILE:LINE:COL (1-based). On any error
- * *out is left untouched. Host-side only (uses libyaml and stdio).
+ * The loader is strict: a missing or wrong checksum trailer (below),
+ * unknown, duplicate or missing keys, wrong types, numbers that do not parse
+ * in full, NaN/Inf, values out of range (also after rounding to float),
+ * text that is not printable UTF-8, anchors, aliases, tags, more than one
+ * document, too deep or too large input (counted after decoding escapes) are
+ * all errors. An error names the node: FILE:LINE:COL (1-based). On any error
+ * *out is left untouched. Host-side only (uses libyaml and stdio);
+ * reentrant (no static buffers).
  */
 #ifndef FIRMWARE_PROFILE_YAML_H
 #define FIRMWARE_PROFILE_YAML_H

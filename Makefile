@@ -12,6 +12,8 @@
 .DEFAULT_GOAL := all
 
 B        := build
+# `make` alone builds the tools (the first rule below would otherwise be a benchmark).
+.DEFAULT_GOAL := all
 CC       ?= cc
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
             -Wformat=2 -Wvla -Wundef
@@ -28,7 +30,7 @@ FUZZ_SECONDS ?= 20
 
 CONTROL_SRC := $(wildcard control/*.c)
 REFDATA_SRC := sim_plant/refdata.c
-PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c
+PROFILE_IO_SRC := firmware/profile_yaml.c firmware/profile_bin.c firmware/file_read.c firmware/yaml_diag.c
 SOURCES     := $(shell find control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
 
 # ---- release objects and programs -----------------------------------------
@@ -50,6 +52,7 @@ rel_objs = $(patsubst %.c,$(B)/rel/%.o,$(1))
 TESTS := control/test_risefall control/test_pd control/test_gait control/test_safety \
          control/test_controller control/test_profile firmware/test_profile_yaml \
          firmware/test_spsc firmware/test_profile_mailbox firmware/test_fw firmware/test_fw_sensors \
+         firmware/test_file_read firmware/test_profile_file \
          tools/test_table tools/test_profile_directions hal/test_motor_mit \
          hal/test_can_loopback hal/test_can_socketcan hal/test_motor_cia402 hal/test_candump hal/test_loadcell \
          sim_plant/test_sil sim_plant/test_muscle sim_plant/test_mbody \
@@ -61,7 +64,10 @@ test_gait_SRC       := control/gait.c
 test_safety_SRC     := control/safety.c
 test_profile_SRC    := control/profile.c control/risefall.c control/pd.c control/safety.c
 test_controller_SRC := $(CONTROL_SRC)
-test_profile_yaml_SRC := firmware/profile_yaml.c firmware/profile_bin.c $(CONTROL_SRC)
+test_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
+test_file_read_SRC := firmware/file_read.c
+test_profile_file_SRC := firmware/profile_file.c $(PROFILE_IO_SRC) $(CONTROL_SRC)
+test_profile_file_LIBS := -lyaml
 test_profile_yaml_LIBS := -lyaml
 test_fw_SRC := firmware/fw.c firmware/device.c hal/loadcell.c hal/motor_mit.c hal/motor.c hal/can.c \
                $(CONTROL_SRC)
@@ -93,11 +99,12 @@ test_mbody_SRC := sim_plant/mbody.c
 test_contact_SRC := sim_plant/contact.c
 test_reflex_SRC := sim_plant/reflex.c
 test_walker_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/contact.c
-test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c tools/output.c
+test_walker_params_SRC := sim_plant/walker_params.c $(test_walker_SRC) sim_plant/reflex.c \
+                          firmware/file_read.c firmware/file_replace.c firmware/yaml_diag.c
 test_walker_params_LIBS := -lyaml
 test_table_SRC :=
 test_table_LIBS := -lyaml
-test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) firmware/profile_yaml.c $(CONTROL_SRC)
+test_profile_directions_SRC := tools/profile_metrics.c $(REFDATA_SRC) $(PROFILE_IO_SRC) $(CONTROL_SRC)
 test_profile_directions_LIBS := -lyaml
 test_profile_directions_OBJS := $(B)/san/gen/refdata_bovi.o
 
@@ -150,7 +157,8 @@ $(B)/ankle-mitemu: $(call rel_objs,$(MITEMU_SRC))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ $(LDLIBS)
 WALKER_SRC := sim_plant/walker.c sim_plant/mbody.c sim_plant/muscle.c sim_plant/reflex.c \
-              sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c
+              sim_plant/walker_params.c sim_plant/patient.c sim_plant/walker_report.c \
+              firmware/file_read.c firmware/file_replace.c firmware/yaml_diag.c
 SIL_SRC := sim_plant/sil.c sim_plant/bench.c sim_plant/contact.c sim_plant/motor_emulator.c sim_plant/actuator.c \
            sim_plant/cia402_emulator.c \
            sim_plant/fault_driver.c hal/can_loopback.c $(HAL_CODEC_SRC) tools/svg.c tools/output.c tools/profile_metrics.c \
@@ -258,7 +266,8 @@ $(B)/san/gen/%.o: $(B)/gen/%.c
 REFDATA_REL := $(call rel_objs,$(REFDATA_SRC)) $(B)/rel/gen/refdata_bovi.o
 REFDATA_SAN := $(call san_objs,$(REFDATA_SRC)) $(B)/san/gen/refdata_bovi.o
 
-$(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
+$(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c firmware/file_replace.c \
+                  $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
@@ -266,7 +275,8 @@ $(B)/ankle-fit: $(call rel_objs,tools/fit_profiles.c tools/profile_metrics.c $(P
 profiles: $(B)/ankle-fit
 	$(B)/ankle-fit profiles
 
-$(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.c tools/svg.c firmware/device.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
+$(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.c tools/svg.c firmware/device.c \
+                      firmware/file_replace.c $(PROFILE_IO_SRC) $(CONTROL_SRC)) $(REFDATA_REL)
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_REL) $^ -o $@ -lyaml $(LDLIBS)
 
@@ -274,10 +284,15 @@ $(B)/ankle-profile: $(call rel_objs,tools/ankle_profile.c tools/profile_metrics.
 FUZZ_CC      := clang
 FUZZ_CFLAGS   = $(CSTD) -I. -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 FUZZ_SMOKE_SECONDS ?= 8
-FUZZERS := fuzz_profile_yaml fuzz_mit fuzz_cia402 fuzz_candump fuzz_candecode fuzz_loadcell
-fuzz_profile_yaml_SRC := firmware/profile_yaml.c $(CONTROL_SRC)
+FUZZERS := fuzz_profile_yaml fuzz_walker_params fuzz_mit fuzz_cia402 fuzz_candump fuzz_candecode \
+           fuzz_loadcell
+fuzz_profile_yaml_SRC := $(PROFILE_IO_SRC) $(CONTROL_SRC)
 fuzz_profile_yaml_LIBS := -lyaml
-fuzz_profile_yaml_SEEDS := profiles/*.yaml
+fuzz_profile_yaml_SEEDS := profiles/*.yaml tests/fuzz/seeds/profile_yaml/*
+fuzz_walker_params_SRC := sim_plant/walker_params.c firmware/file_read.c firmware/file_replace.c \
+                          firmware/yaml_diag.c
+fuzz_walker_params_LIBS := -lyaml
+fuzz_walker_params_SEEDS := sim_plant/params/*.yaml tests/fuzz/seeds/walker_params/*
 fuzz_mit_SRC := hal/motor_mit.c hal/motor.c hal/can.c
 fuzz_mit_SEEDS := tests/fuzz/seeds/mit/*
 fuzz_cia402_SRC := hal/motor_cia402.c hal/motor.c hal/can.c
@@ -307,7 +322,8 @@ fuzz-run: $(FUZZ_BINS)
 	  eval "seeds=\"$$(make -s --no-print-directory print-seeds-$$f)\""; \
 	  cp $$seeds $$corpus/ 2>/dev/null || true; \
 	  echo "fuzz: $$f for $(SECONDS) s"; \
-	  $(B)/fuzz/$$f -max_total_time=$(SECONDS) -max_len=70000 -print_final_stats=1 \
+	  dict=; [ -f tests/fuzz/$$f.dict ] && dict=-dict=tests/fuzz/$$f.dict; \
+	  $(B)/fuzz/$$f -max_total_time=$(SECONDS) -max_len=70000 -print_final_stats=1 $$dict \
 	    -artifact_prefix=$(B)/fuzz/ $$corpus >$(B)/fuzz/$$f.log 2>&1 \
 	    || { tail -n 40 $(B)/fuzz/$$f.log; exit 1; }; \
 	  grep -E 'stat::number_of_executed_units|Done' $(B)/fuzz/$$f.log | tr '\n' ' '; echo; \

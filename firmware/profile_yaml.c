@@ -12,6 +12,10 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "firmware/file_read.h"
+#include "firmware/profile_bin.h"
+#include "firmware/yaml_diag.h"
+
 #define MAX_NODES    1024
 #define MAX_SCALAR   256
 #define PEAK_ABS_MAX 1000.0
@@ -91,11 +95,37 @@ static int refuse_decorations(loader *L, const yaml_event_t *ev, const yaml_char
     return 0;
 }
 
+/* Copy a scalar into the arena. Its length is the decoded one: escapes such
+ * as "\L" (2 bytes in the file, 3 in UTF-8) make it longer than its source,
+ * so the space left is checked against what is written. */
+static int add_scalar(loader *L, const yaml_event_t *ev, int *stack, int depth)
+{
+    const int line = (int)ev->start_mark.line + 1, col = (int)ev->start_mark.column + 1;
+    const size_t n = ev->data.scalar.length;
+    if (n > MAX_SCALAR || memchr(ev->data.scalar.value, '\0', n))
+        return fail_at(L, line, col, "scalar too long or contains NUL (at most %d bytes)",
+                       MAX_SCALAR);
+    if (n + 1 > sizeof L->arena - L->n_arena)
+        return fail_at(L, line, col, "too much text (more than %zu bytes after decoding escapes)",
+                       sizeof L->arena);
+    const int idx = add_node(L, N_SCALAR, &ev->start_mark, stack, depth);
+    if (idx < 0)
+        return -1;
+    char *dst = L->arena + L->n_arena;
+    memcpy(dst, ev->data.scalar.value, n);
+    dst[n] = '\0';
+    L->n_arena += n + 1;
+    L->nodes[idx].text = dst;
+    L->nodes[idx].plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+    return 0;
+}
+
 static int build_tree(loader *L, const char *buf, size_t len)
 {
     yaml_parser_t parser;
     if (!yaml_parser_initialize(&parser))
         return fail_at(L, 0, 0, "out of memory");
+    yaml_parser_set_encoding(&parser, YAML_UTF8_ENCODING);
     yaml_parser_set_input_string(&parser, (const unsigned char *)buf, len);
 
     int stack[PROF_YAML_MAX_DEPTH];
@@ -104,9 +134,10 @@ static int build_tree(loader *L, const char *buf, size_t len)
     while (!done && rc == 0) {
         yaml_event_t ev;
         if (!yaml_parser_parse(&parser, &ev)) {
-            rc = fail_at(L, (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1,
-                         "syntax: %s%s%s", parser.problem ? parser.problem : "invalid YAML",
-                         parser.context ? " " : "", parser.context ? parser.context : "");
+            int ln, cl;
+            char why[200];
+            yaml_diag_problem(&parser, buf, len, &ln, &cl, why, sizeof why);
+            rc = fail_at(L, ln, cl, "%s", why);
             break;
         }
         const int line = (int)ev.start_mark.line + 1, col = (int)ev.start_mark.column + 1;
@@ -127,23 +158,7 @@ static int build_tree(loader *L, const char *buf, size_t len)
                 rc = fail_at(L, line, col, "only one document is allowed");
                 break;
             }
-            const size_t n = ev.data.scalar.length;
-            if (n > MAX_SCALAR || memchr(ev.data.scalar.value, '\0', n)) {
-                rc = fail_at(L, line, col, "scalar too long or contains NUL (at most %d bytes)",
-                             MAX_SCALAR);
-                break;
-            }
-            const int idx = add_node(L, N_SCALAR, &ev.start_mark, stack, depth);
-            if (idx < 0) {
-                rc = -1;
-                break;
-            }
-            char *dst = L->arena + L->n_arena;
-            memcpy(dst, ev.data.scalar.value, n);
-            dst[n] = '\0';
-            L->n_arena += n + 1;
-            L->nodes[idx].text = dst;
-            L->nodes[idx].plain = ev.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+            rc = add_scalar(L, &ev, stack, depth);
             break;
         }
         case YAML_SEQUENCE_START_EVENT:
@@ -315,6 +330,47 @@ static int parse_number(loader *L, const ynode *n, const char *key, double *out)
     return 0;
 }
 
+/* The code point at s[*i] (advancing *i), or -1 for a byte that does not
+ * start a valid UTF-8 sequence (libyaml hands out valid UTF-8; this is
+ * defence in depth). */
+static long utf8_next(const unsigned char *s, size_t len, size_t *i)
+{
+    const unsigned char c = s[*i];
+    int extra = -1; /* continuation bytes after the lead byte */
+    if (c < 0x80)
+        extra = 0;
+    else if ((c & 0xE0) == 0xC0)
+        extra = 1;
+    else if ((c & 0xF0) == 0xE0)
+        extra = 2;
+    else if ((c & 0xF8) == 0xF0)
+        extra = 3;
+    if (extra < 0 || (size_t)extra >= len - *i)
+        return -1;
+    long cp = extra == 0 ? c : (long)(c & (0x3F >> extra));
+    for (int k = 1; k <= extra; k++) {
+        if ((s[*i + (size_t)k] & 0xC0) != 0x80)
+            return -1;
+        cp = (cp << 6) | (s[*i + (size_t)k] & 0x3F);
+    }
+    *i += (size_t)extra + 1;
+    return cp;
+}
+
+/* Printable and written back unchanged by prof_yaml_write, i.e. what
+ * libyaml's reader accepts raw in a file (an escape can produce more): no C0
+ * or C1 control, no DEL, no U+FFFE/U+FFFF, no line or paragraph separator (a
+ * line break inside a quoted scalar), no byte-order mark. */
+static bool printable(long cp, bool ascii_only)
+{
+    if (cp < 0x20 || (cp >= 0x7F && cp <= 0x9F))
+        return false;
+    if (ascii_only)
+        return cp < 0x7F;
+    return cp != 0x2028 && cp != 0x2029 && cp != 0xFEFF && cp != 0xFFFE && cp != 0xFFFF &&
+           !(cp >= 0xD800 && cp <= 0xDFFF) && cp <= 0x10FFFF;
+}
+
 static int get_string(loader *L, const ynode *n, const char *key, size_t max_len, bool ascii_only,
                       char *dst)
 {
@@ -323,11 +379,15 @@ static int get_string(loader *L, const ynode *n, const char *key, size_t max_len
     const size_t len = strlen(n->text);
     if (len > max_len)
         return FAIL(L, n, "%s is too long (%zu bytes, at most %zu)", key, len, max_len);
-    for (size_t i = 0; i < len; i++) {
-        const unsigned char c = (unsigned char)n->text[i];
-        if (c < 0x20 || c == 0x7f || (ascii_only && c > 0x7e))
-            return FAIL(L, n, "%s may hold only printable %s characters", key,
-                        ascii_only ? "ASCII" : "");
+    const unsigned char *s = (const unsigned char *)n->text;
+    for (size_t i = 0; i < len;) {
+        const size_t at = i;
+        const long cp = utf8_next(s, len, &i);
+        if (cp < 0)
+            return FAIL(L, n, "%s is not valid UTF-8 (byte %zu)", key, at + 1);
+        if (!printable(cp, ascii_only))
+            return FAIL(L, n, "%s may hold only printable %scharacters (U+%04lX at byte %zu)", key,
+                        ascii_only ? "ASCII " : "", (unsigned long)cp, at + 1);
     }
     memcpy(dst, n->text, len + 1);
     return 0;
@@ -362,6 +422,13 @@ static int read_number_field(loader *L, const ynode *map, const num_field *f, co
                         f->min, f->max, f->max_open ? ')' : ']', n->text);
     }
     const float fv = (float)(v * f->scale);
+    /* The controller checks the float: a value just inside an open bound
+     * (start_pct 99.9999999, peak_torque_nm 1e-50) must not round onto it. */
+    if (vi >= 0 && ((f->min_open && !(fv > (float)(f->min * f->scale))) ||
+                    (f->max_open && !(fv < (float)(f->max * f->scale)))))
+        return FAIL(L, node(L, vi), "%s must be in %c%g, %g%c, found %s (%g in single precision)",
+                    f->key, f->min_open ? '(' : '[', f->min, f->max, f->max_open ? ')' : ']',
+                    node(L, vi)->text, (double)fv / f->scale);
     memcpy((char *)dst + f->offset, &fv, sizeof fv);
     return 0;
 }
@@ -507,6 +574,26 @@ static int read_walk(loader *L, const ynode *seq, prof_profile *p)
     return 0;
 }
 
+/* Index of item i of a sequence, or -1. */
+static int seq_item(const loader *L, const ynode *seq, int i)
+{
+    int c = seq->first;
+    for (int k = 0; k < i && c >= 0; k++)
+        c = L->nodes[c].next;
+    return c;
+}
+
+/* The node prof_validate's verdict is about: at[e] is the key's value node
+ * (or -1), and in a sequence the pattern or segment `where`. */
+static const ynode *rejected_node(const loader *L, prof_error e, int where,
+                                  const int at[PROF_E_PASSIVE + 1])
+{
+    const ynode *n = node(L, (unsigned)e <= PROF_E_PASSIVE ? at[e] : -1);
+    if (n && n->kind == N_SEQ && where >= 0)
+        n = node(L, seq_item(L, n, where));
+    return n;
+}
+
 static int read_enum(loader *L, const ynode *n, const char *key, const char *const *names,
                      int n_names, int *out)
 {
@@ -598,9 +685,17 @@ static int read_profile(loader *L, prof_profile *p)
 
     int where;
     const prof_error e = prof_validate(p, L->hw_max_nm, &where);
-    if (e != PROF_OK)
-        return FAIL(L, root, "profile rejected: %s (item %d)", prof_error_text(e), where + 1);
-    return 0;
+    if (e == PROF_OK)
+        return 0;
+    const int at[PROF_E_PASSIVE + 1] = {
+        [PROF_E_NAME] = ni,    [PROF_E_MODE] = mi,
+        [PROF_E_UNITS] = ui,   [PROF_E_MASS] = bi >= 0 ? bi : ui,
+        [PROF_E_PATTERN] = pi, [PROF_E_PATTERN_PEAK] = pi,
+        [PROF_E_WALK] = wi,    [PROF_E_STAND] = si,
+        [PROF_E_LIMITS] = li,  [PROF_E_PASSIVE] = where >= 0 ? pi : mi,
+    };
+    const ynode *n = rejected_node(L, e, where, at);
+    return FAIL(L, n ? n : root, "profile rejected: %s", prof_error_text(e));
 }
 
 /* ---- public ---------------------------------------------------------------- */
@@ -613,8 +708,65 @@ static void set_file(prof_yaml_error *err, const char *name)
     err->msg[0] = '\0';
 }
 
-int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float hw_torque_max_nm,
-                          prof_profile *out, prof_yaml_error *err)
+/* ---- checksum trailer ------------------------------------------------------ */
+
+#define TRAILER_HINT "if you edited the file by hand, check it and run `ankle-profile sign FILE`"
+
+static bool is_lower_hex(const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!((s[i] >= '0' && s[i] <= '9') || (s[i] >= 'a' && s[i] <= 'f')))
+            return false;
+    return true;
+}
+
+/* Offset of the first byte of the last line (the line holding the last byte). */
+static size_t last_line_start(const char *buf, size_t len)
+{
+    size_t i = len > 0 && buf[len - 1] == '\n' ? len - 1 : len;
+    while (i > 0 && buf[i - 1] != '\n')
+        i--;
+    return i;
+}
+
+prof_yaml_crc prof_yaml_check_trailer(const char *buf, size_t len, prof_yaml_error *err)
+{
+    static const char prefix[] = PROF_YAML_TRAILER_PREFIX;
+    const size_t plen = sizeof prefix - 1, hex = PROF_YAML_TRAILER_LEN - plen - 1;
+    const size_t start = last_line_start(buf, len), n = len - start;
+    yaml_diag_position(buf, len, start, &err->line, &err->col);
+    if (n < sizeof "# crc32:" - 1 || memcmp(buf + start, prefix, sizeof "# crc32:" - 1) != 0) {
+        snprintf(err->msg, sizeof err->msg,
+                 "no checksum: the last line must be '%s' and 8 hex digits (is the file cut "
+                 "short?); " TRAILER_HINT,
+                 prefix);
+        return PROF_YAML_CRC_MISSING;
+    }
+    if (n != PROF_YAML_TRAILER_LEN || buf[start + plen - 1] != ' ' ||
+        !is_lower_hex(buf + start + plen, hex) || buf[len - 1] != '\n') {
+        snprintf(err->msg, sizeof err->msg,
+                 "malformed checksum line: it must be exactly '%s', 8 lowercase hex digits and a "
+                 "newline; " TRAILER_HINT,
+                 prefix);
+        return PROF_YAML_CRC_MALFORMED;
+    }
+    char want[16];
+    snprintf(want, sizeof want, "%08x", (unsigned)prof_crc32((const uint8_t *)buf, start));
+    if (memcmp(want, buf + start + plen, hex) != 0) {
+        snprintf(err->msg, sizeof err->msg,
+                 "checksum mismatch: the file says %.8s, its content gives %s (changed or cut "
+                 "short); " TRAILER_HINT,
+                 buf + start + plen, want);
+        return PROF_YAML_CRC_MISMATCH;
+    }
+    err->line = err->col = 0;
+    err->msg[0] = '\0';
+    return PROF_YAML_CRC_VALID;
+}
+
+int prof_yaml_load_buffer_ex(const char *name, const char *buf, size_t len, float hw_torque_max_nm,
+                             unsigned flags, prof_profile *out, prof_yaml_error *err,
+                             prof_yaml_crc *crc)
 {
     set_file(err, name);
     if (len > PROF_YAML_MAX_BYTES) {
@@ -626,6 +778,21 @@ int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float h
         snprintf(err->msg, sizeof err->msg, "hardware torque limit must be > 0");
         return -1;
     }
+    if (len == 0) {
+        if (crc)
+            *crc = PROF_YAML_CRC_MISSING;
+        err->line = err->col = 1;
+        snprintf(err->msg, sizeof err->msg, "empty file: expected a profile mapping");
+        return -1;
+    }
+    /* The trailer first: a file cut short is reported as that, whatever
+     * its prefix happens to parse as. */
+    const prof_yaml_crc c = prof_yaml_check_trailer(buf, len, err);
+    if (crc)
+        *crc = c;
+    if (c != PROF_YAML_CRC_VALID && !(flags & PROF_YAML_ACCEPT_UNSIGNED))
+        return -1;
+    set_file(err, name);
     loader *L = calloc(1, sizeof *L);
     if (!L) {
         snprintf(err->msg, sizeof err->msg, "out of memory");
@@ -646,33 +813,29 @@ int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float h
     return rc;
 }
 
+int prof_yaml_load_buffer(const char *name, const char *buf, size_t len, float hw_torque_max_nm,
+                          prof_profile *out, prof_yaml_error *err)
+{
+    return prof_yaml_load_buffer_ex(name, buf, len, hw_torque_max_nm, 0, out, err, NULL);
+}
+
+int prof_yaml_load_file_ex(const char *path, float hw_torque_max_nm, unsigned flags,
+                           prof_profile *out, prof_yaml_error *err, prof_yaml_crc *crc)
+{
+    set_file(err, path);
+    char *buf;
+    size_t len;
+    if (file_read_regular(path, PROF_YAML_MAX_BYTES, &buf, &len, err->msg, sizeof err->msg))
+        return -1;
+    const int rc = prof_yaml_load_buffer_ex(path, buf, len, hw_torque_max_nm, flags, out, err, crc);
+    free(buf);
+    return rc;
+}
+
 int prof_yaml_load_file(const char *path, float hw_torque_max_nm, prof_profile *out,
                         prof_yaml_error *err)
 {
-    set_file(err, path);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err->msg, sizeof err->msg, "cannot open: %s", strerror(errno));
-        return -1;
-    }
-    char *buf = malloc(PROF_YAML_MAX_BYTES + 1);
-    if (!buf) {
-        fclose(f);
-        snprintf(err->msg, sizeof err->msg, "out of memory");
-        return -1;
-    }
-    const size_t n = fread(buf, 1, PROF_YAML_MAX_BYTES + 1, f);
-    const bool read_error = ferror(f) != 0;
-    fclose(f);
-    int rc;
-    if (read_error) {
-        snprintf(err->msg, sizeof err->msg, "read error");
-        rc = -1;
-    } else {
-        rc = prof_yaml_load_buffer(path, buf, n, hw_torque_max_nm, out, err);
-    }
-    free(buf);
-    return rc;
+    return prof_yaml_load_file_ex(path, hw_torque_max_nm, 0, out, err, NULL);
 }
 
 void prof_yaml_format_error(const prof_yaml_error *err, char *buf, size_t n)
@@ -725,7 +888,8 @@ static void write_gains(FILE *f, const pd_segment *s)
         fprintf(f, ", omega_ref_deg_s: %s", om);
 }
 
-int prof_yaml_write(FILE *f, const prof_profile *p)
+/* The canonical text, without header or trailer. */
+static int write_body(FILE *f, const prof_profile *p)
 {
     char a[32], b[32], c[32], d[32];
     fprintf(f, "format: %d\nname: ", PROF_FORMAT_VERSION);
@@ -767,4 +931,38 @@ int prof_yaml_write(FILE *f, const prof_profile *p)
             "  angle_max_deg: %s\n",
             a, b, c, d);
     return ferror(f) ? -1 : 0;
+}
+
+/* Comment lines only, each '#' first; a missing last newline is added. */
+static int write_header(FILE *f, const char *header)
+{
+    for (const char *h = header; h && *h;) {
+        if (*h != '#')
+            return -1;
+        const char *e = strchr(h, '\n');
+        const size_t n = e ? (size_t)(e - h) : strlen(h);
+        if (fwrite(h, 1, n, f) != n || fputc('\n', f) == EOF)
+            return -1;
+        h += n + (e ? 1 : 0);
+    }
+    return 0;
+}
+
+int prof_yaml_write(FILE *f, const char *header, const prof_profile *p)
+{
+    /* The trailer is a checksum of everything before it: build it in memory. */
+    char *text = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&text, &len);
+    if (!m)
+        return -1;
+    const int hrc = write_header(m, header), brc = write_body(m, p);
+    const int mrc = fclose(m);
+    int rc = (hrc || brc || mrc) ? -1 : 0;
+    if (rc == 0 && (fwrite(text, 1, len, f) != len ||
+                    fprintf(f, PROF_YAML_TRAILER_PREFIX "%08x\n",
+                            (unsigned)prof_crc32((const uint8_t *)text, len)) < 0))
+        rc = -1;
+    free(text);
+    return rc == 0 && !ferror(f) ? 0 : -1;
 }

@@ -11,12 +11,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sched.h>
 #include <time.h>
 
 #include "hal/can_socketcan.h"
 #include "hal/can_unix.h"
 #include "hal/loadcell.h"
 #include "sim_plant/motor_emulator.h"
+
+#define MITEMU_FIFO_PRIORITY 70
 
 static uint64_t now_us(void)
 {
@@ -39,12 +42,18 @@ int main(int argc, char **argv)
     mit_model model = MIT_AK80_9;
     unsigned id = 1;
     double duration = 0;
+    bool realtime = false;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0) {
             printf("usage: ankle-mitemu --can IFACE|unix:PATH [--model ak80-9] [--id 1] "
-                   "[--duration S]\n");
+                   "[--duration S] [--realtime]\n"
+                   "  --realtime  SCHED_FIFO priority %d (below ankle-fw's 80), as a drive's own\n"
+                   "              controller would answer: tests on a busy machine\n",
+                   MITEMU_FIFO_PRIORITY);
             return 0;
+        } else if (strcmp(a, "--realtime") == 0) {
+            realtime = true;
         } else if (strcmp(a, "--can") == 0 && v) {
             can = v, i++;
         } else if (strcmp(a, "--model") == 0 && v) {
@@ -65,6 +74,11 @@ int main(int argc, char **argv)
     if (!can || id == 0 || id > 0x7FF) {
         fprintf(stderr, "ankle-mitemu: --can is required and --id must be 1..2047\n");
         return 2;
+    }
+    if (realtime) {
+        const struct sched_param sp = {.sched_priority = MITEMU_FIFO_PRIORITY};
+        if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+            fprintf(stderr, "ankle-mitemu: warning: no SCHED_FIFO: %s\n", strerror(errno));
     }
     char err[300];
     can_port *p;

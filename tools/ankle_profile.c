@@ -1,13 +1,19 @@
 /* SPDX-License-Identifier: Apache-2.0 */
-/* ankle-profile: check, show, tabulate, plot and format torque profiles. */
+/* ankle-profile: check, show, tabulate, plot, format and sign torque profiles.
+ * Every output is checked: a write, flush or close that fails (a full disk,
+ * /dev/full as standard output) ends the command with exit status 1, and a
+ * rewritten file is replaced atomically (firmware/file_replace.h). */
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "firmware/device.h"
+#include "firmware/file_read.h"
+#include "firmware/file_replace.h"
 #include "firmware/profile_yaml.h"
 #include "sim_plant/refdata.h"
 #include "tools/profile_metrics.h"
@@ -26,7 +32,9 @@ static const char usage[] =
     "theta_ref_rad\n"
     "  plot FILE... -o OUT.svg [--mass KG] [--ff]\n"
     "                                torque vs %% gait cycle with the able-bodied band\n"
-    "  fmt FILE [--stdout]           rewrite FILE in canonical form\n"
+    "  fmt FILE [--stdout]           rewrite FILE in canonical form (its checksum must be valid)\n"
+    "  sign FILE                     after a hand edit: check FILE, rewrite it in canonical form\n"
+    "                                with a fresh checksum line, and say what was signed\n"
     "--hw-max NM: hardware torque limit to validate against (default %.0f N*m).\n"
     "Exit status: 0 ok, 1 invalid profile or I/O error, 2 usage error.\n";
 
@@ -59,15 +67,91 @@ static int parse_num(const char *opt, const char *s, double lo, double hi, doubl
     return 0;
 }
 
+static void print_load_error(const prof_yaml_error *err)
+{
+    char msg[600];
+    prof_yaml_format_error(err, msg, sizeof msg);
+    fprintf(stderr, "%s\n", msg);
+}
+
 static int load(const char *path, prof_profile *p)
 {
     prof_yaml_error err;
     if (prof_yaml_load_file(path, hw_max_nm, p, &err) == 0)
         return 0;
-    char msg[600];
-    prof_yaml_format_error(&err, msg, sizeof msg);
-    fprintf(stderr, "%s\n", msg);
+    print_load_error(&err);
     return -1;
+}
+
+/* A profile file read whole: its bytes (for the header) and what it holds. */
+typedef struct {
+    char *buf;
+    size_t len;
+    prof_profile p;
+    prof_yaml_crc crc;
+} profile_file;
+
+static int load_whole(const char *path, unsigned flags, profile_file *pf)
+{
+    prof_yaml_error err;
+    snprintf(err.file, sizeof err.file, "%s", path);
+    err.line = err.col = 0;
+    if (file_read_regular(path, PROF_YAML_MAX_BYTES, &pf->buf, &pf->len, err.msg, sizeof err.msg)) {
+        print_load_error(&err);
+        return -1;
+    }
+    if (prof_yaml_load_buffer_ex(path, pf->buf, pf->len, hw_max_nm, flags, &pf->p, &err,
+                                 &pf->crc) != 0) {
+        print_load_error(&err);
+        free(pf->buf);
+        pf->buf = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+/* The comment lines at the top of the file (licence, provenance), byte for
+ * byte and whatever their length; a UTF-8 byte-order mark before them is
+ * dropped. Malloc'd, NUL-terminated; NULL when out of memory. */
+static char *leading_comments(const char *buf, size_t len)
+{
+    size_t start = 0;
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        start = 3;
+    size_t end = start;
+    while (end < len && buf[end] == '#') {
+        const char *nl = memchr(buf + end, '\n', len - end);
+        end = nl ? (size_t)(nl - buf) + 1 : len;
+    }
+    char *h = malloc(end - start + 1);
+    if (h) {
+        memcpy(h, buf + start, end - start);
+        h[end - start] = '\0';
+    }
+    return h;
+}
+
+/* Write header + p canonically over path, atomically. 0, or -1 after a message. */
+static int replace_profile(const char *path, const char *header, const prof_profile *p)
+{
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, path, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s; %s is unchanged\n", err, path);
+        return -1;
+    }
+    if (prof_yaml_write(r.f, header, p) != 0) {
+        file_replace_abort(&r);
+        fprintf(stderr, "ankle-profile: cannot write a new %s: write error; it is unchanged\n",
+                path);
+        return -1;
+    }
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s%s\n", err,
+                strstr(err, "replaced, but") ? "" : "; the file is unchanged");
+        return -1;
+    }
+    return 0;
 }
 
 static int cmd_check(int argc, char **argv)
@@ -186,12 +270,103 @@ static int cmd_table(int argc, char **argv)
 
 #define PLOT_N 201
 
+/* What the plot shows: the able-bodied band and mean, one line per profile. */
+typedef struct {
+    int nf;
+    const prof_profile *profs;
+    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N];
+    double ymin, ymax, m_kg;
+    bool ff_only;
+} plot_data;
+
+static void plot_compute(plot_data *d, double mass_override_kg)
+{
+    d->m_kg = mass_of(&d->profs[0], mass_override_kg);
+    d->ymin = d->ymax = 0;
+    for (int k = 0; k < PLOT_N; k++) {
+        const double ph = k / (PLOT_N - 1.0);
+        d->x[k] = 100.0 * ph;
+        d->mean[k] = d->m_kg * ref_ankle_moment_nm_kg(ph);
+        const double sd = d->m_kg * ref_ankle_moment_sd_nm_kg(ph);
+        d->lo[k] = d->mean[k] - sd;
+        d->hi[k] = d->mean[k] + sd;
+        d->ymin = fmin(d->ymin, d->lo[k]);
+        d->ymax = fmax(d->ymax, d->hi[k]);
+        for (int i = 0; i < d->nf; i++) {
+            prof_profile q = d->profs[i];
+            if (mass_override_kg > 0 && q.units == PROF_UNITS_NM_PER_KG)
+                q.body_mass_kg = (float)mass_override_kg;
+            d->y[i][k] = d->ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
+                                    : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
+            d->ymin = fmin(d->ymin, d->y[i][k]);
+            d->ymax = fmax(d->ymax, d->y[i][k]);
+        }
+    }
+    svg_nice_range(&d->ymin, &d->ymax);
+}
+
+static void plot_write(FILE *f, const plot_data *d)
+{
+    char title[160];
+    snprintf(title, sizeof title, "Ankle torque over the gait cycle (%s, %.1f kg)",
+             d->ff_only ? "rise-fall patterns only" : "patterns + PD on the able-bodied trajectory",
+             d->m_kg);
+    svg_begin(f, 900, 520, title);
+    svg_panel panel;
+    svg_panel_begin(&panel, f, 10, 35, 880, 480, 0, 100, d->ymin, d->ymax, "gait cycle (%)",
+                    "ankle torque, plantarflexion + (N*m)");
+    svg_band(&panel, d->x, d->lo, d->hi, PLOT_N, "#888888", 0.3);
+    svg_line(&panel, d->x, d->mean, PLOT_N, "#555555", 1.0, "4 3");
+    svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
+    for (int i = 0; i < d->nf; i++) {
+        svg_line(&panel, d->x, d->y[i], PLOT_N, svg_color(i), 2.0, NULL);
+        svg_legend(&panel, d->profs[i].name, svg_color(i), false);
+    }
+    svg_end(f);
+}
+
+/* A device or a pipe (-o /dev/stdout) is written in place, every write checked. */
+static int plot_in_place(const char *out, const plot_data *d)
+{
+    FILE *f = fopen(out, "w");
+    if (!f) {
+        fprintf(stderr, "ankle-profile: cannot open %s: %s\n", out, strerror(errno));
+        return 1;
+    }
+    plot_write(f, d);
+    const bool bad = ferror(f) != 0;
+    if (fclose(f) != 0 || bad) {
+        fprintf(stderr, "ankle-profile: %s: write error\n", out);
+        return 1;
+    }
+    return 0;
+}
+
+/* A regular file (or a new one) is replaced atomically. */
+static int plot_replace(const char *out, const plot_data *d)
+{
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, out, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
+        return 1;
+    }
+    plot_write(r.f, d);
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
+        return 1;
+    }
+    return 0;
+}
+
 static int cmd_plot(int argc, char **argv)
 {
     const char *files[MAX_PLOT], *out = NULL;
-    int nf = 0;
+    static plot_data d;
+    static prof_profile profs[MAX_PLOT];
     double mass = 0;
-    bool ff_only = false;
+    d.nf = 0;
+    d.ff_only = false;
     for (int i = 0; i < argc; i++) {
         if (strcmp(argv[i], "-o") == 0) {
             if (i + 1 >= argc)
@@ -201,71 +376,26 @@ static int cmd_plot(int argc, char **argv)
             if (parse_num("--mass", i + 1 < argc ? argv[++i] : NULL, 0, PROF_MASS_MAX_KG, &mass))
                 return 2;
         } else if (strcmp(argv[i], "--ff") == 0) {
-            ff_only = true;
+            d.ff_only = true;
         } else if (argv[i][0] == '-') {
             return usage_error("plot: unknown option %s", argv[i]);
-        } else if (nf < MAX_PLOT) {
-            files[nf++] = argv[i];
+        } else if (d.nf < MAX_PLOT) {
+            files[d.nf++] = argv[i];
         } else {
             return usage_error("plot: at most 16 files");
         }
     }
-    if (nf == 0 || !out)
+    if (d.nf == 0 || !out)
         return usage_error("plot needs FILE... and -o OUT.svg");
-    static prof_profile profs[MAX_PLOT];
-    for (int i = 0; i < nf; i++)
+    for (int i = 0; i < d.nf; i++)
         if (load(files[i], &profs[i]))
             return 1;
-    const double m_kg = mass_of(&profs[0], mass);
-
-    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N];
-    double ymin = 0, ymax = 0;
-    for (int k = 0; k < PLOT_N; k++) {
-        const double ph = k / (PLOT_N - 1.0);
-        x[k] = 100.0 * ph;
-        mean[k] = m_kg * ref_ankle_moment_nm_kg(ph);
-        const double sd = m_kg * ref_ankle_moment_sd_nm_kg(ph);
-        lo[k] = mean[k] - sd;
-        hi[k] = mean[k] + sd;
-        ymin = fmin(ymin, lo[k]);
-        ymax = fmax(ymax, hi[k]);
-        for (int i = 0; i < nf; i++) {
-            prof_profile q = profs[i];
-            if (mass > 0 && q.units == PROF_UNITS_NM_PER_KG)
-                q.body_mass_kg = (float)mass;
-            y[i][k] = ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
-                              : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
-            ymin = fmin(ymin, y[i][k]);
-            ymax = fmax(ymax, y[i][k]);
-        }
-    }
-    svg_nice_range(&ymin, &ymax);
-    FILE *f = fopen(out, "w");
-    if (!f) {
-        fprintf(stderr, "ankle-profile: %s: %s\n", out, strerror(errno));
-        return 1;
-    }
-    char title[160];
-    snprintf(title, sizeof title, "Ankle torque over the gait cycle (%s, %.1f kg)",
-             ff_only ? "rise-fall patterns only" : "patterns + PD on the able-bodied trajectory",
-             m_kg);
-    svg_begin(f, 900, 520, title);
-    svg_panel panel;
-    svg_panel_begin(&panel, f, 10, 35, 880, 480, 0, 100, ymin, ymax, "gait cycle (%)",
-                    "ankle torque, plantarflexion + (N*m)");
-    svg_band(&panel, x, lo, hi, PLOT_N, "#888888", 0.3);
-    svg_line(&panel, x, mean, PLOT_N, "#555555", 1.0, "4 3");
-    svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
-    for (int i = 0; i < nf; i++) {
-        svg_line(&panel, x, y[i], PLOT_N, svg_color(i), 2.0, NULL);
-        svg_legend(&panel, profs[i].name, svg_color(i), false);
-    }
-    svg_end(f);
-    if (fclose(f) != 0) {
-        fprintf(stderr, "ankle-profile: %s: write error\n", out);
-        return 1;
-    }
-    return 0;
+    d.profs = profs;
+    plot_compute(&d, mass);
+    struct stat st;
+    if (stat(out, &st) == 0 && !S_ISREG(st.st_mode))
+        return plot_in_place(out, &d);
+    return plot_replace(out, &d);
 }
 
 static int cmd_fmt(int argc, char **argv)
@@ -282,37 +412,79 @@ static int cmd_fmt(int argc, char **argv)
     }
     if (!file)
         return usage_error("fmt needs a FILE");
-    prof_profile p;
-    if (load(file, &p))
+    profile_file pf;
+    if (load_whole(file, 0, &pf))
         return 1;
-    /* Keep the comment lines at the top of the file (licence, provenance). */
-    char header[4096] = "";
-    FILE *in = fopen(file, "r");
-    if (in) {
-        char line[512];
-        while (fgets(line, sizeof line, in) && line[0] == '#')
-            strncat(header, line, sizeof header - strlen(header) - 1);
-        fclose(in);
+    char *header = leading_comments(pf.buf, pf.len);
+    free(pf.buf);
+    int rc;
+    if (!header) {
+        fprintf(stderr, "ankle-profile: out of memory\n");
+        rc = 1;
+    } else if (to_stdout) {
+        rc = prof_yaml_write(stdout, header, &pf.p) ? 1 : 0; /* flush checked in main */
+    } else {
+        rc = replace_profile(file, header, &pf.p) ? 1 : 0;
     }
-    if (to_stdout) {
-        fputs(header, stdout);
-        return prof_yaml_write(stdout, &p) ? 1 : 0;
+    free(header);
+    return rc;
+}
+
+static const char *crc_was(prof_yaml_crc c)
+{
+    switch (c) {
+    case PROF_YAML_CRC_VALID:
+        return "was valid";
+    case PROF_YAML_CRC_MISSING:
+        return "was missing";
+    case PROF_YAML_CRC_MALFORMED:
+        return "was malformed";
+    case PROF_YAML_CRC_MISMATCH:
+        return "was wrong (the content changed after it was signed)";
     }
-    char tmp[1024];
-    snprintf(tmp, sizeof tmp, "%s.tmp", file);
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        fprintf(stderr, "ankle-profile: %s: %s\n", tmp, strerror(errno));
+    return "was unknown";
+}
+
+/* The only command that accepts a missing or stale checksum: the file is
+ * validated in full, rewritten canonically with a fresh trailer, and what
+ * was signed is printed so that the user can check it is what they meant. */
+static int cmd_sign(int argc, char **argv)
+{
+    if (argc != 1 || argv[0][0] == '-')
+        return usage_error("sign takes one FILE");
+    const char *file = argv[0];
+    profile_file pf;
+    if (load_whole(file, PROF_YAML_ACCEPT_UNSIGNED, &pf))
+        return 1;
+    char *header = leading_comments(pf.buf, pf.len);
+    free(pf.buf);
+    if (!header) {
+        fprintf(stderr, "ankle-profile: out of memory\n");
         return 1;
     }
-    fputs(header, f);
-    const int rc = prof_yaml_write(f, &p);
-    if (fclose(f) != 0 || rc != 0 || rename(tmp, file) != 0) {
-        fprintf(stderr, "ankle-profile: could not rewrite %s\n", file);
-        remove(tmp);
+    const int rc = replace_profile(file, header, &pf.p);
+    free(header);
+    if (rc != 0)
         return 1;
-    }
+    const prof_profile *p = &pf.p;
+    printf("%s: signed \"%s\", mode %s, peak torque limit %g N*m, angle limits %g..%g deg; the "
+           "checksum %s\n",
+           file, p->name, p->mode == PROF_MODE_POWERED ? "powered" : "passive",
+           (double)p->limits.torque_max_nm,
+           round((double)p->limits.angle_min_rad * 1800.0 / M_PI) / 10.0,
+           round((double)p->limits.angle_max_rad * 1800.0 / M_PI) / 10.0, crc_was(pf.crc));
     return 0;
+}
+
+/* Standard output is checked once at the end: a buffered write to a full
+ * device only fails when it is flushed. */
+static int finish_stdout(int rc)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "ankle-profile: error writing standard output: %s\n", strerror(errno));
+        return rc ? rc : 1;
+    }
+    return rc;
 }
 
 int main(int argc, char **argv)
@@ -321,7 +493,7 @@ int main(int argc, char **argv)
     while (i < argc && argv[i][0] == '-') {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             printf(usage, (double)DEVICE_HW_TORQUE_MAX_NM);
-            return 0;
+            return finish_stdout(0);
         }
         if (strcmp(argv[i], "--hw-max") == 0) {
             double v;
@@ -338,13 +510,10 @@ int main(int argc, char **argv)
     static const struct {
         const char *name;
         int (*fn)(int, char **);
-    } cmds[] = {{"check", cmd_check},
-                {"show", cmd_show},
-                {"table", cmd_table},
-                {"plot", cmd_plot},
-                {"fmt", cmd_fmt}};
+    } cmds[] = {{"check", cmd_check}, {"show", cmd_show}, {"table", cmd_table},
+                {"plot", cmd_plot},   {"fmt", cmd_fmt},   {"sign", cmd_sign}};
     for (size_t c = 0; c < sizeof cmds / sizeof cmds[0]; c++)
         if (strcmp(argv[i], cmds[c].name) == 0)
-            return cmds[c].fn(argc - i - 1, argv + i + 1);
+            return finish_stdout(cmds[c].fn(argc - i - 1, argv + i + 1));
     return usage_error("unknown command %s", argv[i]);
 }

@@ -28,6 +28,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "firmware/file_read.h"
+#include "firmware/file_replace.h"
 #include "sim_plant/sil.h"
 #include "sim_plant/walker_params.h"
 #include "tools/cmaes.h"
@@ -141,6 +143,30 @@ static int evaluate_all(const opts *o, const problem *pb, const double *pop, int
     return rc;
 }
 
+/* Far above the largest walker state: WP_MAX_VECTOR parameters give C and B
+ * 2 x 300^2 hex floats, about 5 MB. */
+#define STATE_MAX_BYTES (64u << 20)
+
+/* The optimiser state: a regular file, read whole, then checked by cmaes_load. */
+static cmaes *load_state(const char *path)
+{
+    char *buf, why[256];
+    size_t len;
+    if (file_read_regular(path, STATE_MAX_BYTES, &buf, &len, why, sizeof why) != 0) {
+        fprintf(stderr, "ankle-walkopt: cannot resume from %s: %s\n", path, why);
+        return NULL;
+    }
+    FILE *f = len > 0 ? fmemopen(buf, len, "r") : NULL;
+    cmaes *c = f ? cmaes_load(f) : NULL;
+    if (f)
+        fclose(f);
+    free(buf);
+    if (!c)
+        fprintf(stderr, "ankle-walkopt: cannot resume from %s: not a valid optimiser state\n",
+                path);
+    return c;
+}
+
 static int cmp(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
@@ -148,15 +174,18 @@ static int cmp(const void *a, const void *b)
 }
 
 /* The optimiser state to path; 0, or -1 with "cannot write PATH: REASON" in err. */
+/* The optimiser state, replaced atomically: an interrupt never leaves half a file. */
 static int save_state(const cmaes *c, const char *path, char *err, size_t n)
 {
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        snprintf(err, n, "cannot write %s: %s", path, strerror(errno));
+    file_replace r;
+    if (file_replace_begin(&r, path, err, n) != 0)
+        return -1;
+    if (cmaes_save(c, r.f) != 0) {
+        file_replace_abort(&r);
+        snprintf(err, n, "cannot write %s: write error", path);
         return -1;
     }
-    cmaes_save(c, f); /* a failed write stays in f's error state: out_close sees it */
-    return out_close(f, path, err, n);
+    return file_replace_commit(&r, err, n);
 }
 
 static bool num(const char *s, double lo, double hi, double *v)
@@ -249,12 +278,9 @@ int main(int argc, char **argv)
         pb.std[i] = o.std_factor * fabs(pb.x0[i]) + 0.01;
     cmaes *c = NULL;
     if (o.resume) {
-        FILE *f = fopen(o.state, "r");
-        if (!f || !(c = cmaes_load(f))) {
-            fprintf(stderr, "ankle-walkopt: cannot resume from %s\n", o.state);
+        c = load_state(o.state);
+        if (!c)
             return 1;
-        }
-        fclose(f);
         if (cmaes_dim(c) != pb.n) {
             fprintf(stderr, "ankle-walkopt: %s has %d parameters, %s has %d\n", o.state,
                     cmaes_dim(c), o.init, pb.n);

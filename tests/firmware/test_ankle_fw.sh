@@ -30,12 +30,21 @@ build/ankle-fw --can can0 --profile profiles/pow.yaml --id 0 >/dev/null 2>&1
 out=$(build/ankle-fw --can can9 --profile profiles/pow.yaml 2>&1); rc=$?
 [ $rc -eq 1 ] || fail "a missing interface must exit 1 (got $rc)"
 echo "$out" | grep -Eq "no CAN support|no such CAN interface 'can9'" || fail "interface error: $out"
+# CRC-32 (zlib's) of stdin as 8 lowercase hex digits: the gzip trailer holds it
+crc32_hex() { gzip -c | tail -c 8 | head -c 4 | od -An -tx1 | awk '{print $4 $3 $2 $1}'; }
+sign() { printf '# crc32: %s\n' "$(crc32_hex <"$1")" >>"$1"; }
 printf 'format: 1\nname: x\n' >"$tmp/bad.yaml"
+sign "$tmp/bad.yaml"
 out=$(build/ankle-fw --can can9 --profile "$tmp/bad.yaml" 2>&1); rc=$?
 [ $rc -eq 1 ] && echo "$out" | grep -q "$tmp/bad.yaml:.*: error: " || fail "bad profile: $out"
 # behind 9:1 an AK80-9 reports at most 5.6 rad/s at the joint: the 6 rad/s limit could never trigger
 out=$(build/ankle-fw --can "unix:$tmp/nobody" --profile profiles/pow.yaml --ratio 9 2>&1); rc=$?
 [ $rc -eq 2 ] && echo "$out" | grep -q "velocity limit 6 rad/s is not inside" || fail "--ratio 9: $rc $out"
+# a half-written profile (cut inside its last number) is refused, with the hint
+head -c -20 profiles/pow.yaml >"$tmp/cut.yaml"
+out=$(build/ankle-fw --can can9 --profile "$tmp/cut.yaml" 2>&1); rc=$?
+[ $rc -eq 1 ] && echo "$out" | grep -q "$tmp/cut.yaml:31:1: error: no checksum.*ankle-profile sign FILE" ||
+    fail "cut profile: $out"
 
 now_s() { date +%s.%N; }
 start_emulator() { # $1: bus path

@@ -49,12 +49,35 @@ static char *edit(const char *find, const char *repl)
     return out;
 }
 
+/* text + "# crc32: xxxxxxxx\n" over text (caller frees) */
+static char *sign_text(const char *text, size_t len, size_t *out_len)
+{
+    char *out = malloc(len + 32);
+    assert_non_null(out);
+    memcpy(out, text, len);
+    const int n =
+        snprintf(out + len, 32, "# crc32: %08x\n", prof_crc32((const uint8_t *)text, len));
+    *out_len = len + (size_t)n;
+    return out;
+}
+
+/* prof_yaml_load_buffer on text with a valid trailer appended. */
+static int load_signed(const char *name, const char *text, size_t len, prof_profile *p,
+                       prof_yaml_error *err)
+{
+    size_t n;
+    char *sig = sign_text(text, len, &n);
+    const int rc = prof_yaml_load_buffer(name, sig, n, HW, p, err);
+    free(sig);
+    return rc;
+}
+
 static void test_base_loads(void **state)
 {
     (void)state;
     prof_profile p;
     prof_yaml_error err;
-    if (prof_yaml_load_buffer("base.yaml", base, strlen(base), HW, &p, &err) != 0)
+    if (load_signed("base.yaml", base, strlen(base), &p, &err) != 0)
         fail_msg("%d:%d: %s", err.line, err.col, err.msg);
     assert_string_equal(p.name, "T");
     assert_near(p.body_mass_kg, 70.0, 0.0);
@@ -121,6 +144,31 @@ static const bad_case bad[] = {
     {"name too long", "name: \"T\"", "name: \"0123456789012345678901234567890123\"", 2, 7,
      "too long"},
     {"angle range empty", "angle_max_deg: 30", "angle_max_deg: -40", 25, 18, "greater than"},
+    /* a value just inside an open bound that rounds onto it in single
+     * precision: at the value, not at the root */
+    {"start rounds to 100", "start_pct: 10,", "start_pct: 99.9999999,", 7, 17,
+     "start_pct must be in [0, 100), found 99.9999999 (100 in single precision)"},
+    {"phase start rounds to 100", "theta_ref_deg: 0}\nstand_pd",
+     "theta_ref_deg: 0}\n  - {phase_start_pct: 99.99999999, kp_nm_per_rad: 10, "
+     "kd_nm_s_per_rad: 1, theta_ref_deg: 0}\nstand_pd",
+     20, 23, "phase_start_pct must be in [0, 100)"},
+    {"peak torque limit rounds to 0", "peak_torque_nm: 120", "peak_torque_nm: 1e-50", 22, 19,
+     "peak_torque_nm must be in (0, 150], found 1e-50 (0 in single precision)"},
+    {"torque rate rounds to 0", "torque_rate_nm_per_s: 3000", "torque_rate_nm_per_s: 1e-46", 23, 25,
+     "torque_rate_nm_per_s must be in (0, 100000]"},
+    {"body mass rounds to 0", "body_mass_kg: 70", "body_mass_kg: 1e-50", 5, 15,
+     "body_mass_kg must be in (0, 250]"},
+    /* reader errors: at the offending byte, not at 1:1 */
+    {"C1 control", "mode: powered",
+     "mode: pow\xC2\x80"
+     "ered",
+     3, 10, "invalid text: control characters are not allowed (0x80"},
+    {"bad UTF-8", "mode: powered",
+     "mode: pow\xFF"
+     "ered",
+     3, 10, "invalid text: invalid leading UTF-8 octet (0xFF"},
+    {"bad UTF-8 after multi-byte text", "name: \"T\"", "name: \"\xE2\x82\xAC\xE2\x82\"", 2, 10,
+     "invalid text"},
 };
 
 static int check_error_soft(const char *what, const char *text, size_t len, int line, int col,
@@ -128,7 +176,7 @@ static int check_error_soft(const char *what, const char *text, size_t len, int 
 {
     prof_profile p;
     prof_yaml_error err;
-    if (prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err) == 0) {
+    if (load_signed("t.yaml", text, len, &p, &err) == 0) {
         print_error("%s: accepted\n", what);
         return 1;
     }
@@ -141,7 +189,8 @@ static int check_error_soft(const char *what, const char *text, size_t len, int 
 }
 
 /* The strict form: the position and message, plus the caller's profile left
- * untouched and the formatted "FILE:LINE:COL: error: " prefix. */
+ * untouched and the formatted "FILE:LINE:COL: error: " prefix. The text gets
+ * a valid checksum trailer, so the error found is the one in the text. */
 static void check_error(const char *what, const char *text, size_t len, int line, int col,
                         const char *msg)
 {
@@ -151,7 +200,7 @@ static void check_error(const char *what, const char *text, size_t len, int line
     memset(&p, 0x5a, sizeof p);
     memcpy(&before, &p, sizeof p);
     prof_yaml_error err;
-    assert_int_equal(prof_yaml_load_buffer("t.yaml", text, len, HW, &p, &err), -1);
+    assert_int_equal(load_signed("t.yaml", text, len, &p, &err), -1);
     assert_memory_equal(&p, &before, sizeof p);
     char formatted[600];
     prof_yaml_format_error(&err, formatted, sizeof formatted);
@@ -224,7 +273,7 @@ static void roundtrip(const prof_profile *p)
     char *buf = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&buf, &len);
-    assert_int_equal(prof_yaml_write(f, p), 0);
+    assert_int_equal(prof_yaml_write(f, NULL, p), 0);
     fclose(f);
     prof_profile q;
     prof_yaml_error err;
@@ -252,7 +301,7 @@ static void test_random_values_roundtrip(void **state)
     test_rng rng = {7};
     prof_profile p;
     prof_yaml_error err;
-    assert_int_equal(prof_yaml_load_buffer("base", base, strlen(base), HW, &p, &err), 0);
+    assert_int_equal(load_signed("base", base, strlen(base), &p, &err), 0);
     for (int n = 0; n < 300; n++) {
         for (int i = 0; i < RF_NUM_PATTERNS; i++) {
             const double rise = rng_uniform(&rng, 0, 0.5);
@@ -270,6 +319,275 @@ static void test_random_values_roundtrip(void **state)
         assert_int_equal(prof_validate(&p, HW, &where), PROF_OK);
         roundtrip(&p);
     }
+}
+
+/* Load base with `description: <desc>` added (desc as written in YAML). */
+static int load_with_description(const char *desc, prof_profile *p, prof_yaml_error *err)
+{
+    char line[2048];
+    snprintf(line, sizeof line, "name: \"T\"\ndescription: %s\n", desc);
+    char *text = edit("name: \"T\"\n", line);
+    size_t len;
+    char *sig = sign_text(text, strlen(text), &len);
+    const int rc = prof_yaml_load_buffer("d.yaml", sig, len, HW, p, err);
+    free(sig);
+    free(text);
+    return rc;
+}
+
+static char *repeat(const char *unit, int times)
+{
+    const size_t u = strlen(unit);
+    char *out = malloc(u * (size_t)times + 1);
+    assert_non_null(out);
+    for (int i = 0; i < times; i++)
+        memcpy(out + u * (size_t)i, unit, u);
+    out[u * (size_t)times] = '\0';
+    return out;
+}
+
+/* Escapes that decode to more bytes than they take in the file ("\L" is 2
+ * bytes of input, 3 of UTF-8) must not overrun the loader's text store. */
+static void test_expanding_escapes_never_overflow(void **state)
+{
+    (void)state;
+    static const char *const units[] = {"\\L", "\\P", "\\L\\P\\x41", "\\u2028\\L"};
+    for (size_t u = 0; u < sizeof units / sizeof units[0]; u++) {
+        char *scalar = repeat(units[u], 84 / (int)strlen(units[u]) * 2);
+        const size_t cap = PROF_YAML_MAX_BYTES - 64;
+        char *text = malloc(cap + 1);
+        assert_non_null(text);
+        size_t n = 0;
+        text[n++] = '[';
+        while (n + strlen(scalar) + 8 < cap)
+            n += (size_t)snprintf(text + n, cap - n, "\"%s\",\n", scalar);
+        text[n++] = ']';
+        text[n++] = '\n';
+        size_t len;
+        char *sig = sign_text(text, n, &len);
+        assert_true(len <= PROF_YAML_MAX_BYTES);
+        prof_profile p;
+        prof_yaml_error err;
+        assert_int_equal(prof_yaml_load_buffer("esc.yaml", sig, len, HW, &p, &err), -1);
+        assert_true(err.line > 0);
+        free(sig);
+        free(text);
+        free(scalar);
+    }
+}
+
+/* Multi-byte text at every limit: the byte counts are those of the decoded
+ * UTF-8, what is accepted is printable and writes back to the same bytes. */
+static void test_multibyte_text_at_the_limits(void **state)
+{
+    (void)state;
+    prof_profile p;
+    prof_yaml_error err;
+    char *euro53 = repeat("\xE2\x82\xAC", 53); /* 159 bytes */
+    char *esc53 = repeat("\\u20AC", 53);       /* the same, as escapes */
+    char desc[1200];
+    snprintf(desc, sizeof desc, "\"%s\"", euro53);
+    if (load_with_description(desc, &p, &err) != 0)
+        fail_msg("159 bytes of UTF-8: %d:%d %s", err.line, err.col, err.msg);
+    assert_string_equal(p.description, euro53);
+    roundtrip(&p);
+    snprintf(desc, sizeof desc, "\"%s\"", esc53);
+    assert_int_equal(load_with_description(desc, &p, &err), 0);
+    assert_string_equal(p.description, euro53);
+    snprintf(desc, sizeof desc, "\"%sx\"", euro53);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "too long (160 bytes, at most 159)"));
+    char *a158 = repeat("a", 158);
+    snprintf(desc, sizeof desc, "\"%s\\u00E9\"", a158); /* 158 + 2 bytes */
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "too long (160 bytes"));
+    /* NBSP is printable and round-trips */
+    assert_int_equal(load_with_description("\"a\\_b\"", &p, &err), 0);
+    assert_string_equal(p.description, "a\xC2\xA0"
+                                       "b");
+    roundtrip(&p);
+    /* so is a character outside the BMP, escaped or not */
+    assert_int_equal(load_with_description("\"\\U0001F600 \xF0\x9F\x98\x80\"", &p, &err), 0);
+    assert_string_equal(p.description, "\xF0\x9F\x98\x80 \xF0\x9F\x98\x80");
+    roundtrip(&p);
+    /* controls, C1 controls, line and paragraph separators, BOM: refused */
+    static const char *const unprintable[] = {
+        "\"a\\x80\"",  "\"\\x9F\"", "\"a\\Nb\"", "\"a\\Lb\"",   "\"a\\Pb\"",
+        "\"\\uFEFF\"", "\"a\\tb\"", "\"\\e\"",   "\"\\uFFFF\"", "\"\\uFFFE\""};
+    for (size_t i = 0; i < sizeof unprintable / sizeof unprintable[0]; i++) {
+        if (load_with_description(unprintable[i], &p, &err) != -1)
+            fail_msg("description %s accepted", unprintable[i]);
+        if (err.line != 3 || !strstr(err.msg, "printable"))
+            fail_msg("description %s: %d:%d %s", unprintable[i], err.line, err.col, err.msg);
+    }
+    /* a scalar of 256 decoded bytes reaches the schema; 257 do not */
+    char *s256 = repeat("\\u20AC", 85), *s257;
+    snprintf(desc, sizeof desc, "\"%sa\"", s256);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "description is too long (256 bytes"));
+    snprintf(desc, sizeof desc, "\"%saa\"", s256);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "scalar too long"));
+    s257 = repeat("\\L", 86); /* 172 bytes of input, 258 decoded */
+    snprintf(desc, sizeof desc, "\"%s\"", s257);
+    assert_int_equal(load_with_description(desc, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "scalar too long"));
+    /* the name is ASCII only, 31 bytes at most */
+    char *text = edit("name: \"T\"", "name: \"0123456789012345678901234567890\"");
+    size_t len;
+    char *sig = sign_text(text, strlen(text), &len);
+    assert_int_equal(prof_yaml_load_buffer("n.yaml", sig, len, HW, &p, &err), 0);
+    free(sig);
+    free(text);
+    text = edit("name: \"T\"", "name: \"012345678901234567890123456789\\u00E9\"");
+    sig = sign_text(text, strlen(text), &len);
+    assert_int_equal(prof_yaml_load_buffer("n.yaml", sig, len, HW, &p, &err), -1);
+    assert_non_null(strstr(err.msg, "name"));
+    free(sig);
+    free(text);
+    free(s257);
+    free(s256);
+    free(a158);
+    free(esc53);
+    free(euro53);
+}
+
+/* The whole file, read for the tests (caller frees). */
+static char *slurp(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    char *buf = malloc(PROF_YAML_MAX_BYTES + 1);
+    assert_non_null(buf);
+    *len = fread(buf, 1, PROF_YAML_MAX_BYTES + 1, f);
+    fclose(f);
+    return buf;
+}
+
+/* A half-written profile is never accepted: every strict prefix of every
+ * shipped profile is refused, the whole file loads. */
+static void test_every_strict_prefix_is_refused(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
+        size_t len;
+        char *buf = slurp(shipped[i], &len);
+        prof_profile p;
+        prof_yaml_error err;
+        if (prof_yaml_load_buffer(shipped[i], buf, len, HW, &p, &err) != 0)
+            fail_msg("%s:%d:%d: %s", shipped[i], err.line, err.col, err.msg);
+        for (size_t n = 0; n < len; n++) {
+            /* a copy of exactly n bytes, so ASan sees any read past the end */
+            char *cut = malloc(n ? n : 1);
+            memcpy(cut, buf, n);
+            const int rc = prof_yaml_load_buffer(shipped[i], cut, n, HW, &p, &err);
+            free(cut);
+            if (rc == 0)
+                fail_msg("%s cut to %zu of %zu bytes was accepted", shipped[i], n, len);
+        }
+        free(buf);
+    }
+}
+
+static void expect_trailer_error(const char *what, const char *text, prof_yaml_crc want, int line,
+                                 const char *msg)
+{
+    prof_profile p;
+    prof_yaml_error err;
+    prof_yaml_crc crc = PROF_YAML_CRC_VALID;
+    const size_t len = strlen(text);
+    if (prof_yaml_load_buffer_ex("c.yaml", text, len, HW, 0, &p, &err, &crc) != -1)
+        fail_msg("%s: accepted", what);
+    if ((int)crc != (int)want || err.line != line || err.col != 1 || !strstr(err.msg, msg) ||
+        !strstr(err.msg, "if you edited the file by hand, check it and run `ankle-profile sign "
+                         "FILE`"))
+        fail_msg("%s: got %d at %d:%d '%s', want %d at %d:1 '...%s...'", what, (int)crc, err.line,
+                 err.col, err.msg, (int)want, line, msg);
+    /* the one relaxed caller loads it and is told what the trailer was */
+    crc = PROF_YAML_CRC_VALID;
+    if (prof_yaml_load_buffer_ex("c.yaml", text, len, HW, PROF_YAML_ACCEPT_UNSIGNED, &p, &err,
+                                 &crc) != 0)
+        fail_msg("%s: not accepted unsigned: %d:%d %s", what, err.line, err.col, err.msg);
+    assert_int_equal(crc, want);
+}
+
+static void test_trailer_missing_malformed_or_stale(void **state)
+{
+    (void)state;
+    size_t n;
+    char *good = sign_text(base, strlen(base), &n);
+    const int last = 25, trailer = 26; /* base has 25 lines */
+    expect_trailer_error("unsigned", base, PROF_YAML_CRC_MISSING, last, "no checksum");
+    char text[4096];
+    snprintf(text, sizeof text, "%s# a comment\n", good);
+    expect_trailer_error("comment after the trailer", text, PROF_YAML_CRC_MISSING, trailer + 1,
+                         "no checksum");
+    const size_t t = n - PROF_YAML_TRAILER_LEN; /* where the trailer starts */
+    const unsigned crc = prof_crc32((const uint8_t *)base, strlen(base));
+    char hex[16], hex_upper[16];
+    snprintf(hex, sizeof hex, "%08x", crc);
+    snprintf(hex_upper, sizeof hex_upper, "%08X", crc);
+    const struct {
+        const char *what, *before, *digits, *after;
+    } malformed[] = {
+        {"upper-case hex", "# crc32: ", hex_upper, "\n"},
+        {"no newline", "# crc32: ", hex, ""},
+        {"CR LF", "# crc32: ", hex, "\r\n"},
+        {"two spaces", "# crc32:  ", hex, "\n"},
+        {"7 digits", "# crc32: ", hex + 1, "\n"},
+        {"0x", "# crc32: 0x", hex, "\n"},
+        {"no space", "# crc32:", hex, "\n"},
+        {"9 digits", "# crc32: 0", hex, "\n"},
+    };
+    for (size_t i = 0; i < sizeof malformed / sizeof malformed[0]; i++) {
+        snprintf(text, sizeof text, "%.*s%s%s%s", (int)t, good, malformed[i].before,
+                 malformed[i].digits, malformed[i].after);
+        expect_trailer_error(malformed[i].what, text, PROF_YAML_CRC_MALFORMED, trailer,
+                             "malformed checksum line");
+    }
+    /* one changed byte in the content, or a stale trailer */
+    snprintf(text, sizeof text, "%s", good);
+    char *peak = strstr(text, "peak_torque_nm: 120");
+    peak[17] = '3';
+    expect_trailer_error("edited", text, PROF_YAML_CRC_MISMATCH, trailer, "checksum mismatch");
+    snprintf(text, sizeof text, "%.*s# crc32: %08x\n", (int)t, good, crc ^ 1u);
+    expect_trailer_error("stale", text, PROF_YAML_CRC_MISMATCH, trailer, "checksum mismatch");
+    /* the relaxed flag relaxes nothing else */
+    prof_profile p;
+    prof_yaml_error err;
+    char *turbo = edit("mode: powered", "mode: turbo");
+    assert_int_equal(prof_yaml_load_buffer_ex("b.yaml", turbo, strlen(turbo), HW,
+                                              PROF_YAML_ACCEPT_UNSIGNED, &p, &err, NULL),
+                     -1);
+    assert_non_null(strstr(err.msg, "powered or passive"));
+    free(turbo);
+    free(good);
+}
+
+static void test_writer_header_and_trailer(void **state)
+{
+    (void)state;
+    prof_profile p;
+    prof_yaml_error err;
+    assert_int_equal(load_signed("base", base, strlen(base), &p, &err), 0);
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    assert_int_equal(prof_yaml_write(f, "# one\n# two, no newline", &p), 0);
+    fclose(f);
+    assert_memory_equal(buf, "# one\n# two, no newline\nformat: 1\n", 34);
+    prof_yaml_crc crc = PROF_YAML_CRC_MISSING;
+    assert_int_equal(prof_yaml_check_trailer(buf, len, &err), PROF_YAML_CRC_VALID);
+    assert_int_equal(prof_yaml_load_buffer_ex("w", buf, len, HW, 0, &p, &err, &crc), 0);
+    assert_int_equal(crc, PROF_YAML_CRC_VALID);
+    free(buf);
+    /* a header line that is not a comment would not load back: refused, nothing written */
+    buf = NULL;
+    f = open_memstream(&buf, &len);
+    assert_int_equal(prof_yaml_write(f, "# fine\nnot a comment\n", &p), -1);
+    fclose(f);
+    assert_int_equal(len, 0);
+    free(buf);
 }
 
 static void test_binary_roundtrip_and_bit_flips(void **state)
@@ -310,6 +628,11 @@ int main(void)
         cmocka_unit_test(test_shipped_profiles_roundtrip),
         cmocka_unit_test(test_random_values_roundtrip),
         cmocka_unit_test(test_binary_roundtrip_and_bit_flips),
+        cmocka_unit_test(test_expanding_escapes_never_overflow),
+        cmocka_unit_test(test_multibyte_text_at_the_limits),
+        cmocka_unit_test(test_every_strict_prefix_is_refused),
+        cmocka_unit_test(test_trailer_missing_malformed_or_stale),
+        cmocka_unit_test(test_writer_header_and_trailer),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -36,17 +36,21 @@ if $opt "${common[@]}" "${one[@]}" --out "$tmp/e.yaml" >/dev/full 2>"$tmp/err"; 
     fail "stdout to /dev/full: exit 0"
 fi
 grep -q 'ankle-walkopt: cannot write standard output: ' "$tmp/err" || fail "stdout to /dev/full: $(cat "$tmp/err")"
+# a file size limit makes every write past the first block fail (EFBIG); the
+# results are replaced atomically, so the old files must survive untouched
+echo "old result" >"$tmp/keep.yaml"
+if (ulimit -f 1; trap '' XFSZ; exec $opt "${common[@]}" "${one[@]}" --out "$tmp/keep.yaml") \
+    >/dev/null 2>"$tmp/err"; then
+    fail "--out past the file size limit: exit 0"
+fi
+grep -q "cannot write .*keep.yaml: File too large" "$tmp/err" || fail "--out: $(cat "$tmp/err")"
+[ "$(cat "$tmp/keep.yaml")" = "old result" ] || fail "--out: the old file was changed"
+# a device is never written in place of a result
 ln -s /dev/full "$tmp/full.yaml"
 if $opt "${common[@]}" "${one[@]}" --out "$tmp/full.yaml" >/dev/null 2>"$tmp/err"; then
-    fail "--out on a full device: exit 0"
+    fail "--out on a device: exit 0"
 fi
-grep -qF "cannot write $tmp/full.yaml: No space left on device" "$tmp/err" ||
-    fail "--out on a full device: $(cat "$tmp/err")"
-if $opt "${common[@]}" "${one[@]}" --out "$tmp/f.yaml" --state "$tmp/full.yaml" >/dev/null 2>"$tmp/err"; then
-    fail "--state on a full device: exit 0"
-fi
-grep -qF "cannot write $tmp/full.yaml: No space left on device" "$tmp/err" ||
-    fail "--state on a full device: $(cat "$tmp/err")"
+grep -qF "/dev/full is not a regular file" "$tmp/err" || fail "--out on a device: $(cat "$tmp/err")"
 
 if $opt --init /nonexistent.yaml --out "$tmp/x.yaml" 2>"$tmp/err"; then fail "missing init accepted"; fi
 grep -q '/nonexistent.yaml: error: cannot open' "$tmp/err" || fail "bad message: $(cat "$tmp/err")"

@@ -6,7 +6,7 @@
 # a loaded host makes the run slower, never late. Every check is strict.
 fail() { echo "VMTEST FAIL ankle-fw-on-vcan0: $*"; exit 1; }
 
-ankle-mitemu --can vcan0 --duration 6 >/tmp/emu.out &
+ankle-mitemu --realtime --can vcan0 --duration 6 >/tmp/emu.out &
 ankle-fw --can vcan0 --profile /data/pow.yaml --activate --duration 3 --log /tmp/fw.log \
     >/tmp/fw.out 2>/tmp/fw.err
 rc=$?
@@ -31,7 +31,7 @@ echo "VMTEST PASS ankle-fw-on-vcan0 ($n frames to the drive, exit $rc)"
 ankle-fw --can vcan0 --profile /data/pow.yaml --activate --duration 2 >/tmp/late.out 2>/tmp/late.err &
 fw=$!
 sleep 0.5
-ankle-mitemu --can vcan0 --duration 4 >/tmp/late.emu &
+ankle-mitemu --realtime --can vcan0 --duration 4 >/tmp/late.emu &
 wait $fw
 rc=$?
 wait
@@ -41,7 +41,7 @@ grep -q "STANDBY -> ACTIVE" /tmp/late.err || fail "drive started late: never ACT
 echo "VMTEST PASS ankle-fw-drive-started-late"
 
 # A wrong motor ID: bring-up ends in a named fault with what was heard, exit 4.
-ankle-mitemu --can vcan0 --id 1 --duration 5 >/tmp/wrong.emu &
+ankle-mitemu --realtime --can vcan0 --id 1 --duration 5 >/tmp/wrong.emu &
 timeout 10 ankle-fw --can vcan0 --profile /data/pow.yaml --id 2 --activate >/tmp/wrong.out 2>/tmp/wrong.err
 rc=$?
 kill %1 2>/dev/null

@@ -26,7 +26,7 @@ wait_for() { # FILE PATTERN N
 
 run_fw() { # TAG PROFILE [USER]: start emulator and firmware, fw pid in $fw
     tag=$1 prof=$2
-    emu_cmd="exec ankle-mitemu --can unix:$d/$tag.bus --duration 60"
+    emu_cmd="exec ankle-mitemu --can unix:$d/$tag.bus --duration 60 --realtime"
     if [ -n "${3:-}" ]; then
         su -s /bin/sh "$3" -c "$emu_cmd" >$d/$tag.emu 2>&1 &
     else
@@ -93,8 +93,8 @@ expect_refused() { # CASE REASON_PATTERN
         fail "$1: refused for another reason: $(grep 'reload refused' $d/reload.err | tail -n 1)"
     echo "VMTEST NOTE reload $1: $(grep 'reload refused' $d/reload.err | tail -n 1)"
 }
-printf 'format: 1\nname: "x"\n' >$d/new && mv $d/new $p
-expect_refused invalid "$p:"
+cp /data/invalid.yaml $d/new && mv $d/new $p
+expect_refused invalid "$p:1:1: error: missing required key"
 truncate -s 100000000 $d/new && mv $d/new $p
 expect_refused huge "too large"
 cp /data/truncated_pass.yaml $d/new && mv $d/new $p
@@ -104,7 +104,7 @@ expect_refused fifo "not a regular file"
 rm -f $p && mkdir $p
 expect_refused directory "is a directory"
 rmdir $p && cp /data/crafted_escapes.yaml $p
-expect_refused crafted "$p:"
+expect_refused crafted "$p:.*: error: .*too"
 cp /data/pass.yaml $d/new && mv $d/new $p
 kill -HUP $fw
 wait_for $d/reload.err "staged" 1 || fail "a valid profile was not staged"

@@ -736,8 +736,11 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
 
     double stride_s = o->stride_s;
     fault_sched fs = {.spike = -1};
-    for (int i = 0; i < SIL_MAX_FAULTS; i++)
+    bool judged[SIL_MAX_FAULTS] = {false};
+    for (int i = 0; i < SIL_MAX_FAULTS; i++) {
         r->time_to_safe_ms[i] = r->fault_applied_s[i] = -1.0;
+        r->already_safe[i] = false;
+    }
     for (int i = 0; i < o->n_faults; i++) {
         if (o->faults[i].kind == SIL_F_CAN_DROP)
             w->bus.faults.drop_prob = o->faults[i].value;
@@ -776,6 +779,12 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
             fw_request_mode(&w->fw, FW_REQ_START);
         if (w->fw.mode == FW_STANDBY && seen_faults == 0)
             fw_request_mode(&w->fw, FW_REQ_ACTIVATE);
+        const bool was_safe = w->fw.mode != FW_ACTIVE || w->fw.out.cmd.safe;
+        for (int i = 0; i < o->n_faults; i++)
+            if (r->fault_applied_s[i] >= 0 && !judged[i]) {
+                judged[i] = true;
+                r->already_safe[i] = was_safe && !continuous(o->faults[i].kind);
+            }
         const double tw = wall_s();
         fw_tick(&w->fw, t_us);
         if (wall_s() - tw > dt)
@@ -783,7 +792,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
         const fw_record *rec = &w->fw.rec;
         seen_faults |= rec->faults;
         for (int i = 0; i < o->n_faults; i++)
-            if (r->fault_applied_s[i] >= 0 && r->time_to_safe_ms[i] < 0 &&
+            if (r->fault_applied_s[i] >= 0 && r->time_to_safe_ms[i] < 0 && !r->already_safe[i] &&
                 (w->fw.out.cmd.safe || rec->mode == FW_FAULT) && !continuous(o->faults[i].kind))
                 r->time_to_safe_ms[i] = (t_s - r->fault_applied_s[i]) * 1e3;
         if (!isfinite(rec->torque_cmd_nm))

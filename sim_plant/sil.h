@@ -92,6 +92,9 @@ typedef struct {
      * effect has no verdict: it was neither tolerated nor handled. */
     double fault_applied_s[SIL_MAX_FAULTS];
     double time_to_safe_ms[SIL_MAX_FAULTS]; /* from taking effect; < 0: never safe */
+    /* The firmware was already in its safe state (damping: before ACTIVE, or
+     * an earlier fault) when the fault took effect: no verdict either. */
+    bool already_safe[SIL_MAX_FAULTS];
     double realtime_factor;
     double sim_s, wall_s;
     uint64_t glitches, profile_swaps, profile_rejects, frames_dropped;

@@ -81,10 +81,11 @@ static json_t *json_fault_times(const sil_options *o, const sil_result *r)
     json_t *a = json_array();
     for (int i = 0; i < o->n_faults; i++) {
         const double ms = r->time_to_safe_ms[i], at = r->fault_applied_s[i];
-        json_t *e = json_pack(
-            "{s:s, s:o, s:b, s:o, s:o}", "fault", sil_fault_name(o->faults[i].kind), "t_s",
-            jo_sig(o->faults[i].t_s, JO_PRECISION), "applied", at >= 0, "t_applied_s",
-            at >= 0 ? jo_fixed(at, 6) : json_null(), "ms", ms >= 0 ? jo_fixed(ms, 3) : json_null());
+        json_t *e =
+            json_pack("{s:s, s:o, s:b, s:o, s:b, s:o}", "fault", sil_fault_name(o->faults[i].kind),
+                      "t_s", jo_sig(o->faults[i].t_s, JO_PRECISION), "applied", at >= 0,
+                      "t_applied_s", at >= 0 ? jo_fixed(at, 6) : json_null(), "already_safe",
+                      r->already_safe[i], "ms", ms >= 0 ? jo_fixed(ms, 3) : json_null());
         if (json_array_append_new(a, e) != 0)
             return jo_merge(a, NULL);
     }
@@ -169,6 +170,10 @@ static void print_fault(const sil_fault *f, const sil_result *r, int i)
             printf("  %s=%g from %.3f s: faults latched (above)\n", name, f->value, at);
     } else if (at < 0) {
         printf("  %s at %.3f s: not applied (the run ended at %.3f s)\n", name, f->t_s, r->sim_s);
+    } else if (r->already_safe[i]) {
+        printf("  %s at %.3f s (applied at %.3f s): the firmware was already in its safe state, "
+               "no verdict\n",
+               name, f->t_s, at);
     } else if (ms >= 0) {
         printf("  %s at %.3f s (applied at %.3f s): safe after %.1f ms\n", name, f->t_s, at, ms);
     } else {

@@ -249,6 +249,31 @@ static void test_tolerated_faults(void **state)
     assert_int_equal(r.faults & ~(uint32_t)(SAFE_F_STALE_DRIVER | SAFE_F_STALE_LOAD), 0);
 }
 
+/* A fault that takes effect while the firmware is already damping (before
+ * ACTIVE, or after an earlier fault) gets no "safe after" credit. */
+static void test_no_credit_when_already_safe(void **state)
+{
+    (void)state;
+    char err[200];
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "bench";
+    o.duration_s = 3;
+    assert_true(sil_parse_fault(&o, "driver-silent@0.005", err, sizeof err));
+    assert_true(sil_parse_fault(&o, "angle-nan@1", err, sizeof err));
+    sil_result r = run(&o);
+    assert_true(r.fault_applied_s[0] >= 0 && r.already_safe[0] && r.time_to_safe_ms[0] < 0);
+    assert_true(r.fault_applied_s[1] >= 0 && r.already_safe[1] && r.time_to_safe_ms[1] < 0);
+
+    sil_default_options(&o);
+    o.plant = "bench";
+    o.duration_s = 3;
+    assert_true(sil_parse_fault(&o, "driver-silent@0.3", err, sizeof err));
+    r = run(&o);
+    assert_false(r.already_safe[0]);
+    assert_true(r.time_to_safe_ms[0] >= 0 && r.time_to_safe_ms[0] <= 3.0 + 1e-9);
+}
+
 /* A drive that never answers (every frame lost) ends bring-up in a named
  * fault after the calibration timeout, never in CALIBRATE for ever. */
 static void test_silent_bus_ends_in_bringup_fault(void **state)
@@ -444,6 +469,7 @@ int main(void)
         cmocka_unit_test(test_faults_reach_the_safe_state_in_time),
         cmocka_unit_test(test_tolerated_faults),
         cmocka_unit_test(test_silent_bus_ends_in_bringup_fault),
+        cmocka_unit_test(test_no_credit_when_already_safe),
         cmocka_unit_test(test_profile_swap_at_heel_strike_and_corrupt_file_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -2,7 +2,7 @@
 /*
  * The firmware core: one fixed-step tick and the device state machine. The
  * same code runs on hardware (firmware/main_linux.c, SocketCAN) and in SIL
- * (sim_plant/sil.c, loopback bus): only the can_port and the clock differ.
+ * (sim_plant/sil/sil.c, loopback bus): only the can_port and the clock differ.
  *
  * Tick: read every frame waiting (driver replies, load cell), age the
  * inputs, run the state machine and the controller, send the command, apply

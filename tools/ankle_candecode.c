@@ -4,7 +4,7 @@
  * object per frame with the decoded fields of the chosen driver.
  *   ankle-candecode --driver mit --model ak80-9 [--id 1] [--reply-id 0] [FILE]
  *   ankle-candecode --driver cia402 [--node 1] [FILE]
- * JSON Lines, written with jansson (tools/candecode.h): every object has
+ * JSON Lines, written with jansson (firmware/host/candecode.h): every object has
  * t_s (seconds, exact to the microsecond), iface, can_id and kind. Fields
  * carry units: p_des_rad, v_des_rad_s, kp, kd, t_ff_nm for MIT commands;
  * id, p_rad, v_rad_s, t_nm, temp_c, error for replies; "kind" says which.
@@ -19,8 +19,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tools/candecode.h"
-#include "tools/output.h"
+#include "firmware/host/candecode.h"
+#include "firmware/host/output.h"
 
 static int usage(FILE *to, int rc)
 {
@@ -45,14 +45,14 @@ static bool parse_uint(const char *s, unsigned max, unsigned *out)
 
 int main(int argc, char **argv)
 {
-    cd_options o = {.id = 1, .reply_id = 0, .node = 1};
+    candecode_options o = {.id = 1, .reply_id = 0, .node = 1};
     const char *driver = NULL, *file = NULL, *ranges = NULL;
     mit_model model = MIT_AK80_9;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0) {
             usage(stdout, 0);
-            return out_close_stdout("ankle-candecode") == 0 ? 0 : 1;
+            return output_close_stdout("ankle-candecode") == 0 ? 0 : 1;
         }
         if (strcmp(a, "--driver") == 0 && v) {
             driver = v;
@@ -109,9 +109,9 @@ int main(int argc, char **argv)
         }
         name = file;
     }
-    const long bad = cd_decode_log(&o, in, name, stdout, stderr);
+    const long bad = candecode_decode_log(&o, in, name, stdout, stderr);
     if (in != stdin)
         fclose(in);
-    const int out_rc = out_close_stdout("ankle-candecode");
+    const int out_rc = output_close_stdout("ankle-candecode");
     return bad != 0 || out_rc != 0 ? 1 : 0;
 }

@@ -2,7 +2,7 @@
 /* ankle-profile: check, show, tabulate, plot, format and sign torque profiles.
  * Every output is checked: a write, flush or close that fails (a full disk,
  * /dev/full as standard output) ends the command with exit status 1, and a
- * rewritten file is replaced atomically (firmware/file_replace.h). */
+ * rewritten file is replaced atomically (firmware/host/file_replace.h). */
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -12,12 +12,12 @@
 #include <sys/stat.h>
 
 #include "firmware/device.h"
-#include "firmware/file_read.h"
-#include "firmware/file_replace.h"
-#include "firmware/profile_yaml.h"
-#include "sim_plant/refdata.h"
-#include "tools/profile_metrics.h"
-#include "tools/svg.h"
+#include "firmware/host/file_read.h"
+#include "firmware/host/file_replace.h"
+#include "firmware/host/profile_yaml.h"
+#include "sim_plant/analysis/refdata.h"
+#include "sim_plant/analysis/profile_metrics.h"
+#include "sim_plant/analysis/svg.h"
 
 #define DEFAULT_MASS_KG  72.2
 #define DEFAULT_STRIDE_S 1.1

@@ -7,7 +7,7 @@
 
 #include "firmware/linux/rt_loop.h"
 #include "firmware/linux/rt_setup.h"
-#include "firmware/profile_file.h"
+#include "firmware/host/profile_file.h"
 
 #define RESULT_POLL_NS 1000000L /* 1 ms */
 

@@ -5,7 +5,7 @@
 # sub-steps, reflexes at 1 kHz), POW, 30 s, single core: three runs, the median.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cmd="build/ankle-sil --plant walker --profile profiles/pow.yaml --walker-params sim_plant/params/walker_pow.yaml --duration 30 --json"
+cmd="build/ankle-sil --plant walker --profile profiles/pow.yaml --walker-params sim_plant/walker/params/walker_pow.yaml --duration 30 --json"
 rfs=()
 for i in 1 2 3; do
     out=$($cmd)

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tools/candecode.h"
+#include "firmware/host/candecode.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -37,7 +37,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 2)
         return 0;
-    cd_options o = {
+    candecode_options o = {
         .cia402 = data[0] & 1, .id = data[0] >> 4, .reply_id = 0, .node = 1 + (data[0] >> 1 & 7)};
     o.ranges = *mit_model_ranges(MIT_AK80_9);
     FILE *in = fmemopen((void *)(data + 1), size - 1, "r");
@@ -46,7 +46,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *out = open_memstream(&text, &n), *errs = open_memstream(&errs_text, &errs_n);
     if (!in || !out || !errs)
         abort();
-    const long bad = cd_decode_log(&o, in, "fuzz", out, errs);
+    const long bad = candecode_decode_log(&o, in, "fuzz", out, errs);
     fclose(in);
     fclose(out);
     fclose(errs);

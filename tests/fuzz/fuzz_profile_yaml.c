@@ -10,7 +10,7 @@
 #include <string.h>
 
 #include "firmware/profile_bin.h"
-#include "firmware/profile_yaml.h"
+#include "firmware/host/profile_yaml.h"
 
 #define HW_NM 150.0f
 

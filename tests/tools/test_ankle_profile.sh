@@ -83,7 +83,7 @@ sed 's/mode: passive/mode: turbo/' "$tmp/unsigned.yaml" >"$tmp/turbo.yaml"
 cp "$tmp/turbo.yaml" "$tmp/turbo.orig"
 expect_rc 1 $tool sign "$tmp/turbo.yaml" 2>/dev/null
 cmp -s "$tmp/turbo.yaml" "$tmp/turbo.orig" || fail "sign rewrote an invalid file"
-# a half-written file is refused at every cut (all cuts: tests/firmware/test_profile_yaml.c)
+# a half-written file is refused at every cut (all cuts: tests/firmware/host/test_profile_yaml.c)
 for cut in 1 2 19 20 100; do
     head -c -$cut profiles/irjl.yaml >"$tmp/cut.yaml"
     expect_rc 1 $tool check "$tmp/cut.yaml" 2>/dev/null

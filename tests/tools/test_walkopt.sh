@@ -8,7 +8,7 @@ cd "$(dirname "$0")/../.."
 opt=build/ankle-walkopt
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-common=(--init sim_plant/params/walker.yaml --profile profiles/pow.yaml --duration 2 --pop 6 --seed 9)
+common=(--init sim_plant/walker/params/walker.yaml --profile profiles/pow.yaml --duration 2 --pop 6 --seed 9)
 fail() { echo "FAIL: $*"; exit 1; }
 
 $opt "${common[@]}" --generations 3 --jobs 1 --out "$tmp/a.yaml" >"$tmp/a.log"
@@ -54,5 +54,5 @@ grep -qF "/dev/full is not a regular file" "$tmp/err" || fail "--out on a device
 
 if $opt --init /nonexistent.yaml --out "$tmp/x.yaml" 2>"$tmp/err"; then fail "missing init accepted"; fi
 grep -q '/nonexistent.yaml: error: cannot open' "$tmp/err" || fail "bad message: $(cat "$tmp/err")"
-if $opt --init sim_plant/params/walker.yaml --out "$tmp/x.yaml" --jobs 0 2>/dev/null; then fail "--jobs 0 accepted"; fi
+if $opt --init sim_plant/walker/params/walker.yaml --out "$tmp/x.yaml" --jobs 0 2>/dev/null; then fail "--jobs 0 accepted"; fi
 echo "test_walkopt: ok"

@@ -6,9 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 mkdir -p build/vm
-python3 tests/firmware/craft_profile.py escapes build/vm/crafted_escapes.yaml
-python3 tests/firmware/craft_profile.py truncated profiles/pass.yaml build/vm/truncated_pass.yaml
-python3 tests/firmware/craft_profile.py invalid build/vm/invalid.yaml
+python3 tests/firmware/linux/craft_profile.py escapes build/vm/crafted_escapes.yaml
+python3 tests/firmware/linux/craft_profile.py truncated profiles/pass.yaml build/vm/truncated_pass.yaml
+python3 tests/firmware/linux/craft_profile.py invalid build/vm/invalid.yaml
 exec tools/vm/socketcan-vm.sh build/vm build/vm/bin/* profiles/pow.yaml profiles/pass.yaml \
     build/vm/crafted_escapes.yaml build/vm/truncated_pass.yaml build/vm/invalid.yaml tests/vm/fw_on_vcan.sh tests/vm/fw_unix.sh -- \
     'vmtest selftest vcan0' \

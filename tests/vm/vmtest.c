@@ -18,7 +18,7 @@
 
 #include "hal/can_socketcan.h"
 #include "hal/motor_mit.h"
-#include "sim_plant/motor_emulator.h"
+#include "sim_plant/drives/mit_emulator.h"
 
 static int failures;
 
@@ -154,10 +154,10 @@ static void emulator_process(const char *ifname, uint8_t id, volatile sig_atomic
     (void)stop;
     const can_socketcan_id ids[] = {{id, false}};
     can_port *p = open_or_die(ifname, ids, 1);
-    mitemu_params prm;
-    mitemu_default_params(&prm, MIT_AK80_9, id);
-    mitemu_state st;
-    mitemu_init(&st, &prm);
+    mit_emu_params prm;
+    mit_emu_default_params(&prm, MIT_AK80_9, id);
+    mit_emu_state st;
+    mit_emu_init(&st, &prm);
     double angle = 0, vel = 0;
     uint64_t last = now_us();
     for (;;) {
@@ -166,13 +166,13 @@ static void emulator_process(const char *ifname, uint8_t id, volatile sig_atomic
         const uint64_t t = now_us();
         const float dt = (float)(t - last) * 1e-6f;
         last = t;
-        const float tau = mitemu_step(&st, &prm, (float)angle, (float)vel, fminf(dt, 0.01f), t);
-        const double inertia = 0.02 + (double)mitemu_reflected_inertia(&prm);
+        const float tau = mit_emu_step(&st, &prm, (float)angle, (float)vel, fminf(dt, 0.01f), t);
+        const double inertia = 0.02 + (double)mit_emu_reflected_inertia(&prm);
         vel += (double)dt * ((double)tau - 200.0 * angle - 2.0 * vel) / inertia;
         angle += (double)dt * vel;
         if (s == CAN_E_AGAIN)
             break; /* the host has finished */
-        if (s == CAN_OK && mitemu_receive(&st, &prm, &in, t, &reply))
+        if (s == CAN_OK && mit_emu_receive(&st, &prm, &in, t, &reply))
             can_send(p, &reply);
     }
     can_close(p);

@@ -1,0 +1,334 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* ankle-sil: the firmware in closed loop against the simulated drive and plant. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "control/safety.h"
+#include "firmware/fw.h"
+#include "sim_plant/sil/sil.h"
+#include "firmware/host/json_out.h"
+#include "firmware/host/output.h"
+
+static const char usage[] =
+    "usage: ankle-sil [--plant walker|bench] [--walker-params FILE] [--driver mit|cia402]\n"
+    "                 [--profile FILE]\n"
+    "                 [--strides N | --duration S] [--rate HZ]\n"
+    "                 [--seed N] [--fault SPEC]... [--out DIR] [--json]\n"
+    "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
+    "Runs the firmware (1 kHz default) over the loopback CAN bus against the MIT drive\n"
+    "emulator and a plant, on a lockstep simulated clock.\n"
+    "  --plant P           walker (default): the neuromuscular patient "
+    "(sim_plant/walker/patient.h);\n"
+    "                      bench: prescribed able-bodied leg kinematics\n"
+    "  --walker-params F   the walker's reflex parameters (default\n"
+    "                      sim_plant/walker/params/walker_<profile>.yaml if it exists, else\n"
+    "                      sim_plant/walker/params/walker_pow.yaml)\n"
+    "  --driver D          mit: AK80-9 MIT-mode emulator (default); cia402: CST drive emulator\n"
+    "  --profile FILE      default profiles/pow.yaml\n"
+    "  --strides N         measure N strides after 3 warm-up strides\n"
+    "  --duration S        simulated seconds (default 20)\n"
+    "  --stride-time S     the bench's stride time (default 1.1 s)\n"
+    "  --speed-change T=S  from time T, change the stride time to S over 2 s\n"
+    "  --stop-at T         stop walking at mid-stance after time T\n"
+    "  --fault SPEC        can-drop=P, can-delay=CYCLES, driver-silent@T, busoff@T+DUR,\n"
+    "                      angle-spike@T, angle-nan@T, load-stuck@T, driver-overtemp@T,\n"
+    "                      driver-error@T, profile-swap@T=FILE, profile-corrupt@T;\n"
+    "                      T in [0, 36000] s and before the end of --duration, DUR in\n"
+    "                      [1e-06, 36000] s, P in (0, 1], CYCLES 1..50. Each fault is\n"
+    "                      reported with the time it took effect, or as not applied\n"
+    "  --out DIR           write log.csv, can.log (candump format) and report.svg, with\n"
+    "                      the walker also walker.csv and walker.svg (any failed write is\n"
+    "                      an error naming the file)\n"
+    "  --json              print the results as one JSON object\n";
+
+static int bad(const char *fmt, const char *a)
+{
+    fprintf(stderr, "ankle-sil: ");
+    fprintf(stderr, "%s '%s'\n(run 'ankle-sil --help')\n", fmt, a ? a : "");
+    return 2;
+}
+
+static bool num(const char *s, double lo, double hi, double *v)
+{
+    char *e;
+    errno = 0;
+    if (!s)
+        return false;
+    *v = strtod(s, &e);
+    return e != s && !*e && !errno && isfinite(*v) && *v >= lo && *v <= hi;
+}
+
+/* The controller's faults, then the firmware's own (bring-up). */
+static json_t *json_faults(uint32_t mask, uint32_t fw_mask)
+{
+    json_t *a = json_array();
+    for (int i = 0; i < SAFE_NUM_FAULTS; i++)
+        if ((mask & (1u << i)) && json_array_append_new(a, json_string(safe_fault_name(1u << i))))
+            return json_out_merge(a, NULL);
+    for (int i = 0; i < FW_NUM_FAULTS; i++)
+        if ((fw_mask & (1u << i)) && json_array_append_new(a, json_string(fw_fault_name(1u << i))))
+            return json_out_merge(a, NULL);
+    return a;
+}
+
+/* Per injected fault: when it was asked for, whether and when it took
+ * effect, and the time from then to the safe state. */
+static json_t *json_fault_times(const sil_options *o, const sil_result *r)
+{
+    json_t *a = json_array();
+    for (int i = 0; i < o->n_faults; i++) {
+        const double ms = r->time_to_safe_ms[i], at = r->fault_applied_s[i];
+        json_t *e =
+            json_pack("{s:s, s:o, s:b, s:o, s:b, s:o}", "fault", sil_fault_name(o->faults[i].kind),
+                      "t_s", json_out_sig(o->faults[i].t_s, JSON_OUT_PRECISION), "applied", at >= 0,
+                      "t_applied_s", at >= 0 ? json_out_fixed(at, 6) : json_null(), "already_safe",
+                      r->already_safe[i], "ms", ms >= 0 ? json_out_fixed(ms, 3) : json_null());
+        if (json_array_append_new(a, e) != 0)
+            return json_out_merge(a, NULL);
+    }
+    return a;
+}
+
+static json_t *json_walker(const sil_options *o, const patient_result *p)
+{
+    return json_pack(
+        "{s:o, s:b, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:i, "
+        "s:i}",
+        "walker_params", json_out_str(o->walker_set ? "(optimiser candidate)" : o->walker_params),
+        "fell", p->fell, "metabolic_model", json_out_str(p->metabolic_model), "t_fell_s",
+        p->fell ? json_out_fixed(p->t_fell_s, 3) : json_null(), "walking_speed_m_s",
+        json_out_fixed(p->walking_speed_m_s, 4), "metabolic_cost_j_per_kg_m",
+        json_out_fixed(p->metabolic_cost_j_per_kg_m, 4), "knee_load_peak_bw_intact",
+        json_out_fixed(p->knee_load_peak_bw_intact, 4), "knee_load_peak_bw_residual",
+        json_out_fixed(p->knee_load_peak_bw_residual, 4), "wbam_range_first_half",
+        json_out_fixed(p->wbam_range_first_half, 5), "wbam_range_second_half",
+        json_out_fixed(p->wbam_range_second_half, 5), "wbam_range_difference",
+        json_out_fixed(p->wbam_range_difference, 5), "kinematics_rmse_deg",
+        json_out_fixed(p->kinematics_rmse_deg, 3), "grf_rmse_bw", json_out_fixed(p->grf_rmse_bw, 4),
+        "step_length_asymmetry", json_out_fixed(p->step_length_asymmetry, 4),
+        "stride_time_intact_s", json_out_fixed(p->stride_time_intact_s, 4),
+        "stride_time_residual_s", json_out_fixed(p->stride_time_residual_s, 4), "strides_intact",
+        p->strides_intact, "strides_residual", p->strides_residual);
+}
+
+/* The results as one JSON object (NULL when out of memory). */
+static json_t *run_json(const sil_options *o, const sil_result *r)
+{
+    json_t *j = json_pack(
+        "{s:o, s:o, s:o, s:o, s:o, s:i, s:I, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
+        "plant", json_out_str(o->plant), "driver", json_out_str(o->driver), "profile",
+        json_out_str(o->profile_path), "rate_hz", json_out_sig(o->rate_hz, 6), "seed",
+        json_out_uint(o->seed), "strides", r->strides, "heel_strikes_detected",
+        (json_int_t)r->heel_strikes, "stride_time_s", json_out_fixed(r->stride_time_s, 4),
+        "peak_torque_nm", json_out_fixed(r->peak_torque_nm, 3), "profile_peak_nm",
+        json_out_fixed(r->profile_peak_nm, 3), "net_work_j_per_stride",
+        json_out_fixed(r->net_work_j_per_stride, 3), "positive_work_j_per_stride",
+        json_out_fixed(r->positive_work_j_per_stride, 3), "negative_work_j_per_stride",
+        json_out_fixed(r->negative_work_j_per_stride, 3), "torque_tracking_rmse_nm",
+        json_out_fixed(r->torque_tracking_rmse_nm, 4), "max_abs_torque_nm",
+        json_out_fixed(r->max_abs_torque_nm, 3), "max_abs_delivered_torque_nm",
+        json_out_fixed(r->max_abs_delivered_nm, 3), "nonfinite_torque", r->nonfinite_torque);
+    j = json_out_merge(j, json_pack("{s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o}",
+                                    "walking_fraction", json_out_fixed(r->walking_fraction, 4),
+                                    "deadline_misses", json_out_uint(r->deadline_misses), "faults",
+                                    json_faults(r->faults, r->fw_faults), "time_to_safe_ms",
+                                    json_fault_times(o, r), "glitches_tolerated",
+                                    json_out_uint(r->glitches), "frames_faulted_by_injection",
+                                    json_out_uint(r->frames_dropped), "profile_swaps",
+                                    json_out_uint(r->profile_swaps), "profile_rejects",
+                                    json_out_uint(r->profile_rejects), "final_state",
+                                    json_out_str(r->final_mode)));
+    if (r->walker)
+        j = json_out_merge(j, json_walker(o, &r->pt));
+    return json_out_merge(j, json_pack("{s:o, s:o, s:o}", "sim_s", json_out_fixed(r->sim_s, 3),
+                                       "wall_s", json_out_fixed(r->wall_s, 3), "realtime_factor",
+                                       json_out_fixed(r->realtime_factor, 1)));
+}
+
+static int print_json(const sil_options *o, const sil_result *r)
+{
+    json_t *j = run_json(o, r);
+    const int rc = json_out_write(stdout, j, 0);
+    json_decref(j);
+    if (rc != 0 && !j)
+        fprintf(stderr, "ankle-sil: --json: out of memory\n");
+    return rc;
+}
+
+/* One line per fault. Only a fault that took effect gets a verdict. */
+static void print_fault(const sil_fault *f, const sil_result *r, int i)
+{
+    const char *name = sil_fault_name(f->kind);
+    const double at = r->fault_applied_s[i], ms = r->time_to_safe_ms[i];
+    if (f->kind == SIL_F_CAN_DROP || f->kind == SIL_F_CAN_DELAY) {
+        if (at < 0)
+            printf("  %s=%g: not applied (%s)\n", name, f->value,
+                   f->kind == SIL_F_CAN_DROP ? "no frame was dropped" : "no tick ran");
+        else if (r->faults == 0)
+            printf("  %s=%g from %.3f s: no fault latched (tolerated)\n", name, f->value, at);
+        else
+            printf("  %s=%g from %.3f s: faults latched (above)\n", name, f->value, at);
+    } else if (at < 0) {
+        printf("  %s at %.3f s: not applied (the run ended at %.3f s)\n", name, f->t_s, r->sim_s);
+    } else if (r->already_safe[i]) {
+        printf("  %s at %.3f s (applied at %.3f s): the firmware was already in its safe state, "
+               "no verdict\n",
+               name, f->t_s, at);
+    } else if (ms >= 0) {
+        printf("  %s at %.3f s (applied at %.3f s): safe after %.1f ms\n", name, f->t_s, at, ms);
+    } else {
+        printf("  %s at %.3f s (applied at %.3f s): no safe state (tolerated)\n", name, f->t_s, at);
+    }
+}
+
+static void print_summary(const sil_options *o, const sil_result *r)
+{
+    printf("ankle-sil: %s on the %s plant, %.0f Hz, %.1f s simulated in %.2f s (%.0fx real time)\n",
+           o->profile_path, o->plant, o->rate_hz, r->sim_s, r->wall_s, r->realtime_factor);
+    printf("  strides measured %d (heel strikes detected %u), stride time %.3f s, walking %.0f%%\n",
+           r->strides, r->heel_strikes, r->stride_time_s, 100 * r->walking_fraction);
+    printf("  peak ankle torque %.1f N*m (the profile's peak on the able-bodied path %.1f N*m)\n",
+           r->peak_torque_nm, r->profile_peak_nm);
+    printf("  net work %+.2f J per stride (positive %.2f, negative %.2f)\n",
+           r->net_work_j_per_stride, r->positive_work_j_per_stride, r->negative_work_j_per_stride);
+    printf("  torque tracking RMSE %.2f N*m, max |commanded| %.1f N*m, deadline misses %llu\n",
+           r->torque_tracking_rmse_nm, r->max_abs_torque_nm,
+           (unsigned long long)r->deadline_misses);
+    printf("  faults: ");
+    if (!r->faults && !r->fw_faults)
+        printf("none");
+    for (int i = 0; i < SAFE_NUM_FAULTS; i++)
+        if (r->faults & (1u << i))
+            printf("%s ", safe_fault_name(1u << i));
+    for (int i = 0; i < FW_NUM_FAULTS; i++)
+        if (r->fw_faults & (1u << i))
+            printf("%s ", fw_fault_name(1u << i));
+    printf("; final state %s\n", r->final_mode);
+    for (int i = 0; i < o->n_faults; i++)
+        print_fault(&o->faults[i], r, i);
+    if (r->walker) {
+        const patient_result *p = &r->pt;
+        if (p->fell)
+            printf("  the walker FELL at %.2f s\n", p->t_fell_s);
+        printf("  walker: %.2f m/s, metabolic %.2f J/(kg m) (%s), knee peak intact %.2f BW, "
+               "residual %.2f BW\n",
+               p->walking_speed_m_s, p->metabolic_cost_j_per_kg_m, p->metabolic_model,
+               p->knee_load_peak_bw_intact, p->knee_load_peak_bw_residual);
+        printf("  WBAM range %.4f / %.4f (difference %+.4f), kinematics RMSE %.1f deg, GRF RMSE "
+               "%.3f BW, step asymmetry %+.3f\n",
+               p->wbam_range_first_half, p->wbam_range_second_half, p->wbam_range_difference,
+               p->kinematics_rmse_deg, p->grf_rmse_bw, p->step_length_asymmetry);
+    }
+    if (o->out_dir) {
+        const char *d = o->out_dir;
+        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg", d, d, d);
+        if (r->walker)
+            printf(", %s/walker.svg, %s/walker.csv", d, d);
+        printf("\n");
+    }
+}
+
+int main(int argc, char **argv)
+{
+    sil_options o;
+    sil_default_options(&o);
+    o.plant = "walker";
+    bool json = false, params_given = false;
+    char err[600];
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        double d;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(usage, stdout);
+            return output_close_stdout("ankle-sil") == 0 ? 0 : 1;
+        } else if (strcmp(a, "--json") == 0) {
+            json = true;
+        } else if (strcmp(a, "--driver") == 0 && v) {
+            o.driver = v, i++;
+        } else if (strcmp(a, "--plant") == 0 && v) {
+            o.plant = v, i++;
+        } else if (strcmp(a, "--walker-params") == 0 && v) {
+            o.walker_params = v, i++;
+            params_given = true;
+        } else if (strcmp(a, "--profile") == 0 && v) {
+            o.profile_path = v, i++;
+        } else if (strcmp(a, "--out") == 0 && v) {
+            o.out_dir = v, i++;
+        } else if (strcmp(a, "--strides") == 0) {
+            if (!num(v, 1, 10000, &d) || d != floor(d))
+                return bad("--strides needs a whole number 1..10000, got", v);
+            o.strides = (int)d, i++;
+        } else if (strcmp(a, "--duration") == 0) {
+            if (!num(v, 0.01, 36000, &d))
+                return bad("--duration needs seconds in [0.01, 36000], got", v);
+            o.duration_s = d, i++;
+        } else if (strcmp(a, "--rate") == 0) {
+            if (!num(v, 500, 2000, &d))
+                return bad("--rate needs 500..2000 Hz, got", v);
+            o.rate_hz = d, i++;
+        } else if (strcmp(a, "--seed") == 0) {
+            if (!num(v, 0, 1e15, &d) || d != floor(d))
+                return bad("--seed needs a whole number, got", v);
+            o.seed = (uint64_t)d, i++;
+        } else if (strcmp(a, "--stride-time") == 0) {
+            if (!num(v, 0.6, 2.5, &d))
+                return bad("--stride-time needs 0.6..2.5 s, got", v);
+            o.stride_s = d, i++;
+        } else if (strcmp(a, "--stop-at") == 0) {
+            if (!num(v, 0, 36000, &d))
+                return bad("--stop-at needs seconds, got", v);
+            o.stop_at_s = d, i++;
+        } else if (strcmp(a, "--speed-change") == 0 && v) {
+            char *eq = strchr(v, '=');
+            double t, s;
+            if (!eq || o.n_speeds >= SIL_MAX_SPEEDS)
+                return bad("--speed-change needs T=STRIDE_S, got", v);
+            *eq = '\0';
+            const bool ok = num(v, 0, 36000, &t) && num(eq + 1, 0.6, 2.5, &s);
+            *eq = '=';
+            if (!ok)
+                return bad("--speed-change needs T=STRIDE_S (stride 0.6..2.5 s), got", v);
+            o.speed_t_s[o.n_speeds] = t;
+            o.speed_stride_s[o.n_speeds++] = s;
+            i++;
+        } else if (strcmp(a, "--fault") == 0 && v) {
+            if (!sil_parse_fault(&o, v, err, sizeof err)) {
+                fprintf(stderr, "ankle-sil: --fault %s\n", err);
+                return 2;
+            }
+            i++;
+        } else {
+            return bad("unknown or incomplete option", a);
+        }
+    }
+    if (!sil_check_faults(&o, err, sizeof err)) {
+        fprintf(stderr, "ankle-sil: --fault %s\n", err);
+        return 2;
+    }
+    /* the parameter set optimised for this profile, if there is one */
+    char derived[512];
+    if (!params_given) {
+        const char *base = strrchr(o.profile_path, '/');
+        base = base ? base + 1 : o.profile_path;
+        const size_t len = strcspn(base, ".");
+        snprintf(derived, sizeof derived, "sim_plant/walker/params/walker_%.*s.yaml", (int)len,
+                 base);
+        if (access(derived, R_OK) == 0)
+            o.walker_params = derived;
+    }
+    sil_result r;
+    if (sil_run(&o, &r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-sil: %s\n", err);
+        return 1;
+    }
+    if (json)
+        print_json(&o, &r);
+    else
+        print_summary(&o, &r);
+    const int out_rc = output_close_stdout("ankle-sil");
+    return r.nonfinite_torque || out_rc != 0 ? 1 : 0;
+}

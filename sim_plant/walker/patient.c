@@ -1,0 +1,309 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "sim_plant/walker/patient.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "sim_plant/analysis/refdata.h"
+
+#define DEG (180.0 / M_PI)
+
+void patient_params_from(patient_params *p, const walker_params_set *w, double dt_ctl_s)
+{
+    memset(p, 0, sizeof *p);
+    walker_default_model(&p->wk);
+    walker_params_build(w, &p->wk, dt_ctl_s, &p->rx);
+    memcpy(p->init_offsets_rad, w->init_offsets_rad, sizeof p->init_offsets_rad);
+    p->leg_length_m = 0.883; /* thigh 0.396 + shank 0.43 + ankle to sole 0.057 */
+    p->height_m = 1.80;      /* H0918 stands about 1.8 m tall */
+    p->a0 = 0.05;
+}
+
+static void sensors(const patient_state *s, const patient_params *p, reflex_sensors *in)
+{
+    memset(in, 0, sizeof *in);
+    mbody_kin k;
+    mbody_kinematics(&p->wk.mb, s->w.q, s->w.qd, &k);
+    const double bw = p->wk.body_mass_kg * p->wk.mb.gravity;
+    /* the pelvis COM is 0.0661 m above the hip along the pelvis axis */
+    const double pelvis_x = s->w.q[WALKER_X] - sin(s->w.q[WALKER_TILT]) * 0.0661;
+    for (int leg = 0; leg < 2; leg++) {
+        in->load_bw[leg] = hypot(s->w.grf[leg][0], s->w.grf[leg][1]) / bw;
+        in->foot_pos[leg] = (k.cx[WALKER_B_FOOT_R + 3 * leg] - pelvis_x) / p->leg_length_m;
+        in->knee_rad[leg] = s->w.q[WALKER_KNEE_R + 3 * leg];
+    }
+    for (int m = 0; m < WALKER_MUSCLES; m++) {
+        const muscle_params *mp = &p->wk.muscle[m].mp;
+        in->force_norm[m] = s->w.muscle_force[m] / mp->fmax_n;
+        in->length_norm[m] = s->w.ms[m].l_ce_m / mp->lopt_m;
+        in->velocity_norm[m] = s->w.ce_velocity_m_s[m] / mp->lopt_m;
+    }
+    in->tilt_rad = s->w.q[WALKER_TILT];
+    in->tilt_rate_rad_s = s->w.qd[WALKER_TILT];
+}
+
+void patient_init(patient_state *s, const patient_params *p)
+{
+    memset(s, 0, sizeof *s);
+    walker_init(&s->w, &p->wk, p->init_offsets_rad, p->a0);
+    s->x_start_m = s->w.q[WALKER_X];
+    reflex_sensors in;
+    sensors(s, p, &in);
+    /* H0914's initial state: the right leg in stance, the left in swing */
+    reflex_init(&s->rx, &p->rx, REFLEX_EARLY_STANCE, REFLEX_SWING, &in);
+    s->last_state[0] = REFLEX_EARLY_STANCE;
+    s->last_state[1] = REFLEX_SWING;
+    for (int m = 0; m < WALKER_MUSCLES; m++)
+        s->u[m] = p->a0;
+}
+
+int patient_gait_state(const patient_state *s, int leg)
+{
+    return s->rx.state[leg];
+}
+
+double patient_wbam(const patient_state *s, const patient_params *p)
+{
+    const mbody_model *m = &p->wk.mb;
+    mbody_kin k;
+    mbody_kinematics(m, s->w.q, s->w.qd, &k);
+    double M = 0, cx = 0, cy = 0, vx = 0, vy = 0;
+    for (int b = 0; b < m->n_bodies; b++) {
+        const double mb = m->body[b].mass_kg;
+        M += mb;
+        cx += mb * k.cx[b], cy += mb * k.cy[b], vx += mb * k.vx[b], vy += mb * k.vy[b];
+    }
+    cx /= M, cy /= M, vx /= M, vy /= M;
+    double L = 0;
+    for (int b = 0; b < m->n_bodies; b++) {
+        const double mb = m->body[b].mass_kg;
+        L += m->body[b].inertia_kgm2 * k.omega[b] +
+             mb * ((k.cx[b] - cx) * (k.vy[b] - vy) - (k.cy[b] - cy) * (k.vx[b] - vx));
+    }
+    return L;
+}
+
+/* Wang et al. 2012 (SCONE's Wang2012): activation, maintenance, shortening
+ * heat and positive work of one muscle, W. */
+static double wang2012_w(const muscle_params *mp, double u, double a, double l_ce, double v_ce,
+                         double f_ce)
+{
+    const double mass = mp->fmax_n / 0.25e6 * 1059.7 * mp->lopt_m, lam = 0.5;
+    const double lt = l_ce / mp->lopt_m;
+    const double g = lt < 0.5 ? 0.5 : lt < 1.0 ? lt : lt < 1.5 ? -2.0 * lt + 3.0 : 0.0;
+    const double act =
+        mass * (40.0 * lam * sin(M_PI_2 * u) + 133.0 * (1 - lam) * (1 - cos(M_PI_2 * u)));
+    const double maint =
+        mass * g * (74.0 * lam * sin(M_PI_2 * a) + 111.0 * (1 - lam) * (1 - cos(M_PI_2 * a)));
+    const double shortening = fmax(0.0, -0.25 * f_ce * v_ce);
+    const double work = fmax(0.0, -f_ce * v_ce);
+    return act + maint + shortening + work;
+}
+
+void patient_control(patient_state *s, const patient_params *p)
+{
+    reflex_sensors in;
+    sensors(s, p, &in);
+    reflex_step(&s->rx, &p->rx, &in, s->u);
+}
+
+bool patient_stride_timing(const patient_state *s, int leg, double *since_s, double *prev_stride_s)
+{
+    const int n = s->strikes[leg];
+    if (n < 2)
+        return false;
+    const double t0 = s->strike_t[leg][(n - 1) % PATIENT_MAX_STEPS];
+    *since_s = s->w.t_s - t0;
+    *prev_stride_s = t0 - s->strike_t[leg][(n - 2) % PATIENT_MAX_STEPS];
+    return true;
+}
+
+static void bin_cycle(patient_state *s, const patient_params *p, int leg)
+{
+    double since, T;
+    if (!s->measuring || !patient_stride_timing(s, leg, &since, &T) || !(T > 0.3))
+        return;
+    const double ph = since / T;
+    if (ph >= 1.0)
+        return;
+    const int b = (int)(ph * PATIENT_BINS);
+    const double bw = p->wk.body_mass_kg * p->wk.mb.gravity;
+    const int o = WALKER_HIP_R + 3 * leg;
+    const double v[6] = {s->w.q[o] * DEG,       -s->w.q[o + 1] * DEG,  s->w.q[o + 2] * DEG,
+                         s->w.grf[leg][1] / bw, s->w.grf[leg][0] / bw, s->w.knee_load_n[leg] / bw};
+    patient_cycle_bins *cb = &s->bins[leg];
+    for (int i = 0; i < 6; i++)
+        cb->sum[i][b] += v[i];
+    for (int m = 0; m < WALKER_MUSCLES; m++)
+        cb->u_sum[m][b] += s->u[m];
+    cb->count[b]++;
+}
+
+void patient_substep(patient_state *s, const patient_params *p, double tau_pf, double h)
+{
+    if (s->w.fell)
+        return;
+    walker_step(&s->w, &p->wk, s->u, tau_pf, h);
+    if (s->w.fell)
+        return;
+    const double bw = p->wk.body_mass_kg * p->wk.mb.gravity;
+    for (int leg = 0; leg < 2; leg++) {
+        const int st = s->rx.state[leg];
+        if (st == REFLEX_EARLY_STANCE && s->last_state[leg] == REFLEX_LANDING) {
+            /* heel strike: close the stride's knee-load peak and WBAM ranges */
+            const int n = s->strikes[leg];
+            mbody_kin k;
+            mbody_kinematics(&p->wk.mb, s->w.q, s->w.qd, &k);
+            s->strike_t[leg][n % PATIENT_MAX_STEPS] = s->w.t_s;
+            s->strike_x[leg][n % PATIENT_MAX_STEPS] = k.cx[WALKER_B_FOOT_R + 3 * leg];
+            s->strikes[leg]++;
+            if (s->measuring && n >= 1) {
+                s->knee_peak_sum[leg] += s->knee_peak_cycle[leg];
+                s->knee_peak_n[leg]++;
+                /* a stride counts for the angular momentum when both halves were sampled */
+                if (leg == 0 && s->wbam_hi[0] >= s->wbam_lo[0] && s->wbam_hi[1] >= s->wbam_lo[1]) {
+                    for (int half = 0; half < 2; half++)
+                        s->wbam_sum[half] += s->wbam_hi[half] - s->wbam_lo[half];
+                    s->wbam_n++;
+                }
+            }
+            s->knee_peak_cycle[leg] = 0;
+            if (leg == 0)
+                for (int half = 0; half < 2; half++)
+                    s->wbam_lo[half] = INFINITY, s->wbam_hi[half] = -INFINITY;
+        }
+        s->last_state[leg] = st;
+    }
+    if (!s->measuring)
+        return;
+    for (int m = 0; m < WALKER_MUSCLES; m++) {
+        const muscle_params *mp = &p->wk.muscle[m].mp;
+        const double f_ce = s->w.muscle_force[m];
+        s->energy_j += h * wang2012_w(mp, s->u[m], s->w.ms[m].a, s->w.ms[m].l_ce_m,
+                                      s->w.ce_velocity_m_s[m], f_ce);
+    }
+    s->energy_j += h * 1.51 * p->wk.body_mass_kg;
+    for (int leg = 0; leg < 2; leg++) {
+        s->knee_peak_cycle[leg] = fmax(s->knee_peak_cycle[leg], s->w.knee_load_n[leg] / bw);
+        bin_cycle(s, p, leg);
+    }
+}
+
+void patient_sample(patient_state *s, const patient_params *p)
+{
+    if (!s->measuring || s->w.fell)
+        return;
+    double since, T;
+    if (patient_stride_timing(s, 0, &since, &T)) {
+        const int half = since < 0.5 * T ? 0 : 1;
+        const double L = patient_wbam(s, p);
+        s->wbam_lo[half] = fmin(s->wbam_lo[half], L);
+        s->wbam_hi[half] = fmax(s->wbam_hi[half], L);
+    }
+}
+
+void patient_measure_from(patient_state *s)
+{
+    s->measuring = true;
+    s->t_from_s = s->w.t_s;
+    s->x_from_m = s->w.q[WALKER_X];
+    s->energy_j = 0;
+    for (int leg = 0; leg < 2; leg++) {
+        s->knee_peak_cycle[leg] = 0;
+        s->knee_peak_sum[leg] = 0;
+        s->knee_peak_n[leg] = 0;
+    }
+    s->wbam_n = 0;
+    s->wbam_sum[0] = s->wbam_sum[1] = 0;
+    for (int half = 0; half < 2; half++)
+        s->wbam_lo[half] = INFINITY, s->wbam_hi[half] = -INFINITY;
+    memset(s->bins, 0, sizeof s->bins);
+}
+
+static double mean_stride(const patient_state *s, int leg, double t_from, int *n_out)
+{
+    const int n = s->strikes[leg];
+    int first = n > PATIENT_MAX_STEPS ? n - PATIENT_MAX_STEPS : 0;
+    while (first < n && s->strike_t[leg][first % PATIENT_MAX_STEPS] < t_from)
+        first++;
+    *n_out = n - 1 - first;
+    if (*n_out < 1)
+        return 0;
+    return (s->strike_t[leg][(n - 1) % PATIENT_MAX_STEPS] -
+            s->strike_t[leg][first % PATIENT_MAX_STEPS]) /
+           *n_out;
+}
+
+void patient_finish(const patient_state *s, const patient_params *p, patient_result *r)
+{
+    memset(r, 0, sizeof *r);
+    r->metabolic_model = "Wang2012";
+    r->fell = s->w.fell;
+    r->t_fell_s = s->w.fell ? s->w.t_fell_s : -1;
+    r->sim_s = s->w.t_s;
+    r->distance_m = s->w.q[WALKER_X] - s->x_start_m;
+    const double T = s->w.t_s - s->t_from_s;
+    const double dist = s->w.q[WALKER_X] - s->x_from_m;
+    r->walking_speed_m_s = T > 0 ? dist / T : 0;
+    r->metabolic_cost_j_per_kg_m = dist > 0.1 ? s->energy_j / (p->wk.body_mass_kg * dist) : 0;
+    r->knee_load_peak_bw_residual = s->knee_peak_n[0] ? s->knee_peak_sum[0] / s->knee_peak_n[0] : 0;
+    r->knee_load_peak_bw_intact = s->knee_peak_n[1] ? s->knee_peak_sum[1] / s->knee_peak_n[1] : 0;
+    const double norm = p->wk.body_mass_kg * p->height_m * fmax(r->walking_speed_m_s, 0.1);
+    if (s->wbam_n) {
+        r->wbam_range_first_half = s->wbam_sum[0] / s->wbam_n / norm;
+        r->wbam_range_second_half = s->wbam_sum[1] / s->wbam_n / norm;
+        r->wbam_range_difference = r->wbam_range_first_half - r->wbam_range_second_half;
+    }
+    r->stride_time_residual_s = mean_stride(s, 0, s->t_from_s, &r->strides_residual);
+    r->stride_time_intact_s = mean_stride(s, 1, s->t_from_s, &r->strides_intact);
+    /* joint angles (intact hip, knee, ankle; residual hip, knee; the
+     * prosthesis ankle) and ground forces against Bovi 2011 */
+    double se_k = 0, se_g = 0;
+    int n_k = 0, n_g = 0;
+    for (int leg = 0; leg < 2; leg++) {
+        const patient_cycle_bins *cb = &s->bins[leg];
+        for (int b = 0; b < PATIENT_BINS; b++) {
+            if (!cb->count[b])
+                continue;
+            const double ph = (b + 0.5) / PATIENT_BINS;
+            const double ref[5] = {
+                ref_interp(REF_FIELD(hip_angle_deg), ph), ref_interp(REF_FIELD(knee_angle_deg), ph),
+                ref_interp(REF_FIELD(ankle_angle_deg), ph) + REF_ANKLE_OFFSET_DEG,
+                ref_interp(REF_FIELD(vgrf_bw), ph), ref_interp(REF_FIELD(apgrf_bw), ph)};
+            for (int i = 0; i < 5; i++) {
+                const double e = cb->sum[i][b] / cb->count[b] - ref[i];
+                if (i < 3)
+                    se_k += e * e, n_k++;
+                else
+                    se_g += e * e, n_g++;
+            }
+        }
+    }
+    r->kinematics_rmse_deg = n_k ? sqrt(se_k / n_k) : 0;
+    r->grf_rmse_bw = n_g ? sqrt(se_g / n_g) : 0;
+    /* step length: the distance the stepping foot lands ahead of the other
+     * one (the strike rings hold the last PATIENT_MAX_STEPS strikes per leg) */
+    double step_sum[2] = {0}, step_n[2] = {0};
+    for (int leg = 0; leg < 2; leg++) {
+        const int other = 1 - leg, n = s->strikes[leg], no = s->strikes[other];
+        for (int i = n > PATIENT_MAX_STEPS ? n - PATIENT_MAX_STEPS : 0; i < n; i++) {
+            const double t = s->strike_t[leg][i % PATIENT_MAX_STEPS];
+            if (t < s->t_from_s)
+                continue;
+            double xo = NAN, to = -INFINITY; /* the other foot's last strike before this one */
+            for (int j = no > PATIENT_MAX_STEPS ? no - PATIENT_MAX_STEPS : 0; j < no; j++) {
+                const double tj = s->strike_t[other][j % PATIENT_MAX_STEPS];
+                if (tj < t && tj > to)
+                    to = tj, xo = s->strike_x[other][j % PATIENT_MAX_STEPS];
+            }
+            if (isfinite(xo)) {
+                step_sum[leg] += s->strike_x[leg][i % PATIENT_MAX_STEPS] - xo;
+                step_n[leg]++;
+            }
+        }
+    }
+    if (step_n[0] && step_n[1]) {
+        const double lr = step_sum[0] / step_n[0], li = step_sum[1] / step_n[1];
+        r->step_length_asymmetry = (lr - li) / (0.5 * (lr + li));
+    }
+}

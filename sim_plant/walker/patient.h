@@ -1,0 +1,116 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * The simulated patient: the walker (sim_plant/walker/walker.h) under gait-state
+ * reflex control (sim_plant/walker/reflex.h) with its parameters from YAML
+ * (sim_plant/walker/walker_params.h), plus the study's measures.
+ *
+ * Per control step call patient_control (sensors -> reflexes -> excitations),
+ * then patient_substep one or more times with the prosthesis torque. Sensors:
+ * leg load = ground force magnitude / body weight; foot position = foot COM
+ * minus pelvis COM, sagittal, in leg lengths; muscle F/Fmax, l_ce/lopt,
+ * v_ce/lopt; pelvis tilt and rate; knee angles.
+ *
+ * Measures (patient_result) are taken from patient_measure_from on: walking speed
+ * (pelvis travel / time), metabolic cost by Wang et al. 2012 (SCONE's
+ * Wang2012, basal 1.51 W/kg included) per kg and metre, knee joint reaction
+ * peaks in body weights (mean over strides of each stride's peak), sagittal
+ * whole-body angular momentum about the COM / (mass height speed) with its
+ * range in the first and second half of each prosthetic-side stride,
+ * joint-angle and ground-force RMSE against Bovi 2011 over the gait cycle,
+ * and the step-length asymmetry (residual - intact) / mean.
+ */
+#ifndef SIM_PLANT_PATIENT_H
+#define SIM_PLANT_PATIENT_H
+
+#include <stdbool.h>
+
+#include "sim_plant/walker/reflex.h"
+#include "sim_plant/walker/walker.h"
+#include "sim_plant/walker/walker_params.h"
+
+#define PATIENT_BINS      50
+#define PATIENT_MAX_STEPS 400
+
+typedef struct {
+    walker_model wk;
+    reflex_params rx;
+    double init_offsets_rad[7];
+    double leg_length_m; /* hip height standing, for the foot-position sensor */
+    double height_m;     /* for the angular momentum normalisation */
+    double a0;           /* initial activation */
+} patient_params;
+
+/* Per leg, one gait cycle binned by phase (heel strike to heel strike). */
+typedef struct {
+    double sum[6]
+              [PATIENT_BINS]; /* hip, knee, ankle (deg, Bovi signs), vGRF, apGRF (BW), knee load */
+    double u_sum[WALKER_MUSCLES][PATIENT_BINS]; /* excitations */
+    int count[PATIENT_BINS];
+} patient_cycle_bins;
+
+typedef struct {
+    walker_state w;
+    reflex_state rx;
+    double u[WALKER_MUSCLES];
+    int last_state[2];
+    /* measures */
+    double t_from_s;
+    bool measuring;
+    double x_from_m, x_start_m;
+    double energy_j;
+    int strikes[2];
+    double strike_t[2][PATIENT_MAX_STEPS], strike_x[2][PATIENT_MAX_STEPS];
+    double knee_peak_cycle[2], knee_peak_sum[2];
+    int knee_peak_n[2];
+    double wbam_lo[2], wbam_hi[2], wbam_sum[2];
+    int wbam_n;
+    patient_cycle_bins bins[2];
+} patient_state;
+
+typedef struct {
+    bool fell;
+    double t_fell_s;
+    double walking_speed_m_s;
+    double metabolic_cost_j_per_kg_m;
+    const char *metabolic_model;
+    double knee_load_peak_bw_intact, knee_load_peak_bw_residual;
+    double wbam_range_first_half, wbam_range_second_half, wbam_range_difference;
+    double kinematics_rmse_deg, grf_rmse_bw;
+    double step_length_asymmetry;
+    double stride_time_intact_s, stride_time_residual_s;
+    int strides_intact, strides_residual;
+    double sim_s;      /* walker time (from release) */
+    double distance_m; /* pelvis travel from the start */
+} patient_result;
+
+/* Walker defaults plus the parameter set; dt_ctl_s is the control step. */
+void patient_params_from(patient_params *p, const walker_params_set *w, double dt_ctl_s);
+
+void patient_init(patient_state *s, const patient_params *p);
+
+/* Sensors -> reflexes -> excitations (once per control step). */
+void patient_control(patient_state *s, const patient_params *p);
+
+/* Advance the plant by h_s with the prosthesis torque (N*m, plantarflexion +). */
+void patient_substep(patient_state *s, const patient_params *p, double tau_pf_nm, double h_s);
+
+/* Time since a leg's last heel strike (its reflex state entering
+ * EarlyStance) and the duration of the stride before; false before two
+ * strikes. */
+bool patient_stride_timing(const patient_state *s, int leg, double *since_s, double *prev_stride_s);
+
+/* Sample the slower measures (angular momentum) once per control step. */
+void patient_sample(patient_state *s, const patient_params *p);
+
+/* Start measuring now. */
+void patient_measure_from(patient_state *s);
+
+void patient_finish(const patient_state *s, const patient_params *p, patient_result *r);
+
+/* The sagittal whole-body angular momentum about the COM (kg m^2/s). */
+double patient_wbam(const patient_state *s, const patient_params *p);
+
+/* The excitations' gait state per leg (reflex_gait_state_name). */
+int patient_gait_state(const patient_state *s, int leg);
+
+#endif

@@ -1,0 +1,397 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+#include "sim_plant/walker/walker.h"
+
+#include <math.h>
+#include <string.h>
+
+#define G   9.80665
+#define DEG (M_PI / 180.0)
+
+/* Bodies: 0 HAT (pelvis + torso, origin at the hip joint), 1..3 right femur,
+ * tibia, foot, 4..6 left. H0918 masses and inertias; HAT combined from the
+ * pelvis and the welded torso. */
+static void skeleton(mbody_model *m)
+{
+    *m = (mbody_model){.n_bodies = 7, .gravity = G};
+    m->body[0] = (mbody_body){-1, 0, 0, -0.0446, 0.3648, 46.0137, 2.933};
+    const double shank_mass[2] = {1.9, 3.7075}, foot_mass[2] = {0.726, 1.25};
+    const double shank_i[2] = {0.02, 0.0511}, foot_i[2] = {0.0025, 0.0041};
+    for (int leg = 0; leg < 2; leg++) {
+        const int f = 1 + 3 * leg;
+        m->body[f] = (mbody_body){0, 0, 0, 0, -0.17, 9.3014, 0.1412};
+        m->body[f + 1] = (mbody_body){f, 0, -0.396, 0, -0.1867, shank_mass[leg], shank_i[leg]};
+        m->body[f + 2] = (mbody_body){f + 1, 0, -0.43, 0.0512, -0.012, foot_mass[leg], foot_i[leg]};
+    }
+}
+
+/* H0914 gives via points relative to each body's centre of mass; these are
+ * the offsets from the COM to this model's body origins. */
+enum { PEL, FEM, TIB, CAL };
+static const double com_to_origin[4][2] = {
+    {0.0, 0.0661},      /* pelvis COM -> hip: the hip is 0.0661 m below the pelvis COM */
+    {0.0, -0.17},       /* femur COM is 0.17 m below the hip */
+    {0.0, -0.1867},     /* tibia COM is 0.1867 m below the knee */
+    {0.05123, -0.01195} /* the ankle in the calcaneus COM frame is at (-0.05123, 0.01195) */
+};
+
+typedef struct {
+    const char *name;
+    double fmax_n, lopt_m, lslack_m, vmax_lopt_s;
+    int n;
+    struct {
+        int seg;
+        double x, y;
+    } pt[WALKER_MAX_POINTS];
+} muscle_row;
+
+/* H0914.hfd: Fmax, lopt, lslack and the path points (sagittal coordinates);
+ * vmax from GH2010 (SOL 6, others 12 lopt/s). */
+static const muscle_row muscle_table[] = {
+    {"hams",
+     2594,
+     0.109,
+     0.310,
+     12,
+     3,
+     {{PEL, -0.05526, -0.10257}, {TIB, -0.028, 0.1667}, {TIB, -0.021, 0.1467}}},
+    {"gmax",
+     1944,
+     0.147,
+     0.127,
+     12,
+     4,
+     {{PEL, -0.0642, 0.0176},
+      {PEL, -0.0669, -0.052},
+      {FEM, -0.0426, 0.117},
+      {FEM, -0.0156, 0.0684}}},
+    {"ilps",
+     2342,
+     0.100,
+     0.163,
+     12,
+     4,
+     {{PEL, 0.006, 0.0887}, {PEL, 0.0407, -0.01}, {FEM, 0.033, 0.135}, {FEM, -0.0188, 0.1103}}},
+    {"vas",
+     4530,
+     0.087,
+     0.136,
+     12,
+     3,
+     {{FEM, 0.029, -0.0224}, {FEM, 0.0335, -0.0384}, {TIB, 0.04, 0.2117}}},
+    {"gas", 2241, 0.060, 0.390, 12, 2, {{FEM, -0.02, -0.216}, {CAL, -0.1, 0.001}}},
+    {"sol", 3549, 0.050, 0.250, 6, 2, {{TIB, -0.0024, 0.0334}, {CAL, -0.1, 0.001}}},
+    {"ta",
+     1759,
+     0.098,
+     0.223,
+     12,
+     3,
+     {{TIB, 0.0179, 0.0243}, {TIB, 0.0329, -0.2084}, {CAL, 0.0166, -0.0122}}},
+};
+
+static void muscle(walker_muscle *w, const muscle_row *r, int leg)
+{
+    *w = (walker_muscle){.name = r->name, .leg = leg, .n_points = r->n};
+    for (int i = 0; i < r->n; i++) {
+        const int seg = r->pt[i].seg;
+        w->pt[i] =
+            (walker_point){seg == PEL ? WALKER_B_HAT : seg + 3 * leg,
+                           r->pt[i].x + com_to_origin[seg][0], r->pt[i].y + com_to_origin[seg][1]};
+    }
+    muscle_gh2010(&w->mp, r->fmax_n, r->lopt_m, r->vmax_lopt_s, r->lslack_m);
+}
+
+void walker_default_model(walker_model *p)
+{
+    memset(p, 0, sizeof *p);
+    skeleton(&p->mb);
+    contact_study_params(&p->contact);
+    p->heel_x = -0.0338;
+    p->toe_x = 0.136;
+    p->sphere_y = -0.027;
+    p->prosthesis_min_rad = -30 * DEG;
+    p->prosthesis_max_rad = 35 * DEG;
+    p->fall_height_m = 0.6;
+    int i = 0;
+    for (int leg = 0; leg < 2; leg++)
+        for (int r = 0; r < 4; r++)
+            muscle(&p->muscle[i++], &muscle_table[r], leg);
+    for (int r = 4; r < 7; r++)
+        muscle(&p->muscle[i++], &muscle_table[r], 1);
+    p->body_mass_kg = 0;
+    for (int b = 0; b < p->mb.n_bodies; b++)
+        p->body_mass_kg += p->mb.body[b].mass_kg;
+}
+
+static void path_points(const walker_muscle *w, const mbody_kin *k, double *x, double *y)
+{
+    for (int i = 0; i < w->n_points; i++) {
+        const int b = w->pt[i].body;
+        const double c = k->cos_a[b], s = k->sin_a[b];
+        x[i] = k->ox[b] + c * w->pt[i].x - s * w->pt[i].y;
+        y[i] = k->oy[b] + s * w->pt[i].x + c * w->pt[i].y;
+    }
+}
+
+static double path_length(const walker_muscle *w, const double *x, const double *y)
+{
+    double l = 0;
+    for (int i = 1; i < w->n_points; i++)
+        l += hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+    return l;
+}
+
+static void apply_tension(const walker_model *p, const mbody_kin *k, const walker_muscle *w,
+                          const double *x, const double *y, double f, double *Q)
+{
+    for (int i = 1; i < w->n_points; i++) {
+        if (w->pt[i].body == w->pt[i - 1].body)
+            continue; /* internal to one body */
+        const double dx = x[i] - x[i - 1], dy = y[i] - y[i - 1];
+        const double l = hypot(dx, dy);
+        if (!(l > 1e-9))
+            continue;
+        const double ux = f * dx / l, uy = f * dy / l;
+        mbody_apply_force(&p->mb, k, w->pt[i - 1].body, x[i - 1], y[i - 1], ux, uy, Q);
+        mbody_apply_force(&p->mb, k, w->pt[i].body, x[i], y[i], -ux, -uy, Q);
+    }
+}
+
+double walker_mtu_length(const walker_model *p, int m, const double *q)
+{
+    double qd[MBODY_MAX_DOF] = {0}, x[WALKER_MAX_POINTS], y[WALKER_MAX_POINTS];
+    mbody_kin k;
+    mbody_kinematics(&p->mb, q, qd, &k);
+    path_points(&p->muscle[m], &k, x, y);
+    return path_length(&p->muscle[m], x, y);
+}
+
+void walker_muscle_force(const walker_model *p, int m, const double *q, double f, double *Q)
+{
+    double qd[MBODY_MAX_DOF] = {0}, x[WALKER_MAX_POINTS], y[WALKER_MAX_POINTS];
+    mbody_kin k;
+    mbody_kinematics(&p->mb, q, qd, &k);
+    path_points(&p->muscle[m], &k, x, y);
+    apply_tension(p, &k, &p->muscle[m], x, y, f, Q);
+}
+
+static double lowest_sphere(const walker_model *p, const double *q)
+{
+    double qd[MBODY_MAX_DOF] = {0}, lowest = INFINITY;
+    mbody_kin k;
+    mbody_kinematics(&p->mb, q, qd, &k);
+    for (int foot = WALKER_B_FOOT_R; foot <= WALKER_B_FOOT_L; foot += 3)
+        for (int i = 0; i < 2; i++) {
+            double x, y, vx, vy;
+            mbody_point(&p->mb, &k, foot, i ? p->toe_x : p->heel_x, p->sphere_y, &x, &y, &vx, &vy);
+            lowest = fmin(lowest, y - p->contact.radius_m);
+        }
+    return lowest;
+}
+
+void walker_init(walker_state *s, const walker_model *p, const double *offsets, double a0)
+{
+    memset(s, 0, sizeof *s);
+    /* H0914 InitStateGait10; the root here is the hip joint, not the pelvis origin */
+    const double q0[7] = {-0.0336387, 0.165239, -0.0888009, 0.0197104,
+                          0.232604,   -1.22703, -0.167279};
+    const double v0[7] = {-0.572135, -0.576377, 0.175894, 0.988937, 4.90666, -3.59786, 0.633253};
+    for (int j = 0; j < 7; j++) {
+        s->q[WALKER_TILT + j] = q0[j] + (offsets ? offsets[j] : 0.0);
+        s->qd[WALKER_TILT + j] = v0[j];
+    }
+    const double tilt = s->q[WALKER_TILT];
+    const double hx = 0.0, hy = -0.0661; /* the hip from the pelvis COM, pelvis frame */
+    s->q[WALKER_X] = cos(tilt) * hx - sin(tilt) * hy;
+    s->q[WALKER_Y] = 0.931164 + sin(tilt) * hx + cos(tilt) * hy;
+    /* the pelvis-COM velocity (1, 0.0546) plus the tilt rate's share at the hip */
+    s->qd[WALKER_X] = 1.0 - s->qd[WALKER_TILT] * (sin(tilt) * hx + cos(tilt) * hy);
+    s->qd[WALKER_Y] = 0.0545873 + s->qd[WALKER_TILT] * (cos(tilt) * hx - sin(tilt) * hy);
+    s->q[WALKER_Y] -= lowest_sphere(p, s->q);
+    for (int m = 0; m < WALKER_MUSCLES; m++)
+        muscle_init(&s->ms[m], &p->muscle[m].mp, walker_mtu_length(p, m, s->q), a0);
+}
+
+/* Soft joint limit: stiffness beyond [lo, hi] plus damping while beyond. */
+static double limit(double q, double qd, double lo, double hi, double k, double c)
+{
+    if (q > hi)
+        return -k * (q - hi) - c * qd;
+    if (q < lo)
+        return -k * (q - lo) - c * qd;
+    return 0.0;
+}
+
+void walker_step(walker_state *s, const walker_model *p, const double *u, double tau_pf, double dt)
+{
+    double Q[MBODY_MAX_DOF] = {0};
+    mbody_kin k;
+    mbody_kinematics(&p->mb, s->q, s->qd, &k);
+
+    /* the knee's reaction: what the shank and foot need beyond gravity,
+     * ground and the muscles that pull on them from across the knee */
+    double knee[2][2] = {{0}};
+    for (int leg = 0; leg < 2; leg++)
+        for (int b = WALKER_B_TIBIA_R + 3 * leg; b <= WALKER_B_FOOT_R + 3 * leg; b++) {
+            const double m = p->mb.body[b].mass_kg;
+            const double ax = s->t_s > 0 ? (k.vx[b] - s->prev_v[b][0]) / dt : 0.0;
+            const double ay = s->t_s > 0 ? (k.vy[b] - s->prev_v[b][1]) / dt : 0.0;
+            knee[leg][0] += m * ax;
+            knee[leg][1] += m * (ay + p->mb.gravity);
+        }
+    for (int b = 0; b < p->mb.n_bodies; b++) {
+        s->prev_v[b][0] = k.vx[b];
+        s->prev_v[b][1] = k.vy[b];
+    }
+    for (int m = 0; m < WALKER_MUSCLES; m++) {
+        const walker_muscle *w = &p->muscle[m];
+        double x[WALKER_MAX_POINTS], y[WALKER_MAX_POINTS];
+        path_points(w, &k, x, y);
+        const double l_ce_before = s->ms[m].l_ce_m;
+        const double f = muscle_step(&s->ms[m], &w->mp, u[m], path_length(w, x, y), dt);
+        s->muscle_force[m] = f;
+        s->ce_velocity_m_s[m] = (s->ms[m].l_ce_m - l_ce_before) / dt;
+        apply_tension(p, &k, w, x, y, f, Q);
+        const int tib = WALKER_B_TIBIA_R + 3 * w->leg;
+        for (int i = 1; i < w->n_points; i++) {
+            const bool a_in = w->pt[i - 1].body >= tib, b_in = w->pt[i].body >= tib;
+            if (a_in == b_in)
+                continue;
+            const int in = b_in ? i : i - 1, out = b_in ? i - 1 : i;
+            const double dx = x[out] - x[in], dy = y[out] - y[in], l = hypot(dx, dy);
+            if (l > 1e-9) {
+                knee[w->leg][0] -= f * dx / l;
+                knee[w->leg][1] -= f * dy / l;
+            }
+        }
+    }
+    for (int leg = 0; leg < 2; leg++) {
+        const int o = leg ? WALKER_HIP_L : WALKER_HIP_R;
+        Q[o] += limit(s->q[o], s->qd[o], -40 * DEG, 120 * DEG, 2 / DEG, 0.2 / DEG);
+        Q[o + 1] += limit(s->q[o + 1], s->qd[o + 1], -120 * DEG, -5 * DEG, 2 / DEG, 0.2 / DEG);
+    }
+    Q[WALKER_ANKLE_L] +=
+        limit(s->q[WALKER_ANKLE_L], s->qd[WALKER_ANKLE_L], -60 * DEG, 60 * DEG, 2 / DEG, 0.2 / DEG);
+    /* the prosthesis: the actuator torque and its hard stops (dorsiflexion + coordinate) */
+    const double pf = -s->q[WALKER_ANKLE_R], pfd = -s->qd[WALKER_ANKLE_R];
+    const double stop = limit(pf, pfd, p->prosthesis_min_rad, p->prosthesis_max_rad, 3000, 10);
+    Q[WALKER_ANKLE_R] += -(tau_pf + stop);
+
+    /* contact: normal forces explicit; friction linearised about the present
+     * slip and solved implicitly over the step with the contact points'
+     * coupled effective masses (J M^-1 J^T), so the light prosthetic foot
+     * does not chatter at a 0.5 ms step */
+    mbody_factorization fac;
+    if (mbody_factor_kin(&p->mb, &k, &fac) != 0) {
+        s->fell = true;
+        return;
+    }
+    enum { NC = 4 };
+    double J[NC][MBODY_MAX_DOF] = {{0}}, phi[NC], c[NC];
+    int leg_of[NC], nc = 0;
+    for (int leg = 0; leg < 2; leg++) {
+        const int foot = 3 + 3 * leg;
+        s->grf[leg][0] = s->grf[leg][1] = 0;
+        const double sx[2] = {p->heel_x, p->toe_x};
+        for (int i = 0; i < 2; i++) {
+            double x, y, vx, vy;
+            mbody_point(&p->mb, &k, foot, sx[i], p->sphere_y, &x, &y, &vx, &vy);
+            const double pen = p->contact.radius_m - y;
+            if (pen <= 0)
+                continue;
+            const double fn = contact_normal(&p->contact, pen, -vy);
+            const double slip = vx + k.omega[foot] * p->contact.radius_m;
+            const double d = 1e-4;
+            mbody_apply_force(&p->mb, &k, foot, x, y - p->contact.radius_m, 0, fn, Q);
+            mbody_apply_force(&p->mb, &k, foot, x, y - p->contact.radius_m, 1, 0, J[nc]);
+            phi[nc] = contact_friction(&p->contact, fn, slip);
+            c[nc] = (contact_friction(&p->contact, fn, slip + d) -
+                     contact_friction(&p->contact, fn, slip - d)) /
+                    (2 * d);
+            leg_of[nc++] = leg;
+            s->grf[leg][1] += fn;
+        }
+    }
+    double F[NC] = {0};
+    if (nc > 0) {
+        double rhs[MBODY_MAX_DOF], y[NC][MBODY_MAX_DOF], acc0[MBODY_MAX_DOF];
+        for (int i = 0; i < WALKER_DOF; i++)
+            rhs[i] = Q[i] + fac.bias[i];
+        mbody_solve(&fac, rhs, acc0);
+        for (int a = 0; a < nc; a++)
+            mbody_solve(&fac, J[a], y[a]);
+        /* (I - dt C A) F = phi + dt C b, A = J M^-1 J^T, b = J M^-1 (Q + bias) */
+        double S[NC][NC + 1];
+        for (int a = 0; a < nc; a++) {
+            double b = 0;
+            for (int i = 0; i < WALKER_DOF; i++)
+                b += J[a][i] * acc0[i];
+            for (int e = 0; e < nc; e++) {
+                double A = 0;
+                for (int i = 0; i < WALKER_DOF; i++)
+                    A += J[a][i] * y[e][i];
+                S[a][e] = (a == e ? 1.0 : 0.0) - dt * c[a] * A;
+            }
+            S[a][nc] = phi[a] + dt * c[a] * b;
+        }
+        for (int col = 0; col < nc; col++) { /* Gauss-Jordan, partial pivoting */
+            int piv = col;
+            for (int r = col + 1; r < nc; r++)
+                if (fabs(S[r][col]) > fabs(S[piv][col]))
+                    piv = r;
+            for (int e = 0; e <= nc; e++) {
+                const double t = S[col][e];
+                S[col][e] = S[piv][e];
+                S[piv][e] = t;
+            }
+            for (int r = 0; r < nc; r++)
+                if (r != col && S[col][col] != 0) {
+                    const double f = S[r][col] / S[col][col];
+                    for (int e = col; e <= nc; e++)
+                        S[r][e] -= f * S[col][e];
+                }
+        }
+        for (int a = 0; a < nc; a++) {
+            F[a] = S[a][a] != 0 ? S[a][nc] / S[a][a] : phi[a];
+            for (int i = 0; i < WALKER_DOF; i++)
+                Q[i] += J[a][i] * F[a];
+            s->grf[leg_of[a]][0] += F[a];
+        }
+    }
+    for (int leg = 0; leg < 2; leg++) {
+        s->knee_load_n[leg] = hypot(knee[leg][0] - s->grf[leg][0], knee[leg][1] - s->grf[leg][1]);
+    }
+    double qdd[MBODY_MAX_DOF], rhs[MBODY_MAX_DOF];
+    for (int i = 0; i < WALKER_DOF; i++)
+        rhs[i] = Q[i] + fac.bias[i];
+    mbody_solve(&fac, rhs, qdd);
+    for (int i = 0; i < WALKER_DOF; i++) {
+        s->qd[i] += qdd[i] * dt;
+        s->q[i] += s->qd[i] * dt;
+    }
+    s->t_s += dt;
+    bool finite = true;
+    for (int i = 0; i < WALKER_DOF; i++)
+        finite = finite && isfinite(s->q[i]) && isfinite(s->qd[i]);
+    if (!s->fell && (!finite || s->q[WALKER_Y] < p->fall_height_m)) {
+        s->fell = true;
+        s->t_fell_s = s->t_s;
+    }
+}
+
+double walker_prosthesis_angle_rad(const walker_state *s)
+{
+    return -s->q[WALKER_ANKLE_R];
+}
+double walker_prosthesis_velocity_rad_s(const walker_state *s)
+{
+    return -s->qd[WALKER_ANKLE_R];
+}
+
+double walker_pylon_load_n(const walker_state *s, const walker_model *p)
+{
+    mbody_kin k;
+    mbody_kinematics(&p->mb, s->q, s->qd, &k);
+    const double a = k.angle[2]; /* the right shank: its axis is the body's y axis */
+    return -sin(a) * s->grf[0][0] + cos(a) * s->grf[0][1];
+}

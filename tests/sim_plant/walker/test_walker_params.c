@@ -1,0 +1,264 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The walker parameter files: strict loading with file:line:col errors,
+ * exact save/load, the optimiser's vector, and the expansion to both legs. */
+#include <glob.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "sim_plant/walker/walker_params.h"
+#include "tests/test_util.h"
+
+static const char *const shipped[] = {"sim_plant/walker/params/walker.yaml",
+                                      "sim_plant/walker/params/walker_pow.yaml",
+                                      "sim_plant/walker/params/walker_pass.yaml"};
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_shipped_files_load_and_round_trip(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
+        walker_params_set a, b;
+        char err[400];
+        if (walker_params_load(shipped[i], &a, err, sizeof err) != 0)
+            fail_msg("%s", err);
+        assert_true(a.n >= 10);
+        char tmp[] = "/tmp/wp_rt_XXXXXX";
+        close(mkstemp(tmp));
+        assert_int_equal(walker_params_save(tmp, &a, "round trip\nsecond line", err, sizeof err),
+                         0);
+        if (walker_params_load(tmp, &b, err, sizeof err) != 0)
+            fail_msg("%s", err);
+        remove(tmp);
+        assert_memory_equal(&a.sp, &b.sp, sizeof a.sp);
+        assert_memory_equal(a.init_offsets_rad, b.init_offsets_rad, sizeof a.init_offsets_rad);
+        assert_int_equal(a.n, b.n);
+        for (int r = 0; r < a.n; r++) {
+            assert_int_equal(a.r[r].states, b.r[r].states);
+            assert_int_equal(a.r[r].present, b.r[r].present);
+            assert_memory_equal(a.r[r].gain, b.r[r].gain, sizeof a.r[r].gain);
+        }
+    }
+}
+
+static void test_vector_round_trip_and_names(void **state)
+{
+    (void)state;
+    walker_params_set a;
+    char err[400];
+    assert_int_equal(walker_params_load(shipped[0], &a, err, sizeof err), 0);
+    double x[WALKER_PARAMS_MAX_VECTOR];
+    char names[WALKER_PARAMS_MAX_VECTOR][40];
+    const int n = walker_params_vector(&a, x, names);
+    assert_true(n > 30);
+    assert_string_equal(names[0], "stance_load_threshold");
+    for (int i = 0; i < n; i++)
+        x[i] += 0.001 * (i + 1);
+    walker_params_set b = a;
+    walker_params_from_vector(&b, x);
+    double y[WALKER_PARAMS_MAX_VECTOR];
+    assert_int_equal(walker_params_vector(&b, y, NULL), n);
+    for (int i = 0; i < n; i++)
+        assert_near(y[i], x[i], 0.0);
+    assert_near(b.sp.stance_load_threshold, a.sp.stance_load_threshold + 0.001, 1e-15);
+    /* the liftoff threshold is not tuned */
+    assert_near(b.sp.liftoff_threshold, a.sp.liftoff_threshold, 0.0);
+}
+
+static void test_build_leaves_out_missing_residual_muscles(void **state)
+{
+    (void)state;
+    walker_params_set a;
+    char err[400];
+    assert_int_equal(walker_params_load(shipped[0], &a, err, sizeof err), 0);
+    walker_model wk;
+    walker_default_model(&wk);
+    reflex_params rx;
+    walker_params_build(&a, &wk, 0.001, &rx);
+    int per_leg[2] = {0};
+    for (int i = 0; i < rx.n; i++) {
+        per_leg[rx.r[i].leg]++;
+        assert_int_equal(wk.muscle[rx.r[i].target].leg, rx.r[i].leg);
+        const char *t = wk.muscle[rx.r[i].target].name;
+        if (rx.r[i].leg == 0)
+            assert_true(strcmp(t, "sol") && strcmp(t, "gas") && strcmp(t, "ta"));
+    }
+    assert_int_equal(per_leg[1], a.n);     /* every reflex on the intact leg */
+    assert_int_equal(per_leg[0], a.n - 4); /* TA x2, SOL, GAS are not on the residual leg */
+}
+
+typedef struct {
+    const char *edit_from, *edit_to;
+    const char *where; /* expected "line:col" */
+    const char *msg;   /* a part of the message */
+} bad_case;
+
+static void test_bad_files_name_the_place(void **state)
+{
+    (void)state;
+    const char *good = "state:\n"
+                       "  stance_load_threshold: 0.1\n"
+                       "  swing_load_threshold: 0.1\n"
+                       "  late_stance_threshold: 0\n"
+                       "  liftoff_threshold: -1\n"
+                       "  landing_threshold: 0\n"
+                       "init_offsets_rad: {tilt: 0, hip_r: 0, knee_r: 0, ankle_r: 0, hip_l: 0, "
+                       "knee_l: 0, ankle_l: 0}\n"
+                       "reflexes:\n"
+                       "  - {states: \"11100\", target: sol, delay_s: 0.02, KF: 1.2}\n";
+    const bad_case cases[] = {
+        {"KF: 1.2", "KF: 1.2x", "9:55", "finite decimal"},
+        {"KF: 1.2", "KF: nan", "9:55", "finite decimal"},
+        {"KF: 1.2", "KQ: 1.2", "9:51", "unknown key 'KQ'"},
+        {"target: sol", "target: soleus", "9:31", "unknown muscle"},
+        {"\"11100\"", "\"1110\"", "9:14", "5 digits"},
+        {"delay_s: 0.02", "delay_s: 0.5", "9:45", "delay_s"},
+        {"  landing_threshold: 0\n", "", "2:3", "needs all"},
+        {"  swing_load_threshold: 0.1\n", "  stance_load_threshold: 0.2\n", "3:3", "duplicate"},
+        {"reflexes:", "reflex:", "8:1", "unknown key 'reflex'"},
+        {"target: sol, ", "", "9:5", "needs states, target"},
+        {"KF: 1.2}", "KF: [1]}", "9:55", "must be a number"},
+        {"KF: 1.2}", "KF: \"1.2\"}", "9:55", "must be a number"},
+        /* every value has a physiological range */
+        {"KF: 1.2", "KF: 1e300", "9:55", "'KF' must be in [-10, 10], got 1e300"},
+        {"KF: 1.2", "KF: 1e30", "9:55", "'KF' must be in [-10, 10]"},
+        {"KF: 1.2", "C0: 5", "9:55", "'C0' must be in [-3, 3]"},
+        {"KF: 1.2", "L0: -0.1", "9:55", "'L0' must be in [0, 2] l_opt"},
+        {"KF: 1.2", "P0: 1", "9:55", "'P0' must be in [-0.5, 0.5] rad"},
+        {"KF: 1.2", "knee_max: 1e30", "9:61", "'knee_max' must be in [-2.5, 0.3] rad"},
+        {"KF: 1.2", "KP: -11", "9:55", "'KP' must be in [-10, 10]"},
+        {"KF: 1.2", "KV: 1e300", "9:55", "'KV' must be in"},
+        {"KF: 1.2", "KL: 1e300", "9:55", "'KL' must be in"},
+        {"liftoff_threshold: -1", "liftoff_threshold: -1e300", "5:22",
+         "'liftoff_threshold' must be in [-1.5, 1.5] leg lengths"},
+        {"stance_load_threshold: 0.1", "stance_load_threshold: 1e30", "2:26",
+         "must be in [0, 1] BW"},
+        {"swing_load_threshold: 0.1", "swing_load_threshold: -0.1", "3:25", "must be in [0, 1] BW"},
+        {"landing_threshold: 0", "landing_threshold: 2", "6:22", "must be in [-1.5, 1.5]"},
+        {"late_stance_threshold: 0", "late_stance_threshold: -1e300", "4:26", "must be in"},
+        {"tilt: 0", "tilt: 1e300", "7:26", "'tilt' must be in [-0.8, 0.8] rad"},
+        {"ankle_l: 0", "ankle_l: -0.9", "7:92", "'ankle_l' must be in [-0.8, 0.8] rad"},
+        {"delay_s: 0.02", "delay_s: 1e300", "9:45", "'delay_s' must be in [0, 0.06] s"},
+        {"delay_s: 0.02", "delay_s: -0.001", "9:45", "'delay_s' must be in [0, 0.06] s"},
+        /* a NUL byte would cut a key or a value short */
+        {"KF: 1.2", "\"KF\\0x\": 1.2", "9:51", "contains NUL"},
+        {"\"11100\"", "\"11100\\0\"", "9:14", "contains NUL"},
+        /* reader errors at their real place, not at 1:1 */
+        {"target: sol", "target: s\xc2\x80ol", "9:32", "invalid text: control characters"},
+        {"target: sol", "target: s\xffol", "9:32", "invalid text: invalid leading UTF-8 octet"},
+    };
+    int failures = 0;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char text[2048];
+        const char *at = strstr(good, cases[i].edit_from);
+        assert_non_null(at);
+        snprintf(text, sizeof text, "%.*s%s%s", (int)(at - good), good, cases[i].edit_to,
+                 at + strlen(cases[i].edit_from));
+        char tmp[] = "/tmp/wp_bad_XXXXXX";
+        close(mkstemp(tmp));
+        write_file(tmp, text);
+        walker_params_set w;
+        memset(&w, 0x5A, sizeof w);
+        const walker_params_set before = w;
+        char err[400] = "";
+        const int rc = walker_params_load(tmp, &w, err, sizeof err);
+        remove(tmp);
+        if (rc != -1) {
+            print_error("case %zu (%s): accepted\n", i, cases[i].edit_to);
+            failures++;
+            continue;
+        }
+        char where[64];
+        snprintf(where, sizeof where, "%s:%s: error:", tmp, cases[i].where);
+        if (!strstr(err, where) || !strstr(err, cases[i].msg)) {
+            print_error("case %zu: got '%s', expected '%s' and '%s'\n", i, err, where,
+                        cases[i].msg);
+            failures++;
+        }
+        assert_memory_equal(&w, &before, sizeof w); /* untouched */
+    }
+    assert_int_equal(failures, 0);
+    /* the good text loads */
+    char tmp[] = "/tmp/wp_good_XXXXXX";
+    close(mkstemp(tmp));
+    write_file(tmp, good);
+    walker_params_set w;
+    char err[400];
+    if (walker_params_load(tmp, &w, err, sizeof err) != 0)
+        fail_msg("%s", err);
+    remove(tmp);
+    assert_int_equal(w.n, 1);
+    assert_int_equal(w.r[0].states, 0x7);
+    char missing[400];
+    assert_int_equal(walker_params_load("/nonexistent/w.yaml", &w, missing, sizeof missing), -1);
+    assert_non_null(strstr(missing, "/nonexistent/w.yaml: error: cannot open"));
+    /* a directory or a FIFO is named, and does not block */
+    char dir[] = "/tmp/wp_dir_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    assert_int_equal(walker_params_load(dir, &w, err, sizeof err), -1);
+    assert_non_null(strstr(err, ": error: is a directory"));
+    char fifo[64];
+    snprintf(fifo, sizeof fifo, "%s/w.yaml", dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    assert_int_equal(walker_params_load(fifo, &w, err, sizeof err), -1);
+    assert_non_null(strstr(err, ": error: is not a regular file (a FIFO)"));
+    unlink(fifo);
+    rmdir(dir);
+}
+
+/* Every shipped set loads and is inside the ranges; one outside them is
+ * neither saved nor run. */
+static void test_every_shipped_set_is_in_range(void **state)
+{
+    (void)state;
+    glob_t g;
+    assert_int_equal(glob("sim_plant/walker/params/*.yaml", 0, NULL, &g), 0);
+    assert_true(g.gl_pathc >= 9);
+    int bad = 0;
+    for (size_t i = 0; i < g.gl_pathc; i++) {
+        walker_params_set w;
+        char err[400];
+        const int loaded = walker_params_load(g.gl_pathv[i], &w, err, sizeof err) == 0;
+        if (!loaded || walker_params_check(&w, err, sizeof err) != 0) {
+            print_error("%s: %s\n", g.gl_pathv[i], err);
+            bad++;
+        }
+    }
+    globfree(&g);
+    assert_int_equal(bad, 0);
+    walker_params_set w;
+    char err[400];
+    assert_int_equal(walker_params_load(shipped[1], &w, err, sizeof err), 0);
+    w.r[2].gain[WALKER_PARAMS_KF] = 1e300;
+    assert_int_equal(walker_params_check(&w, err, sizeof err), -1);
+    assert_non_null(strstr(err, "reflex 3: KF 1e+300 is outside [-10, 10]"));
+    char tmp[] = "/tmp/wp_out_XXXXXX";
+    close(mkstemp(tmp));
+    assert_int_equal(walker_params_save(tmp, &w, NULL, err, sizeof err), -1);
+    remove(tmp);
+    assert_int_equal(walker_params_load(shipped[1], &w, err, sizeof err), 0);
+    w.sp.liftoff_threshold = -1e300;
+    assert_int_equal(walker_params_check(&w, err, sizeof err), -1);
+    assert_non_null(strstr(err, "liftoff_threshold"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shipped_files_load_and_round_trip),
+        cmocka_unit_test(test_vector_round_trip_and_names),
+        cmocka_unit_test(test_build_leaves_out_missing_residual_muscles),
+        cmocka_unit_test(test_bad_files_name_the_place),
+        cmocka_unit_test(test_every_shipped_set_is_in_range),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

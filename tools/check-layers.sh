@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# The layer rules of the tree (README.md, Layout): which folder may include
+# which, no cycle between folders, and no simulator or tool code linked into
+# the hardware programs. Fails with the offending file and line.
+# Usage: tools/check-layers.sh SOURCE_ROOT BUILD_DIR
+#   SOURCE_ROOT  the tree to check (its control/ hal/ firmware/ sim_plant/ tools/)
+#   BUILD_DIR    where the link maps of the programs are (PROGRAM.map); a
+#                missing map is an error for the hardware programs
+set -euo pipefail
+root=${1:?source root}
+build=${2:?build dir}
+
+# ROOM: the folders a file in ROOM may include from (its own is always allowed).
+declare -A allowed=(
+    [control]=""
+    [hal]=""
+    [firmware]="hal control"
+    [firmware/host]="firmware hal control"
+    [firmware/linux]="firmware/host firmware hal control"
+    [firmware/stm32f4]="firmware hal control"
+    [sim_plant/analysis]="firmware/host firmware hal control"
+    [sim_plant/optim]=""
+    [sim_plant/drives]="hal control"
+    [sim_plant/walker]="sim_plant/analysis firmware/host firmware hal control"
+    [sim_plant/bench]="sim_plant/walker sim_plant/analysis firmware/host firmware hal control"
+    [sim_plant/sil]="sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
+    [tools]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control"
+)
+# PROGRAM: libraries (build/rel/lib/libNAME.a) it must never contain.
+declare -A forbidden_libs=(
+    [ankle-fw]="sim"
+)
+# Object paths a hardware program must never contain.
+hardware_forbidden_paths='(^|/)(sim_plant|tools)/'
+
+fail=0
+say() { echo "layers: $*" >&2; fail=1; }
+
+room_of() { # PATH (relative to root) -> room
+    local d
+    d=$(dirname "$1")
+    case "$d" in
+    sim_plant/*/* | firmware/*/*) d=$(cut -d/ -f1-2 <<<"$d") ;;
+    sim_plant/* | firmware/*) ;;
+    *) d=${d%%/*} ;;
+    esac
+    echo "$d"
+}
+
+edges=$(mktemp)
+trap 'rm -f "$edges"' EXIT
+cd "$root"
+while IFS= read -r f; do
+    from=$(room_of "$f")
+    if [ -z "${allowed[$from]+set}" ]; then
+        say "$f: folder $from has no layer rule (add it to tools/check-layers.sh and README.md)"
+        continue
+    fi
+    while IFS=: read -r line inc; do
+        hdr=$(sed -E 's/.*"([^"]+)".*/\1/' <<<"$inc")
+        case "$hdr" in
+        */*) to=$(room_of "$hdr") ;;
+        *) to=$from ;; # a header beside the file
+        esac
+        [ "$to" = "$from" ] && continue
+        echo "$from $to" >>"$edges"
+        if [[ " ${allowed[$from]} " != *" $to "* ]]; then
+            say "$f:$line includes \"$hdr\": $from -> $to is not allowed" \
+                "(from $from: ${allowed[$from]:-nothing else})"
+        fi
+    done < <(grep -nE '^\s*#\s*include\s*"' "$f" | cut -d: -f1,2- || true)
+done < <(find control hal firmware sim_plant tools -name '*.[ch]' 2>/dev/null | sort)
+
+# No cycle between folders (tsort reports one; the table above allows none).
+if sort -u "$edges" | tsort >/dev/null 2>"$edges.err"; then :; else
+    say "an include cycle between folders: $(tr '\n' ' ' <"$edges.err")"
+fi
+rm -f "$edges.err"
+cd - >/dev/null
+
+# Link maps: the hardware programs hold no simulator object.
+for prog in "${!forbidden_libs[@]}"; do
+    map="$build/$prog.map"
+    if [ ! -f "$map" ]; then
+        say "$map missing: build $prog first"
+        continue
+    fi
+    for lib in ${forbidden_libs[$prog]}; do
+        if grep -q "lib$lib\.a(" "$map"; then
+            say "$prog links $(grep -o "lib$lib\.a([^)]*)" "$map" | sort -u | head -n 3 | tr '\n' ' ')"
+        fi
+    done
+    bad=$(grep -oE '[^ ()]+\.o\b' "$map" | grep -E "$hardware_forbidden_paths" | sort -u | head -n 3 || true)
+    [ -z "$bad" ] || say "$prog links $(tr '\n' ' ' <<<"$bad")"
+done
+[ $fail -eq 0 ] || exit 1
+echo "layers: ok ($(sort -u "$edges" 2>/dev/null | wc -l) folder edges, all allowed; ${!forbidden_libs[*]} free of simulator code)"

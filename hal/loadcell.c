@@ -6,7 +6,7 @@
 
 void loadcell_default(loadcell_config *c)
 {
-    *c = (loadcell_config){.can_id = 0x120,
+    *c = (loadcell_config){.can_id = LOADCELL_DEFAULT_ID,
                            .extended = false,
                            .byte_offset = 0,
                            .width = 4,

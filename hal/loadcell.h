@@ -23,7 +23,10 @@ typedef struct {
     int32_t offset_counts;
 } loadcell_config;
 
-/* The device's default: ID 0x120, a little-endian int32 count at byte 0, 0.01 N per count. */
+#define LOADCELL_DEFAULT_ID 0x120u
+
+/* The device's default: ID LOADCELL_DEFAULT_ID, a little-endian int32 count at byte 0,
+ * 0.01 N per count. */
 void loadcell_default(loadcell_config *c);
 
 bool loadcell_config_valid(const loadcell_config *c);

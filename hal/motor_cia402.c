@@ -4,15 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-#define COB_NMT       0x000u
-#define COB_SYNC      0x080u
-#define COB_EMCY      0x080u
-#define COB_TPDO1     0x180u
-#define COB_RPDO1     0x200u
-#define COB_TPDO2     0x280u
-#define COB_SDO_RX    0x600u
-#define COB_HEARTBEAT 0x700u
-
 /* Statusword patterns (mask, value), in the order they are tested. */
 static const struct {
     uint16_t mask, value;
@@ -63,17 +54,17 @@ uint16_t cia402_next_controlword(cia402_state s, bool *fault_phase)
     switch (s) {
     case CIA402_SWITCH_ON_DISABLED:
     case CIA402_QUICK_STOP_ACTIVE:
-        return 0x0006; /* shutdown */
+        return CIA402_CW_SHUTDOWN;
     case CIA402_READY_TO_SWITCH_ON:
-        return 0x0007; /* switch on */
+        return CIA402_CW_SWITCH_ON;
     case CIA402_SWITCHED_ON:
     case CIA402_OPERATION_ENABLED:
-        return 0x000F; /* enable operation */
+        return CIA402_CW_ENABLE;
     case CIA402_FAULT:
         *fault_phase = !*fault_phase;
-        return *fault_phase ? 0x0000 : 0x0080; /* bit 7 rising edge */
+        return *fault_phase ? CIA402_CW_DISABLE_VOLTAGE : CIA402_CW_FAULT_RESET; /* rising edge */
     default:
-        return 0x0000;
+        return CIA402_CW_DISABLE_VOLTAGE;
     }
 }
 
@@ -120,7 +111,7 @@ bool cia402_decode_heartbeat(const uint8_t *d, uint8_t len, uint8_t *nmt_state)
 {
     if (len != 1)
         return false;
-    *nmt_state = d[0] & 0x7F;
+    *nmt_state = d[0] & CIA402_NMT_STATE_MASK;
     return true;
 }
 
@@ -159,7 +150,7 @@ static int heartbeat_frame(cia402_driver *d, uint64_t t_us, can_frame *out)
         return 0;
     d->t_heartbeat_tx_us = t_us;
     const uint8_t operational = 5;
-    can_frame_make(out, COB_HEARTBEAT + d->cfg.host_node, false, &operational, 1, t_us);
+    can_frame_make(out, CIA402_COB_HEARTBEAT + d->cfg.host_node, false, &operational, 1, t_us);
     return 1;
 }
 
@@ -171,15 +162,22 @@ static int c4_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, 
         return 0;
     int n = 0;
     if (d->start_step == 0) {
-        /* expedited SDO download, 1 byte: 0x6060 sub 0 = 10 (CST) */
-        const uint8_t sdo[8] = {0x2F, 0x60, 0x60, 0x00, 10, 0, 0, 0};
-        can_frame_make(&out[n++], COB_SDO_RX + d->cfg.node, false, sdo, 8, t_us);
+        /* expedited SDO download, 1 byte: modes of operation = CST */
+        const uint8_t sdo[8] = {CIA402_SDO_DOWNLOAD_1B,
+                                CIA402_OBJ_MODE & 0xFFu,
+                                CIA402_OBJ_MODE >> 8,
+                                0,
+                                CIA402_MODE_CST,
+                                0,
+                                0,
+                                0};
+        can_frame_make(&out[n++], CIA402_COB_SDO_RX + d->cfg.node, false, sdo, 8, t_us);
         d->start_step = 1;
         return n;
     }
     if (d->start_step == 1) {
         const uint8_t nmt[2] = {CIA402_NMT_START, d->cfg.node};
-        can_frame_make(&out[n++], COB_NMT, false, nmt, 2, t_us);
+        can_frame_make(&out[n++], CIA402_COB_NMT, false, nmt, 2, t_us);
         d->start_step = 2;
         return n;
     }
@@ -189,8 +187,8 @@ static int c4_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, 
     }
     uint8_t pdo[4];
     cia402_encode_rpdo1(cia402_next_controlword(d->state, &d->fault_phase), 0, pdo);
-    can_frame_make(&out[n++], COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
-    can_frame_make(&out[n++], COB_SYNC, false, NULL, 0, t_us);
+    can_frame_make(&out[n++], CIA402_COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[n++], CIA402_COB_SYNC, false, NULL, 0, t_us);
     n += heartbeat_frame(d, t_us, &out[n]);
     return n;
 }
@@ -211,10 +209,10 @@ static int c4_command(motor_driver *base, const motor_command *cmd, uint64_t t_u
     if (d->heartbeat_seen && t_us - d->t_heartbeat_rx_us > d->cfg.heartbeat_timeout_us)
         d->base.state.error |= MOTOR_ERR_HEARTBEAT;
     uint8_t pdo[4];
-    cia402_encode_rpdo1(0x000F, pm, pdo);
+    cia402_encode_rpdo1(CIA402_CW_ENABLE, pm, pdo);
     int n = 0;
-    can_frame_make(&out[n++], COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
-    can_frame_make(&out[n++], COB_SYNC, false, NULL, 0, t_us);
+    can_frame_make(&out[n++], CIA402_COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[n++], CIA402_COB_SYNC, false, NULL, 0, t_us);
     n += heartbeat_frame(d, t_us, &out[n]);
     return n;
 }
@@ -225,9 +223,9 @@ static int c4_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
     if (max < 2)
         return 0;
     uint8_t pdo[4];
-    cia402_encode_rpdo1(0x0002, 0, pdo); /* quick stop (bit 2 low) */
-    can_frame_make(&out[0], COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
-    can_frame_make(&out[1], COB_SYNC, false, NULL, 0, t_us);
+    cia402_encode_rpdo1(CIA402_CW_QUICK_STOP, 0, pdo);
+    can_frame_make(&out[0], CIA402_COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[1], CIA402_COB_SYNC, false, NULL, 0, t_us);
     d->start_step = 2;
     return 2;
 }
@@ -239,7 +237,7 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         return false;
     const uint32_t node = d->cfg.node;
     motor_state *st = &d->base.state;
-    if (f->id == COB_TPDO1 + node) {
+    if (f->id == CIA402_COB_TPDO1 + node) {
         uint16_t sw;
         int16_t pm;
         if (!cia402_decode_tpdo1(f->data, f->len, &sw, &pm)) {
@@ -259,7 +257,7 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
             st->error |= MOTOR_ERR_NOT_ENABLED;
         return false; /* a fresh state needs the position too: TPDO2 completes it */
     }
-    if (f->id == COB_TPDO2 + node) {
+    if (f->id == CIA402_COB_TPDO2 + node) {
         int32_t pos, vel;
         if (!cia402_decode_tpdo2(f->data, f->len, &pos, &vel)) {
             d->bad_frames++;
@@ -276,7 +274,7 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         st->replies++;
         return true;
     }
-    if (f->id == COB_EMCY + node && f->len > 0) {
+    if (f->id == CIA402_COB_EMCY + node && f->len > 0) {
         if (cia402_decode_emcy(f->data, f->len, &d->last_emcy)) {
             d->emcy_count++;
             if (d->last_emcy.code != 0)
@@ -286,7 +284,7 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         }
         return false;
     }
-    if (f->id == COB_HEARTBEAT + node) {
+    if (f->id == CIA402_COB_HEARTBEAT + node) {
         uint8_t s;
         if (!cia402_decode_heartbeat(f->data, f->len, &s)) {
             d->bad_frames++;

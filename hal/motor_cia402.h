@@ -23,6 +23,76 @@
 
 #include "hal/motor.h"
 
+/* ---- the wire: CANopen (CiA 301) identifiers, command bytes and codes ------
+ * Every COB-ID is a function code plus the node ID (1..127), standard 11-bit:
+ *
+ *   COB-ID            from -> to        bytes
+ *   0x000             master -> all     NMT: [command, node (0: all nodes)]
+ *   0x080             master -> all     SYNC: none
+ *   0x080 + node      drive -> master   EMCY: [code lo, code hi, error register, vendor x5]
+ *   0x180 + node      drive -> master   TPDO1: [statusword lo, hi, torque actual lo, hi]
+ *   0x200 + node      master -> drive   RPDO1: [controlword lo, hi, target torque lo, hi]
+ *   0x280 + node      drive -> master   TPDO2: [position actual x4 LE, velocity actual x4 LE]
+ *   0x580 + node      drive -> master   SDO response: [command, index lo, hi, sub, data x4]
+ *   0x600 + node      master -> drive   SDO request: same layout
+ *   0x700 + node      any -> all        heartbeat: [NMT state]
+ */
+#define CIA402_COB_NMT       0x000u
+#define CIA402_COB_SYNC      0x080u
+#define CIA402_COB_EMCY      0x080u
+#define CIA402_COB_TPDO1     0x180u
+#define CIA402_COB_RPDO1     0x200u
+#define CIA402_COB_TPDO2     0x280u
+#define CIA402_COB_SDO_TX    0x580u /* the drive's SDO responses */
+#define CIA402_COB_SDO_RX    0x600u /* the master's SDO requests */
+#define CIA402_COB_HEARTBEAT 0x700u
+#define CIA402_NODE_MAX      0x7Fu
+#define CIA402_NODE_ALL      0x00u /* NMT to every node */
+
+/* SDO byte 0 (CiA 301 7.2.4.3). */
+#define CIA402_SDO_DOWNLOAD_1B     0x2Fu /* expedited download, 1 data byte */
+#define CIA402_SDO_DOWNLOAD_2B     0x2Bu
+#define CIA402_SDO_DOWNLOAD_4B     0x23u
+#define CIA402_SDO_DOWNLOAD_ACK    0x60u       /* the drive's answer to a download */
+#define CIA402_SDO_UPLOAD          0x40u       /* upload request */
+#define CIA402_SDO_ABORT           0x80u       /* abort; bytes 4..7 hold the abort code */
+#define CIA402_SDO_ABORT_NO_OBJECT 0x06020000u /* object does not exist */
+
+/* Objects the master writes or the PDOs carry. */
+#define CIA402_OBJ_CONTROLWORD   0x6040u
+#define CIA402_OBJ_STATUSWORD    0x6041u
+#define CIA402_OBJ_MODE          0x6060u /* modes of operation, i8 */
+#define CIA402_OBJ_TARGET_TORQUE 0x6071u
+#define CIA402_OBJ_TORQUE_ACTUAL 0x6077u
+#define CIA402_OBJ_POSITION      0x6064u
+#define CIA402_OBJ_VELOCITY      0x606Cu
+#define CIA402_MODE_CST          10 /* cyclic synchronous torque */
+
+/* Controlword commands (CiA 402 fig. 9) and bits. */
+#define CIA402_CW_DISABLE_VOLTAGE 0x0000u
+#define CIA402_CW_QUICK_STOP      0x0002u /* bit 2 low, bit 1 high */
+#define CIA402_CW_SHUTDOWN        0x0006u
+#define CIA402_CW_SWITCH_ON       0x0007u
+#define CIA402_CW_ENABLE          0x000Fu
+#define CIA402_CW_FAULT_RESET     0x0080u /* on its rising edge */
+#define CIA402_CW_BIT_VOLTAGE     0x0002u
+#define CIA402_CW_BIT_QUICK_STOP  0x0004u
+#define CIA402_CW_COMMAND_MASK    0x000Fu
+
+/* NMT states in a heartbeat (CiA 301 7.2.8.3.2.1). */
+#define CIA402_NMT_STATE_BOOTUP      0u
+#define CIA402_NMT_STATE_STOPPED     4u
+#define CIA402_NMT_STATE_OPERATIONAL 5u
+#define CIA402_NMT_STATE_PREOP       127u
+#define CIA402_NMT_STATE_MASK        0x7Fu /* bit 7 is a toggle in node guarding */
+
+/* EMCY error codes (CiA 301 table 21, CiA 402) the emulators and tests use. */
+#define CIA402_EMCY_NONE              0x0000u /* error reset or no error */
+#define CIA402_EMCY_OVERCURRENT       0x2310u /* continuous over-current */
+#define CIA402_EMCY_OVERTEMP          0x4310u /* excess temperature, drive */
+#define CIA402_EMCY_HEARTBEAT         0x8130u /* life guard or heartbeat error */
+#define CIA402_EMCY_ERROR_REG_GENERIC 0x01u
+
 typedef enum {
     CIA402_NOT_READY,
     CIA402_SWITCH_ON_DISABLED,

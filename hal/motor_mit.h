@@ -105,6 +105,10 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits);
  * leave bring-up waiting for a frame that was sent once). */
 #define MIT_ENTER_RETRY_US 100000u
 
+/* The arbitration ID the drives reply on unless configured otherwise (their
+ * master's ID). */
+#define MIT_DEFAULT_REPLY_ID 0x000u
+
 /* The MIT driver behind hal/motor.h. start sends the enter command, and
  * again every MIT_ENTER_RETRY_US while no reply has arrived since; it is
  * ready once a reply arrived after an enter command. A reply is this

@@ -67,7 +67,7 @@ int main(int argc, char **argv)
             }
             i++;
         } else if ((strcmp(a, "--id") == 0 || strcmp(a, "--reply-id") == 0) && v) {
-            if (!parse_uint(v, 0x7FF, a[2] == 'i' ? &o.id : &o.reply_id)) {
+            if (!parse_uint(v, HAL_CAN_SFF_MASK, a[2] == 'i' ? &o.id : &o.reply_id)) {
                 fprintf(stderr, "ankle-candecode: %s needs an 11-bit ID, got '%s'\n", a, v);
                 return 2;
             }

@@ -100,34 +100,35 @@ static json_t *decode_cia402(const candecode_options *o, const can_frame *f, con
     cia402_emcy e;
     if (f->error || f->extended)
         return raw(f, iface, f->error ? "error_frame" : "other");
-    if (f->id == 0x000 && f->len == 2)
+    if (f->id == CIA402_COB_NMT && f->len == 2)
         return json_out_merge(head(f, iface, "nmt"),
                               json_pack("{s:i, s:i}", "command", f->data[0], "node", f->data[1]));
-    if (f->id == 0x080 && f->len == 0)
+    if (f->id == CIA402_COB_SYNC && f->len == 0)
         return head(f, iface, "sync");
-    if (f->id == 0x080 + node && cia402_decode_emcy(f->data, f->len, &e))
+    if (f->id == CIA402_COB_EMCY + node && cia402_decode_emcy(f->data, f->len, &e))
         return json_out_merge(
             head(f, iface, "emcy"),
             json_pack("{s:o, s:i}", "code", hex16(e.code), "error_register", e.error_register));
-    if (f->id == 0x180 + node && cia402_decode_tpdo1(f->data, f->len, &sw, &pm))
+    if (f->id == CIA402_COB_TPDO1 + node && cia402_decode_tpdo1(f->data, f->len, &sw, &pm))
         return json_out_merge(head(f, iface, "tpdo1"),
                               json_pack("{s:o, s:s, s:i}", "statusword", hex16(sw), "state",
                                         cia402_state_name(cia402_decode_statusword(sw)),
                                         "torque_permille", pm));
-    if (f->id == 0x280 + node && cia402_decode_tpdo2(f->data, f->len, &pos, &vel))
+    if (f->id == CIA402_COB_TPDO2 + node && cia402_decode_tpdo2(f->data, f->len, &pos, &vel))
         return json_out_merge(head(f, iface, "tpdo2"),
                               json_pack("{s:I, s:I}", "position_counts", (json_int_t)pos,
                                         "velocity_units", (json_int_t)vel));
-    if (f->id == 0x200 + node && cia402_decode_rpdo1(f->data, f->len, &cw, &pm))
+    if (f->id == CIA402_COB_RPDO1 + node && cia402_decode_rpdo1(f->data, f->len, &cw, &pm))
         return json_out_merge(
             head(f, iface, "rpdo1"),
             json_pack("{s:o, s:i}", "controlword", hex16(cw), "target_torque_permille", pm));
-    if (f->id >= 0x700 && f->id <= 0x77F && cia402_decode_heartbeat(f->data, f->len, &hb))
+    if (f->id >= CIA402_COB_HEARTBEAT && f->id <= CIA402_COB_HEARTBEAT + CIA402_NODE_MAX &&
+        cia402_decode_heartbeat(f->data, f->len, &hb))
         return json_out_merge(
             head(f, iface, "heartbeat"),
-            json_pack("{s:i, s:i}", "node", (int)(f->id - 0x700), "nmt_state", hb));
-    if (f->id == 0x600 + node || f->id == 0x580 + node)
-        return raw(f, iface, f->id == 0x600 + node ? "sdo_request" : "sdo_response");
+            json_pack("{s:i, s:i}", "node", (int)(f->id - CIA402_COB_HEARTBEAT), "nmt_state", hb));
+    if (f->id == CIA402_COB_SDO_RX + node || f->id == CIA402_COB_SDO_TX + node)
+        return raw(f, iface, f->id == CIA402_COB_SDO_RX + node ? "sdo_request" : "sdo_response");
     return raw(f, iface, "other");
 }
 

@@ -7,8 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define CAN_SFF_MAX 0x7FFul
-
 static const char usage[] =
     "usage: ankle-fw --can IFACE --driver mit --model ak80-9 --id 1 --profile FILE\n"
     "               [--rate HZ] [--log FILE] [--activate] [--duration S] [--ratio R]\n"
@@ -52,7 +50,7 @@ static bool parse_can_id(const char *opt, const char *v, unsigned *out)
     char *end;
     errno = 0;
     const unsigned long n = strtoul(v, &end, 0);
-    if (errno || *end || end == v || v[0] == '-' || n > CAN_SFF_MAX) {
+    if (errno || *end || end == v || v[0] == '-' || n > HAL_CAN_SFF_MASK) {
         fprintf(stderr, "ankle-fw: %s needs an 11-bit CAN ID, got '%s'\n", opt, v);
         return false;
     }
@@ -126,7 +124,7 @@ int fw_options_parse(int argc, char **argv, fw_options *o)
     *o = (fw_options){.driver = "mit",
                       .model = MIT_AK80_9,
                       .id = 1,
-                      .reply_id = 0,
+                      .reply_id = MIT_DEFAULT_REPLY_ID,
                       .loadcell_id = FW_OPT_LOADCELL_ID_DEFAULT,
                       .rate_hz = 1000,
                       .ratio = 8,

@@ -71,7 +71,7 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    if (!can || id == 0 || id > 0x7FF) {
+    if (!can || id == 0 || id > HAL_CAN_SFF_MASK) {
         fprintf(stderr, "ankle-mitemu: --can is required and --id must be 1..2047\n");
         return 2;
     }

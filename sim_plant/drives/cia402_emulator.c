@@ -9,7 +9,7 @@ void cia402_emu_default_params(cia402_emu_params *p, uint8_t node)
     memset(p, 0, sizeof *p);
     /* an EC motor with a 100:1 stage to the ankle: 1.5 N*m rated x 100 = 150 N*m */
     p->cfg = (cia402_config){.node = node,
-                             .host_node = 0x7F,
+                             .host_node = CIA402_NODE_MAX,
                              .rated_torque_nm = 1.5f,
                              .max_torque_pm = 1000,
                              .counts_per_rad = 4096.0f * 4.0f / (2.0f * 3.14159265f),
@@ -46,39 +46,39 @@ static int to_fault(cia402_emu_state *s, const cia402_emu_params *p, uint16_t co
     s->emcys++;
     if (max < 1)
         return 0;
-    const uint8_t d[8] = {(uint8_t)code, (uint8_t)(code >> 8), 0x01};
-    can_frame_make(out, 0x080u + p->cfg.node, false, d, 8, t);
+    const uint8_t d[8] = {(uint8_t)code, (uint8_t)(code >> 8), CIA402_EMCY_ERROR_REG_GENERIC};
+    can_frame_make(out, CIA402_COB_EMCY + p->cfg.node, false, d, 8, t);
     return 1;
 }
 
 /* The controlword moves the state machine (CiA 402 transitions used here). */
 static void controlword(cia402_emu_state *s, uint16_t cw)
 {
-    const bool reset_edge = (cw & 0x80) && !(s->last_cw & 0x80);
+    const bool reset_edge = (cw & CIA402_CW_FAULT_RESET) && !(s->last_cw & CIA402_CW_FAULT_RESET);
     s->last_cw = cw;
     if (s->state == CIA402_FAULT) {
         if (reset_edge)
             s->state = CIA402_SWITCH_ON_DISABLED;
         return;
     }
-    if (!(cw & 0x02)) { /* disable voltage */
+    if (!(cw & CIA402_CW_BIT_VOLTAGE)) {
         s->state = CIA402_SWITCH_ON_DISABLED;
         return;
     }
-    if (!(cw & 0x04)) { /* quick stop */
+    if (!(cw & CIA402_CW_BIT_QUICK_STOP)) {
         s->state = s->state == CIA402_OPERATION_ENABLED ? CIA402_QUICK_STOP_ACTIVE
                                                         : CIA402_SWITCH_ON_DISABLED;
         return;
     }
-    switch (cw & 0x0F) {
-    case 0x06:
+    switch (cw & CIA402_CW_COMMAND_MASK) {
+    case CIA402_CW_SHUTDOWN:
         s->state = CIA402_READY_TO_SWITCH_ON;
         break;
-    case 0x07:
+    case CIA402_CW_SWITCH_ON:
         if (s->state == CIA402_READY_TO_SWITCH_ON || s->state == CIA402_OPERATION_ENABLED)
             s->state = CIA402_SWITCHED_ON;
         break;
-    case 0x0F:
+    case CIA402_CW_ENABLE:
         if (s->state == CIA402_SWITCHED_ON || s->state == CIA402_OPERATION_ENABLED ||
             s->state == CIA402_QUICK_STOP_ACTIVE)
             s->state = CIA402_OPERATION_ENABLED;
@@ -94,47 +94,52 @@ int cia402_emu_receive(cia402_emu_state *s, const cia402_emu_params *p, const ca
     const uint32_t node = p->cfg.node;
     if (in->error || in->extended)
         return 0;
-    if (in->id == 0x000 && in->len == 2 && (in->data[1] == node || in->data[1] == 0)) {
+    if (in->id == CIA402_COB_NMT && in->len == 2 &&
+        (in->data[1] == node || in->data[1] == CIA402_NODE_ALL)) {
         if (in->data[0] == CIA402_NMT_START)
             s->operational = true;
         else if (in->data[0] == CIA402_NMT_STOP || in->data[0] == CIA402_NMT_PREOP)
             s->operational = false;
         return 0;
     }
-    if (in->id == 0x600u + node && in->len == 8 && max >= 1) {
-        uint8_t ack[8] = {0x60, in->data[1], in->data[2], in->data[3]};
-        if (in->data[0] == 0x2F && in->data[1] == 0x60 && in->data[2] == 0x60)
+    if (in->id == CIA402_COB_SDO_RX + node && in->len == 8 && max >= 1) {
+        uint8_t ack[8] = {CIA402_SDO_DOWNLOAD_ACK, in->data[1], in->data[2], in->data[3]};
+        const uint16_t index = (uint16_t)(in->data[1] | in->data[2] << 8);
+        if (in->data[0] == CIA402_SDO_DOWNLOAD_1B && index == CIA402_OBJ_MODE) {
             s->mode = in->data[4];
-        else
-            ack[0] = 0x80; /* abort: only 0x6060 is emulated */
-        can_frame_make(out, 0x580u + node, false, ack, 8, t);
+        } else { /* only the mode of operation is emulated */
+            ack[0] = CIA402_SDO_ABORT;
+            for (int i = 0; i < 4; i++)
+                ack[4 + i] = (uint8_t)(CIA402_SDO_ABORT_NO_OBJECT >> (8 * i));
+        }
+        can_frame_make(out, CIA402_COB_SDO_TX + node, false, ack, 8, t);
         return 1;
     }
-    if (in->id == 0x700u + p->cfg.host_node && in->len == 1) {
+    if (in->id == CIA402_COB_HEARTBEAT + p->cfg.host_node && in->len == 1) {
         s->host_hb_seen = true;
         s->t_host_hb_us = t;
         return 0;
     }
     uint16_t cw;
     int16_t pm;
-    if (in->id == 0x200u + node && s->operational &&
+    if (in->id == CIA402_COB_RPDO1 + node && s->operational &&
         cia402_decode_rpdo1(in->data, in->len, &cw, &pm)) {
         controlword(s, cw);
         s->target_pm = pm;
         return 0;
     }
-    if (in->id == 0x080 && in->len == 0 && s->operational && max >= 2) {
+    if (in->id == CIA402_COB_SYNC && in->len == 0 && s->operational && max >= 2) {
         s->syncs++;
         uint8_t d1[4], d2[8];
         const float tau_nm = actuator_torque_estimate(&s->act, &p->act);
         const int16_t actual = (int16_t)lroundf(tau_nm / p->cfg.rated_torque_nm * 1000.0f);
         cia402_encode_rpdo1(cia402_encode_statusword(s->state), actual,
                             d1); /* same layout as TPDO1 */
-        can_frame_make(&out[0], 0x180u + node, false, d1, 4, t);
+        can_frame_make(&out[0], CIA402_COB_TPDO1 + node, false, d1, 4, t);
         put32(d2, (int32_t)lroundf((s->p_rad + s->p_spike_rad) * p->cfg.counts_per_rad));
         put32(d2 + 4, (int32_t)lroundf(s->v_rad_s * p->cfg.velocity_units_per_rad_s));
         s->p_spike_rad = 0.0f;
-        can_frame_make(&out[1], 0x280u + node, false, d2, 8, t);
+        can_frame_make(&out[1], CIA402_COB_TPDO2 + node, false, d2, 8, t);
         return 2;
     }
     return 0;
@@ -147,13 +152,13 @@ int cia402_emu_poll(cia402_emu_state *s, const cia402_emu_params *p, uint64_t t,
     if (s->state != CIA402_FAULT && s->forced_emcy)
         n += to_fault(s, p, s->forced_emcy, t, out + n, max - n);
     if (s->state != CIA402_FAULT && actuator_overtemp(&s->act, &p->act))
-        n += to_fault(s, p, 0x4310, t, out + n, max - n);
+        n += to_fault(s, p, CIA402_EMCY_OVERTEMP, t, out + n, max - n);
     if (s->state != CIA402_FAULT && s->host_hb_seen &&
         t - s->t_host_hb_us > p->host_heartbeat_timeout_us)
-        n += to_fault(s, p, 0x8130, t, out + n, max - n);
+        n += to_fault(s, p, CIA402_EMCY_HEARTBEAT, t, out + n, max - n);
     if (n < max && (s->t_hb_tx_us == 0 || t - s->t_hb_tx_us >= p->heartbeat_period_us)) {
-        const uint8_t st = s->operational ? 5 : 127;
-        can_frame_make(&out[n++], 0x700u + p->cfg.node, false, &st, 1, t);
+        const uint8_t st = s->operational ? CIA402_NMT_STATE_OPERATIONAL : CIA402_NMT_STATE_PREOP;
+        can_frame_make(&out[n++], CIA402_COB_HEARTBEAT + p->cfg.node, false, &st, 1, t);
         s->t_hb_tx_us = t;
     }
     return n;

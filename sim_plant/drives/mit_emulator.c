@@ -9,7 +9,7 @@ void mit_emu_default_params(mit_emu_params *p, mit_model model, uint8_t id)
     memset(p, 0, sizeof *p);
     p->ranges = *mit_model_ranges(model);
     p->id = id;
-    p->reply_can_id = 0;
+    p->reply_can_id = MIT_DEFAULT_REPLY_ID;
     /* A belt or screw stage after the AK gearbox: 18 N*m x 8 = 144 N*m at the ankle. */
     p->tx = (motor_transmission){.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f};
     actuator_default_params(&p->act, p->ranges.t_max_nm);

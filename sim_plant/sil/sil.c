@@ -498,7 +498,7 @@ static bool apply_fault(sil_world *w, const sil_fault *f, canlb_node *drive, fau
         return true;
     case SIL_F_DRIVER_ERROR:
         w->es.forced_error = 2;
-        w->cs.forced_emcy = 0x2310; /* over-current */
+        w->cs.forced_emcy = CIA402_EMCY_OVERCURRENT;
         return true;
     case SIL_F_PROFILE_SWAP: /* applied: the file is offered, whether it loads or not */
         if (prof_yaml_load_file(f->file, hw_torque_max_nm, &np, &ye) == 0)
@@ -568,7 +568,7 @@ static void c4_send_all(sil_world *w, canlb_node *drive, const canlb_node *host,
                         const can_frame *out, int n, bool spike_consumed, fault_sched *fs,
                         double t_s, sil_result *r)
 {
-    const uint32_t tpdo2 = 0x280u + w->cp.cfg.node;
+    const uint32_t tpdo2 = CIA402_COB_TPDO2 + w->cp.cfg.node;
     for (int j = 0; j < n; j++)
         drive_send(w, drive, host, &out[j], spike_consumed && out[j].id == tpdo2, fs, t_s, r);
     if (spike_consumed && fs->spike >= 0)
@@ -678,16 +678,19 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     cia402_emu_default_params(&w->cp, 1);
     cia402_emu_init(&w->cs, &w->cp);
     const uint32_t nd = w->cp.cfg.node, hn = w->cp.cfg.host_node;
-    const uint32_t mit_host_ids[] = {0x000, cfg.loadcell.can_id};
-    const uint32_t c4_host_ids[] = {0x180 + nd, 0x280 + nd, 0x080 + nd,
-                                    0x700 + nd, 0x580 + nd, cfg.loadcell.can_id};
-    const uint32_t mit_drive_ids[] = {1};
-    const uint32_t c4_drive_ids[] = {0x000, 0x080, 0x200 + nd, 0x600 + nd, 0x700 + hn};
+    const uint32_t mit_host_ids[] = {w->ep.reply_can_id, cfg.loadcell.can_id};
+    const uint32_t c4_host_ids[] = {CIA402_COB_TPDO1 + nd,  CIA402_COB_TPDO2 + nd,
+                                    CIA402_COB_EMCY + nd,   CIA402_COB_HEARTBEAT + nd,
+                                    CIA402_COB_SDO_TX + nd, cfg.loadcell.can_id};
+    const uint32_t mit_drive_ids[] = {w->ep.id};
+    const uint32_t c4_drive_ids[] = {CIA402_COB_NMT, CIA402_COB_SYNC, CIA402_COB_RPDO1 + nd,
+                                     CIA402_COB_SDO_RX + nd, CIA402_COB_HEARTBEAT + hn};
     canlb_node *host =
         c4 ? canlb_add_node(&w->bus, c4_host_ids, 6) : canlb_add_node(&w->bus, mit_host_ids, 2);
     canlb_node *drive =
         c4 ? canlb_add_node(&w->bus, c4_drive_ids, 5) : canlb_add_node(&w->bus, mit_drive_ids, 1);
-    const uint32_t nothing[] = {0x7FF}; /* the ADC listens to nothing on this bus */
+    const uint32_t nothing[] = {
+        HAL_CAN_SFF_MASK}; /* the ADC listens to nothing: no node sends 0x7FF */
     canlb_node *adc = canlb_add_node(&w->bus, nothing, 1);
     canlb_node *logger = canlb_add_node(&w->bus, NULL, 0);
 

@@ -16,7 +16,7 @@ flags=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std=c11 -
        -nostartfiles -ffreestanding)
 count() {
     arm-none-eabi-gcc "${flags[@]}" -DSTEPS="$1" tests/bench/m4/start.c tests/bench/m4/step_loop.c \
-        control/*.c -o "$out/steps_$1" -lm -lc
+        control/*.c firmware/device.c -o "$out/steps_$1" -lm -lc
     qemu-arm -cpu cortex-a15 -singlestep -d nochain,exec -D /dev/stdout "$out/steps_$1" 2>/dev/null |
         grep -c '^Trace' || true
 }

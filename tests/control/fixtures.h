@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "control/controller.h"
+#include "firmware/device.h"
 
 static inline prof_profile fixture_profile(void)
 {
@@ -30,35 +31,16 @@ static inline prof_profile fixture_profile(void)
     return p;
 }
 
+/* The device's defaults (firmware/device.c, the one source of them) at
+ * 1 kHz, with what the control rigs need otherwise: they hold the foot load
+ * constant for seconds (no stuck-load check) and feed synthetic loads the
+ * load-lever cap would clip (tests of the cap set it themselves). */
 static inline ctl_config fixture_config(void)
 {
-    ctl_config c = {
-        .gait = {.load_on_n = 150.0f,
-                 .load_off_n = 80.0f,
-                 .debounce_s = 0.01f,
-                 .min_stride_s = 0.4f,
-                 .period_min_s = 0.6f,
-                 .period_max_s = 2.5f,
-                 .outlier_frac = 0.35f,
-                 .stop_factor = 1.5f,
-                 .walk_strides = 2},
-        .safety = {.hw_torque_max_nm = 140.0f,
-                   .velocity_max_rad_s = 15.0f,
-                   .temp_max_c = 90.0f,
-                   .kd_safe_nm_s_per_rad = 3.0f,
-                   .safe_torque_max_nm = 30.0f,
-                   .soft_start_s = 0.5f,
-                   .max_dt_s = 0.005f,
-                   .max_driver_age_cycles = 2,
-                   .max_load_age_cycles = 5,
-                   .glitch_cycles = 1,
-                   .glitch_window_cycles = 16,
-                   .load_stuck_cycles = 0,
-                   .driver_stuck_torque_nm = 5.0f,
-                   .driver_stuck_replies = 20},
-        .dt_nominal_s = 0.001f,
-        .toe_off_ramp_s = 0.02f,
-    };
+    ctl_config c;
+    device_default_config(&c, 1000.0f);
+    c.safety.load_stuck_cycles = 0;
+    c.ff_load_lever_m = 0.0f;
     return c;
 }
 

@@ -1,22 +1,21 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "control/gait.h"
+#include "firmware/device.h"
 #include "tests/test_util.h"
 
 #define BW_N   700.0
 #define DT_US  1000u
 #define STANCE 0.62
 
-static const gait_params P = {
-    .load_on_n = 150.0f,
-    .load_off_n = 80.0f,
-    .debounce_s = 0.010f,
-    .min_stride_s = 0.40f,
-    .period_min_s = 0.60f,
-    .period_max_s = 2.50f,
-    .outlier_frac = 0.35f,
-    .stop_factor = 1.5f,
-    .walk_strides = 2,
-};
+/* The device's gait parameters (firmware/device.c). */
+static gait_params P;
+
+static void load_params(void)
+{
+    ctl_config c;
+    device_default_config(&c, 1000.0f);
+    P = c.gait;
+}
 
 /* Foot load s seconds after heel strike in a stride of T seconds: a 20 ms
  * rise to 0.9 BW, a stance plateau, a 60 ms unloading, then swing. */
@@ -301,6 +300,7 @@ static void test_dropouts(void **state)
 
 int main(void)
 {
+    load_params();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_params_valid),
         cmocka_unit_test(test_steady_walking),

@@ -1,23 +1,23 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "control/safety.h"
+#include "firmware/device.h"
 #include "tests/test_util.h"
 
-static const safe_params P = {
-    .hw_torque_max_nm = 120.0f,
-    .velocity_max_rad_s = 15.0f,
-    .temp_max_c = 90.0f,
-    .kd_safe_nm_s_per_rad = 3.0f,
-    .safe_torque_max_nm = 30.0f,
-    .soft_start_s = 0.5f,
-    .max_dt_s = 0.005f,
-    .max_driver_age_cycles = 2,
-    .max_load_age_cycles = 5,
-    .glitch_cycles = 1,
-    .glitch_window_cycles = 16,
-    .load_stuck_cycles = 500,
-    .driver_stuck_torque_nm = 5.0f,
-    .driver_stuck_replies = 20,
-};
+/* The device's supervisor parameters (firmware/device.c) at 1 kHz, with a
+ * lower hardware limit and a shorter stuck-load time so the table reaches
+ * them quickly, and a velocity limit above safe_torque_max / kd_safe so the
+ * damping clamp can be reached with a valid velocity. */
+static safe_params P;
+
+static void load_params(void)
+{
+    ctl_config c;
+    device_default_config(&c, 1000.0f);
+    P = c.safety;
+    P.hw_torque_max_nm = 120.0f;
+    P.load_stuck_cycles = 500;
+    P.velocity_max_rad_s = 15.0f;
+}
 static const safe_limits L = {
     .torque_max_nm = 110.0f,
     .torque_rate_nm_per_s = 20000.0f,
@@ -96,11 +96,11 @@ static void test_disabled_is_damping(void **state)
     r.in.velocity_rad_s = 2.0f;
     const safe_command out = rig_cycle(&r, 50.0f, false, false);
     assert_true(out.safe);
-    assert_near(out.torque_nm, -3.0 * 2.0, 1e-5);
+    assert_near(out.torque_nm, -P.kd_safe_nm_s_per_rad * 2.0, 1e-5);
     assert_near(out.kp_nm_per_rad, 0.0, 0.0);
-    assert_near(out.kd_nm_s_per_rad, 3.0, 0.0);
+    assert_near(out.kd_nm_s_per_rad, P.kd_safe_nm_s_per_rad, 0.0);
     r.in.velocity_rad_s = 14.0f; /* bounded damping torque */
-    assert_near(rig_cycle(&r, 50.0f, false, false).torque_nm, -30.0, 1e-5);
+    assert_near(rig_cycle(&r, 50.0f, false, false).torque_nm, -P.safe_torque_max_nm, 1e-5);
 }
 
 static void test_soft_start_and_rate_limit(void **state)
@@ -294,9 +294,9 @@ static int run_fault_case(const fault_case *f)
         if (out.safe && safe_after < 0) {
             safe_after = c;
             /* the safe state: damping on the last good velocity, never the last torque */
-            assert_near(out.kd_nm_s_per_rad, 3.0, 0.0);
+            assert_near(out.kd_nm_s_per_rad, P.kd_safe_nm_s_per_rad, 0.0);
             assert_near(out.kp_nm_per_rad, 0.0, 0.0);
-            assert_true(fabsf(out.torque_nm) <= 30.0f);
+            assert_true(fabsf(out.torque_nm) <= P.safe_torque_max_nm);
             assert_true(fabsf(out.torque_nm - 60.0f) > 1.0f);
         }
     }
@@ -559,12 +559,13 @@ static void test_random_inputs_never_escape_limits(void **state)
         const bool reset = (rng_next(&rng) % 50) == 0;
         const safe_command out = rig_cycle(&r, req, true, reset); /* asserts the bounds */
         if (r.st.latched)
-            assert_true(out.safe && fabsf(out.torque_nm) <= 30.0f);
+            assert_true(out.safe && fabsf(out.torque_nm) <= P.safe_torque_max_nm);
     }
 }
 
 int main(void)
 {
+    load_params();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_names),
         cmocka_unit_test(test_disabled_is_damping),

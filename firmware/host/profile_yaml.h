@@ -18,16 +18,11 @@
 #include <stdio.h>
 
 #include "control/profile.h"
+#include "firmware/host/strict_yaml.h"
 
 #define PROF_YAML_MAX_BYTES (64 * 1024)
-#define PROF_YAML_MAX_DEPTH 6
 
-typedef struct {
-    char file[256];
-    int line; /* 1-based; 0 when the error is about the whole file */
-    int col;  /* 1-based */
-    char msg[256];
-} prof_yaml_error;
+typedef sy_error prof_yaml_error;
 
 /*
  * The checksum trailer. The last line of a profile file is exactly
@@ -37,15 +32,14 @@ typedef struct {
  * error is at the trailer line, or at the last line when there is none, and
  * tells to run `ankle-profile sign FILE` after a hand edit).
  */
-#define PROF_YAML_TRAILER_PREFIX "# crc32: "
-#define PROF_YAML_TRAILER_LEN    18 /* the whole line, newline included */
+#define PROF_YAML_TRAILER_PREFIX SY_TRAILER_PREFIX
+#define PROF_YAML_TRAILER_LEN    SY_TRAILER_LEN
 
-typedef enum {
-    PROF_YAML_CRC_VALID = 0,
-    PROF_YAML_CRC_MISSING,   /* the last line is not a "# crc32:" line */
-    PROF_YAML_CRC_MALFORMED, /* a "# crc32:" line, but not exactly the form above */
-    PROF_YAML_CRC_MISMATCH,  /* well formed, but not the checksum of the content */
-} prof_yaml_crc;
+typedef sy_crc prof_yaml_crc;
+#define PROF_YAML_CRC_VALID     SY_CRC_VALID
+#define PROF_YAML_CRC_MISSING   SY_CRC_MISSING
+#define PROF_YAML_CRC_MALFORMED SY_CRC_MALFORMED
+#define PROF_YAML_CRC_MISMATCH  SY_CRC_MISMATCH
 
 /* Loader flag for the one caller that rewrites a file's trailer
  * (`ankle-profile sign`): a missing, malformed or stale trailer is not an

@@ -222,154 +222,236 @@ static double limit(double q, double qd, double lo, double hi, double k, double 
     return 0.0;
 }
 
-void walker_step(walker_state *s, const walker_model *p, const double *u, double tau_pf, double dt)
+/* The knee's reaction: what the shank and foot need beyond gravity, ground
+ * and the muscles that pull on them from across the knee. This part is
+ * their mass times (acceleration over the last step + gravity). */
+static void knee_inertial_load(const walker_state *s, const walker_model *p, const mbody_kin *k,
+                               double dt, double knee[2][2])
 {
-    double Q[MBODY_MAX_DOF] = {0};
-    mbody_kin k;
-    mbody_kinematics(&p->mb, s->q, s->qd, &k);
-
-    /* the knee's reaction: what the shank and foot need beyond gravity,
-     * ground and the muscles that pull on them from across the knee */
-    double knee[2][2] = {{0}};
     for (int leg = 0; leg < 2; leg++)
         for (int b = WALKER_B_TIBIA_R + 3 * leg; b <= WALKER_B_FOOT_R + 3 * leg; b++) {
             const double m = p->mb.body[b].mass_kg;
-            const double ax = s->t_s > 0 ? (k.vx[b] - s->prev_v[b][0]) / dt : 0.0;
-            const double ay = s->t_s > 0 ? (k.vy[b] - s->prev_v[b][1]) / dt : 0.0;
+            const double ax = s->t_s > 0 ? (k->vx[b] - s->prev_v[b][0]) / dt : 0.0;
+            const double ay = s->t_s > 0 ? (k->vy[b] - s->prev_v[b][1]) / dt : 0.0;
             knee[leg][0] += m * ax;
             knee[leg][1] += m * (ay + p->mb.gravity);
         }
+}
+
+static void remember_com_velocities(walker_state *s, const walker_model *p, const mbody_kin *k)
+{
     for (int b = 0; b < p->mb.n_bodies; b++) {
-        s->prev_v[b][0] = k.vx[b];
-        s->prev_v[b][1] = k.vy[b];
+        s->prev_v[b][0] = k->vx[b];
+        s->prev_v[b][1] = k->vy[b];
     }
+}
+
+/* A path segment with one end on the shank or foot and the other above the
+ * knee pulls the lower leg toward its upper end; the knee carries the rest. */
+static void knee_muscle_load(const walker_muscle *w, const double *x, const double *y, double f,
+                             double knee[2])
+{
+    const int tib = WALKER_B_TIBIA_R + 3 * w->leg;
+    for (int i = 1; i < w->n_points; i++) {
+        const bool a_in = w->pt[i - 1].body >= tib, b_in = w->pt[i].body >= tib;
+        if (a_in == b_in)
+            continue;
+        const int in = b_in ? i : i - 1, out = b_in ? i - 1 : i;
+        const double dx = x[out] - x[in], dy = y[out] - y[in], l = hypot(dx, dy);
+        if (l > 1e-9) {
+            knee[0] -= f * dx / l;
+            knee[1] -= f * dy / l;
+        }
+    }
+}
+
+static void muscles_step(walker_state *s, const walker_model *p, const mbody_kin *k,
+                         const double *u, double dt, double *Q, double knee[2][2])
+{
     for (int m = 0; m < WALKER_MUSCLES; m++) {
         const walker_muscle *w = &p->muscle[m];
         double x[WALKER_MAX_POINTS], y[WALKER_MAX_POINTS];
-        path_points(w, &k, x, y);
+        path_points(w, k, x, y);
         const double l_ce_before = s->ms[m].l_ce_m;
         const double f = muscle_step(&s->ms[m], &w->mp, u[m], path_length(w, x, y), dt);
         s->muscle_force[m] = f;
         s->ce_velocity_m_s[m] = (s->ms[m].l_ce_m - l_ce_before) / dt;
-        apply_tension(p, &k, w, x, y, f, Q);
-        const int tib = WALKER_B_TIBIA_R + 3 * w->leg;
-        for (int i = 1; i < w->n_points; i++) {
-            const bool a_in = w->pt[i - 1].body >= tib, b_in = w->pt[i].body >= tib;
-            if (a_in == b_in)
-                continue;
-            const int in = b_in ? i : i - 1, out = b_in ? i - 1 : i;
-            const double dx = x[out] - x[in], dy = y[out] - y[in], l = hypot(dx, dy);
-            if (l > 1e-9) {
-                knee[w->leg][0] -= f * dx / l;
-                knee[w->leg][1] -= f * dy / l;
-            }
-        }
+        apply_tension(p, k, w, x, y, f, Q);
+        knee_muscle_load(w, x, y, f, knee[w->leg]);
     }
-    for (int leg = 0; leg < 2; leg++) {
-        const int o = leg ? WALKER_HIP_L : WALKER_HIP_R;
-        Q[o] += limit(s->q[o], s->qd[o], -40 * DEG, 120 * DEG, 2 / DEG, 0.2 / DEG);
-        Q[o + 1] += limit(s->q[o + 1], s->qd[o + 1], -120 * DEG, -5 * DEG, 2 / DEG, 0.2 / DEG);
+}
+
+/* The biological joints' passive ranges (the prosthesis has its own stops). */
+#define JOINT_LIMIT_K_NM_PER_RAD   (2 / DEG)
+#define JOINT_LIMIT_C_NM_S_PER_RAD (0.2 / DEG)
+static const struct {
+    int dof;
+    double lo_rad, hi_rad;
+} joint_ranges[] = {
+    {WALKER_HIP_R, -40 * DEG, 120 * DEG},  {WALKER_KNEE_R, -120 * DEG, -5 * DEG},
+    {WALKER_HIP_L, -40 * DEG, 120 * DEG},  {WALKER_KNEE_L, -120 * DEG, -5 * DEG},
+    {WALKER_ANKLE_L, -60 * DEG, 60 * DEG},
+};
+
+static void joint_limits(const walker_state *s, double *Q)
+{
+    for (size_t j = 0; j < sizeof joint_ranges / sizeof joint_ranges[0]; j++) {
+        const int o = joint_ranges[j].dof;
+        Q[o] += limit(s->q[o], s->qd[o], joint_ranges[j].lo_rad, joint_ranges[j].hi_rad,
+                      JOINT_LIMIT_K_NM_PER_RAD, JOINT_LIMIT_C_NM_S_PER_RAD);
     }
-    Q[WALKER_ANKLE_L] +=
-        limit(s->q[WALKER_ANKLE_L], s->qd[WALKER_ANKLE_L], -60 * DEG, 60 * DEG, 2 / DEG, 0.2 / DEG);
-    /* the prosthesis: the actuator torque and its hard stops (dorsiflexion + coordinate) */
+}
+
+/* The actuator torque and the hard stops act in plantarflexion; the
+ * coordinate is dorsiflexion +. */
+static void prosthesis_torque(const walker_state *s, const walker_model *p, double tau_pf,
+                              double *Q)
+{
     const double pf = -s->q[WALKER_ANKLE_R], pfd = -s->qd[WALKER_ANKLE_R];
     const double stop = limit(pf, pfd, p->prosthesis_min_rad, p->prosthesis_max_rad, 3000, 10);
     Q[WALKER_ANKLE_R] += -(tau_pf + stop);
+}
 
-    /* contact: normal forces explicit; friction linearised about the present
-     * slip and solved implicitly over the step with the contact points'
-     * coupled effective masses (J M^-1 J^T), so the light prosthetic foot
-     * does not chatter at a 0.5 ms step */
-    mbody_factorization fac;
-    if (mbody_factor_kin(&p->mb, &k, &fac) != 0) {
-        s->fell = true;
+/* Contact: normal forces explicit; friction linearised about the present
+ * slip (phi + c * change of slip) and solved implicitly over the step with
+ * the contact points' coupled effective masses (J M^-1 J^T), so the light
+ * prosthetic foot does not chatter at a 0.5 ms step. */
+enum { NC = 4 }; /* heel and toe of each foot */
+typedef struct {
+    double J[NC][MBODY_MAX_DOF]; /* a unit friction force in generalised coordinates */
+    double phi[NC];              /* friction force at the present slip, N */
+    double c[NC];                /* its slope over slip velocity, N*s/m */
+    int leg_of[NC];
+    int n;
+} ground_contacts;
+
+static void sphere_contact(walker_state *s, const walker_model *p, const mbody_kin *k, int leg,
+                           double sphere_x, double *Q, ground_contacts *gc)
+{
+    const int foot = WALKER_B_FOOT_R + 3 * leg;
+    double x, y, vx, vy;
+    mbody_point(&p->mb, k, foot, sphere_x, p->sphere_y, &x, &y, &vx, &vy);
+    const double pen = p->contact.radius_m - y;
+    if (pen <= 0)
         return;
-    }
-    enum { NC = 4 };
-    double J[NC][MBODY_MAX_DOF] = {{0}}, phi[NC], c[NC];
-    int leg_of[NC], nc = 0;
+    const double fn = contact_normal(&p->contact, pen, -vy);
+    const double slip = vx + k->omega[foot] * p->contact.radius_m;
+    const double d = 1e-4;
+    const int a = gc->n++;
+    mbody_apply_force(&p->mb, k, foot, x, y - p->contact.radius_m, 0, fn, Q);
+    mbody_apply_force(&p->mb, k, foot, x, y - p->contact.radius_m, 1, 0, gc->J[a]);
+    gc->phi[a] = contact_friction(&p->contact, fn, slip);
+    gc->c[a] = (contact_friction(&p->contact, fn, slip + d) -
+                contact_friction(&p->contact, fn, slip - d)) /
+               (2 * d);
+    gc->leg_of[a] = leg;
+    s->grf[leg][1] += fn;
+}
+
+static void contact_normals(walker_state *s, const walker_model *p, const mbody_kin *k, double *Q,
+                            ground_contacts *gc)
+{
     for (int leg = 0; leg < 2; leg++) {
-        const int foot = 3 + 3 * leg;
         s->grf[leg][0] = s->grf[leg][1] = 0;
-        const double sx[2] = {p->heel_x, p->toe_x};
-        for (int i = 0; i < 2; i++) {
-            double x, y, vx, vy;
-            mbody_point(&p->mb, &k, foot, sx[i], p->sphere_y, &x, &y, &vx, &vy);
-            const double pen = p->contact.radius_m - y;
-            if (pen <= 0)
-                continue;
-            const double fn = contact_normal(&p->contact, pen, -vy);
-            const double slip = vx + k.omega[foot] * p->contact.radius_m;
-            const double d = 1e-4;
-            mbody_apply_force(&p->mb, &k, foot, x, y - p->contact.radius_m, 0, fn, Q);
-            mbody_apply_force(&p->mb, &k, foot, x, y - p->contact.radius_m, 1, 0, J[nc]);
-            phi[nc] = contact_friction(&p->contact, fn, slip);
-            c[nc] = (contact_friction(&p->contact, fn, slip + d) -
-                     contact_friction(&p->contact, fn, slip - d)) /
-                    (2 * d);
-            leg_of[nc++] = leg;
-            s->grf[leg][1] += fn;
-        }
+        sphere_contact(s, p, k, leg, p->heel_x, Q, gc);
+        sphere_contact(s, p, k, leg, p->toe_x, Q, gc);
     }
-    double F[NC] = {0};
-    if (nc > 0) {
-        double rhs[MBODY_MAX_DOF], y[NC][MBODY_MAX_DOF], acc0[MBODY_MAX_DOF];
-        for (int i = 0; i < WALKER_DOF; i++)
-            rhs[i] = Q[i] + fac.bias[i];
-        mbody_solve(&fac, rhs, acc0);
-        for (int a = 0; a < nc; a++)
-            mbody_solve(&fac, J[a], y[a]);
-        /* (I - dt C A) F = phi + dt C b, A = J M^-1 J^T, b = J M^-1 (Q + bias) */
-        double S[NC][NC + 1];
-        for (int a = 0; a < nc; a++) {
-            double b = 0;
-            for (int i = 0; i < WALKER_DOF; i++)
-                b += J[a][i] * acc0[i];
-            for (int e = 0; e < nc; e++) {
-                double A = 0;
-                for (int i = 0; i < WALKER_DOF; i++)
-                    A += J[a][i] * y[e][i];
-                S[a][e] = (a == e ? 1.0 : 0.0) - dt * c[a] * A;
-            }
-            S[a][nc] = phi[a] + dt * c[a] * b;
-        }
-        for (int col = 0; col < nc; col++) { /* Gauss-Jordan, partial pivoting */
-            int piv = col;
-            for (int r = col + 1; r < nc; r++)
-                if (fabs(S[r][col]) > fabs(S[piv][col]))
-                    piv = r;
-            for (int e = 0; e <= nc; e++) {
-                const double t = S[col][e];
-                S[col][e] = S[piv][e];
-                S[piv][e] = t;
-            }
-            for (int r = 0; r < nc; r++)
-                if (r != col && S[col][col] != 0) {
-                    const double f = S[r][col] / S[col][col];
-                    for (int e = col; e <= nc; e++)
-                        S[r][e] -= f * S[col][e];
-                }
-        }
-        for (int a = 0; a < nc; a++) {
-            F[a] = S[a][a] != 0 ? S[a][nc] / S[a][a] : phi[a];
-            for (int i = 0; i < WALKER_DOF; i++)
-                Q[i] += J[a][i] * F[a];
-            s->grf[leg_of[a]][0] += F[a];
-        }
-    }
-    for (int leg = 0; leg < 2; leg++) {
-        s->knee_load_n[leg] = hypot(knee[leg][0] - s->grf[leg][0], knee[leg][1] - s->grf[leg][1]);
-    }
-    double qdd[MBODY_MAX_DOF], rhs[MBODY_MAX_DOF];
+}
+
+static double dot_dof(const double *a, const double *b)
+{
+    double sum = 0;
     for (int i = 0; i < WALKER_DOF; i++)
-        rhs[i] = Q[i] + fac.bias[i];
-    mbody_solve(&fac, rhs, qdd);
+        sum += a[i] * b[i];
+    return sum;
+}
+
+/* qdd = M^-1 (Q + bias) */
+static void accelerations(const mbody_factorization *fac, const double *Q, double *qdd)
+{
+    double rhs[MBODY_MAX_DOF];
+    for (int i = 0; i < WALKER_DOF; i++)
+        rhs[i] = Q[i] + fac->bias[i];
+    mbody_solve(fac, rhs, qdd);
+}
+
+/* (I - dt C A) F = phi + dt C b, A = J M^-1 J^T, b = J M^-1 (Q + bias),
+ * as the augmented matrix S. */
+static void friction_system(const ground_contacts *gc, const mbody_factorization *fac,
+                            const double *Q, double dt, double S[NC][NC + 1])
+{
+    const int nc = gc->n;
+    double y[NC][MBODY_MAX_DOF], acc0[MBODY_MAX_DOF];
+    accelerations(fac, Q, acc0);
+    for (int a = 0; a < nc; a++)
+        mbody_solve(fac, gc->J[a], y[a]);
+    for (int a = 0; a < nc; a++) {
+        const double b = dot_dof(gc->J[a], acc0);
+        for (int e = 0; e < nc; e++)
+            S[a][e] = (a == e ? 1.0 : 0.0) - dt * gc->c[a] * dot_dof(gc->J[a], y[e]);
+        S[a][nc] = gc->phi[a] + dt * gc->c[a] * b;
+    }
+}
+
+/* Gauss-Jordan with partial pivoting on n rows of S; a zero pivot leaves
+ * its column as it is. */
+static void gauss_jordan(double S[NC][NC + 1], int n)
+{
+    for (int col = 0; col < n; col++) {
+        int piv = col;
+        for (int r = col + 1; r < n; r++)
+            if (fabs(S[r][col]) > fabs(S[piv][col]))
+                piv = r;
+        for (int e = 0; e <= n; e++) {
+            const double t = S[col][e];
+            S[col][e] = S[piv][e];
+            S[piv][e] = t;
+        }
+        for (int r = 0; r < n; r++)
+            if (r != col && S[col][col] != 0) {
+                const double f = S[r][col] / S[col][col];
+                for (int e = col; e <= n; e++)
+                    S[r][e] -= f * S[col][e];
+            }
+    }
+}
+
+static void contact_friction_forces(walker_state *s, const ground_contacts *gc,
+                                    const mbody_factorization *fac, double dt, double *Q)
+{
+    if (gc->n == 0)
+        return;
+    double S[NC][NC + 1];
+    friction_system(gc, fac, Q, dt, S);
+    gauss_jordan(S, gc->n);
+    for (int a = 0; a < gc->n; a++) {
+        const double F = S[a][a] != 0 ? S[a][gc->n] / S[a][a] : gc->phi[a];
+        for (int i = 0; i < WALKER_DOF; i++)
+            Q[i] += gc->J[a][i] * F;
+        s->grf[gc->leg_of[a]][0] += F;
+    }
+}
+
+static void knee_loads(walker_state *s, const double knee[2][2])
+{
+    for (int leg = 0; leg < 2; leg++)
+        s->knee_load_n[leg] = hypot(knee[leg][0] - s->grf[leg][0], knee[leg][1] - s->grf[leg][1]);
+}
+
+/* Semi-implicit Euler: the position moves with the new velocity. */
+static void integrate(walker_state *s, const mbody_factorization *fac, const double *Q, double dt)
+{
+    double qdd[MBODY_MAX_DOF];
+    accelerations(fac, Q, qdd);
     for (int i = 0; i < WALKER_DOF; i++) {
         s->qd[i] += qdd[i] * dt;
         s->q[i] += s->qd[i] * dt;
     }
     s->t_s += dt;
+}
+
+static void latch_fall(walker_state *s, const walker_model *p)
+{
     bool finite = true;
     for (int i = 0; i < WALKER_DOF; i++)
         finite = finite && isfinite(s->q[i]) && isfinite(s->qd[i]);
@@ -377,6 +459,30 @@ void walker_step(walker_state *s, const walker_model *p, const double *u, double
         s->fell = true;
         s->t_fell_s = s->t_s;
     }
+}
+
+void walker_step(walker_state *s, const walker_model *p, const double *u, double tau_pf, double dt)
+{
+    double Q[MBODY_MAX_DOF] = {0};
+    mbody_kin k;
+    mbody_kinematics(&p->mb, s->q, s->qd, &k);
+    double knee[2][2] = {{0}};
+    knee_inertial_load(s, p, &k, dt, knee);
+    remember_com_velocities(s, p, &k);
+    muscles_step(s, p, &k, u, dt, Q, knee);
+    joint_limits(s, Q);
+    prosthesis_torque(s, p, tau_pf, Q);
+    mbody_factorization fac;
+    if (mbody_factor_kin(&p->mb, &k, &fac) != 0) {
+        s->fell = true;
+        return;
+    }
+    ground_contacts gc = {.n = 0};
+    contact_normals(s, p, &k, Q, &gc);
+    contact_friction_forces(s, &gc, &fac, dt, Q);
+    knee_loads(s, knee);
+    integrate(s, &fac, Q, dt);
+    latch_fall(s, p);
 }
 
 double walker_prosthesis_angle_rad(const walker_state *s)

@@ -167,52 +167,73 @@ static uint32_t check_driver_stuck(safe_state *s, const safe_params *p, const sa
                : 0;
 }
 
-void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
-                float dt_nominal_s, safe_checked *chk)
+static uint32_t check_config(const safe_input *in, bool params_ok, bool limits_ok)
 {
     uint32_t c = 0;
-    const bool params_ok = safe_params_valid(p);
-    if (!params_ok)
+    if (!params_ok || !in->config_valid)
         c |= SAFE_F_CONFIG;
-    if (!in->config_valid)
-        c |= SAFE_F_CONFIG;
-    const bool limits_ok = params_ok && safe_limits_valid(l, p->hw_torque_max_nm);
     if (!in->profile_valid || !limits_ok)
         c |= SAFE_F_PROFILE;
+    return c;
+}
 
-    chk->dt_s = dt_nominal_s;
+/* Time must advance, by at most max_dt_s (unchecked without valid
+ * parameters: SAFE_F_CONFIG holds). In a cycle where it does not, *dt_s is
+ * left as it is (nominal); t_prev_us keeps the latest time seen. */
+static uint32_t check_time(safe_state *s, const safe_params *p, const safe_input *in,
+                           bool params_ok, float *dt_s)
+{
+    uint32_t c = 0;
     if (s->have_t) {
         if (in->t_us <= s->t_prev_us) {
             c |= SAFE_F_TIME;
         } else {
-            const float dt_s = tb_us_to_s(in->t_us - s->t_prev_us);
-            if (params_ok && dt_s > p->max_dt_s)
+            const float step_s = tb_us_to_s(in->t_us - s->t_prev_us);
+            if (params_ok && step_s > p->max_dt_s)
                 c |= SAFE_F_TIME;
             else
-                chk->dt_s = dt_s;
+                *dt_s = step_s;
         }
     }
     if (!s->have_t || in->t_us > s->t_prev_us)
         s->t_prev_us = in->t_us;
     s->have_t = true;
+    return c;
+}
 
+static uint32_t check_freshness(const safe_params *p, const safe_input *in)
+{
+    uint32_t c = 0;
     if (in->driver_age_cycles > p->max_driver_age_cycles)
         c |= SAFE_F_STALE_DRIVER;
     if (in->load_age_cycles > p->max_load_age_cycles)
         c |= SAFE_F_STALE_LOAD;
+    return c;
+}
+
+/* What the driver and the transport report about themselves. A torque
+ * reading at the end of the drive's range means at least that much torque.
+ * Beyond min(profile, hardware) limit no command of ours explains it:
+ * uncommanded torque. Inside it (a limit above what the drive can encode)
+ * it is the drive at its own limit. */
+static uint32_t check_reported(const safe_params *p, const safe_limits *l, const safe_input *in,
+                               bool limits_ok)
+{
+    uint32_t c = 0;
     if (in->driver_error)
         c |= SAFE_F_DRIVER;
-    /* A torque reading at the end of the drive's range means at least that
-     * much torque. Beyond min(profile, hardware) limit no command of ours
-     * explains it: uncommanded torque. Inside it (a limit above what the
-     * drive can encode) it is the drive at its own limit. */
     const float permitted_nm =
         limits_ok ? fminf(l->torque_max_nm, p->hw_torque_max_nm) : p->hw_torque_max_nm;
     if (in->torque_saturated && !(fabsf(in->torque_meas_nm) <= permitted_nm))
         c |= SAFE_F_DRIVER;
     if (in->comms_fault)
         c |= SAFE_F_COMMS;
+    return c;
+}
 
+static uint32_t check_finite_and_temp(const safe_params *p, const safe_input *in)
+{
+    uint32_t c = 0;
     const bool finite = isfinite(in->angle_rad) && isfinite(in->velocity_rad_s) &&
                         isfinite(in->load_n) && isfinite(in->temp_c) &&
                         isfinite(in->torque_meas_nm);
@@ -220,27 +241,41 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
         c |= SAFE_F_NONFINITE;
     if (isfinite(in->temp_c) && !(in->temp_c <= p->temp_max_c))
         c |= SAFE_F_OVERTEMP;
+    return c;
+}
 
-    /* Without valid limits the profile fault already holds; do not add an angle one. */
-    const bool angle_bad =
+/* A non-finite angle or velocity is a bad sample for the filter but only
+ * SAFE_F_NONFINITE as a fault: the excursion bit is dropped. Without valid
+ * limits the profile fault already holds: the range is not checked. */
+static uint32_t check_angle(safe_state *s, const safe_params *p, const safe_limits *l,
+                            const safe_input *in, bool limits_ok, float *angle_rad)
+{
+    const bool bad =
         !isfinite(in->angle_rad) || in->angle_saturated ||
         (limits_ok && (in->angle_rad < l->angle_min_rad || in->angle_rad > l->angle_max_rad));
     const excursion angle = {&s->angle_bad_hist, &s->angle_bad_in_window, &s->last_good_angle_rad};
-    c |= filter_excursion(&angle, angle_bad, in->angle_rad, p->glitch_cycles,
-                          p->glitch_window_cycles, &s->glitches, &chk->angle_rad, SAFE_F_ANGLE);
-    const bool vel_bad = !isfinite(in->velocity_rad_s) || in->velocity_saturated ||
-                         !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
+    const uint32_t c =
+        filter_excursion(&angle, bad, in->angle_rad, p->glitch_cycles, p->glitch_window_cycles,
+                         &s->glitches, angle_rad, SAFE_F_ANGLE);
+    return isfinite(in->angle_rad) ? c : 0;
+}
+
+static uint32_t check_velocity(safe_state *s, const safe_params *p, const safe_input *in,
+                               float *velocity_rad_s)
+{
+    const bool bad = !isfinite(in->velocity_rad_s) || in->velocity_saturated ||
+                     !(fabsf(in->velocity_rad_s) <= p->velocity_max_rad_s);
     const excursion velocity = {&s->velocity_bad_hist, &s->velocity_bad_in_window,
                                 &s->last_good_velocity_rad_s};
-    c |= filter_excursion(&velocity, vel_bad, in->velocity_rad_s, p->glitch_cycles,
-                          p->glitch_window_cycles, &s->glitches, &chk->velocity_rad_s,
-                          SAFE_F_VELOCITY);
-    /* A non-finite value is already a fault of its own; keep only that bit. */
-    if (!isfinite(in->angle_rad))
-        c &= ~(uint32_t)SAFE_F_ANGLE;
-    if (!isfinite(in->velocity_rad_s))
-        c &= ~(uint32_t)SAFE_F_VELOCITY;
+    const uint32_t c =
+        filter_excursion(&velocity, bad, in->velocity_rad_s, p->glitch_cycles,
+                         p->glitch_window_cycles, &s->glitches, velocity_rad_s, SAFE_F_VELOCITY);
+    return isfinite(in->velocity_rad_s) ? c : 0;
+}
 
+/* Only fresh, finite samples count: a stale one repeats by nature. */
+static uint32_t check_load_stuck(safe_state *s, const safe_params *p, const safe_input *in)
+{
     if (in->load_age_cycles == 0 && isfinite(in->load_n)) {
         if (in->load_n == s->last_load_n) {
             if (s->load_same_cycles < UINT16_MAX)
@@ -250,13 +285,34 @@ void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const
         }
         s->last_load_n = in->load_n;
     }
-    if (p->load_stuck_cycles > 0 && s->load_same_cycles >= p->load_stuck_cycles)
-        c |= SAFE_F_LOAD_STUCK;
-    c |= check_driver_stuck(s, p, in);
+    return p->load_stuck_cycles > 0 && s->load_same_cycles >= p->load_stuck_cycles
+               ? SAFE_F_LOAD_STUCK
+               : 0;
+}
 
-    if (c != 0 && s->latched == 0)
-        s->first_fault = c;
-    s->latched |= c;
+static void latch_faults(safe_state *s, uint32_t causes)
+{
+    if (causes != 0 && s->latched == 0)
+        s->first_fault = causes;
+    s->latched |= causes;
+}
+
+void safe_check(safe_state *s, const safe_params *p, const safe_limits *l, const safe_input *in,
+                float dt_nominal_s, safe_checked *chk)
+{
+    const bool params_ok = safe_params_valid(p);
+    const bool limits_ok = params_ok && safe_limits_valid(l, p->hw_torque_max_nm);
+    chk->dt_s = dt_nominal_s;
+    uint32_t c = check_config(in, params_ok, limits_ok);
+    c |= check_time(s, p, in, params_ok, &chk->dt_s);
+    c |= check_freshness(p, in);
+    c |= check_reported(p, l, in, limits_ok);
+    c |= check_finite_and_temp(p, in);
+    c |= check_angle(s, p, l, in, limits_ok, &chk->angle_rad);
+    c |= check_velocity(s, p, in, &chk->velocity_rad_s);
+    c |= check_load_stuck(s, p, in);
+    c |= check_driver_stuck(s, p, in);
+    latch_faults(s, c);
     chk->causes = c;
 }
 
@@ -288,9 +344,7 @@ static void safe_state_command(const safe_params *p, const safe_checked *chk, sa
 static void go_safe(safe_state *s, const safe_params *p, const safe_checked *chk, uint32_t cause,
                     safe_command *out)
 {
-    if (cause != 0 && s->latched == 0)
-        s->first_fault = cause;
-    s->latched |= cause;
+    latch_faults(s, cause);
     s->enabled = false;
     safe_state_command(p, chk, out);
     s->torque_prev_nm = out->torque_nm;

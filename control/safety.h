@@ -171,7 +171,7 @@ typedef struct {
 typedef struct {
     float angle_rad;
     float velocity_rad_s;
-    float dt_s;      /* time step, nominal on the first call */
+    float dt_s;      /* time step; nominal on the first call and with SAFE_F_TIME */
     uint32_t causes; /* fault causes seen in this cycle */
 } safe_checked;
 

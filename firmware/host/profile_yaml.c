@@ -337,41 +337,13 @@ void prof_yaml_format_error(const prof_yaml_error *err, char *buf, size_t n)
 
 /* ---- writer ---------------------------------------------------------------- */
 
-/* Short decimal text for v / scale that the loader turns back into exactly v:
- * fixed-point with as few decimals as possible, else %g with enough digits. */
-static void fmt_exact(char *out, size_t n, float v, double scale)
-{
-    const double x = (double)v / scale;
-    for (int dec = 0; dec <= 8; dec++) {
-        snprintf(out, n, "%.*f", dec, x);
-        if ((float)(strtod(out, NULL) * scale) == v && !signbit(strtod(out, NULL)) == !signbit(v))
-            return;
-    }
-    for (int prec = 1; prec <= 17; prec++) {
-        snprintf(out, n, "%.*g", prec, x);
-        if ((float)(strtod(out, NULL) * scale) == v)
-            return;
-    }
-}
-
-static void write_quoted(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            fputc('\\', f);
-        fputc(*s, f);
-    }
-    fputc('"', f);
-}
-
 static void write_gains(FILE *f, const pd_segment *s)
 {
     char kp[32], kd[32], th[32], om[32];
-    fmt_exact(kp, sizeof kp, s->kp_nm_per_rad, 1.0);
-    fmt_exact(kd, sizeof kd, s->kd_nm_s_per_rad, 1.0);
-    fmt_exact(th, sizeof th, s->theta_ref_rad, DEG);
-    fmt_exact(om, sizeof om, s->omega_ref_rad_s, DEG);
+    sy_float_text(kp, sizeof kp, s->kp_nm_per_rad, 1.0);
+    sy_float_text(kd, sizeof kd, s->kd_nm_s_per_rad, 1.0);
+    sy_float_text(th, sizeof th, s->theta_ref_rad, DEG);
+    sy_float_text(om, sizeof om, s->omega_ref_rad_s, DEG);
     fprintf(f, "kp_nm_per_rad: %s, kd_nm_s_per_rad: %s, theta_ref_deg: %s", kp, kd, th);
     if (s->omega_ref_rad_s != 0.0f)
         fprintf(f, ", omega_ref_deg_s: %s", om);
@@ -382,28 +354,28 @@ static int write_body(FILE *f, const prof_profile *p)
 {
     char a[32], b[32], c[32], d[32];
     fprintf(f, "format: %d\nname: ", PROF_FORMAT_VERSION);
-    write_quoted(f, p->name);
+    sy_write_quoted(f, p->name);
     if (p->description[0]) {
         fputs("\ndescription: ", f);
-        write_quoted(f, p->description);
+        sy_write_quoted(f, p->description);
     }
     fprintf(f, "\nmode: %s\ntorque_units: %s\n", mode_names[p->mode], unit_names[p->units]);
     if (p->units == PROF_UNITS_NM_PER_KG) {
-        fmt_exact(a, sizeof a, p->body_mass_kg, 1.0);
+        sy_float_text(a, sizeof a, p->body_mass_kg, 1.0);
         fprintf(f, "body_mass_kg: %s\n", a);
     }
     fputs("patterns: # start, rise, fall in % of the gait cycle; peak in torque_units\n", f);
     for (int i = 0; i < RF_NUM_PATTERNS; i++) {
         const rf_pattern *r = &p->patterns[i];
-        fmt_exact(a, sizeof a, r->start, PCT);
-        fmt_exact(b, sizeof b, r->rise, PCT);
-        fmt_exact(c, sizeof c, r->fall, PCT);
-        fmt_exact(d, sizeof d, r->peak, 1.0);
+        sy_float_text(a, sizeof a, r->start, PCT);
+        sy_float_text(b, sizeof b, r->rise, PCT);
+        sy_float_text(c, sizeof c, r->fall, PCT);
+        sy_float_text(d, sizeof d, r->peak, 1.0);
         fprintf(f, "  - {start_pct: %s, rise_pct: %s, fall_pct: %s, peak: %s}\n", a, b, c, d);
     }
     fputs("walk_pd:\n", f);
     for (int i = 0; i < p->walk.n; i++) {
-        fmt_exact(a, sizeof a, p->walk.seg[i].phase_start, PCT);
+        sy_float_text(a, sizeof a, p->walk.seg[i].phase_start, PCT);
         fprintf(f, "  - {phase_start_pct: %s, ", a);
         write_gains(f, &p->walk.seg[i]);
         fputs("}\n", f);
@@ -411,10 +383,10 @@ static int write_body(FILE *f, const prof_profile *p)
     fputs("stand_pd: {", f);
     write_gains(f, &p->stand);
     fputs("}\nlimits:\n", f);
-    fmt_exact(a, sizeof a, p->limits.torque_max_nm, 1.0);
-    fmt_exact(b, sizeof b, p->limits.torque_rate_nm_per_s, 1.0);
-    fmt_exact(c, sizeof c, p->limits.angle_min_rad, DEG);
-    fmt_exact(d, sizeof d, p->limits.angle_max_rad, DEG);
+    sy_float_text(a, sizeof a, p->limits.torque_max_nm, 1.0);
+    sy_float_text(b, sizeof b, p->limits.torque_rate_nm_per_s, 1.0);
+    sy_float_text(c, sizeof c, p->limits.angle_min_rad, DEG);
+    sy_float_text(d, sizeof d, p->limits.angle_max_rad, DEG);
     fprintf(f,
             "  peak_torque_nm: %s\n  torque_rate_nm_per_s: %s\n  angle_min_deg: %s\n"
             "  angle_max_deg: %s\n",
@@ -423,35 +395,12 @@ static int write_body(FILE *f, const prof_profile *p)
 }
 
 /* Comment lines only, each '#' first; a missing last newline is added. */
-static int write_header(FILE *f, const char *header)
+static int write_body_cb(FILE *f, const void *p)
 {
-    for (const char *h = header; h && *h;) {
-        if (*h != '#')
-            return -1;
-        const char *e = strchr(h, '\n');
-        const size_t n = e ? (size_t)(e - h) : strlen(h);
-        if (fwrite(h, 1, n, f) != n || fputc('\n', f) == EOF)
-            return -1;
-        h += n + (e ? 1 : 0);
-    }
-    return 0;
+    return write_body(f, p);
 }
 
 int prof_yaml_write(FILE *f, const char *header, const prof_profile *p)
 {
-    /* The trailer is a checksum of everything before it: build it in memory. */
-    char *text = NULL;
-    size_t len = 0;
-    FILE *m = open_memstream(&text, &len);
-    if (!m)
-        return -1;
-    const int hrc = write_header(m, header), brc = write_body(m, p);
-    const int mrc = fclose(m);
-    int rc = (hrc || brc || mrc) ? -1 : 0;
-    if (rc == 0 && (fwrite(text, 1, len, f) != len ||
-                    fprintf(f, PROF_YAML_TRAILER_PREFIX "%08x\n",
-                            (unsigned)prof_crc32((const uint8_t *)text, len)) < 0))
-        rc = -1;
-    free(text);
-    return rc == 0 && !ferror(f) ? 0 : -1;
+    return sy_write_signed(f, header, write_body_cb, p);
 }

@@ -584,3 +584,66 @@ void sy_set_file(sy_error *err, const char *name)
     err->col = 0;
     err->msg[0] = '\0';
 }
+
+/* ---- writing ----------------------------------------------------------------- */
+
+/* Short decimal text for v / scale that the loader turns back into exactly v:
+ * fixed-point with as few decimals as possible, else %g with enough digits. */
+void sy_float_text(char *out, size_t n, float v, double scale)
+{
+    const double x = (double)v / scale;
+    for (int dec = 0; dec <= 8; dec++) {
+        snprintf(out, n, "%.*f", dec, x);
+        if ((float)(strtod(out, NULL) * scale) == v && !signbit(strtod(out, NULL)) == !signbit(v))
+            return;
+    }
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(out, n, "%.*g", prec, x);
+        if ((float)(strtod(out, NULL) * scale) == v)
+            return;
+    }
+}
+
+void sy_write_quoted(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static int write_header(FILE *f, const char *header)
+{
+    for (const char *h = header; h && *h;) {
+        if (*h != '#')
+            return -1;
+        const char *e = strchr(h, '\n');
+        const size_t n = e ? (size_t)(e - h) : strlen(h);
+        if (fwrite(h, 1, n, f) != n || fputc('\n', f) == EOF)
+            return -1;
+        h += n + (e ? 1 : 0);
+    }
+    return 0;
+}
+
+int sy_write_signed(FILE *f, const char *header, int (*body)(FILE *, const void *), const void *arg)
+{
+    /* The trailer is a checksum of everything before it: build it in memory. */
+    char *text = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&text, &len);
+    if (!m)
+        return -1;
+    const int hrc = write_header(m, header), brc = body(m, arg);
+    const int mrc = fclose(m);
+    int rc = (hrc || brc || mrc) ? -1 : 0;
+    if (rc == 0 && (fwrite(text, 1, len, f) != len ||
+                    fprintf(f, SY_TRAILER_PREFIX "%08x\n",
+                            (unsigned)prof_crc32((const uint8_t *)text, len)) < 0))
+        rc = -1;
+    free(text);
+    return rc == 0 && !ferror(f) ? 0 : -1;
+}

@@ -22,6 +22,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #define SY_MAX_DEPTH 6
 
@@ -127,5 +128,19 @@ void sy_set_file(sy_error *err, const char *name);
 
 /* "FILE:LINE:COL: error: MESSAGE" (or "FILE: error: MESSAGE") into buf. */
 void sy_format_error(const sy_error *err, char *buf, size_t n);
+
+/* The shortest decimal text of v / scale that sy_number (times scale,
+ * rounded to float) turns back into exactly v. */
+void sy_float_text(char *out, size_t n, float v, double scale);
+
+/* s as a double-quoted YAML scalar (quote and backslash escaped). */
+void sy_write_quoted(FILE *f, const char *s);
+
+/* `header` (NULL, or comment lines each starting with '#'; a missing last
+ * newline is added), what body writes, and the checksum line of both.
+ * Returns 0, or -1 on a write error or a header line that is not a comment
+ * (then nothing is written). The caller checks fflush and fclose of f. */
+int sy_write_signed(FILE *f, const char *header, int (*body)(FILE *, const void *),
+                    const void *arg);
 
 #endif

@@ -18,7 +18,6 @@
  * + w_knee_residual * residual knee peak (BW)          RJL, IRJL
  * + w_wbam * WBAM range difference between the halves  DynBal
  */
-#include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -28,6 +27,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "firmware/host/cli_opt.h"
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
 #include "sim_plant/sil/sil.h"
@@ -45,6 +45,8 @@ static const char usage[] =
     "best set to --out after every generation, and the optimiser state to --state\n"
     "(default OUT.cmaes); --resume continues from that state.\n";
 
+#define MAX_JOBS 64 /* worker processes at once */
+
 typedef struct {
     const char *profile, *init, *out, *state;
     uint64_t seed;
@@ -59,6 +61,16 @@ typedef struct {
     double x0[WALKER_PARAMS_MAX_VECTOR], std[WALKER_PARAMS_MAX_VECTOR];
     int n;
 } problem;
+
+typedef struct {
+    opts o;
+    char state_path[600]; /* the default --state */
+    problem pb;
+    cmaes *c;
+    int lambda;
+    double *pop, *cost, *sorted; /* a generation's candidates, their costs, the costs in order */
+    struct timespec t0;
+} walkopt;
 
 static void candidate(const problem *pb, const double *z, walker_params_set *w)
 {
@@ -105,8 +117,8 @@ static double evaluate(const opts *o, const problem *pb, const double *z, sil_re
 static int evaluate_all(const opts *o, const problem *pb, const double *pop, int lambda,
                         double *cost)
 {
-    int fds[64][2];
-    pid_t pid[64];
+    int fds[MAX_JOBS][2];
+    pid_t pid[MAX_JOBS];
     const int jobs = o->jobs < lambda ? o->jobs : lambda;
     for (int j = 0; j < jobs; j++) {
         if (pipe(fds[j]) != 0)
@@ -173,8 +185,8 @@ static int cmp(const void *a, const void *b)
     return isnan(x) ? 1 : isnan(y) ? -1 : (x > y) - (x < y);
 }
 
-/* The optimiser state to path; 0, or -1 with "cannot write PATH: REASON" in err. */
-/* The optimiser state, replaced atomically: an interrupt never leaves half a file. */
+/* The optimiser state to path, replaced atomically (an interrupt never leaves half a file);
+ * 0, or -1 with "cannot write PATH: REASON" in err. */
 static int save_state(const cmaes *c, const char *path, char *err, size_t n)
 {
     file_replace r;
@@ -188,162 +200,201 @@ static int save_state(const cmaes *c, const char *path, char *err, size_t n)
     return file_replace_commit(&r, err, n);
 }
 
-static bool num(const char *s, double lo, double hi, double *v)
+static bool parse_speed(void *opts_, const char *value)
 {
-    char *e;
-    if (!s)
+    opts *o = opts_;
+    double lo, hi;
+    if (sscanf(value, "%lf:%lf", &lo, &hi) != 2 || !(lo < hi))
         return false;
-    errno = 0;
-    *v = strtod(s, &e);
-    return e != s && !*e && !errno && *v >= lo && *v <= hi;
+    o->v_lo = lo, o->v_hi = hi;
+    return true;
+}
+
+#define OPT(f) CLI_FIELD(opts, f)
+static const cli_opt options[] = {
+    {"--help", .kind = CLI_HELP},
+    {"--resume", OPT(resume)},
+    {"--init", OPT(init)},
+    {"--out", OPT(out)},
+    {"--profile", OPT(profile)},
+    {"--state", OPT(state)},
+    {"--seed", OPT(seed), .lo = 0, .hi = 1e15},
+    {"--jobs", OPT(jobs), .lo = 1, .hi = MAX_JOBS},
+    {"--generations", OPT(generations), .lo = 1, .hi = 100000},
+    {"--pop", OPT(pop), .lo = 2, .hi = 1000},
+    {"--duration", OPT(duration_s), .lo = 1, .hi = 600},
+    {"--std-factor", OPT(std_factor), .lo = 1e-4, .hi = 10},
+    {"--kin-weight", OPT(kin_weight), .lo = 0, .hi = 100},
+    {"--grf-weight", OPT(grf_weight), .lo = 0, .hi = 1000},
+    {"--w-effort", OPT(w_effort_extra), .lo = 0, .hi = 1000},
+    {"--w-knee-intact", OPT(w_knee_intact), .lo = 0, .hi = 1000},
+    {"--w-knee-residual", OPT(w_knee_residual), .lo = 0, .hi = 1000},
+    {"--w-wbam", OPT(w_wbam), .lo = 0, .hi = 10000},
+    {"--speed", .kind = CLI_PARSE, .parse = parse_speed}, /* LO:HI, LO < HI */
+};
+
+/* The arguments into o: -1 to go on, else the exit status (help, a refused argument). */
+static int parse_options(int argc, char **argv, opts *o)
+{
+    int at = 0;
+    switch (cli_parse(options, sizeof options / sizeof options[0], argc, argv, o, &at)) {
+    case CLI_WANTS_HELP:
+        fputs(usage, stdout);
+        return output_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
+    case CLI_REFUSED:
+        fprintf(stderr, "ankle-walkopt: bad or incomplete option '%s'\n%s", argv[at], usage);
+        return 2;
+    case CLI_PARSED:
+        break;
+    }
+    if (!o->init || !o->out) {
+        fputs(usage, stderr);
+        return 2;
+    }
+    return -1;
+}
+
+/* The initial parameter set and the search scale of each parameter. */
+static int load_initial(walkopt *w)
+{
+    problem *pb = &w->pb;
+    char err[600];
+    if (walker_params_load(w->o.init, &pb->base, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-walkopt: %s\n", err);
+        return -1;
+    }
+    pb->n = walker_params_vector(&pb->base, pb->x0, NULL);
+    for (int i = 0; i < pb->n; i++)
+        pb->std[i] = w->o.std_factor * fabs(pb->x0[i]) + 0.01;
+    return 0;
+}
+
+/* Resumed from the state file, or new around the initial set; NULL after saying why. */
+static cmaes *start_optimiser(const opts *o, const problem *pb)
+{
+    if (!o->resume) {
+        const double z0[WALKER_PARAMS_MAX_VECTOR] = {0};
+        return cmaes_new(pb->n, z0, 1.0, o->pop, o->seed);
+    }
+    cmaes *c = load_state(o->state);
+    if (c && cmaes_dim(c) != pb->n) {
+        fprintf(stderr, "ankle-walkopt: %s has %d parameters, %s has %d\n", o->state, cmaes_dim(c),
+                o->init, pb->n);
+        cmaes_free(c);
+        return NULL;
+    }
+    return c;
+}
+
+static int set_up(walkopt *w)
+{
+    if (!w->o.state) {
+        snprintf(w->state_path, sizeof w->state_path, "%s.cmaes", w->o.out);
+        w->o.state = w->state_path;
+    }
+    if (load_initial(w) != 0 || !(w->c = start_optimiser(&w->o, &w->pb)))
+        return -1;
+    w->lambda = cmaes_lambda(w->c);
+    const size_t lambda = (size_t)w->lambda;
+    w->pop = malloc(sizeof(double) * lambda * (size_t)w->pb.n);
+    w->cost = malloc(sizeof(double) * lambda);
+    w->sorted = malloc(sizeof(double) * lambda);
+    return w->pop && w->cost && w->sorted ? 0 : -1;
+}
+
+static void generation(walkopt *w)
+{
+    cmaes_ask(w->c, w->pop);
+    if (evaluate_all(&w->o, &w->pb, w->pop, w->lambda, w->cost) != 0)
+        fprintf(stderr, "ankle-walkopt: a worker failed; its candidates count as worst\n");
+    cmaes_tell(w->c, w->cost);
+    memcpy(w->sorted, w->cost, sizeof(double) * (size_t)w->lambda);
+    qsort(w->sorted, (size_t)w->lambda, sizeof(double), cmp);
+}
+
+/* The best set so far to --out, headed by how to reproduce it, then the optimiser state. */
+static int save_result(const walkopt *w)
+{
+    const opts *o = &w->o;
+    double best;
+    walker_params_set set;
+    candidate(&w->pb, cmaes_best(w->c, &best), &set);
+    char header[900], err[600];
+    snprintf(header, sizeof header,
+             "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
+             "Reproduce: build/ankle-walkopt --init %s --out %s --profile %s --seed %llu\n"
+             "  --generations %d --pop %d --duration %g --speed %g:%g --std-factor %g\n"
+             "  --kin-weight %g --grf-weight %g --w-effort %g --w-knee-intact %g "
+             "--w-knee-residual %g\n"
+             "  --w-wbam %g (any --jobs)",
+             cmaes_generation(w->c), best, o->init, o->out, o->profile, (unsigned long long)o->seed,
+             o->generations, w->lambda, o->duration_s, o->v_lo, o->v_hi, o->std_factor,
+             o->kin_weight, o->grf_weight, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual,
+             o->w_wbam);
+    if (walker_params_save(o->out, &set, header, err, sizeof err) != 0 ||
+        save_state(w->c, o->state, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-walkopt: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+/* The progress line after generation g (the run started at g0); false if stdout failed. */
+static bool progress(const walkopt *w, int g, int g0)
+{
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    const double el =
+        (double)(t1.tv_sec - w->t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - w->t0.tv_nsec);
+    const double left = el / (g + 1 - g0) * (w->o.generations - g - 1);
+    double best;
+    cmaes_best(w->c, &best);
+    printf("gen %4d/%d  best %9.4f  this gen best %9.4f median %9.4f  sigma %.3f  %5.0f s, "
+           "about %.0f s left\n",
+           g + 1, w->o.generations, best, w->sorted[0], w->sorted[w->lambda / 2], cmaes_sigma(w->c),
+           el, left);
+    return fflush(stdout) == 0 && !ferror(stdout);
+}
+
+static int optimise(walkopt *w)
+{
+    const opts *o = &w->o;
+    printf("ankle-walkopt: %d parameters, population %d, %d jobs, %g s per candidate, seed %llu, "
+           "profile %s\n",
+           w->pb.n, w->lambda, o->jobs, o->duration_s, (unsigned long long)o->seed, o->profile);
+    clock_gettime(CLOCK_MONOTONIC, &w->t0);
+    const int g0 = cmaes_generation(w->c);
+    for (int g = g0; g < o->generations; g++) {
+        generation(w);
+        if (save_result(w) != 0)
+            return -1;
+        if (!progress(w, g, g0))
+            break; /* output_close_stdout says why */
+    }
+    return 0;
 }
 
 int main(int argc, char **argv)
 {
-    opts o = {.profile = "profiles/pow.yaml",
-              .seed = 1,
-              .jobs = 2,
-              .generations = 100,
-              .pop = 0,
-              .duration_s = 10,
-              .v_lo = 1.2,
-              .v_hi = 1.35,
-              .std_factor = 0.05,
-              .kin_weight = 0.05};
-    char state_buf[600];
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        double d;
-        if (!strcmp(a, "--help")) {
-            fputs(usage, stdout);
-            return output_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
-        } else if (!strcmp(a, "--resume")) {
-            o.resume = true;
-        } else if (!strcmp(a, "--init") && v) {
-            o.init = v, i++;
-        } else if (!strcmp(a, "--out") && v) {
-            o.out = v, i++;
-        } else if (!strcmp(a, "--profile") && v) {
-            o.profile = v, i++;
-        } else if (!strcmp(a, "--state") && v) {
-            o.state = v, i++;
-        } else if (!strcmp(a, "--seed") && num(v, 0, 1e15, &d)) {
-            o.seed = (uint64_t)d, i++;
-        } else if (!strcmp(a, "--jobs") && num(v, 1, 64, &d)) {
-            o.jobs = (int)d, i++;
-        } else if (!strcmp(a, "--generations") && num(v, 1, 100000, &d)) {
-            o.generations = (int)d, i++;
-        } else if (!strcmp(a, "--pop") && num(v, 2, 1000, &d)) {
-            o.pop = (int)d, i++;
-        } else if (!strcmp(a, "--duration") && num(v, 1, 600, &d)) {
-            o.duration_s = d, i++;
-        } else if (!strcmp(a, "--std-factor") && num(v, 1e-4, 10, &d)) {
-            o.std_factor = d, i++;
-        } else if (!strcmp(a, "--kin-weight") && num(v, 0, 100, &d)) {
-            o.kin_weight = d, i++;
-        } else if (!strcmp(a, "--grf-weight") && num(v, 0, 1000, &d)) {
-            o.grf_weight = d, i++;
-        } else if (!strcmp(a, "--w-effort") && num(v, 0, 1000, &d)) {
-            o.w_effort_extra = d, i++;
-        } else if (!strcmp(a, "--w-knee-intact") && num(v, 0, 1000, &d)) {
-            o.w_knee_intact = d, i++;
-        } else if (!strcmp(a, "--w-knee-residual") && num(v, 0, 1000, &d)) {
-            o.w_knee_residual = d, i++;
-        } else if (!strcmp(a, "--w-wbam") && num(v, 0, 10000, &d)) {
-            o.w_wbam = d, i++;
-        } else if (!strcmp(a, "--speed") && v && sscanf(v, "%lf:%lf", &o.v_lo, &o.v_hi) == 2 &&
-                   o.v_lo < o.v_hi) {
-            i++;
-        } else {
-            fprintf(stderr, "ankle-walkopt: bad or incomplete option '%s'\n%s", a, usage);
-            return 2;
-        }
-    }
-    if (!o.init || !o.out) {
-        fputs(usage, stderr);
-        return 2;
-    }
-    if (!o.state) {
-        snprintf(state_buf, sizeof state_buf, "%s.cmaes", o.out);
-        o.state = state_buf;
-    }
-    problem pb;
-    char err[600];
-    if (walker_params_load(o.init, &pb.base, err, sizeof err) != 0) {
-        fprintf(stderr, "ankle-walkopt: %s\n", err);
-        return 1;
-    }
-    pb.n = walker_params_vector(&pb.base, pb.x0, NULL);
-    for (int i = 0; i < pb.n; i++)
-        pb.std[i] = o.std_factor * fabs(pb.x0[i]) + 0.01;
-    cmaes *c = NULL;
-    if (o.resume) {
-        c = load_state(o.state);
-        if (!c)
-            return 1;
-        if (cmaes_dim(c) != pb.n) {
-            fprintf(stderr, "ankle-walkopt: %s has %d parameters, %s has %d\n", o.state,
-                    cmaes_dim(c), o.init, pb.n);
-            return 1;
-        }
-    } else {
-        double z0[WALKER_PARAMS_MAX_VECTOR] = {0};
-        c = cmaes_new(pb.n, z0, 1.0, o.pop, o.seed);
-    }
-    if (!c)
-        return 1;
-    const int lambda = cmaes_lambda(c);
-    double *pop = malloc(sizeof(double) * (size_t)lambda * (size_t)pb.n);
-    double *cost = malloc(sizeof(double) * (size_t)lambda),
-           *sorted = malloc(sizeof(double) * (size_t)lambda);
-    if (!pop || !cost || !sorted)
-        return 1;
-    printf("ankle-walkopt: %d parameters, population %d, %d jobs, %g s per candidate, seed %llu, "
-           "profile %s\n",
-           pb.n, lambda, o.jobs, o.duration_s, (unsigned long long)o.seed, o.profile);
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    const int g0 = cmaes_generation(c);
-    for (int g = g0; g < o.generations; g++) {
-        cmaes_ask(c, pop);
-        if (evaluate_all(&o, &pb, pop, lambda, cost) != 0)
-            fprintf(stderr, "ankle-walkopt: a worker failed; its candidates count as worst\n");
-        cmaes_tell(c, cost);
-        memcpy(sorted, cost, sizeof(double) * (size_t)lambda);
-        qsort(sorted, (size_t)lambda, sizeof(double), cmp);
-        double best;
-        const double *zb = cmaes_best(c, &best);
-        walker_params_set w;
-        candidate(&pb, zb, &w);
-        char header[900];
-        snprintf(header, sizeof header,
-                 "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
-                 "Reproduce: build/ankle-walkopt --init %s --out %s --profile %s --seed %llu\n"
-                 "  --generations %d --pop %d --duration %g --speed %g:%g --std-factor %g\n"
-                 "  --kin-weight %g --grf-weight %g --w-effort %g --w-knee-intact %g "
-                 "--w-knee-residual %g\n"
-                 "  --w-wbam %g (any --jobs)",
-                 cmaes_generation(c), best, o.init, o.out, o.profile, (unsigned long long)o.seed,
-                 o.generations, lambda, o.duration_s, o.v_lo, o.v_hi, o.std_factor, o.kin_weight,
-                 o.grf_weight, o.w_effort_extra, o.w_knee_intact, o.w_knee_residual, o.w_wbam);
-        if (walker_params_save(o.out, &w, header, err, sizeof err) != 0 ||
-            save_state(c, o.state, err, sizeof err) != 0) {
-            fprintf(stderr, "ankle-walkopt: %s\n", err);
-            return 1;
-        }
-        clock_gettime(CLOCK_MONOTONIC, &t1);
-        const double el =
-            (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-        const double left = el / (g + 1 - g0) * (o.generations - g - 1);
-        printf("gen %4d/%d  best %9.4f  this gen best %9.4f median %9.4f  sigma %.3f  %5.0f s, "
-               "about %.0f s left\n",
-               g + 1, o.generations, best, sorted[0], sorted[lambda / 2], cmaes_sigma(c), el, left);
-        if (fflush(stdout) != 0 || ferror(stdout))
-            break; /* progress cannot be shown: stop here, output_close_stdout says why */
-    }
-    free(pop);
-    free(cost);
-    free(sorted);
-    cmaes_free(c);
-    return output_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
+    walkopt w = {.o = {.profile = "profiles/pow.yaml",
+                       .seed = 1,
+                       .jobs = 2,
+                       .generations = 100,
+                       .pop = 0,
+                       .duration_s = 10,
+                       .v_lo = 1.2,
+                       .v_hi = 1.35,
+                       .std_factor = 0.05,
+                       .kin_weight = 0.05}};
+    const int parsed = parse_options(argc, argv, &w.o);
+    if (parsed >= 0)
+        return parsed;
+    int rc = set_up(&w) == 0 && optimise(&w) == 0 ? 0 : 1;
+    free(w.pop);
+    free(w.cost);
+    free(w.sorted);
+    cmaes_free(w.c);
+    if (rc == 0 && output_close_stdout("ankle-walkopt") != 0)
+        rc = 1;
+    return rc;
 }

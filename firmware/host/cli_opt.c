@@ -14,21 +14,21 @@ const cli_opt *cli_find(const cli_opt *table, size_t n, const char *arg)
     return NULL;
 }
 
-bool cli_number(const char *s, double lo, double hi, double *v)
+bool cli_number(const char *s, char end, double lo, double hi, double *v)
 {
     char *e;
     if (!s)
         return false;
     errno = 0;
     *v = strtod(s, &e);
-    return e != s && !*e && !errno && isfinite(*v) && *v >= lo && *v <= hi;
+    return e != s && *e == end && !errno && isfinite(*v) && *v >= lo && *v <= hi;
 }
 
 /* A number for row t into field; false if it is refused. */
 static bool take_number(const cli_opt *t, void *field, const char *value)
 {
     double d;
-    if (!cli_number(value, t->lo, t->hi, &d) || (t->whole && d != floor(d)))
+    if (!cli_number(value, '\0', t->lo, t->hi, &d) || (t->whole && d != floor(d)))
         return false;
     if (t->kind == CLI_INT) {
         const int i = (int)d;

@@ -50,8 +50,10 @@ typedef enum {
 /* The row of table (n rows) named arg, or NULL. */
 const cli_opt *cli_find(const cli_opt *table, size_t n, const char *arg);
 
-/* s, all of it, as a finite number in [lo, hi] (strtod's syntax). */
-bool cli_number(const char *s, double lo, double hi, double *v);
+/* The number at the start of s (strtod's syntax), finite and in [lo, hi],
+ * followed by the character end ('\0': the number is all of s). false for a
+ * NULL s. */
+bool cli_number(const char *s, char end, double lo, double hi, double *v);
 
 /* Take argv[1..argc-1] by the rows of table into the structure at opts. A
  * value is the argument after its option, whatever it looks like. Stops at

@@ -130,6 +130,22 @@ static void test_help_stops_the_parse_where_it_is(void **state)
     assert_int_equal(at, 1);
 }
 
+static void test_a_number_may_end_at_a_given_character(void **state)
+{
+    (void)state;
+    double v = 0;
+    assert_true(cli_number("5.5=1.2", '=', 0, 10, &v));
+    assert_near(v, 5.5, 0);
+    assert_true(cli_number("7", '\0', 0, 10, &v));
+    assert_near(v, 7, 0);
+    assert_false(cli_number("5", '=', 0, 10, &v));
+    assert_false(cli_number("5x=1", '=', 0, 10, &v));
+    assert_false(cli_number("=1", '=', 0, 10, &v));
+    assert_false(cli_number("11=1", '=', 0, 10, &v));
+    assert_false(cli_number("nan=1", '=', 0, 10, &v));
+    assert_false(cli_number(NULL, '\0', 0, 10, &v));
+}
+
 static void test_no_arguments_parse(void **state)
 {
     (void)state;
@@ -149,6 +165,7 @@ int main(void)
         cmocka_unit_test(test_numbers_outside_their_range_or_malformed_are_refused),
         cmocka_unit_test(test_a_missing_value_or_an_unknown_option_is_refused_at_its_index),
         cmocka_unit_test(test_help_stops_the_parse_where_it_is),
+        cmocka_unit_test(test_a_number_may_end_at_a_given_character),
         cmocka_unit_test(test_no_arguments_parse),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,15 +1,13 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* ankle-sil: the firmware in closed loop against the simulated drive and plant. */
-#include <errno.h>
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "control/safety.h"
 #include "firmware/fw.h"
 #include "sim_plant/sil/sil.h"
+#include "firmware/host/cli_opt.h"
 #include "firmware/host/json_out.h"
 #include "firmware/host/output.h"
 
@@ -50,16 +48,6 @@ static int bad(const char *fmt, const char *a)
     fprintf(stderr, "ankle-sil: ");
     fprintf(stderr, "%s '%s'\n(run 'ankle-sil --help')\n", fmt, a ? a : "");
     return 2;
-}
-
-static bool num(const char *s, double lo, double hi, double *v)
-{
-    char *e;
-    errno = 0;
-    if (!s)
-        return false;
-    *v = strtod(s, &e);
-    return e != s && !*e && !errno && isfinite(*v) && *v >= lo && *v <= hi;
 }
 
 /* The controller's faults, then the firmware's own (bring-up). */
@@ -232,103 +220,136 @@ static void print_summary(const sil_options *o, const sil_result *r)
     }
 }
 
-int main(int argc, char **argv)
+typedef struct {
+    sil_options so;
+    const char *walker_params; /* --walker-params; NULL: the profile's own set if there is one */
+    bool json;
+    char derived[512]; /* the profile's own set */
+} args;
+
+/* T=STRIDE_S: from time T, change the stride time. Says why it refuses. */
+static bool parse_speed_change(void *a, const char *value)
 {
-    sil_options o;
-    sil_default_options(&o);
-    o.plant = "walker";
-    bool json = false, params_given = false;
-    char err[600];
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        double d;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(usage, stdout);
-            return output_close_stdout("ankle-sil") == 0 ? 0 : 1;
-        } else if (strcmp(a, "--json") == 0) {
-            json = true;
-        } else if (strcmp(a, "--driver") == 0 && v) {
-            o.driver = v, i++;
-        } else if (strcmp(a, "--plant") == 0 && v) {
-            o.plant = v, i++;
-        } else if (strcmp(a, "--walker-params") == 0 && v) {
-            o.walker_params = v, i++;
-            params_given = true;
-        } else if (strcmp(a, "--profile") == 0 && v) {
-            o.profile_path = v, i++;
-        } else if (strcmp(a, "--out") == 0 && v) {
-            o.out_dir = v, i++;
-        } else if (strcmp(a, "--strides") == 0) {
-            if (!num(v, 1, 10000, &d) || d != floor(d))
-                return bad("--strides needs a whole number 1..10000, got", v);
-            o.strides = (int)d, i++;
-        } else if (strcmp(a, "--duration") == 0) {
-            if (!num(v, 0.01, 36000, &d))
-                return bad("--duration needs seconds in [0.01, 36000], got", v);
-            o.duration_s = d, i++;
-        } else if (strcmp(a, "--rate") == 0) {
-            if (!num(v, 500, 2000, &d))
-                return bad("--rate needs 500..2000 Hz, got", v);
-            o.rate_hz = d, i++;
-        } else if (strcmp(a, "--seed") == 0) {
-            if (!num(v, 0, 1e15, &d) || d != floor(d))
-                return bad("--seed needs a whole number, got", v);
-            o.seed = (uint64_t)d, i++;
-        } else if (strcmp(a, "--stride-time") == 0) {
-            if (!num(v, 0.6, 2.5, &d))
-                return bad("--stride-time needs 0.6..2.5 s, got", v);
-            o.stride_s = d, i++;
-        } else if (strcmp(a, "--stop-at") == 0) {
-            if (!num(v, 0, 36000, &d))
-                return bad("--stop-at needs seconds, got", v);
-            o.stop_at_s = d, i++;
-        } else if (strcmp(a, "--speed-change") == 0 && v) {
-            char *eq = strchr(v, '=');
-            double t, s;
-            if (!eq || o.n_speeds >= SIL_MAX_SPEEDS)
-                return bad("--speed-change needs T=STRIDE_S, got", v);
-            *eq = '\0';
-            const bool ok = num(v, 0, 36000, &t) && num(eq + 1, 0.6, 2.5, &s);
-            *eq = '=';
-            if (!ok)
-                return bad("--speed-change needs T=STRIDE_S (stride 0.6..2.5 s), got", v);
-            o.speed_t_s[o.n_speeds] = t;
-            o.speed_stride_s[o.n_speeds++] = s;
-            i++;
-        } else if (strcmp(a, "--fault") == 0 && v) {
-            if (!sil_parse_fault(&o, v, err, sizeof err)) {
-                fprintf(stderr, "ankle-sil: --fault %s\n", err);
-                return 2;
-            }
-            i++;
-        } else {
-            return bad("unknown or incomplete option", a);
-        }
+    sil_options *o = &((args *)a)->so;
+    const char *eq = strchr(value, '=');
+    double t, s;
+    if (!eq || o->n_speeds >= SIL_MAX_SPEEDS) {
+        bad("--speed-change needs T=STRIDE_S, got", value);
+        return false;
     }
-    if (!sil_check_faults(&o, err, sizeof err)) {
+    if (!cli_number(value, '=', 0, 36000, &t) || !cli_number(eq + 1, '\0', 0.6, 2.5, &s)) {
+        bad("--speed-change needs T=STRIDE_S (stride 0.6..2.5 s), got", value);
+        return false;
+    }
+    o->speed_t_s[o->n_speeds] = t;
+    o->speed_stride_s[o->n_speeds++] = s;
+    return true;
+}
+
+/* One --fault SPEC. Says why it refuses. */
+static bool parse_fault(void *a, const char *value)
+{
+    char err[600];
+    if (sil_parse_fault(&((args *)a)->so, value, err, sizeof err))
+        return true;
+    fprintf(stderr, "ankle-sil: --fault %s\n", err);
+    return false;
+}
+
+/* .why: the words for a refused or missing value. */
+#define OPT(f) CLI_FIELD(args, f)
+static const cli_opt options[] = {
+    {"--help", .kind = CLI_HELP},
+    {"-h", .kind = CLI_HELP},
+    {"--json", OPT(json)},
+    {"--plant", OPT(so.plant)},
+    {"--walker-params", OPT(walker_params)},
+    {"--driver", OPT(so.driver)},
+    {"--profile", OPT(so.profile_path)},
+    {"--out", OPT(so.out_dir)},
+    {"--strides", OPT(so.strides), .lo = 1, .hi = 10000, .whole = true,
+     .why = "--strides needs a whole number 1..10000, got"},
+    {"--duration", OPT(so.duration_s), .lo = 0.01, .hi = 36000,
+     .why = "--duration needs seconds in [0.01, 36000], got"},
+    {"--rate", OPT(so.rate_hz), .lo = 500, .hi = 2000, .why = "--rate needs 500..2000 Hz, got"},
+    {"--seed", OPT(so.seed), .lo = 0, .hi = 1e15, .whole = true,
+     .why = "--seed needs a whole number, got"},
+    {"--stride-time", OPT(so.stride_s), .lo = 0.6, .hi = 2.5,
+     .why = "--stride-time needs 0.6..2.5 s, got"},
+    {"--stop-at", OPT(so.stop_at_s), .lo = 0, .hi = 36000, .why = "--stop-at needs seconds, got"},
+    {"--speed-change", .kind = CLI_PARSE, .parse = parse_speed_change},
+    {"--fault", .kind = CLI_PARSE, .parse = parse_fault},
+};
+#define N_OPTIONS (sizeof options / sizeof options[0])
+
+/* Why argv[at] was refused; exit status 2. */
+static int refuse(int argc, char **argv, int at)
+{
+    const char *a = argv[at], *v = at + 1 < argc ? argv[at + 1] : NULL;
+    const cli_opt *t = cli_find(options, N_OPTIONS, a);
+    if (t && t->why)
+        return bad(t->why, v);
+    if (t && t->kind == CLI_PARSE && v)
+        return 2; /* the parser has said why */
+    return bad("unknown or incomplete option", a);
+}
+
+/* The arguments into a: -1 to go on, else the exit status (help, a refused argument). */
+static int parse_options(int argc, char **argv, args *a)
+{
+    int at = 0;
+    switch (cli_parse(options, N_OPTIONS, argc, argv, a, &at)) {
+    case CLI_WANTS_HELP:
+        fputs(usage, stdout);
+        return output_close_stdout("ankle-sil") == 0 ? 0 : 1;
+    case CLI_REFUSED:
+        return refuse(argc, argv, at);
+    case CLI_PARSED:
+        break;
+    }
+    char err[600];
+    if (!sil_check_faults(&a->so, err, sizeof err)) {
         fprintf(stderr, "ankle-sil: --fault %s\n", err);
         return 2;
     }
-    /* the parameter set optimised for this profile, if there is one */
-    char derived[512];
-    if (!params_given) {
-        const char *base = strrchr(o.profile_path, '/');
-        base = base ? base + 1 : o.profile_path;
-        const size_t len = strcspn(base, ".");
-        snprintf(derived, sizeof derived, "sim_plant/walker/params/walker_%.*s.yaml", (int)len,
-                 base);
-        if (access(derived, R_OK) == 0)
-            o.walker_params = derived;
+    return -1;
+}
+
+/* --walker-params, else the set optimised for the profile if there is one, else the default. */
+static void choose_walker_params(args *a)
+{
+    if (a->walker_params) {
+        a->so.walker_params = a->walker_params;
+        return;
     }
+    const char *base = strrchr(a->so.profile_path, '/');
+    base = base ? base + 1 : a->so.profile_path;
+    const size_t len = strcspn(base, ".");
+    snprintf(a->derived, sizeof a->derived, "sim_plant/walker/params/walker_%.*s.yaml", (int)len,
+             base);
+    if (access(a->derived, R_OK) == 0)
+        a->so.walker_params = a->derived;
+}
+
+int main(int argc, char **argv)
+{
+    args a = {.json = false};
+    sil_default_options(&a.so);
+    a.so.plant = "walker";
+    const int parsed = parse_options(argc, argv, &a);
+    if (parsed >= 0)
+        return parsed;
+    choose_walker_params(&a);
     sil_result r;
-    if (sil_run(&o, &r, err, sizeof err) != 0) {
+    char err[600];
+    if (sil_run(&a.so, &r, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-sil: %s\n", err);
         return 1;
     }
-    if (json)
-        print_json(&o, &r);
+    if (a.json)
+        print_json(&a.so, &r);
     else
-        print_summary(&o, &r);
+        print_summary(&a.so, &r);
     const int out_rc = output_close_stdout("ankle-sil");
     return r.nonfinite_torque || out_rc != 0 ? 1 : 0;
 }

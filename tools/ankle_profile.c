@@ -110,27 +110,6 @@ static int load_whole(const char *path, unsigned flags, profile_file *pf)
     return 0;
 }
 
-/* The comment lines at the top of the file (licence, provenance), byte for
- * byte and whatever their length; a UTF-8 byte-order mark before them is
- * dropped. Malloc'd, NUL-terminated; NULL when out of memory. */
-static char *leading_comments(const char *buf, size_t len)
-{
-    size_t start = 0;
-    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
-        start = 3;
-    size_t end = start;
-    while (end < len && buf[end] == '#') {
-        const char *nl = memchr(buf + end, '\n', len - end);
-        end = nl ? (size_t)(nl - buf) + 1 : len;
-    }
-    char *h = malloc(end - start + 1);
-    if (h) {
-        memcpy(h, buf + start, end - start);
-        h[end - start] = '\0';
-    }
-    return h;
-}
-
 /* Write header + p canonically over path, atomically. 0, or -1 after a message. */
 static int replace_profile(const char *path, const char *header, const prof_profile *p)
 {
@@ -415,7 +394,7 @@ static int cmd_fmt(int argc, char **argv)
     profile_file pf;
     if (load_whole(file, 0, &pf))
         return 1;
-    char *header = leading_comments(pf.buf, pf.len);
+    char *header = sy_leading_comments(pf.buf, pf.len);
     free(pf.buf);
     int rc;
     if (!header) {
@@ -456,7 +435,7 @@ static int cmd_sign(int argc, char **argv)
     profile_file pf;
     if (load_whole(file, PROF_YAML_ACCEPT_UNSIGNED, &pf))
         return 1;
-    char *header = leading_comments(pf.buf, pf.len);
+    char *header = sy_leading_comments(pf.buf, pf.len);
     free(pf.buf);
     if (!header) {
         fprintf(stderr, "ankle-profile: out of memory\n");

@@ -647,3 +647,24 @@ int sy_write_signed(FILE *f, const char *header, int (*body)(FILE *, const void 
     free(text);
     return rc == 0 && !ferror(f) ? 0 : -1;
 }
+
+/* The comment lines at the top of the file (licence, provenance), byte for
+ * byte and whatever their length; a UTF-8 byte-order mark before them is
+ * dropped. Malloc'd, NUL-terminated; NULL when out of memory. */
+char *sy_leading_comments(const char *buf, size_t len)
+{
+    size_t start = 0;
+    if (len >= 3 && memcmp(buf, "\xEF\xBB\xBF", 3) == 0)
+        start = 3;
+    size_t end = start;
+    while (end < len && buf[end] == '#') {
+        const char *nl = memchr(buf + end, '\n', len - end);
+        end = nl ? (size_t)(nl - buf) + 1 : len;
+    }
+    char *h = malloc(end - start + 1);
+    if (h) {
+        memcpy(h, buf + start, end - start);
+        h[end - start] = '\0';
+    }
+    return h;
+}

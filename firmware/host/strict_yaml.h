@@ -143,4 +143,9 @@ void sy_write_quoted(FILE *f, const char *s);
 int sy_write_signed(FILE *f, const char *header, int (*body)(FILE *, const void *),
                     const void *arg);
 
+/* The comment lines at the top of buf (licence, provenance), byte for byte
+ * and whatever their length, without a UTF-8 byte-order mark before them:
+ * what a rewrite keeps. Malloc'd, NUL-terminated; NULL without memory. */
+char *sy_leading_comments(const char *buf, size_t len);
+
 #endif

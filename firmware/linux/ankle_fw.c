@@ -20,8 +20,10 @@
 #include <unistd.h>
 
 #include "firmware/device.h"
-#include "firmware/linux/frame_log.h"
 #include "firmware/fw.h"
+#include "firmware/linux/config_cmd.h"
+#include "firmware/linux/drive_setup.h"
+#include "firmware/linux/frame_log.h"
 #include "firmware/linux/loader.h"
 #include "firmware/linux/options.h"
 #include "firmware/linux/rt_loop.h"
@@ -36,11 +38,14 @@
 
 enum { EXIT_OK = 0, EXIT_SETUP = 1, EXIT_USAGE = 2, EXIT_FAULT = 3, EXIT_BRINGUP = 4 };
 
+#define FW_UNIX_PREFIX "unix:"
+
 typedef struct {
     fw_options opt;
+    device_config dev;
     fw_config cfg;
     can_port *can;
-    mit_driver mit;
+    fw_drive drive;
     frame_log log;
     FILE *log_file;
     bool log_failed;
@@ -158,40 +163,28 @@ static void service_until_done(runtime *rt)
 
 static int open_can(runtime *rt, char *err, size_t n)
 {
-    const fw_options *o = &rt->opt;
-    if (strncmp(o->can, "unix:", 5) == 0) {
-        rt->can = can_unix_open(o->can + 5, 0, err, n);
+    const char *can = rt->opt.can;
+    if (strncmp(can, FW_UNIX_PREFIX, strlen(FW_UNIX_PREFIX)) == 0) {
+        rt->can = can_unix_open(can + strlen(FW_UNIX_PREFIX), 0, err, n);
         snprintf(rt->log_iface, sizeof rt->log_iface, "unix0");
     } else {
-        const can_socketcan_id ids[] = {{o->reply_id, false}, {rt->cfg.loadcell.can_id, false}};
-        rt->can = can_socketcan_open(o->can, ids, 2, err, n);
-        snprintf(rt->log_iface, sizeof rt->log_iface, "%s", o->can);
+        can_socketcan_id ids[FW_DRIVE_MAX_RX_IDS];
+        const int k = fw_drive_rx_ids(&rt->dev, ids);
+        rt->can = can_socketcan_open(can, ids, (size_t)k, err, n);
+        snprintf(rt->log_iface, sizeof rt->log_iface, "%s", can);
     }
     return rt->can ? 0 : -1;
 }
 
-static void configure(runtime *rt)
-{
-    const fw_options *o = &rt->opt;
-    fw_default_config(&rt->cfg, (float)o->rate_hz);
-    if (o->loadcell_id != FW_OPT_LOADCELL_ID_DEFAULT)
-        rt->cfg.loadcell.can_id = o->loadcell_id;
-    if (o->loadcell_scale != 0)
-        rt->cfg.loadcell.scale_n_per_count = (float)o->loadcell_scale;
-}
-
-/* The drive and the configuration, checked together before any I/O. */
+/* The configuration, the drive and their check, before any I/O. */
 static int set_up_drive(runtime *rt, char *err, size_t n)
 {
-    const fw_options *o = &rt->opt;
-    mit_ranges ranges = *mit_model_ranges(o->model);
-    if (o->ranges && !mit_ranges_override(&ranges, o->ranges, err, n)) {
-        fprintf(stderr, "ankle-fw: --ranges %s: %s\n", o->ranges, err);
-        return EXIT_USAGE;
-    }
-    const motor_transmission tx = {(float)o->ratio, (float)o->direction, 0.0f};
-    mit_driver_init(&rt->mit, &ranges, (uint8_t)o->id, o->reply_id, &tx);
-    if (!fw_config_check(&rt->cfg, &rt->mit.base, err, n)) {
+    const int rc = fw_options_config(&rt->opt, &rt->dev);
+    if (rc != 0)
+        return rc;
+    rt->cfg = rt->dev.fw;
+    fw_drive_init(&rt->drive, &rt->dev);
+    if (!fw_config_check(&rt->cfg, rt->drive.base, err, n)) {
         fprintf(stderr, "ankle-fw: %s\n", err);
         return EXIT_USAGE;
     }
@@ -203,7 +196,6 @@ static int set_up(runtime *rt)
 {
     const fw_options *o = &rt->opt;
     char err[700];
-    configure(rt);
     int rc = set_up_drive(rt, err, sizeof err);
     if (rc != EXIT_OK)
         return rc;
@@ -223,9 +215,9 @@ static int set_up(runtime *rt)
     }
     rt->wall_offset_us = wall_offset_us();
     frame_log_init(&rt->log, rt->can, rt_mono_us);
-    fw_init(&rt->fw, &rt->cfg, &rt->mit.base, &rt->log.port, &prof);
+    fw_init(&rt->fw, &rt->cfg, rt->drive.base, &rt->log.port, &prof);
     pmb_init(&rt->mailbox);
-    rt_loop_init(&rt->rt, &rt->fw, &rt->mailbox, o->rate_hz, o->duration_s, o->activate);
+    rt_loop_init(&rt->rt, &rt->fw, &rt->mailbox, rt->cfg.rate_hz, o->duration_s, o->activate);
     return EXIT_OK;
 }
 
@@ -255,17 +247,20 @@ static int start_tick(runtime *rt, pthread_t *th, int *dma_fd)
 static void print_bringup_failure(const runtime *rt)
 {
     const fw_counters *n = &rt->fw.n;
+    char drive[120];
+    fw_drive_describe(&rt->dev, drive, sizeof drive);
     fprintf(stderr,
-            "ankle-fw: bring-up failed: no reply from the drive (motor ID %u, replies expected on "
-            "ID 0x%03X) within %.1f s; %u enter commands sent; heard %llu frames: %llu from the "
-            "drive, %llu from the load cell (ID 0x%03X), %llu error frames, %llu others",
-            rt->opt.id, rt->opt.reply_id, (double)rt->cfg.calibrate_timeout_s,
-            rt->mit.enter_commands, (unsigned long long)n->frames_rx,
+            "ankle-fw: bring-up failed: no reply from the drive (%s) within %.1f s; heard %llu "
+            "frames: %llu from the drive, %llu from the load cell (ID 0x%03X), %llu error frames, "
+            "%llu others",
+            drive, (double)rt->cfg.calibrate_timeout_s, (unsigned long long)n->frames_rx,
             (unsigned long long)n->driver_frames, (unsigned long long)n->loadcell_frames,
-            rt->cfg.loadcell.can_id, (unsigned long long)n->error_frames,
+            (unsigned)rt->cfg.loadcell.can_id, (unsigned long long)n->error_frames,
             (unsigned long long)n->foreign_frames);
     if (n->foreign_frames)
         fprintf(stderr, " (last ID 0x%X)", n->last_foreign_id);
+    if (rt->dev.drive == DEVICE_DRIVE_MIT)
+        fprintf(stderr, "; %u enter commands sent", rt->drive.mit.enter_commands);
     fputc('\n', stderr);
 }
 
@@ -275,7 +270,7 @@ static void print_summary(const runtime *rt)
     const fw_counters *n = &rt->fw.n;
     printf("ankle-fw: %llu cycles at %.0f Hz, final state %s, active profile '%s', profile swaps "
            "%llu, refused %llu\n",
-           (unsigned long long)s->cycles, rt->opt.rate_hz, fw_mode_name(rt->fw.mode),
+           (unsigned long long)s->cycles, (double)rt->cfg.rate_hz, fw_mode_name(rt->fw.mode),
            fw_active_profile(&rt->fw)->name, (unsigned long long)n->profile_swaps,
            (unsigned long long)n->profile_rejects);
     printf("ankle-fw: faults seen:");
@@ -325,6 +320,30 @@ static int finish(runtime *rt, int dma_fd)
     return rc;
 }
 
+/* The firmware: set up, the threads, the service loop, the summary. */
+static int run(runtime *rt, const sigset_t *sigs)
+{
+    const int src = set_up(rt);
+    if (src != EXIT_OK)
+        return src;
+    install_handlers();
+    int e = loader_start(&rt->loader, rt->opt.profile, rt->cfg.ctl.safety.hw_torque_max_nm,
+                         &rt->mailbox, &rt->rt.finished);
+    pthread_t tick_thread;
+    int dma_fd = -1;
+    if (e == 0)
+        e = start_tick(rt, &tick_thread, &dma_fd);
+    if (e != 0) {
+        fprintf(stderr, "ankle-fw: cannot start a thread: %s\n", strerror(e));
+        return EXIT_SETUP;
+    }
+    pthread_sigmask(SIG_UNBLOCK, sigs, NULL); /* only this thread takes signals */
+    service_until_done(rt);
+    pthread_join(tick_thread, NULL);
+    service_once(rt);
+    return finish(rt, dma_fd);
+}
+
 int main(int argc, char **argv)
 {
     sigset_t sigs;
@@ -334,24 +353,16 @@ int main(int argc, char **argv)
     the_runtime = &rt;
     const int prc = fw_options_parse(argc, argv, &rt.opt);
     if (prc != 0)
-        return prc < 0 ? EXIT_OK : EXIT_USAGE;
-    const int src = set_up(&rt);
-    if (src != EXIT_OK)
-        return src;
-    install_handlers();
-    int e = loader_start(&rt.loader, rt.opt.profile, rt.cfg.ctl.safety.hw_torque_max_nm,
-                         &rt.mailbox, &rt.rt.finished);
-    pthread_t tick_thread;
-    int dma_fd = -1;
-    if (e == 0)
-        e = start_tick(&rt, &tick_thread, &dma_fd);
-    if (e != 0) {
-        fprintf(stderr, "ankle-fw: cannot start a thread: %s\n", strerror(e));
-        return EXIT_SETUP;
+        return prc < 0 ? EXIT_OK : prc;
+    switch (rt.opt.cmd) {
+    case FW_CMD_CONFIG:
+        return fw_config_command(&rt.opt);
+    case FW_CMD_SELFCHECK:
+    case FW_CMD_LATENCY:
+        fprintf(stderr, "ankle-fw: this command is not built yet\n");
+        return EXIT_USAGE;
+    case FW_CMD_RUN:
+        break;
     }
-    pthread_sigmask(SIG_UNBLOCK, &sigs, NULL); /* only this thread takes signals */
-    service_until_done(&rt);
-    pthread_join(tick_thread, NULL);
-    service_once(&rt);
-    return finish(&rt, dma_fd);
+    return run(&rt, &sigs);
 }

@@ -48,7 +48,7 @@ kill %1 2>/dev/null
 wait
 cat /tmp/wrong.out /tmp/wrong.err
 [ $rc -eq 4 ] || fail "wrong motor ID: exit status $rc, expected 4"
-grep -q "bring-up failed: no reply from the drive (motor ID 2" /tmp/wrong.err ||
+grep -q "bring-up failed: no reply from the drive (MIT ak80-9, motor ID 2" /tmp/wrong.err ||
     fail "wrong motor ID: no bring-up message"
 grep -q "CALIBRATE -> FAULT.* bringup" /tmp/wrong.err || fail "wrong motor ID: no FAULT"
 echo "VMTEST PASS ankle-fw-wrong-motor-id"

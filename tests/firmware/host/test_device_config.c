@@ -123,7 +123,7 @@ static const bad_case bad[] = {
     {"loadcell width 3", "width: 4", "width: 3", 0, 0, "loadcell: width 2 or 4"},
     {"loadcell byte order", "byte_order: little", "byte_order: middle", 0, 0, "little or big"},
     {"loadcell scale NaN", "scale_n_per_count: 0.01", "scale_n_per_count: .nan", 0, 0, "finite"},
-    {"body mass missing", "  body_mass_kg: 72.2\n", "", 0, 0,
+    {"body mass missing", "participant:\n  body_mass_kg: 72.2\n", "participant: {}\n", 0, 0,
      "missing required key 'body_mass_kg'"},
     {"body mass 1e30", "body_mass_kg: 72.2", "body_mass_kg: 1e30", 0, 0, "body_mass_kg must be in"},
     {"thresholds crossed", "load_off_n: 80", "load_off_n: 300", 0, 0, "gait thresholds"},

@@ -319,6 +319,8 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                           .angle_rad = fw->joint.angle_rad,
                           .velocity_rad_s = fw->joint.velocity_rad_s,
                           .load_n = fw->load_n,
+                          .torque_ff_nm = fw->out.torque_ff_nm,
+                          .torque_pd_nm = fw->out.torque_pd_nm,
                           .torque_cmd_nm = fw->out.cmd.torque_nm,
                           .torque_drive_nm = fw->joint.torque_nm,
                           .temp_c = fw->joint.temp_c,

@@ -83,6 +83,8 @@ typedef struct {
     float angle_rad;
     float velocity_rad_s;
     float load_n;
+    float torque_ff_nm;    /* pattern torque requested */
+    float torque_pd_nm;    /* PD torque requested */
     float torque_cmd_nm;   /* total torque the controller commands */
     float torque_drive_nm; /* the drive's own torque estimate (joint side) */
     float temp_c;

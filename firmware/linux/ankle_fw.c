@@ -29,6 +29,7 @@
 #include "firmware/linux/rt_loop.h"
 #include "firmware/linux/rt_setup.h"
 #include "firmware/host/profile_file.h"
+#include "firmware/host/telemetry.h"
 #include "hal/can_socketcan.h"
 #include "hal/can_unix.h"
 #include "hal/motor_mit.h"
@@ -49,6 +50,9 @@ typedef struct {
     frame_log log;
     FILE *log_file;
     bool log_failed;
+    FILE *telemetry_file;
+    bool telemetry_failed;
+    uint64_t telemetry_t0_us;
     char log_iface[16];
     uint64_t wall_offset_us; /* CLOCK_REALTIME - CLOCK_MONOTONIC at start */
     fw_state fw;
@@ -134,8 +138,31 @@ static void drain_log(runtime *rt)
     }
 }
 
+/* Every cycle's record into --telemetry FILE; a failing file stops only the telemetry. */
+static void drain_telemetry(runtime *rt)
+{
+    fw_record r;
+    while (spsc_pop(&rt->rt.telemetry, &r)) {
+        if (!rt->telemetry_file || rt->telemetry_failed)
+            continue;
+        if (rt->telemetry_t0_us == 0)
+            rt->telemetry_t0_us = r.t_us;
+        telemetry_row(rt->telemetry_file, &r, rt->telemetry_t0_us);
+        fputc('\n', rt->telemetry_file);
+    }
+    if (rt->telemetry_file && !rt->telemetry_failed &&
+        (fflush(rt->telemetry_file) != 0 || ferror(rt->telemetry_file))) {
+        fprintf(stderr,
+                "ankle-fw: telemetry %s: write failed (%s); telemetry stopped, control "
+                "continues\n",
+                rt->opt.telemetry, strerror(errno));
+        rt->telemetry_failed = true;
+    }
+}
+
 static void service_once(runtime *rt)
 {
+    drain_telemetry(rt);
     rt_event e;
     while (spsc_pop(&rt->rt.events, &e))
         report_event(&e);
@@ -176,6 +203,21 @@ static int open_can(runtime *rt, char *err, size_t n)
     return rt->can ? 0 : -1;
 }
 
+static int open_telemetry(runtime *rt)
+{
+    const fw_options *o = &rt->opt;
+    if (!(rt->telemetry_file = fopen(o->telemetry, "w"))) {
+        fprintf(stderr, "ankle-fw: --telemetry %s: %s\n", o->telemetry, strerror(errno));
+        return -1;
+    }
+    char source[1200], drive[120];
+    fw_drive_describe(&rt->dev, drive, sizeof drive);
+    snprintf(source, sizeof source, "ankle-fw, configuration '%s' (%s), profile %s, %s",
+             rt->dev.name, o->config ? o->config : "compiled-in default", o->profile, drive);
+    telemetry_header(rt->telemetry_file, source, "");
+    return 0;
+}
+
 /* The configuration, the drive and their check, before any I/O. */
 static int set_up_drive(runtime *rt, char *err, size_t n)
 {
@@ -213,11 +255,18 @@ static int set_up(runtime *rt)
         can_close(rt->can);
         return EXIT_SETUP;
     }
+    if (o->telemetry && open_telemetry(rt) != 0) {
+        if (rt->log_file)
+            fclose(rt->log_file);
+        can_close(rt->can);
+        return EXIT_SETUP;
+    }
     rt->wall_offset_us = wall_offset_us();
     frame_log_init(&rt->log, rt->can, rt_mono_us);
     fw_init(&rt->fw, &rt->cfg, rt->drive.base, &rt->log.port, &prof);
     pmb_init(&rt->mailbox);
     rt_loop_init(&rt->rt, &rt->fw, &rt->mailbox, rt->cfg.rate_hz, o->duration_s, o->activate);
+    rt->rt.telemetry_on = rt->telemetry_file != NULL;
     return EXIT_OK;
 }
 
@@ -289,12 +338,14 @@ static void print_summary(const runtime *rt)
            (unsigned long long)s->cycle_max_us, (unsigned long long)s->misses,
            (unsigned long long)s->overruns);
     printf("ankle-fw: frames tx %llu rx %llu (drive %llu, load cell %llu, error %llu, foreign "
-           "%llu), tx full %llu, tx failed %llu, log lost %llu, events lost %llu\n",
+           "%llu), tx full %llu, tx failed %llu, log lost %llu, events lost %llu, telemetry lost "
+           "%llu\n",
            (unsigned long long)n->frames_tx, (unsigned long long)n->frames_rx,
            (unsigned long long)n->driver_frames, (unsigned long long)n->loadcell_frames,
            (unsigned long long)n->error_frames, (unsigned long long)n->foreign_frames,
            (unsigned long long)n->tx_full, (unsigned long long)n->tx_failed,
-           (unsigned long long)rt->log.lost, (unsigned long long)s->events_lost);
+           (unsigned long long)rt->log.lost, (unsigned long long)s->events_lost,
+           (unsigned long long)s->telemetry_lost);
 }
 
 static int exit_status(const runtime *rt)
@@ -311,6 +362,8 @@ static int finish(runtime *rt, int dma_fd)
     print_summary(rt);
     int rc = exit_status(rt);
     if (rt->log_file && fclose(rt->log_file) != 0 && rc == EXIT_OK)
+        rc = EXIT_SETUP;
+    if (rt->telemetry_file && fclose(rt->telemetry_file) != 0 && rc == EXIT_OK)
         rc = EXIT_SETUP;
     if (fflush(stdout) != 0 && rc == EXIT_OK)
         rc = EXIT_SETUP;

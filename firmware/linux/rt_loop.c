@@ -46,6 +46,8 @@ void rt_loop_init(rt_loop *l, fw_state *fw, profile_mailbox *mb, double rate_hz,
     l->fw = fw;
     l->mailbox = mb;
     spsc_init(&l->events, l->event_storage, sizeof l->event_storage[0], RT_EVENT_RING);
+    spsc_init(&l->telemetry, l->telemetry_storage, sizeof l->telemetry_storage[0],
+              RT_TELEMETRY_RING);
     atomic_init(&l->stop_requested, false);
     atomic_init(&l->finished, false);
 }
@@ -120,6 +122,8 @@ static void tick(rt_loop *l, const struct timespec *deadline, int64_t period_ns,
         push_event(l, RT_EV_MODE, before);
     if (fw->n.profile_swaps != swaps)
         push_event(l, RT_EV_SWAP, fw->mode);
+    if (l->telemetry_on && !spsc_push(&l->telemetry, &fw->rec))
+        l->stats.telemetry_lost++;
     pmb_take(l->mailbox, fw);
 }
 

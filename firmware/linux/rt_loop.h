@@ -29,7 +29,8 @@
 #include "firmware/spsc.h"
 
 #define RT_HIST_US     20000 /* 1 us bins; later samples go to the last bin (max is exact) */
-#define RT_EVENT_RING  64
+#define RT_EVENT_RING     64
+#define RT_TELEMETRY_RING 4096 /* 4 s of cycles at 1 kHz between two drains */
 #define RT_STOP_DAMP_S 0.1
 
 typedef enum { RT_EV_MODE, RT_EV_SWAP } rt_event_kind;
@@ -47,7 +48,7 @@ typedef struct {
 typedef struct {
     uint32_t wake_hist[RT_HIST_US + 1];  /* deadline to wake-up */
     uint32_t cycle_hist[RT_HIST_US + 1]; /* deadline to the end of the tick */
-    uint64_t cycles, misses, overruns, events_lost;
+    uint64_t cycles, misses, overruns, events_lost, telemetry_lost;
     uint32_t faults_seen; /* every safe_fault bit latched during the run */
     uint64_t wake_max_us, cycle_max_us;
 } rt_stats;
@@ -61,6 +62,9 @@ typedef struct {
     /* shared */
     spsc_ring events; /* producer: the RT thread */
     rt_event event_storage[RT_EVENT_RING];
+    bool telemetry_on;   /* push every cycle's record */
+    spsc_ring telemetry; /* producer: the RT thread; a full ring is counted, never waited on */
+    fw_record telemetry_storage[RT_TELEMETRY_RING];
     atomic_bool stop_requested; /* set by the signal handler's thread */
     atomic_bool finished;       /* set by the RT thread as its last act */
     /* RT-owned; read after the thread has finished */

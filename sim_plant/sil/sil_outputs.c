@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "firmware/host/output.h"
+#include "firmware/host/telemetry.h"
 #include "hal/candump.h"
 #include "sim_plant/analysis/refdata.h"
 #include "sim_plant/analysis/svg.h"
@@ -185,8 +186,10 @@ int sil_open_outputs(const sil_options *o, bool walker, out_files *of, char *err
         sil_close_outputs(of, ignored, sizeof ignored);
         return -1;
     }
-    fprintf(of->log, "t_s,phase,phase_true,state,walking,torque_cmd_nm,torque_delivered_nm,"
-                     "angle_rad,velocity_rad_s,load_n,vgrf_n,faults\n");
+    char source[SIL_PATH_MAX + 64];
+    snprintf(source, sizeof source, "ankle-sil, profile %s, plant %s, driver %s", o->profile_path,
+             o->plant, o->driver);
+    telemetry_header(of->log, source, TELEMETRY_SIL_COLUMNS);
     if (walker)
         walker_csv_header(of->walker);
     return 0;
@@ -228,12 +231,9 @@ void sil_log_cycle(sil_world *w, double t_s, double tau_del_nm, bool frozen)
         log_walker(w->of.walker, &w->ps);
     if (!w->of.log)
         return;
-    const fw_record *rec = &w->fw.rec;
-    const plant_view *pv = &w->pv;
-    fprintf(w->of.log, "%.6f,%.4f,%.4f,%s,%d,%.4f,%.4f,%.6f,%.5f,%.2f,%.2f,0x%x\n", t_s,
-            (double)rec->phase, pv->phase, fw_mode_name(rec->mode), rec->walking,
-            (double)rec->torque_cmd_nm, tau_del_nm, pv->theta, pv->omega, (double)rec->load_n,
-            pv->grf_y, rec->faults);
+    (void)t_s;
+    telemetry_row(w->of.log, &w->fw.rec, w->period_us);
+    fprintf(w->of.log, ",%.2f,%.4f,%.2f\n", w->pv.phase * 100.0, tau_del_nm, w->pv.grf_y);
 }
 
 /* ---- at the end ------------------------------------------------------------------- */

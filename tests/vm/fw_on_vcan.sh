@@ -8,7 +8,7 @@ fail() { echo "VMTEST FAIL ankle-fw-on-vcan0: $*"; exit 1; }
 
 ankle-mitemu --realtime --can vcan0 --duration 6 >/tmp/emu.out &
 ankle-fw --can vcan0 --profile /data/pow.yaml --activate --duration 3 --log /tmp/fw.log \
-    >/tmp/fw.out 2>/tmp/fw.err
+    --telemetry /tmp/fw.csv >/tmp/fw.out 2>/tmp/fw.err
 rc=$?
 wait
 cat /tmp/fw.out /tmp/fw.err /tmp/emu.out
@@ -24,7 +24,14 @@ tail -n 1 /tmp/fw.log | grep -q " 001#FFFFFFFFFFFFFFFD$" || fail "the last frame
 disorder=$(awk '{ t = substr($1, 2, length($1) - 2) + 0; if (n++ && t < p) bad++; p = t }
                END { print bad + 0 }' /tmp/fw.log)
 [ "$disorder" -eq 0 ] || fail "$disorder log lines earlier than the line before"
-echo "VMTEST PASS ankle-fw-on-vcan0 ($n frames to the drive, exit $rc)"
+# telemetry: one row per cycle, in time order, ACTIVE rows with torque commanded
+cycles=$(sed -n 's/^ankle-fw: \([0-9]*\) cycles at.*/\1/p' /tmp/fw.out)
+rows=$(($(wc -l </tmp/fw.csv) - 2))
+[ "$rows" -eq "$cycles" ] || fail "telemetry: $rows rows for $cycles cycles"
+head -n 2 /tmp/fw.csv | tail -n 1 | grep -q '^t_s,cycle,state,phase_pct,' || fail "telemetry header"
+active=$(grep -c ',ACTIVE,' /tmp/fw.csv)
+[ "$active" -gt 2500 ] || fail "telemetry: only $active ACTIVE rows"
+echo "VMTEST PASS ankle-fw-on-vcan0 ($n frames to the drive, $rows telemetry rows, exit $rc)"
 
 
 # The drive powered after the host: the enter command is repeated until it answers.

@@ -18,8 +18,22 @@
 # Objects made through pattern chains (tests, benchmarks, fuzzers) are kept.
 .PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/fuzz/obj/%.o
 
+# Cross builds: `make ARCH=arm64` (or armhf) builds the programs with Debian's
+# cross compiler and multiarch libraries (tools/deps.sh cross) into their own
+# folder, build-arm64/: a cross build never leaves a binary in build/.
+ARCH ?=
+ifeq ($(ARCH),)
 B        := build
 CC       ?= cc
+else ifeq ($(ARCH),arm64)
+B        := build-arm64
+CC       := aarch64-linux-gnu-gcc
+else ifeq ($(ARCH),armhf)
+B        := build-armhf
+CC       := arm-linux-gnueabihf-gcc
+else
+$(error ARCH is arm64 or armhf (empty: this machine))
+endif
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
             -Wformat=2 -Wvla -Wundef
 CSTD     := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE

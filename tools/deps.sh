@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Check (and, as root with apt-get, install) the Debian packages a make goal needs.
-# Usage: tools/deps.sh run|test|bench
+# Usage: tools/deps.sh run|test|bench|cross
+# A package named NAME:ARCH comes from Debian's multiarch archive; the
+# architecture is added to dpkg first (root only).
 set -euo pipefail
 
 run_pkgs=(gcc make libc6-dev libyaml-dev libjansson-dev)
 test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-eabi
            clang libclang-rt-14-dev clang-format cppcheck
-           qemu-system-x86 busybox-static cpio gzip)
+           qemu-system-x86 busybox-static cpio gzip
+           gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64)
+cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-user
+            libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64 libc6-dev:armhf libyaml-dev:armhf
+            libjansson-dev:armhf)
 
 bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user)
 
@@ -15,7 +21,8 @@ case "${1:-}" in
 run) pkgs=("${run_pkgs[@]}") ;;
 test) pkgs=("${test_pkgs[@]}") ;;
 bench) pkgs=("${bench_pkgs[@]}") ;;
-*) echo "usage: $0 run|test|bench" >&2; exit 2 ;;
+cross) pkgs=("${cross_pkgs[@]}") ;;
+*) echo "usage: $0 run|test|bench|cross" >&2; exit 2 ;;
 esac
 
 missing=()
@@ -27,6 +34,12 @@ done
 if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
     echo "deps: installing ${missing[*]}" >&2
     export DEBIAN_FRONTEND=noninteractive
+    for p in "${missing[@]}"; do
+        arch=${p#*:}
+        if [ "$arch" != "$p" ] && ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+            dpkg --add-architecture "$arch"
+        fi
+    done
     apt-get update -qq >/dev/null
     apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
     exit 0

@@ -289,12 +289,12 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                               .enable = enable,
                               .reset = reset};
         ctl_step(&fw->ctl, &fw->cfg.ctl, fw_active_profile(fw), &in, &fw->out);
-        if (fw->out.faults != 0 || fw->fw_faults != 0) {
+        /* a comms problem is an event of this cycle: the supervisor latched it */
+        fw->comms_fault = false;
+        if (fw->out.faults != 0 || fw->fw_faults != 0)
             fw->mode = FW_FAULT;
-        } else if (fw->mode == FW_FAULT) {
+        else if (fw->mode == FW_FAULT)
             fw->mode = FW_STANDBY; /* reset accepted: no cause left */
-            fw->comms_fault = false;
-        }
         send_command(fw, t_us);
     } else {
         memset(&fw->out, 0, sizeof fw->out);

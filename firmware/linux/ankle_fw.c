@@ -70,6 +70,12 @@ static void on_stop_signal(int sig)
     atomic_store(&the_runtime->rt.stop_requested, true);
 }
 
+static void on_reset_signal(int sig)
+{
+    (void)sig;
+    atomic_store(&the_runtime->rt.reset_requested, true);
+}
+
 static void on_reload_signal(int sig)
 {
     (void)sig;
@@ -82,12 +88,16 @@ static void handled_signals(sigset_t *set)
     sigaddset(set, SIGINT);
     sigaddset(set, SIGTERM);
     sigaddset(set, SIGHUP);
+    sigaddset(set, SIGUSR1);
 }
 
 static void install_handlers(void)
 {
     struct sigaction stop = {.sa_handler = on_stop_signal, .sa_flags = SA_RESTART};
     struct sigaction reload = {.sa_handler = on_reload_signal, .sa_flags = SA_RESTART};
+    struct sigaction reset = {.sa_handler = on_reset_signal, .sa_flags = SA_RESTART};
+    sigemptyset(&reset.sa_mask);
+    sigaction(SIGUSR1, &reset, NULL);
     sigemptyset(&stop.sa_mask);
     sigemptyset(&reload.sa_mask);
     sigaction(SIGINT, &stop, NULL);
@@ -114,11 +124,19 @@ static void print_faults(FILE *f, uint32_t faults, uint32_t fw_faults)
 
 static void report_event(const rt_event *e)
 {
+    if (e->kind == RT_EV_RESET_REFUSED) {
+        fprintf(stderr, "ankle-fw: reset (SIGUSR1) refused: a cause is still present:");
+        print_faults(stderr, e->faults, e->fw_faults);
+        fputc('\n', stderr);
+        return;
+    }
     if (e->kind == RT_EV_SWAP) {
         fprintf(stderr, "ankle-fw: profile '%s' now active (swap %llu)\n", e->profile_name,
                 (unsigned long long)e->profile_swaps);
         return;
     }
+    if (e->from == FW_FAULT && e->to == FW_STANDBY)
+        fprintf(stderr, "ankle-fw: reset (SIGUSR1) accepted: no cause present\n");
     fprintf(stderr, "ankle-fw: %s -> %s", fw_mode_name(e->from), fw_mode_name(e->to));
     if (e->to == FW_FAULT)
         print_faults(stderr, e->faults, e->fw_faults);

@@ -49,6 +49,7 @@ void rt_loop_init(rt_loop *l, fw_state *fw, profile_mailbox *mb, double rate_hz,
     spsc_init(&l->telemetry, l->telemetry_storage, sizeof l->telemetry_storage[0],
               RT_TELEMETRY_RING);
     atomic_init(&l->stop_requested, false);
+    atomic_init(&l->reset_requested, false);
     atomic_init(&l->finished, false);
 }
 
@@ -78,7 +79,7 @@ static void push_event(rt_loop *l, rt_event_kind kind, fw_mode from)
                   .t_us = fw->rec.t_us,
                   .from = from,
                   .to = fw->mode,
-                  .faults = fw->out.faults,
+                  .faults = kind == RT_EV_RESET_REFUSED ? fw->out.causes : fw->out.faults,
                   .fw_faults = fw->fw_faults,
                   .profile_swaps = fw->n.profile_swaps,
                   .n = fw->n};
@@ -104,10 +105,20 @@ static uint64_t wake(rt_loop *l, struct timespec *deadline, int64_t period_ns)
     return (uint64_t)(ts_ns(&now) / NS_PER_US);
 }
 
+/* A reset asked for in the previous cycle: refused when the fault is still there. */
+static void report_reset(rt_loop *l, bool asked, fw_mode before)
+{
+    if (asked && before == FW_FAULT && l->fw->mode == FW_FAULT)
+        push_event(l, RT_EV_RESET_REFUSED, before);
+}
+
 static void tick(rt_loop *l, const struct timespec *deadline, int64_t period_ns, uint64_t now_us)
 {
     fw_state *fw = l->fw;
     const fw_mode before = fw->mode;
+    const bool reset = atomic_exchange_explicit(&l->reset_requested, false, memory_order_relaxed);
+    if (reset)
+        fw_request_mode(fw, FW_REQ_RESET);
     const uint64_t swaps = fw->n.profile_swaps;
     fw_tick(fw, now_us);
     const uint64_t end_us = rt_mono_us();
@@ -120,6 +131,7 @@ static void tick(rt_loop *l, const struct timespec *deadline, int64_t period_ns,
     l->stats.faults_seen |= fw->out.faults;
     if (fw->mode != before)
         push_event(l, RT_EV_MODE, before);
+    report_reset(l, reset, before);
     if (fw->n.profile_swaps != swaps)
         push_event(l, RT_EV_SWAP, fw->mode);
     if (l->telemetry_on && !spsc_push(&l->telemetry, &fw->rec))

@@ -13,6 +13,10 @@
  * real time, so the supervisor sees the real dt and latches SAFE_F_TIME when
  * it exceeds max_dt_s (5 periods by default).
  *
+ * Reset (reset_requested): FW_REQ_RESET to a latched FAULT; the firmware
+ * accepts it only when no cause is present (then FAULT -> STANDBY is an
+ * event), else RT_EV_RESET_REFUSED carries the causes.
+ *
  * Stop (stop_requested, --duration, or a bring-up fault): STANDBY (damping)
  * for 100 ms unless already FAULT or IDLE, then FW_REQ_STOP, which sends the
  * drive's exit command in the next tick, and the thread ends.
@@ -33,7 +37,7 @@
 #define RT_TELEMETRY_RING 4096 /* 4 s of cycles at 1 kHz between two drains */
 #define RT_STOP_DAMP_S    0.1
 
-typedef enum { RT_EV_MODE, RT_EV_SWAP } rt_event_kind;
+typedef enum { RT_EV_MODE, RT_EV_SWAP, RT_EV_RESET_REFUSED } rt_event_kind;
 
 typedef struct {
     rt_event_kind kind;
@@ -65,8 +69,9 @@ typedef struct {
     bool telemetry_on;   /* push every cycle's record */
     spsc_ring telemetry; /* producer: the RT thread; a full ring is counted, never waited on */
     fw_record telemetry_storage[RT_TELEMETRY_RING];
-    atomic_bool stop_requested; /* set by the signal handler's thread */
-    atomic_bool finished;       /* set by the RT thread as its last act */
+    atomic_bool stop_requested;  /* set by the signal handler's thread */
+    atomic_bool reset_requested; /* the same: clear a latched FAULT if no cause is present */
+    atomic_bool finished;        /* set by the RT thread as its last act */
     /* RT-owned; read after the thread has finished */
     rt_stats stats;
 } rt_loop;

@@ -431,6 +431,16 @@ static void test_comms_fault_rules(void **state)
     step(&r);
     assert_int_equal(r.fw.mode, FW_FAULT);
     assert_true(r.fw.out.faults & SAFE_F_COMMS);
+    /* a comms fault is an event: once the link works again, a reset clears it */
+    fw_request_mode(&r.fw, FW_REQ_RESET);
+    step(&r); /* the queue is still full: refused */
+    assert_int_equal(r.fw.mode, FW_FAULT);
+    r.can.send_status = CAN_OK;
+    steps(&r, 3);
+    assert_int_equal(r.fw.mode, FW_FAULT); /* latched without a reset */
+    fw_request_mode(&r.fw, FW_REQ_RESET);
+    step(&r);
+    assert_int_equal(r.fw.mode, FW_STANDBY);
 
     static rig e;
     rig_init(&e);

@@ -114,3 +114,25 @@ stop_fw
 grep -q "active profile 'PASS', profile swaps 1," $d/reload.out || fail "summary: $(head -n 1 $d/reload.out)"
 grep -q "deadline misses 0," $d/reload.out || fail "deadline misses during the reloads"
 pass "6 hostile files refused, then PASS swapped in"
+
+# ---- 4. clearing a latched FAULT without a restart (SIGUSR1) -------------------
+name=fw-reset
+cp /data/pow.yaml $d/reset.yaml
+run_fw reset $d/reset.yaml
+wait_for $d/reset.err "STANDBY -> ACTIVE" 1 || fail "never ACTIVE"
+kill -KILL $emu # the drive goes silent
+wait $emu 2>/dev/null
+wait_for $d/reset.err "ACTIVE -> FAULT" 1 || fail "a silent drive did not fault"
+kill -USR1 $fw
+wait_for $d/reset.err "reset (SIGUSR1) refused" 1 || fail "no answer to the reset"
+grep "reset (SIGUSR1) refused" $d/reset.err | grep -q stale_driver || fail "refused without naming the cause"
+sh -c "exec ankle-mitemu --can unix:$d/reset.bus --duration 60 --realtime" >$d/reset.emu2 2>&1 &
+emu=$!
+sleep 0.5
+grep -q "FAULT -> STANDBY" $d/reset.err && fail "the fault cleared itself without a reset"
+kill -USR1 $fw
+wait_for $d/reset.err "reset (SIGUSR1) accepted" 1 || fail "the reset was not accepted with the drive back"
+wait_for $d/reset.err "STANDBY -> ACTIVE" 2 || fail "not ACTIVE again after the reset"
+stop_fw
+[ $rc -eq 3 ] || fail "exit status $rc (a fault latched during the run: 3)"
+pass "refused while the drive was silent, accepted when it answered"

@@ -28,6 +28,7 @@
 #include "firmware/linux/options.h"
 #include "firmware/linux/rt_loop.h"
 #include "firmware/linux/rt_setup.h"
+#include "firmware/linux/selfcheck.h"
 #include "firmware/host/profile_file.h"
 #include "firmware/host/telemetry.h"
 #include "hal/can_socketcan.h"
@@ -38,8 +39,6 @@
 #define SLOW_LOAD_WARN_US 2000000u
 
 enum { EXIT_OK = 0, EXIT_SETUP = 1, EXIT_USAGE = 2, EXIT_FAULT = 3, EXIT_BRINGUP = 4 };
-
-#define FW_UNIX_PREFIX "unix:"
 
 typedef struct {
     fw_options opt;
@@ -208,16 +207,7 @@ static void service_until_done(runtime *rt)
 
 static int open_can(runtime *rt, char *err, size_t n)
 {
-    const char *can = rt->opt.can;
-    if (strncmp(can, FW_UNIX_PREFIX, strlen(FW_UNIX_PREFIX)) == 0) {
-        rt->can = can_unix_open(can + strlen(FW_UNIX_PREFIX), 0, err, n);
-        snprintf(rt->log_iface, sizeof rt->log_iface, "unix0");
-    } else {
-        can_socketcan_id ids[FW_DRIVE_MAX_RX_IDS];
-        const int k = fw_drive_rx_ids(&rt->dev, ids);
-        rt->can = can_socketcan_open(can, ids, (size_t)k, err, n);
-        snprintf(rt->log_iface, sizeof rt->log_iface, "%s", can);
-    }
+    rt->can = fw_open_can(&rt->dev, rt->opt.can, rt->log_iface, err, n);
     return rt->can ? 0 : -1;
 }
 
@@ -429,6 +419,7 @@ int main(int argc, char **argv)
     case FW_CMD_CONFIG:
         return fw_config_command(&rt.opt);
     case FW_CMD_SELFCHECK:
+        return fw_selfcheck_command(&rt.opt);
     case FW_CMD_LATENCY:
         fprintf(stderr, "ankle-fw: this command is not built yet\n");
         return EXIT_USAGE;

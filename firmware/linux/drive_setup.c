@@ -2,6 +2,11 @@
 #include "firmware/linux/drive_setup.h"
 
 #include <stdio.h>
+#include <string.h>
+
+#include "hal/can_unix.h"
+
+#define UNIX_PREFIX "unix:"
 
 void fw_drive_init(fw_drive *d, const device_config *c)
 {
@@ -37,4 +42,16 @@ void fw_drive_describe(const device_config *c, char *buf, size_t n)
     else
         snprintf(buf, n, "MIT %s, motor ID %u, replies expected on ID 0x%03X",
                  mit_model_name(c->mit_model), (unsigned)c->drive_id, (unsigned)c->reply_id);
+}
+
+can_port *fw_open_can(const device_config *c, const char *name, char iface[16], char *err, size_t n)
+{
+    if (strncmp(name, UNIX_PREFIX, strlen(UNIX_PREFIX)) == 0) {
+        snprintf(iface, 16, "unix0");
+        return can_unix_open(name + strlen(UNIX_PREFIX), 0, err, n);
+    }
+    can_socketcan_id ids[FW_DRIVE_MAX_RX_IDS];
+    const int k = fw_drive_rx_ids(c, ids);
+    snprintf(iface, 16, "%s", name);
+    return can_socketcan_open(name, ids, (size_t)k, err, n);
 }

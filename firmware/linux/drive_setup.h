@@ -21,6 +21,12 @@ void fw_drive_init(fw_drive *d, const device_config *c);
  * returns how many (at most FW_DRIVE_MAX_RX_IDS). */
 int fw_drive_rx_ids(const device_config *c, can_socketcan_id ids[FW_DRIVE_MAX_RX_IDS]);
 
+/* Open the CAN interface `name` (SocketCAN, kernel-filtered to the drive's
+ * and the load cell's IDs) or "unix:PATH" (role 0 of the local link); the
+ * interface name for a candump log goes to iface. NULL with err set. */
+can_port *fw_open_can(const device_config *c, const char *name, char iface[16], char *err,
+                      size_t n);
+
 /* "MIT ak80-9, ID 1, replies on 0x000" / "CiA 402 node 1": for messages. */
 void fw_drive_describe(const device_config *c, char *buf, size_t n);
 

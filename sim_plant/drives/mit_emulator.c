@@ -14,6 +14,7 @@ void mit_emu_default_params(mit_emu_params *p, mit_model model, uint8_t id)
     p->tx = (motor_transmission){.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f};
     actuator_default_params(&p->act, p->ranges.t_max_nm);
     p->timeout_s = 0.025f;
+    p->encoder_sign = 1.0f;
 }
 
 void mit_emu_init(mit_emu_state *s, const mit_emu_params *p)
@@ -72,8 +73,9 @@ float mit_emu_step(mit_emu_state *s, const mit_emu_params *p, float joint_angle_
                    float joint_velocity_rad_s, float dt_s, uint64_t t_us)
 {
     const motor_transmission *t = &p->tx;
-    s->p_rad = t->zero_rad + t->direction * t->ratio * joint_angle_rad;
-    s->v_rad_s = t->direction * t->ratio * joint_velocity_rad_s;
+    const float motor_v_rad_s = t->direction * t->ratio * joint_velocity_rad_s;
+    s->p_rad = t->zero_rad + p->encoder_sign * t->direction * t->ratio * joint_angle_rad;
+    s->v_rad_s = p->encoder_sign * motor_v_rad_s;
 
     float tau_ref = 0.0f;
     const bool timed_out =
@@ -91,6 +93,6 @@ float mit_emu_step(mit_emu_state *s, const mit_emu_params *p, float joint_angle_
         s->error = 1;
     if (s->error)
         tau_ref = 0.0f;
-    const float tau_out = actuator_step(&s->act, &p->act, tau_ref, s->v_rad_s, dt_s);
+    const float tau_out = actuator_step(&s->act, &p->act, tau_ref, motor_v_rad_s, dt_s);
     return t->direction * t->ratio * tau_out;
 }

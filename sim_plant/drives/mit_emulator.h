@@ -29,6 +29,9 @@ typedef struct {
     motor_transmission tx; /* the physical transmission to the joint */
     actuator_params act;   /* the actuator; over-temperature is error 1 */
     float timeout_s;       /* watchdog, about 0.025 s */
+    float encoder_sign;    /* 1; -1: the encoder counts against the motor's torque
+                            * (a polarity fault: the drive's own PD, and every
+                            * controller on its readings, becomes positive feedback) */
 } mit_emu_params;
 
 typedef struct {

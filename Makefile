@@ -93,11 +93,13 @@ $(B)/gen/refdata_bovi.c: sim_plant/analysis/data/bovi2011_adult_natural.csv tool
 # ---- programs ------------------------------------------------------------------
 # NAME_MAIN: its entry file; NAME_LIBS: the libraries it may link. ankle-fw is
 # the hardware build: no simulator library (make layers checks its link map).
-PROGRAMS := ankle-fw ankle-mitemu ankle-sil ankle-walkopt ankle-profile ankle-fit ankle-candecode
+PROGRAMS := ankle-fw ankle-mitemu ankle-cia402emu ankle-sil ankle-walkopt ankle-profile ankle-fit ankle-candecode
 ankle-fw_MAIN        := firmware/linux/ankle_fw.c
 ankle-fw_LIBS        := fwlinux fwhost firmware hal control
 ankle-mitemu_MAIN    := sim_plant/drives/ankle_mitemu.c
 ankle-mitemu_LIBS    := sim fwhost hal control
+ankle-cia402emu_MAIN := sim_plant/drives/ankle_cia402emu.c
+ankle-cia402emu_LIBS := sim fwhost hal control
 ankle-sil_MAIN       := sim_plant/sil/ankle_sil.c
 ankle-walkopt_MAIN   := tools/ankle_walkopt.c
 ankle-profile_MAIN   := tools/ankle_profile.c
@@ -115,7 +117,7 @@ $(foreach p,$(PROGRAMS),$(eval $(call program_rule,$(p))))
 TOOLS := $(addprefix $(B)/,$(PROGRAMS))
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
-VM_PROGRAMS := ankle-fw ankle-mitemu
+VM_PROGRAMS := ankle-fw ankle-mitemu ankle-cia402emu
 VM_BINS := $(B)/vm/bin/vmtest $(addprefix $(B)/vm/bin/,$(VM_PROGRAMS))
 define vm_rule
 $(B)/vm/bin/$(1): $(B)/rel/$(patsubst %.c,%.o,$($(1)_MAIN)) $(call libs,rel,$(call prog_libs,$(1)))

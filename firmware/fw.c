@@ -108,6 +108,17 @@ static uint16_t age_next(uint16_t a)
     return a == AGE_MAX ? AGE_MAX : (uint16_t)(a + 1);
 }
 
+static void count_drive_frame(fw_state *fw, const can_frame *f, motor_rx rx, bool *fresh_drive)
+{
+    if (rx == MOTOR_RX_NOT_MINE) {
+        fw->n.foreign_frames++;
+        fw->n.last_foreign_id = f->id;
+        return;
+    }
+    fw->n.driver_frames++;
+    *fresh_drive |= rx == MOTOR_RX_STATE;
+}
+
 static void read_inputs(fw_state *fw)
 {
     bool fresh_drive = false, fresh_load = false;
@@ -127,12 +138,8 @@ static void read_inputs(fw_state *fw)
             fw->load_n = load;
             fresh_load = true;
             fw->n.loadcell_frames++;
-        } else if (motor_receive(fw->drv, &f, &fw->joint)) {
-            fresh_drive = true;
-            fw->n.driver_frames++;
         } else {
-            fw->n.foreign_frames++;
-            fw->n.last_foreign_id = f.id;
+            count_drive_frame(fw, &f, motor_offer(fw->drv, &f, &fw->joint), &fresh_drive);
         }
     }
     fw->driver_age = fresh_drive ? 0 : age_next(fw->driver_age);

@@ -95,7 +95,7 @@ typedef struct {
 
 typedef struct {
     uint64_t frames_rx, frames_tx, tx_full, tx_failed;
-    uint64_t driver_frames;   /* accepted as the drive's */
+    uint64_t driver_frames;   /* the drive's (with a fresh state or not: heartbeats, SDO answers) */
     uint64_t loadcell_frames; /* accepted as the load cell's */
     uint64_t error_frames;    /* controller error frames */
     uint64_t foreign_frames;  /* neither: another node, or a frame the driver refused */

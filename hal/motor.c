@@ -46,10 +46,15 @@ int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_f
     return d->ops->command(d, &drv, t_us, out, max);
 }
 
+motor_rx motor_offer(motor_driver *d, const can_frame *f, motor_state *joint)
+{
+    const motor_rx rx = d->ops->receive(d, f);
+    if (rx == MOTOR_RX_STATE)
+        motor_state_to_joint(&d->tx, &d->state, joint);
+    return rx;
+}
+
 bool motor_receive(motor_driver *d, const can_frame *f, motor_state *joint)
 {
-    if (!d->ops->receive(d, f))
-        return false;
-    motor_state_to_joint(&d->tx, &d->state, joint);
-    return true;
+    return motor_offer(d, f, joint) == MOTOR_RX_STATE;
 }

@@ -66,6 +66,15 @@ typedef struct {
 
 typedef struct motor_driver motor_driver;
 
+/* What a received frame was to a driver. */
+typedef enum {
+    MOTOR_RX_NOT_MINE, /* another node's frame, or not a drive frame at all */
+    MOTOR_RX_TAKEN,    /* this drive's, no new state: a heartbeat, an SDO answer, a
+                          status PDO waiting for its position PDO, a reply that did not
+                          decode (the driver counts those) */
+    MOTOR_RX_STATE,    /* this drive's, and d->state is fresh */
+} motor_rx;
+
 typedef struct {
     /* One step of bringing the drive to torque mode: frames to send (<= max), *ready once done. */
     int (*start)(motor_driver *d, uint64_t t_us, can_frame *out, int max, bool *ready);
@@ -74,8 +83,8 @@ typedef struct {
                    int max);
     /* Frames that leave the drive in its own safe state (exit motor mode, disable). */
     int (*stop)(motor_driver *d, uint64_t t_us, can_frame *out, int max);
-    /* A received frame: true if it was this drive's and updated d->state (driver units). */
-    bool (*receive)(motor_driver *d, const can_frame *f);
+    /* A received frame: whose it was, and whether d->state (driver units) is fresh. */
+    motor_rx (*receive)(motor_driver *d, const can_frame *f);
 } motor_driver_ops;
 
 /* The largest magnitudes a reply can carry without its code saturating. */
@@ -101,7 +110,11 @@ void motor_joint_range(const motor_driver *d, motor_range *joint);
 /* Joint-side command to driver-side frames (transmission applied). */
 int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_frame *out, int max);
 
-/* Offer a frame; on true, *joint holds the joint-side state (transmission applied). */
+/* Offer a frame; on MOTOR_RX_STATE, *joint holds the joint-side state
+ * (transmission applied), otherwise it is untouched. */
+motor_rx motor_offer(motor_driver *d, const can_frame *f, motor_state *joint);
+
+/* motor_offer(...) == MOTOR_RX_STATE. */
 bool motor_receive(motor_driver *d, const can_frame *f, motor_state *joint);
 
 /* The conversions themselves, exposed for tests and the emulator. */

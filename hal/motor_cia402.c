@@ -154,43 +154,82 @@ static int heartbeat_frame(cia402_driver *d, uint64_t t_us, can_frame *out)
     return 1;
 }
 
+enum { CIA402_STEP_SDO, CIA402_STEP_NMT, CIA402_STEP_ENABLE };
+
+/* now - then, or 0 when then is later (a frame stamped after the cycle began). */
+static uint64_t elapsed_us(uint64_t now, uint64_t then)
+{
+    return now > then ? now - then : 0;
+}
+
+static bool step_due(const cia402_driver *d, uint64_t t_us)
+{
+    return d->t_step_us == 0 || elapsed_us(t_us, d->t_step_us) >= CIA402_SDO_RETRY_US;
+}
+
+/* Expedited SDO download, 1 byte: modes of operation = CST. */
+static int sdo_mode_request(cia402_driver *d, uint64_t t_us, can_frame *out)
+{
+    const uint8_t sdo[8] = {CIA402_SDO_DOWNLOAD_1B,
+                            CIA402_OBJ_MODE & 0xFFu,
+                            CIA402_OBJ_MODE >> 8,
+                            0,
+                            CIA402_MODE_CST,
+                            0,
+                            0,
+                            0};
+    can_frame_make(out, CIA402_COB_SDO_RX + d->cfg.node, false, sdo, 8, t_us);
+    d->t_step_us = t_us;
+    d->sdo_requests++;
+    return 1;
+}
+
+static int nmt_start_request(cia402_driver *d, uint64_t t_us, can_frame *out)
+{
+    const uint8_t nmt[2] = {CIA402_NMT_START, d->cfg.node};
+    can_frame_make(out, CIA402_COB_NMT, false, nmt, 2, t_us);
+    d->t_step_us = t_us;
+    d->nmt_starts++;
+    return 1;
+}
+
+/* The controlword towards OPERATION ENABLED, with SYNC and the heartbeat. */
+static int enable_frames(cia402_driver *d, uint64_t t_us, can_frame *out)
+{
+    uint8_t pdo[4];
+    cia402_encode_rpdo1(cia402_next_controlword(d->state, &d->fault_phase), 0, pdo);
+    int n = 0;
+    can_frame_make(&out[n++], CIA402_COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
+    can_frame_make(&out[n++], CIA402_COB_SYNC, false, NULL, 0, t_us);
+    n += heartbeat_frame(d, t_us, &out[n]);
+    return n;
+}
+
 static int c4_start(motor_driver *base, uint64_t t_us, can_frame *out, int max, bool *ready)
 {
     cia402_driver *d = (cia402_driver *)base;
     *ready = false;
     if (max < 3)
         return 0;
-    int n = 0;
-    if (d->start_step == 0) {
-        /* expedited SDO download, 1 byte: modes of operation = CST */
-        const uint8_t sdo[8] = {CIA402_SDO_DOWNLOAD_1B,
-                                CIA402_OBJ_MODE & 0xFFu,
-                                CIA402_OBJ_MODE >> 8,
-                                0,
-                                CIA402_MODE_CST,
-                                0,
-                                0,
-                                0};
-        can_frame_make(&out[n++], CIA402_COB_SDO_RX + d->cfg.node, false, sdo, 8, t_us);
-        d->start_step = 1;
-        return n;
+    if (d->start_step == CIA402_STEP_SDO && d->sdo_confirmed) {
+        d->start_step = CIA402_STEP_NMT;
+        d->t_step_us = 0;
     }
-    if (d->start_step == 1) {
-        const uint8_t nmt[2] = {CIA402_NMT_START, d->cfg.node};
-        can_frame_make(&out[n++], CIA402_COB_NMT, false, nmt, 2, t_us);
-        d->start_step = 2;
-        return n;
+    if (d->start_step == CIA402_STEP_SDO)
+        return step_due(d, t_us) ? sdo_mode_request(d, t_us, out) : 0;
+    if (d->start_step == CIA402_STEP_NMT && d->state != CIA402_UNKNOWN)
+        d->start_step = CIA402_STEP_ENABLE; /* a status PDO came: the node is operational */
+    if (d->start_step == CIA402_STEP_NMT) {
+        int n = step_due(d, t_us) ? nmt_start_request(d, t_us, out) : 0;
+        /* SYNC too: a node already operational answers it with its PDOs */
+        can_frame_make(&out[n++], CIA402_COB_SYNC, false, NULL, 0, t_us);
+        return n + heartbeat_frame(d, t_us, &out[n]);
     }
     if (d->state == CIA402_OPERATION_ENABLED) {
         *ready = true;
         return 0;
     }
-    uint8_t pdo[4];
-    cia402_encode_rpdo1(cia402_next_controlword(d->state, &d->fault_phase), 0, pdo);
-    can_frame_make(&out[n++], CIA402_COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
-    can_frame_make(&out[n++], CIA402_COB_SYNC, false, NULL, 0, t_us);
-    n += heartbeat_frame(d, t_us, &out[n]);
-    return n;
+    return enable_frames(d, t_us, out);
 }
 
 static int c4_command(motor_driver *base, const motor_command *cmd, uint64_t t_us, can_frame *out,
@@ -206,7 +245,7 @@ static int c4_command(motor_driver *base, const motor_command *cmd, uint64_t t_u
     }
     if (pm == d->cfg.max_torque_pm || pm == -d->cfg.max_torque_pm)
         d->clamped_commands++;
-    if (d->heartbeat_seen && t_us - d->t_heartbeat_rx_us > d->cfg.heartbeat_timeout_us)
+    if (d->heartbeat_seen && elapsed_us(t_us, d->t_heartbeat_rx_us) > d->cfg.heartbeat_timeout_us)
         d->base.state.error |= MOTOR_ERR_HEARTBEAT;
     uint8_t pdo[4];
     cia402_encode_rpdo1(CIA402_CW_ENABLE, pm, pdo);
@@ -226,15 +265,37 @@ static int c4_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
     cia402_encode_rpdo1(CIA402_CW_QUICK_STOP, 0, pdo);
     can_frame_make(&out[0], CIA402_COB_RPDO1 + d->cfg.node, false, pdo, 4, t_us);
     can_frame_make(&out[1], CIA402_COB_SYNC, false, NULL, 0, t_us);
-    d->start_step = 2;
+    d->start_step = CIA402_STEP_ENABLE;
     return 2;
 }
 
-static bool c4_receive(motor_driver *base, const can_frame *f)
+static uint32_t u32le(const uint8_t *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* The drive's answer to the mode download: a confirmation or an abort. */
+static void sdo_answer(cia402_driver *d, const can_frame *f)
+{
+    const bool about_mode = f->len == 8 && f->data[1] == (CIA402_OBJ_MODE & 0xFFu) &&
+                            f->data[2] == CIA402_OBJ_MODE >> 8 && f->data[3] == 0;
+    if (!about_mode) {
+        d->bad_frames++;
+        return;
+    }
+    if (f->data[0] == CIA402_SDO_DOWNLOAD_ACK)
+        d->sdo_confirmed = true;
+    else if (f->data[0] == CIA402_SDO_ABORT)
+        d->sdo_abort_code = u32le(f->data + 4);
+    else
+        d->bad_frames++;
+}
+
+static motor_rx c4_receive(motor_driver *base, const can_frame *f)
 {
     cia402_driver *d = (cia402_driver *)base;
     if (f->error || f->extended)
-        return false;
+        return MOTOR_RX_NOT_MINE;
     const uint32_t node = d->cfg.node;
     motor_state *st = &d->base.state;
     if (f->id == CIA402_COB_TPDO1 + node) {
@@ -242,7 +303,7 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         int16_t pm;
         if (!cia402_decode_tpdo1(f->data, f->len, &sw, &pm)) {
             d->bad_frames++;
-            return false;
+            return MOTOR_RX_TAKEN;
         }
         d->statusword = sw;
         d->state = cia402_decode_statusword(sw);
@@ -253,15 +314,15 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
         st->error &= ~(uint32_t)(MOTOR_ERR_FAULT_STATE | MOTOR_ERR_NOT_ENABLED);
         if (d->state == CIA402_FAULT || d->state == CIA402_FAULT_REACTION_ACTIVE)
             st->error |= MOTOR_ERR_FAULT_STATE;
-        else if (d->start_step >= 2 && d->state != CIA402_OPERATION_ENABLED)
+        else if (d->start_step == CIA402_STEP_ENABLE && d->state != CIA402_OPERATION_ENABLED)
             st->error |= MOTOR_ERR_NOT_ENABLED;
-        return false; /* a fresh state needs the position too: TPDO2 completes it */
+        return MOTOR_RX_TAKEN; /* a fresh state needs the position too: TPDO2 completes it */
     }
     if (f->id == CIA402_COB_TPDO2 + node) {
         int32_t pos, vel;
         if (!cia402_decode_tpdo2(f->data, f->len, &pos, &vel)) {
             d->bad_frames++;
-            return false;
+            return MOTOR_RX_TAKEN;
         }
         st->angle_rad = (float)pos / d->cfg.counts_per_rad;
         st->velocity_rad_s = (float)vel / d->cfg.velocity_units_per_rad_s;
@@ -272,33 +333,39 @@ static bool c4_receive(motor_driver *base, const can_frame *f)
             st->saturated |= MOTOR_SAT_VELOCITY;
         st->t_us = f->t_us;
         st->replies++;
-        return true;
+        return MOTOR_RX_STATE;
     }
     if (f->id == CIA402_COB_EMCY + node && f->len > 0) {
         if (cia402_decode_emcy(f->data, f->len, &d->last_emcy)) {
             d->emcy_count++;
-            if (d->last_emcy.code != 0)
+            if (d->last_emcy.code != CIA402_EMCY_NONE)
                 st->error |= MOTOR_ERR_OTHER;
+            else
+                st->error &= ~(uint32_t)MOTOR_ERR_OTHER; /* the drive's error reset */
         } else {
             d->bad_frames++;
         }
-        return false;
+        return MOTOR_RX_TAKEN;
+    }
+    if (f->id == CIA402_COB_SDO_TX + node) {
+        sdo_answer(d, f);
+        return MOTOR_RX_TAKEN;
     }
     if (f->id == CIA402_COB_HEARTBEAT + node) {
         uint8_t s;
         if (!cia402_decode_heartbeat(f->data, f->len, &s)) {
             d->bad_frames++;
-            return false;
+            return MOTOR_RX_TAKEN;
         }
         d->nmt_state = s;
         d->heartbeat_seen = true;
         d->t_heartbeat_rx_us = f->t_us;
         st->error &= ~(uint32_t)MOTOR_ERR_HEARTBEAT;
-        return false;
+        return MOTOR_RX_TAKEN;
     }
     /* the COB-IDs are node-based: a frame on any other ID is not this drive's */
     d->foreign_frames++;
-    return false;
+    return MOTOR_RX_NOT_MINE;
 }
 
 static const motor_driver_ops c4_ops = {c4_start, c4_command, c4_stop, c4_receive};

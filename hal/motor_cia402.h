@@ -10,10 +10,21 @@
  *                         0x606C velocity actual (i32, velocity units); transmission type 1
  *   0x1016 heartbeat consumer of the host's node ID, 0x6007 abort connection option 3
  *   (quick stop) or 2, 0x1017 its own heartbeat producer time.
- * The master sets 0x6060 = 10 (CST) by an expedited SDO at start, then NMT
- * start, then the controlword sequence 0x0006, 0x0007, 0x000F; a FAULT is
- * reset by a rising edge of bit 7. Every cycle it sends RPDO1 then SYNC, and
- * its own heartbeat every heartbeat_period_us.
+ * Bring-up (the driver's start, called each cycle until ready):
+ *   1. an expedited SDO download 0x6060 = 10 (CST), repeated every
+ *      CIA402_SDO_RETRY_US until the drive confirms it (0x60); an abort is
+ *      kept (sdo_abort_code) and the download repeated, so a drive powered
+ *      after the host, or one still booting, comes up;
+ *   2. NMT start of its node, repeated every CIA402_SDO_RETRY_US until a
+ *      status PDO arrives (PDOs only flow in OPERATIONAL);
+ *   3. the controlword sequence 0x0006, 0x0007, 0x000F with RPDO1 + SYNC
+ *      each cycle; a FAULT is reset by a rising edge of bit 7.
+ * A drive that never answers is the firmware's to time out (its calibration
+ * timeout, then a bring-up fault naming what was heard). Every cycle it
+ * sends RPDO1 then SYNC, and its own heartbeat every heartbeat_period_us.
+ * The drive's heartbeat is consumed (heartbeat_timeout_us): a silence sets
+ * MOTOR_ERR_HEARTBEAT. An EMCY with a code sets MOTOR_ERR_OTHER and one with
+ * code 0 (error reset) clears it.
  */
 #ifndef HAL_MOTOR_CIA402_H
 #define HAL_MOTOR_CIA402_H
@@ -68,6 +79,9 @@
 #define CIA402_OBJ_VELOCITY      0x606Cu
 #define CIA402_MODE_CST          10 /* cyclic synchronous torque */
 
+/* Bring-up: a request not answered within this is sent again. */
+#define CIA402_SDO_RETRY_US 100000u
+
 /* Controlword commands (CiA 402 fig. 9) and bits. */
 #define CIA402_CW_DISABLE_VOLTAGE 0x0000u
 #define CIA402_CW_QUICK_STOP      0x0002u /* bit 2 low, bit 1 high */
@@ -88,6 +102,7 @@
 
 /* EMCY error codes (CiA 301 table 21, CiA 402) the emulators and tests use. */
 #define CIA402_EMCY_NONE              0x0000u /* error reset or no error */
+#define CIA402_EMCY_GENERIC           0x1000u /* generic error */
 #define CIA402_EMCY_OVERCURRENT       0x2310u /* continuous over-current */
 #define CIA402_EMCY_OVERTEMP          0x4310u /* excess temperature, drive */
 #define CIA402_EMCY_HEARTBEAT         0x8130u /* life guard or heartbeat error */
@@ -156,7 +171,11 @@ typedef struct {
 typedef struct {
     motor_driver base; /* first */
     cia402_config cfg;
-    int start_step;
+    int start_step;          /* CIA402_STEP_* */
+    uint64_t t_step_us;      /* when the step's request was last sent */
+    bool sdo_confirmed;      /* the drive confirmed 0x6060 = CST */
+    uint32_t sdo_abort_code; /* the last abort the drive answered (0: none) */
+    uint32_t sdo_requests, nmt_starts;
     bool fault_phase;
     cia402_state state;
     uint16_t statusword;

@@ -306,23 +306,23 @@ static int mit_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
     return 1;
 }
 
-static bool mit_receive(motor_driver *base, const can_frame *f)
+static motor_rx mit_receive(motor_driver *base, const can_frame *f)
 {
     mit_driver *d = (mit_driver *)base;
     if (f->error || f->extended)
-        return false;
+        return MOTOR_RX_NOT_MINE;
     if (f->id != d->reply_id) {
         d->foreign_ids++;
-        return false;
+        return MOTOR_RX_NOT_MINE;
     }
     mit_reply rep;
     if (!mit_decode_reply(&d->ranges, f->data, f->len, &rep)) {
         d->bad_replies++;
-        return false;
+        return MOTOR_RX_TAKEN;
     }
     if (rep.id != d->id) {
         d->foreign_replies++;
-        return false;
+        return MOTOR_RX_NOT_MINE;
     }
     motor_state *st = &d->base.state;
     st->angle_rad = rep.p_rad;
@@ -338,7 +338,7 @@ static bool mit_receive(motor_driver *base, const can_frame *f)
                     (rep.saturated & MIT_SAT_T ? MOTOR_SAT_TORQUE : 0u);
     st->t_us = f->t_us;
     st->replies++;
-    return true;
+    return MOTOR_RX_STATE;
 }
 
 /* Magnitudes inside [lo, hi] on both sides of 0; 0 if 0 itself is not inside. */

@@ -108,6 +108,7 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits);
 /* The arbitration ID the drives reply on unless configured otherwise (their
  * master's ID). */
 #define MIT_DEFAULT_REPLY_ID 0x000u
+#define MIT_MOTOR_ID_MAX     0xFFu/* a reply names its motor in one byte */
 
 /* The MIT driver behind hal/motor.h. start sends the enter command, and
  * again every MIT_ENTER_RETRY_US while no reply has arrived since; it is
@@ -120,7 +121,8 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits);
 typedef struct {
     motor_driver base; /* first: a mit_driver is a motor_driver */
     mit_ranges ranges;
-    uint8_t id;                /* CAN ID of the drive's commands; also byte 0 of its replies */
+    uint8_t id;                /* CAN ID of the drive's commands (1..MIT_MOTOR_ID_MAX); also
+                                  byte 0 of its replies */
     uint32_t reply_id;         /* standard (11-bit) arbitration ID of its replies */
     bool entered;              /* an enter command was sent and not undone by stop */
     uint64_t t_enter_us;       /* when the last enter command was sent */

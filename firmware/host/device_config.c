@@ -219,7 +219,7 @@ static int read_drive(reader *r, const sy_node *map)
         read_drive_kind(r, map) || refuse_other_kind(r, map) || read_model(r, map))
         return -1;
     const bool mit = r->c->drive == DEVICE_DRIVE_MIT;
-    const int_field id = {"id", 1, mit ? (long)HAL_CAN_SFF_MASK : (long)CIA402_NODE_MAX,
+    const int_field id = {"id", 1, mit ? (long)MIT_MOTOR_ID_MAX : (long)CIA402_NODE_MAX,
                           sizeof r->c->drive_id, OFS(drive_id)};
     const int_field reply = {"reply_id", 0, HAL_CAN_SFF_MASK, sizeof r->c->reply_id, OFS(reply_id)};
     int ii;

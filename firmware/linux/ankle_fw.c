@@ -316,9 +316,9 @@ static void print_bringup_failure(const runtime *rt)
             (unsigned long long)n->foreign_frames);
     if (n->foreign_frames)
         fprintf(stderr, " (last ID 0x%X)", n->last_foreign_id);
-    if (rt->dev.drive == DEVICE_DRIVE_MIT)
-        fprintf(stderr, "; %u enter commands sent", rt->drive.mit.enter_commands);
-    fputc('\n', stderr);
+    char counters[400];
+    fw_drive_counters(&rt->drive, &rt->dev, counters, sizeof counters);
+    fprintf(stderr, "; the driver: %s\n", counters);
 }
 
 static void print_summary(const runtime *rt)
@@ -354,6 +354,9 @@ static void print_summary(const runtime *rt)
            (unsigned long long)n->tx_full, (unsigned long long)n->tx_failed,
            (unsigned long long)rt->log.lost, (unsigned long long)s->events_lost,
            (unsigned long long)s->telemetry_lost);
+    char counters[400];
+    fw_drive_counters(&rt->drive, &rt->dev, counters, sizeof counters);
+    printf("ankle-fw: the driver: %s\n", counters);
 }
 
 static int exit_status(const runtime *rt)

@@ -55,3 +55,26 @@ can_port *fw_open_can(const device_config *c, const char *name, char iface[16], 
     snprintf(iface, 16, "%s", name);
     return can_socketcan_open(name, ids, (size_t)k, err, n);
 }
+
+void fw_drive_counters(const fw_drive *d, const device_config *c, char *buf, size_t n)
+{
+    if (c->drive == DEVICE_DRIVE_MIT) {
+        const mit_driver *m = &d->mit;
+        snprintf(buf, n,
+                 "%u enter commands, %u replies, %u bad replies, %u replies of other motors, %u "
+                 "frames on other IDs, %u clamped and %u refused commands",
+                 m->enter_commands, m->base.state.replies, m->bad_replies, m->foreign_replies,
+                 m->foreign_ids, m->clamped_commands, m->refused_commands);
+        return;
+    }
+    const cia402_driver *k = &d->c4;
+    snprintf(buf, n,
+             "mode download %s (%u sent, last abort 0x%08X), %u NMT starts, NMT state %u, "
+             "heartbeat %s, state %s, %u EMCY (last 0x%04X), %u bad frames, %u clamped and %u "
+             "refused commands",
+             k->sdo_confirmed ? "confirmed" : "not confirmed", k->sdo_requests,
+             (unsigned)k->sdo_abort_code, k->nmt_starts, (unsigned)k->nmt_state,
+             k->heartbeat_seen ? "seen" : "never seen", cia402_state_name(k->state),
+             k->emcy_count, (unsigned)k->last_emcy.code, k->bad_frames, k->clamped_commands,
+             k->refused_commands);
+}

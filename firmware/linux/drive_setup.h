@@ -30,4 +30,11 @@ can_port *fw_open_can(const device_config *c, const char *name, char iface[16], 
 /* "MIT ak80-9, ID 1, replies on 0x000" / "CiA 402 node 1": for messages. */
 void fw_drive_describe(const device_config *c, char *buf, size_t n);
 
+/* The driver's own counters, one line for the exit summary and the
+ * bring-up failure: MIT enter commands, bad replies, replies of other
+ * motors, frames on other IDs; CiA 402 the mode download (confirmed, the
+ * last abort code), NMT starts, the node's NMT state, EMCYs and the last
+ * code, bad frames, refused and clamped commands. */
+void fw_drive_counters(const fw_drive *d, const device_config *c, char *buf, size_t n);
+
 #endif

@@ -76,12 +76,14 @@ static void poll_frames(selfcheck *s)
             s->load_n = load;
             s->fresh_load = true;
             s->load_frames++;
-        } else if (motor_receive(s->drive.base, &f, &s->joint)) {
-            s->fresh_drive = true;
-            s->drive_frames++;
         } else {
-            s->foreign_frames++;
-            s->last_foreign_id = f.id;
+            const motor_rx rx = motor_offer(s->drive.base, &f, &s->joint);
+            s->fresh_drive |= rx == MOTOR_RX_STATE;
+            s->drive_frames += rx != MOTOR_RX_NOT_MINE;
+            if (rx == MOTOR_RX_NOT_MINE) {
+                s->foreign_frames++;
+                s->last_foreign_id = f.id;
+            }
         }
     }
 }

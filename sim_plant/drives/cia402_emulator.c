@@ -24,6 +24,7 @@ void cia402_emu_default_params(cia402_emu_params *p, uint8_t node)
     p->act.loss_w_per_nm2 = 40.0f;
     p->heartbeat_period_us = 100000;
     p->host_heartbeat_timeout_us = 300000;
+    p->encoder_sign = 1.0f;
 }
 
 void cia402_emu_init(cia402_emu_state *s, const cia402_emu_params *p)
@@ -173,11 +174,12 @@ float cia402_emu_step(cia402_emu_state *s, const cia402_emu_params *p, float joi
                       float joint_velocity_rad_s, float dt_s)
 {
     const motor_transmission *t = &p->tx;
-    s->p_rad = t->zero_rad + t->direction * t->ratio * joint_angle_rad;
-    s->v_rad_s = t->direction * t->ratio * joint_velocity_rad_s;
+    const float motor_v_rad_s = t->direction * t->ratio * joint_velocity_rad_s;
+    s->p_rad = t->zero_rad + p->encoder_sign * t->direction * t->ratio * joint_angle_rad;
+    s->v_rad_s = p->encoder_sign * motor_v_rad_s;
     float tau_ref = 0.0f;
-    if (s->state == CIA402_OPERATION_ENABLED && s->mode == 10)
+    if (s->state == CIA402_OPERATION_ENABLED && s->mode == CIA402_MODE_CST)
         tau_ref = (float)s->target_pm * p->cfg.rated_torque_nm / 1000.0f;
-    const float tau_out = actuator_step(&s->act, &p->act, tau_ref, s->v_rad_s, dt_s);
+    const float tau_out = actuator_step(&s->act, &p->act, tau_ref, motor_v_rad_s, dt_s);
     return t->direction * t->ratio * tau_out;
 }

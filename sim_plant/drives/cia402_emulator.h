@@ -27,6 +27,7 @@ typedef struct {
     actuator_params act;
     uint32_t heartbeat_period_us;       /* its own heartbeat */
     uint32_t host_heartbeat_timeout_us; /* 0x1016 */
+    float encoder_sign;                 /* 1; -1: the encoder counts against the torque */
 } cia402_emu_params;
 
 typedef struct {

@@ -21,15 +21,16 @@ static int fd_stop(motor_driver *b, uint64_t t, can_frame *out, int max)
     return in->ops->stop(in, t, out, max);
 }
 
-static bool fd_receive(motor_driver *b, const can_frame *f)
+static motor_rx fd_receive(motor_driver *b, const can_frame *f)
 {
     fault_driver *d = (fault_driver *)b;
-    if (!d->inner->ops->receive(d->inner, f))
-        return false;
+    const motor_rx rx = d->inner->ops->receive(d->inner, f);
+    if (rx != MOTOR_RX_STATE)
+        return rx;
     d->base.state = d->inner->state;
     if (d->nan_angle)
         d->base.state.angle_rad = NAN;
-    return true;
+    return rx;
 }
 
 static const motor_driver_ops fd_ops = {fd_start, fd_command, fd_stop, fd_receive};

@@ -118,16 +118,16 @@ static int fake_stop(motor_driver *d, uint64_t t_us, can_frame *out, int max)
     return 1;
 }
 
-static bool fake_receive(motor_driver *d, const can_frame *f)
+static motor_rx fake_receive(motor_driver *d, const can_frame *f)
 {
     if (f->id != FAKE_REPLY_ID || f->len != 4)
-        return false;
+        return MOTOR_RX_NOT_MINE;
     memcpy(&d->state.angle_rad, f->data, sizeof(float));
     d->state.velocity_rad_s = 0.0f;
     d->state.temp_c = 30.0f;
     d->state.t_us = f->t_us;
     d->state.replies++;
-    return true;
+    return MOTOR_RX_STATE;
 }
 
 static const motor_driver_ops fake_drv_ops = {fake_start, fake_command, fake_stop, fake_receive};

@@ -88,14 +88,16 @@ static void test_decoders_check_length(void **state)
 typedef struct {
     cia402_state st;
     uint16_t last_cw;
-    bool cst_mode, started;
+    bool cst_mode, started, sdo_pending;
     int16_t torque_pm;
 } fake_drive;
 
 static void drive_rx(fake_drive *fd, const can_frame *f, uint8_t node)
 {
-    if (f->id == 0x600u + node && f->data[0] == 0x2F && f->data[1] == 0x60 && f->data[2] == 0x60)
+    if (f->id == 0x600u + node && f->data[0] == 0x2F && f->data[1] == 0x60 && f->data[2] == 0x60) {
         fd->cst_mode = f->data[4] == 10;
+        fd->sdo_pending = true;
+    }
     if (f->id == 0x000 && f->data[0] == 1 && f->data[1] == node)
         fd->started = true;
     uint16_t cw;
@@ -114,6 +116,22 @@ static void drive_rx(fake_drive *fd, const can_frame *f, uint8_t node)
     }
 }
 
+static void drive_tx(const fake_drive *fd, cia402_driver *d, uint64_t t, int32_t pos);
+
+/* The drive's answers: the SDO confirmation, then (operational only) its PDOs. */
+static void drive_answer(fake_drive *fd, cia402_driver *d, uint64_t t)
+{
+    motor_state joint;
+    if (fd->sdo_pending) {
+        can_frame ack = {
+            .id = 0x580u + d->cfg.node, .len = 8, .t_us = t, .data = {0x60, 0x60, 0x60}};
+        assert_int_equal(motor_offer(&d->base, &ack, &joint), MOTOR_RX_TAKEN);
+        fd->sdo_pending = false;
+    }
+    if (fd->started)
+        drive_tx(fd, d, t, 0);
+}
+
 static void drive_tx(const fake_drive *fd, cia402_driver *d, uint64_t t, int32_t pos)
 {
     can_frame f = {.id = 0x180u + d->cfg.node, .len = 4, .t_us = t};
@@ -123,10 +141,10 @@ static void drive_tx(const fake_drive *fd, cia402_driver *d, uint64_t t, int32_t
     f.data[2] = (uint8_t)fd->torque_pm;
     f.data[3] = (uint8_t)((uint16_t)fd->torque_pm >> 8);
     motor_state joint;
-    assert_false(motor_receive(&d->base, &f, &joint));
+    assert_int_equal(motor_offer(&d->base, &f, &joint), MOTOR_RX_TAKEN);
     f = (can_frame){.id = 0x280u + d->cfg.node, .len = 8, .t_us = t};
     memcpy(f.data, &pos, 4);
-    assert_true(motor_receive(&d->base, &f, &joint));
+    assert_int_equal(motor_offer(&d->base, &f, &joint), MOTOR_RX_STATE);
 }
 
 static const cia402_config cfg = {.node = 5,
@@ -158,7 +176,7 @@ static void test_enable_sequence_and_fault_reset(void **state)
             if (out[i].id == 0x205 && n_cw < 8)
                 cws[n_cw++] = (uint16_t)(out[i].data[0] | out[i].data[1] << 8);
         }
-        drive_tx(&fd, &d, t, 0);
+        drive_answer(&fd, &d, t);
         t += 1000;
         cycles++;
     }
@@ -184,7 +202,6 @@ static void test_enable_sequence_and_fault_reset(void **state)
     fd.st = CIA402_FAULT;
     drive_tx(&fd, &d, t, 0);
     assert_true(d.base.state.error & MOTOR_ERR_FAULT_STATE);
-    d.start_step = 2;
     ready = false;
     for (int i = 0; i < 10 && !ready; i++) {
         const int k = d.base.ops->start(&d.base, t, out, 4, &ready);
@@ -303,6 +320,141 @@ static void test_saturation_and_range(void **state)
     }
 }
 
+/* Step through bring-up with a drive that answers through answer(); the
+ * frames the master sent, by COB-ID, over `cycles` cycles of 1 ms. */
+typedef struct {
+    int sdo, nmt, rpdo, sync;
+} sent_count;
+
+static void count_sent(sent_count *c, const can_frame *out, int n, uint8_t node)
+{
+    for (int i = 0; i < n; i++) {
+        c->sdo += out[i].id == 0x600u + node;
+        c->nmt += out[i].id == 0x000u;
+        c->rpdo += out[i].id == 0x200u + node;
+        c->sync += out[i].id == 0x080u;
+    }
+}
+
+/* A drive that never answers: the mode download is repeated every
+ * CIA402_SDO_RETRY_US (a drive powered after the host comes up) and
+ * nothing else is asked of it; an abort is kept and the download repeated;
+ * a confirmation moves on to NMT start, repeated until a PDO shows the node
+ * operational; only then the controlword sequence. */
+static void test_bringup_waits_for_each_answer(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    can_frame out[4];
+    bool ready = false;
+    sent_count c = {0};
+    uint64_t t = 1000;
+    for (int k = 0; k < 350; k++, t += 1000) /* 350 ms of silence */
+        count_sent(&c, out, d.base.ops->start(&d.base, t, out, 4, &ready), cfg.node);
+    assert_false(ready);
+    assert_int_equal(c.sdo, 4); /* at 0, 100, 200 and 300 ms */
+    assert_int_equal(c.nmt + c.rpdo, 0);
+
+    motor_state joint;
+    can_frame abort_frame = {.id = 0x580u + cfg.node,
+                             .len = 8,
+                             .t_us = t,
+                             .data = {0x80, 0x60, 0x60, 0x00, 0x00, 0x00, 0x02, 0x06}};
+    assert_int_equal(motor_offer(&d.base, &abort_frame, &joint), MOTOR_RX_TAKEN);
+    assert_int_equal(d.sdo_abort_code, 0x06020000u);
+    c = (sent_count){0};
+    for (int k = 0; k < 100; k++, t += 1000)
+        count_sent(&c, out, d.base.ops->start(&d.base, t, out, 4, &ready), cfg.node);
+    assert_int_equal(c.sdo, 1);
+    assert_int_equal(c.nmt, 0);
+
+    can_frame ack = {.id = 0x580u + cfg.node, .len = 8, .t_us = t, .data = {0x60, 0x60, 0x60}};
+    assert_int_equal(motor_offer(&d.base, &ack, &joint), MOTOR_RX_TAKEN);
+    c = (sent_count){0};
+    for (int k = 0; k < 250; k++, t += 1000) /* no PDO: NMT start at 0, 100, 200 ms */
+        count_sent(&c, out, d.base.ops->start(&d.base, t, out, 4, &ready), cfg.node);
+    assert_int_equal(c.sdo, 0);
+    assert_int_equal(c.nmt, 3);
+    assert_int_equal(c.sync, 250);
+    assert_int_equal(c.rpdo, 0);
+
+    fake_drive fd = {.st = CIA402_SWITCH_ON_DISABLED, .started = true};
+    c = (sent_count){0};
+    for (int k = 0; k < 10 && !ready; k++, t += 1000) {
+        drive_answer(&fd, &d, t);
+        const int n = d.base.ops->start(&d.base, t, out, 4, &ready);
+        count_sent(&c, out, n, cfg.node);
+        for (int i = 0; i < n; i++)
+            drive_rx(&fd, &out[i], cfg.node);
+    }
+    assert_true(ready);
+    assert_int_equal(c.nmt, 0);
+    assert_true(c.rpdo >= 3);
+}
+
+/* A confirmation of another object, or an unknown SDO command, is not taken
+ * for the mode's. */
+static void test_sdo_answers_must_name_the_mode(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    motor_state joint;
+    const can_frame wrong[] = {
+        {.id = 0x580u + cfg.node, .len = 8, .data = {0x60, 0x40, 0x60}},       /* 0x6040 */
+        {.id = 0x580u + cfg.node, .len = 8, .data = {0x60, 0x60, 0x60, 0x01}}, /* sub 1 */
+        {.id = 0x580u + cfg.node, .len = 8, .data = {0x4F, 0x60, 0x60}}, /* an upload answer */
+        {.id = 0x580u + cfg.node, .len = 4, .data = {0x60, 0x60, 0x60}}, /* short */
+    };
+    for (size_t i = 0; i < sizeof wrong / sizeof wrong[0]; i++)
+        assert_int_equal(motor_offer(&d.base, &wrong[i], &joint), MOTOR_RX_TAKEN);
+    assert_false(d.sdo_confirmed);
+    assert_int_equal(d.bad_frames, 4);
+    const can_frame other = {.id = 0x580u + 6, .len = 8, .data = {0x60, 0x60, 0x60}};
+    assert_int_equal(motor_offer(&d.base, &other, &joint), MOTOR_RX_NOT_MINE);
+    assert_false(d.sdo_confirmed);
+}
+
+/* A heartbeat is stamped when it arrived, which can be after the time of the
+ * cycle that reads it (SocketCAN stamps on reception): that is no timeout. */
+static void test_heartbeat_stamped_after_the_cycle_is_fresh(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    motor_state joint;
+    can_frame hb = {.id = 0x700u + cfg.node, .len = 1, .data = {5}, .t_us = 1000250};
+    assert_int_equal(motor_offer(&d.base, &hb, &joint), MOTOR_RX_TAKEN);
+    can_frame out[4];
+    const motor_command cmd = {0};
+    motor_send(&d.base, &cmd, 1000000, out, 4);
+    assert_int_equal(d.base.state.error & MOTOR_ERR_HEARTBEAT, 0);
+    motor_send(&d.base, &cmd, 1000250 + 300001, out, 4);
+    assert_true(d.base.state.error & MOTOR_ERR_HEARTBEAT);
+}
+
+/* An EMCY with a code is a drive error; the drive's error reset (code 0) clears it. */
+static void test_emcy_error_reset_clears_the_error(void **state)
+{
+    (void)state;
+    cia402_driver d;
+    const motor_transmission tx = {.ratio = 100.0f, .direction = 1.0f, .zero_rad = 0.0f};
+    cia402_driver_init(&d, &cfg, &tx);
+    motor_state joint;
+    const can_frame em = {.id = 0x080u + cfg.node, .len = 8, .data = {0x10, 0x43, 0x09}};
+    assert_int_equal(motor_offer(&d.base, &em, &joint), MOTOR_RX_TAKEN);
+    assert_true(d.base.state.error & MOTOR_ERR_OTHER);
+    assert_int_equal(d.last_emcy.code, 0x4310);
+    const can_frame reset = {.id = 0x080u + cfg.node, .len = 8};
+    assert_int_equal(motor_offer(&d.base, &reset, &joint), MOTOR_RX_TAKEN);
+    assert_int_equal(d.base.state.error & MOTOR_ERR_OTHER, 0);
+    assert_int_equal(d.emcy_count, 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -314,6 +466,10 @@ int main(void)
         cmocka_unit_test(test_position_transmission_and_heartbeat_timeout),
         cmocka_unit_test(test_frames_of_other_nodes_are_not_this_drives),
         cmocka_unit_test(test_saturation_and_range),
+        cmocka_unit_test(test_bringup_waits_for_each_answer),
+        cmocka_unit_test(test_sdo_answers_must_name_the_mode),
+        cmocka_unit_test(test_heartbeat_stamped_after_the_cycle_is_fresh),
+        cmocka_unit_test(test_emcy_error_reset_clears_the_error),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

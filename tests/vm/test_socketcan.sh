@@ -11,9 +11,10 @@ python3 tests/firmware/linux/craft_profile.py truncated profiles/pass.yaml build
 python3 tests/firmware/linux/craft_profile.py invalid build/vm/invalid.yaml
 exec tools/vm/socketcan-vm.sh build/vm build/vm/bin/* profiles/pow.yaml profiles/pass.yaml \
     build/vm/crafted_escapes.yaml build/vm/truncated_pass.yaml build/vm/invalid.yaml tests/vm/fw_on_vcan.sh tests/vm/fw_unix.sh \
-    tests/vm/fw_selfcheck.sh -- \
+    tests/vm/fw_selfcheck.sh tests/vm/fw_cia402.sh firmware/linux/device-epos4.yaml -- \
     'vmtest selftest vcan0' \
     'vmtest exchange vcan0 5000' \
     'fw_on_vcan.sh' \
     'fw_selfcheck.sh' \
+    'fw_cia402.sh' \
     'fw_unix.sh'

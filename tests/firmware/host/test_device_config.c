@@ -113,7 +113,7 @@ static const bad_case bad[] = {
     {"format 2", "format: 1\n", "format: 2\n", 0, 0, "not supported"},
     {"unknown driver", "driver: mit", "driver: can-fd", 0, 0, "mit or cia402"},
     {"unknown model", "model: ak80-9", "model: ak99", 0, 0, "drive.model must be"},
-    {"id out of range", "  id: 1\n", "  id: 4096\n", 0, 0, "id must be in [1, 2047]"},
+    {"id out of range", "  id: 1\n", "  id: 256\n", 0, 0, "id must be in [1, 255]"},
     {"id equal to reply_id", "  id: 1\n", "  id: 0x000\n", 0, 0, "id must be in"},
     {"cia402 key on an MIT drive", "  reply_id: 0x000\n", "  reply_id: 0x000\n  cia402: {}\n", 0, 0,
      "does not apply to driver: mit"},

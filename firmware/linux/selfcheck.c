@@ -234,6 +234,14 @@ static void check_load(selfcheck *s, const rest_sample *r)
 
 static void check_temperature(selfcheck *s)
 {
+    if (s->dev.drive == DEVICE_DRIVE_CIA402) {
+        const cia402_driver *k = &s->drive.c4;
+        report(s, "temperature", k->emcy_count == 0,
+               "not in a CiA 402 drive's PDOs: its own limit raises EMCY 0x%04X; %u EMCY heard "
+               "(last 0x%04X)",
+               CIA402_EMCY_OVERTEMP, k->emcy_count, (unsigned)k->last_emcy.code);
+        return;
+    }
     const float t = s->joint.temp_c, max = s->dev.fw.ctl.safety.temp_max_c;
     report(s, "temperature", isfinite(t) && t < max, "%.0f C (limit %.0f C)", (double)t,
            (double)max);

@@ -14,7 +14,8 @@
  *                zero unloaded (|load| < SELFCHECK_UNLOADED_MAX_N); --tare
  *                takes the offset into the configuration file (re-signed),
  *                refused beyond half the participant's body weight
- *   temperature  below the configured limit
+ *   temperature  below the configured limit (MIT); a CiA 402 drive does not
+ *                report it: no EMCY heard during the check
  *   direction    under a small test torque (SELFCHECK_TEST_TORQUE_NM in
  *                plantarflexion, ramped over 50 ms, at most 400 ms, stopped
  *                as soon as the joint moved 1 deg, or at 10 deg or 2 rad/s)

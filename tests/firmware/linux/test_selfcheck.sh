@@ -25,7 +25,7 @@ build/ankle-fw config sign "$tmp/host.yaml" >/dev/null || fail "could not sign t
 selfcheck() {
     local sock=$tmp/$1.sock
     # shellcheck disable=SC2086
-    build/ankle-mitemu --can "unix:$sock" --duration 10 --realtime $2 2>"$tmp/$1.emu" &
+    build/${emu:-ankle-mitemu} --can "unix:$sock" --duration 10 --realtime $2 >"$tmp/$1.emu" 2>&1 &
     emu_pid=$!
     # shellcheck disable=SC2086
     build/ankle-fw selfcheck --can "unix:$sock" ${3:---config $tmp/host.yaml} >"$tmp/$1" 2>&1
@@ -75,4 +75,13 @@ grep -Eq "tare refused: 6[0-9]{2}\.[0-9] N is more than 0.5 body weights" "$tmp/
     fail "standing: $(cat "$tmp/standing")"
 [ "$rc" -eq 5 ] || fail "standing: exit $rc"
 cmp -s "$tmp/dev.yaml" "$tmp/keep.yaml" || fail "a refused tare changed the file"
-echo "selfcheck: pass, wrong ID, reversed encoder, loaded, grounded, tare: ok"
+# a CiA 402 drive (the EPOS4 configuration, busy-host limits): healthy, then reversed
+sed -e '/^# crc32:/d' -e 's/max_driver_age_cycles: 2/max_driver_age_cycles: 100/' \
+    -e 's/max_load_age_cycles: 5/max_load_age_cycles: 100/' firmware/linux/device-epos4.yaml >"$tmp/c4.yaml"
+build/ankle-fw config sign "$tmp/c4.yaml" >/dev/null || fail "could not sign the CiA 402 configuration"
+emu=ankle-cia402emu selfcheck c4_healthy "--joint free" "--config $tmp/c4.yaml"
+expect c4_healthy 0 temperature PASS "0 EMCY heard"
+expect c4_healthy 0 drive PASS "CiA 402 node 1 answered"
+emu=ankle-cia402emu selfcheck c4_reversed "--joint free --reversed" "--config $tmp/c4.yaml"
+expect c4_reversed 5 direction FAIL "the encoder counts against the torque"
+echo "selfcheck: pass, wrong ID, reversed encoder, loaded, grounded, tare, CiA 402: ok"

@@ -36,6 +36,7 @@ void fw_default_config(fw_config *c, float rate_hz)
     c->zero_on_calibrate = false;
     c->driver_pd = false;
     c->max_tx_full = 3;
+    c->bus_errors_per_s = FW_BUS_ERRORS_PER_S;
     c->calibrate_timeout_s = 2.0f;
 }
 
@@ -44,6 +45,13 @@ bool fw_config_check(const fw_config *c, const motor_driver *drv, char *err, siz
     const safe_params *s = &c->ctl.safety;
     if (!safe_params_valid(s)) {
         snprintf(err, n, "supervisor parameters out of range (control/safety.h)");
+        return false;
+    }
+    if (!(c->rate_hz >= FW_RATE_MIN_HZ && c->rate_hz <= FW_RATE_MAX_HZ) ||
+        c->bus_errors_per_s > FW_BUS_ERRORS_MAX_PER_S) {
+        snprintf(err, n, "loop rate %g Hz (%d..%d) or error budget %u per s (0..%d) out of range",
+                 (double)c->rate_hz, FW_RATE_MIN_HZ, FW_RATE_MAX_HZ, (unsigned)c->bus_errors_per_s,
+                 FW_BUS_ERRORS_MAX_PER_S);
         return false;
     }
     if (!motor_transmission_valid(&drv->tx)) {
@@ -108,6 +116,35 @@ static uint16_t age_next(uint16_t a)
     return a == AGE_MAX ? AGE_MAX : (uint16_t)(a + 1);
 }
 
+/* The error frame's classes counted, then the policy of hal/can_error.h. */
+static void count_error_frame(fw_state *fw, const can_frame *f)
+{
+    fw->n.error_frames++;
+    const uint32_t classes = can_error_classes(f);
+    for (int c = 0; c < CAN_EC_COUNT; c++)
+        fw->n.error_classes[c] += (classes >> c) & 1u;
+    const can_error_action a = can_error_mask_action(classes);
+    if (a == CAN_EA_SAFE_STATE) {
+        fw->comms_fault = true;
+    } else if (a == CAN_EA_TOLERATE) {
+        const uint32_t per_error = (uint32_t)fw->cfg.rate_hz;
+        const uint32_t limit = (uint32_t)fw->cfg.bus_errors_per_s * per_error;
+        fw->bus_error_level += per_error;
+        if (fw->bus_error_level > limit) {
+            fw->bus_error_level = limit + per_error; /* saturates: a flood cannot wrap it */
+            fw->comms_fault = true;
+            fw->n.bus_budget_faults++;
+        }
+    }
+}
+
+/* The error budget drains bus_errors_per_s per second. */
+static void drain_error_budget(fw_state *fw)
+{
+    const uint32_t d = fw->cfg.bus_errors_per_s;
+    fw->bus_error_level = fw->bus_error_level > d ? fw->bus_error_level - d : 0;
+}
+
 static void count_drive_frame(fw_state *fw, const can_frame *f, motor_rx rx, bool *fresh_drive)
 {
     if (rx == MOTOR_RX_NOT_MINE) {
@@ -122,15 +159,14 @@ static void count_drive_frame(fw_state *fw, const can_frame *f, motor_rx rx, boo
 static void read_inputs(fw_state *fw)
 {
     bool fresh_drive = false, fresh_load = false;
+    drain_error_budget(fw);
     for (int i = 0; i < MAX_RX_PER_TICK; i++) {
         can_frame f;
         if (can_recv(fw->can, &f, 0) != CAN_OK)
             break;
         fw->n.frames_rx++;
         if (f.error) {
-            /* bus-off, controller problems, no-ACK: a comms fault */
-            fw->n.error_frames++;
-            fw->comms_fault = true;
+            count_error_frame(fw, &f);
             continue;
         }
         float load;

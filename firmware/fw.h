@@ -27,6 +27,14 @@
  * FW_REQ_STOP from any state sends the drive's stop frames and goes to IDLE.
  * A staged profile replaces the active one only at a heel strike or while
  * not ACTIVE, never mid-stride.
+ *
+ * CAN error frames are sorted by class (hal/can_error.h): a bus-off, a
+ * transceiver or an unclassified controller problem is a comms fault at
+ * once; an overrun, a warning or error-passive level, a bus error or a
+ * missing ACK is counted and tolerated up to bus_errors_per_s within about
+ * one second, beyond which it is a comms fault; a return to error-active or
+ * a lost arbitration is only counted. A comms fault is the supervisor's
+ * (safe state in the same cycle, latched).
  */
 #ifndef FIRMWARE_FW_H
 #define FIRMWARE_FW_H
@@ -37,6 +45,7 @@
 
 #include "control/controller.h"
 #include "hal/can.h"
+#include "hal/can_error.h"
 #include "hal/loadcell.h"
 #include "hal/motor.h"
 
@@ -59,6 +68,7 @@ typedef struct {
     bool zero_on_calibrate;     /* take the present angle as the joint zero */
     bool driver_pd;             /* ACTIVE: let the drive close the PD part */
     uint16_t max_tx_full;       /* consecutive refused sends that make a comms fault */
+    uint16_t bus_errors_per_s;  /* tolerated error frames (hal/can_error.h) within about 1 s */
     float calibrate_timeout_s;  /* > 0: CALIBRATE longer than this is FW_FAULT_BRINGUP */
 } fw_config;
 
@@ -67,7 +77,11 @@ typedef enum {
     FW_FAULT_BRINGUP = 1u << 0, /* the drive did not come up within calibrate_timeout_s */
 } fw_fault;
 
-#define FW_NUM_FAULTS 1
+#define FW_NUM_FAULTS           1
+#define FW_BUS_ERRORS_PER_S     10
+#define FW_BUS_ERRORS_MAX_PER_S 1000
+#define FW_RATE_MIN_HZ          500
+#define FW_RATE_MAX_HZ          2000
 
 /* Short lower-case name of one fw_fault bit ("bringup"), or "unknown". */
 const char *fw_fault_name(uint32_t bit);
@@ -98,8 +112,10 @@ typedef struct {
     uint64_t driver_frames;   /* the drive's (with a fresh state or not: heartbeats, SDO answers) */
     uint64_t loadcell_frames; /* accepted as the load cell's */
     uint64_t error_frames;    /* controller error frames */
-    uint64_t foreign_frames;  /* neither: another node, or a frame the driver refused */
-    uint32_t last_foreign_id; /* CAN ID of the last foreign frame */
+    uint64_t error_classes[CAN_EC_COUNT]; /* error frames carrying each class */
+    uint64_t bus_budget_faults;           /* comms faults from the error budget */
+    uint64_t foreign_frames;              /* neither: another node, or a frame the driver refused */
+    uint32_t last_foreign_id;             /* CAN ID of the last foreign frame */
     uint64_t profile_swaps, profile_rejects;
 } fw_counters;
 
@@ -120,6 +136,8 @@ typedef struct {
     uint16_t load_age;
     bool comms_fault;
     uint16_t tx_full_run;
+    uint32_t
+        bus_error_level; /* leaky bucket: rate_hz per error, bus_errors_per_s drained a cycle */
     uint32_t calib_seen;
     uint64_t t_calibrate_us; /* when CALIBRATE was entered */
     uint32_t fw_faults;      /* fw_fault bits, latched */

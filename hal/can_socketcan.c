@@ -16,6 +16,24 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "hal/can_error.h"
+
+/* hal/can_error.h names the kernel's wire values: they must be the same. */
+_Static_assert(CAN_ERRF_TX_TIMEOUT == CAN_ERR_TX_TIMEOUT && CAN_ERRF_LOSTARB == CAN_ERR_LOSTARB &&
+                   CAN_ERRF_CRTL == CAN_ERR_CRTL && CAN_ERRF_PROT == CAN_ERR_PROT &&
+                   CAN_ERRF_TRX == CAN_ERR_TRX && CAN_ERRF_ACK == CAN_ERR_ACK &&
+                   CAN_ERRF_BUSOFF == CAN_ERR_BUSOFF && CAN_ERRF_BUSERROR == CAN_ERR_BUSERROR &&
+                   CAN_ERRF_RESTARTED == CAN_ERR_RESTARTED && CAN_ERRF_CNT == CAN_ERR_CNT,
+               "error class bits differ from linux/can/error.h");
+_Static_assert(CAN_ERRF_CRTL_RX_OVERFLOW == CAN_ERR_CRTL_RX_OVERFLOW &&
+                   CAN_ERRF_CRTL_TX_OVERFLOW == CAN_ERR_CRTL_TX_OVERFLOW &&
+                   CAN_ERRF_CRTL_RX_WARNING == CAN_ERR_CRTL_RX_WARNING &&
+                   CAN_ERRF_CRTL_TX_WARNING == CAN_ERR_CRTL_TX_WARNING &&
+                   CAN_ERRF_CRTL_RX_PASSIVE == CAN_ERR_CRTL_RX_PASSIVE &&
+                   CAN_ERRF_CRTL_TX_PASSIVE == CAN_ERR_CRTL_TX_PASSIVE &&
+                   CAN_ERRF_CRTL_ACTIVE == CAN_ERR_CRTL_ACTIVE,
+               "controller error bits differ from linux/can/error.h");
+
 #ifndef SO_RXQ_OVFL
 #define SO_RXQ_OVFL 40
 #endif
@@ -168,8 +186,10 @@ can_port *can_socketcan_open(const char *ifname, const can_socketcan_id *ids, si
     if (n > 0 && setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, filters,
                             (socklen_t)(n * sizeof filters[0])) < 0)
         return fail(fd, err, err_len, "cannot set CAN filters on", ifname, errno);
-    const can_err_mask_t err_mask =
-        CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_ACK | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED;
+    /* every class hal/can_error.h sorts (bus errors arrive only with berr-reporting on) */
+    const can_err_mask_t err_mask = CAN_ERR_TX_TIMEOUT | CAN_ERR_LOSTARB | CAN_ERR_CRTL |
+                                    CAN_ERR_PROT | CAN_ERR_TRX | CAN_ERR_ACK | CAN_ERR_BUSOFF |
+                                    CAN_ERR_BUSERROR | CAN_ERR_RESTARTED;
     if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) < 0)
         return fail(fd, err, err_len, "cannot enable CAN error frames on", ifname, errno);
     const int one = 1;

@@ -347,12 +347,12 @@ static const sy_num_field limit_nums[] = {
 
 /* timing: the loop rate and the tolerances in cycles (or seconds) */
 static const char *const timing_keys[] = {
-    "rate_hz",          "max_driver_age_cycles", "max_load_age_cycles", "max_dt_periods",
-    "glitch_cycles",    "glitch_window_cycles",  "load_stuck_s",        "driver_stuck_torque_nm",
-    "max_tx_full",      "driver_stuck_replies",  "calibrate_replies",   "calibrate_timeout_s",
-    "zero_on_calibrate"};
+    "rate_hz",           "max_driver_age_cycles", "max_load_age_cycles", "max_dt_periods",
+    "glitch_cycles",     "glitch_window_cycles",  "load_stuck_s",        "driver_stuck_torque_nm",
+    "max_tx_full",       "driver_stuck_replies",  "calibrate_replies",   "calibrate_timeout_s",
+    "zero_on_calibrate", "bus_errors_per_s"};
 static const sy_num_field timing_nums[] = {
-    NUM("rate_hz", 500, 2000, fw.rate_hz),
+    NUM("rate_hz", FW_RATE_MIN_HZ, FW_RATE_MAX_HZ, fw.rate_hz),
     NUM("driver_stuck_torque_nm", 0, 1000, fw.ctl.safety.driver_stuck_torque_nm),
     NUM_OPEN("calibrate_timeout_s", 0, 60, fw.calibrate_timeout_s),
 };
@@ -364,6 +364,7 @@ static const int_field timing_ints[] = {
     INT("max_tx_full", 1, 1000, fw.max_tx_full),
     INT("driver_stuck_replies", 0, 10000, fw.ctl.safety.driver_stuck_replies),
     INT("calibrate_replies", 1, 10000, fw.calibrate_replies),
+    INT("bus_errors_per_s", 0, FW_BUS_ERRORS_MAX_PER_S, fw.bus_errors_per_s),
 };
 
 /* Timing given per cycle or per second becomes what the firmware counts. */

@@ -23,6 +23,7 @@
 #include "firmware/fw.h"
 #include "firmware/linux/config_cmd.h"
 #include "firmware/linux/drive_setup.h"
+#include "hal/can_error.h"
 #include "firmware/linux/frame_log.h"
 #include "firmware/linux/loader.h"
 #include "firmware/linux/options.h"
@@ -321,6 +322,23 @@ static void print_bringup_failure(const runtime *rt)
     fprintf(stderr, "; the driver: %s\n", counters);
 }
 
+/* Error frames by class (hal/can_error.h) and what the socket counted. */
+static void print_bus_counters(const runtime *rt)
+{
+    const fw_counters *n = &rt->fw.n;
+    printf("ankle-fw: error frames %llu:", (unsigned long long)n->error_frames);
+    for (int c = 0; c < CAN_EC_COUNT; c++)
+        printf(" %s %llu%s", can_error_class_name((can_error_class)c),
+               (unsigned long long)n->error_classes[c], c + 1 < CAN_EC_COUNT ? "," : "");
+    can_stats st;
+    can_get_stats(rt->can, &st);
+    printf("; over the budget (%u per s) %llu times; socket: bus-off %llu, dropped %llu, tx "
+           "queue full %llu, tx errors %llu\n",
+           (unsigned)rt->cfg.bus_errors_per_s, (unsigned long long)n->bus_budget_faults,
+           (unsigned long long)st.bus_off, (unsigned long long)st.rx_dropped,
+           (unsigned long long)st.tx_full, (unsigned long long)st.tx_errors);
+}
+
 static void print_summary(const runtime *rt)
 {
     const rt_stats *s = &rt->rt.stats;
@@ -357,6 +375,7 @@ static void print_summary(const runtime *rt)
     char counters[400];
     fw_drive_counters(&rt->drive, &rt->dev, counters, sizeof counters);
     printf("ankle-fw: the driver: %s\n", counters);
+    print_bus_counters(rt);
 }
 
 static int exit_status(const runtime *rt)

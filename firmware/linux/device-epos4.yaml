@@ -62,7 +62,8 @@ timing:
   max_tx_full: 3
   driver_stuck_replies: 20
   calibrate_replies: 20
+  bus_errors_per_s: 10
   max_dt_periods: 5
   load_stuck_s: 2
   zero_on_calibrate: false
-# crc32: 1c577d8b
+# crc32: a2aaffac

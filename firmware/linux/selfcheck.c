@@ -13,6 +13,7 @@
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
 #include "firmware/linux/drive_setup.h"
+#include "hal/can_error.h"
 #include "hal/loadcell.h"
 
 #define MAX_FRAMES            8
@@ -40,6 +41,7 @@ typedef struct {
     uint64_t t_us;
     bool fresh_drive, fresh_load;
     uint32_t drive_frames, load_frames, error_frames, foreign_frames, last_foreign_id;
+    uint32_t bus_problems, error_classes; /* error frames beyond information; classes seen */
     uint32_t send_failures, send_failures_bringup; /* after / before the drive answered */
     int passed, failed;
     bool direction_ok;   /* the direction test passed: damping is safe */
@@ -72,6 +74,9 @@ static void poll_frames(selfcheck *s)
         float load;
         if (f.error) {
             s->error_frames++;
+            const uint32_t classes = can_error_classes(&f);
+            s->error_classes |= classes;
+            s->bus_problems += can_error_mask_action(classes) != CAN_EA_INFO;
         } else if (loadcell_decode(&s->dev.fw.loadcell, &f, &load)) {
             s->load_n = load;
             s->fresh_load = true;
@@ -292,11 +297,19 @@ static void check_bus(selfcheck *s)
 {
     can_stats st;
     can_get_stats(s->can, &st);
-    const bool ok = s->error_frames == 0 && s->send_failures == 0 && st.bus_off == 0;
+    const bool ok = s->bus_problems == 0 && s->send_failures == 0 && st.bus_off == 0;
+    char classes[200] = "";
+    size_t at = 0;
+    for (int c = 0; c < CAN_EC_COUNT && at < sizeof classes; c++)
+        if (s->error_classes & (1u << c))
+            at += (size_t)snprintf(classes + at, sizeof classes - at, "%s%s", at ? " " : " (",
+                                   can_error_class_name((can_error_class)c));
+    if (at && at < sizeof classes - 1)
+        snprintf(classes + at, sizeof classes - at, ")");
     report(s, "bus", ok,
-           "%u error frames, %u failed sends (and %u before the drive answered), %llu bus-off, "
-           "%llu dropped",
-           s->error_frames, s->send_failures, s->send_failures_bringup,
+           "%u error frames%s, %u beyond information, %u failed sends (and %u before the drive "
+           "answered), %llu bus-off, %llu dropped",
+           s->error_frames, classes, s->bus_problems, s->send_failures, s->send_failures_bringup,
            (unsigned long long)st.bus_off, (unsigned long long)st.rx_dropped);
 }
 

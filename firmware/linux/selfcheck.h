@@ -27,7 +27,9 @@
  *                test torque can see: the calibration routine (README,
  *                Deploying) checks that pressing the toe down reads as
  *                plantarflexion.
- *   bus          no error frame, no refused or failed send once the drive
+ *   bus          no error frame beyond information (hal/can_error.h: a
+ *                return to error-active, a lost arbitration), no refused
+ *                or failed send once the drive
  *                answered (before, a send to an absent drive may fail)
  * Until the direction test passed it commands no feedback gain at all (with
  * the encoder reversed, damping is itself positive feedback); after it, the

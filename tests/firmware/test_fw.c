@@ -461,6 +461,83 @@ static void test_comms_fault_rules(void **state)
     assert_int_equal(io.fw.mode, FW_FAULT);
 }
 
+static void queue_error(rig *r, uint32_t id, uint8_t crtl)
+{
+    can_frame e = {.id = id, .error = true, .len = 8, .t_us = r->t_us};
+    e.data[CAN_ERRF_CRTL_BYTE] = crtl;
+    queue_rx(&r->can, &e);
+}
+
+/* An overrun or a warning is tolerated up to bus_errors_per_s within about a
+ * second, counted by class; one more is a comms fault; the budget drains, so
+ * the same errors spread out are fine; a return to error-active never counts. */
+static void test_error_frames_within_the_budget(void **state)
+{
+    (void)state;
+    static rig r;
+    rig_init(&r);
+    reach_active(&r);
+    const int budget = r.fw.cfg.bus_errors_per_s;
+    assert_true(budget > 0);
+    for (int i = 0; i < budget; i++) {
+        queue_error(&r, CAN_ERRF_CRTL,
+                    i % 2 ? CAN_ERRF_CRTL_RX_OVERFLOW : CAN_ERRF_CRTL_RX_WARNING);
+        step(&r);
+    }
+    for (int i = 0; i < 50; i++) {
+        queue_error(&r, CAN_ERRF_CRTL, CAN_ERRF_CRTL_ACTIVE);
+        step(&r);
+    }
+    assert_int_equal(r.fw.mode, FW_ACTIVE);
+    assert_int_equal(r.fw.n.error_classes[CAN_EC_RX_OVERRUN], budget / 2);
+    assert_int_equal(r.fw.n.error_classes[CAN_EC_WARNING], budget - budget / 2);
+    assert_int_equal(r.fw.n.error_classes[CAN_EC_ACTIVE], 50);
+    queue_error(&r, CAN_ERRF_CRTL, CAN_ERRF_CRTL_RX_OVERFLOW);
+    step(&r);
+    assert_int_equal(r.fw.mode, FW_FAULT);
+    assert_true(r.fw.out.faults & SAFE_F_COMMS);
+    assert_int_equal(r.fw.n.bus_budget_faults, 1);
+
+    /* the same number of overruns, one every 2 s / budget: always within */
+    static rig s;
+    rig_init(&s);
+    reach_active(&s);
+    const int spacing = (int)(2.0f * s.fw.cfg.rate_hz) / budget;
+    for (int i = 0; i < 4 * budget; i++) {
+        queue_error(&s, CAN_ERRF_CRTL, CAN_ERRF_CRTL_RX_OVERFLOW);
+        for (int k = 0; k < spacing; k++) {
+            /* a live drive and load cell (8 s of identical samples would be stuck sensors) */
+            s.angle_rad = 0.01f * (float)(k % 7);
+            s.load_n = 5.0f * (float)(k % 3);
+            step(&s);
+        }
+    }
+    if (s.fw.mode != FW_ACTIVE)
+        fail_msg("faults 0x%x", (unsigned)s.fw.out.faults);
+    assert_int_equal(s.fw.n.bus_budget_faults, 0);
+}
+
+/* Bus-off, a transceiver fault or a controller problem of no known class:
+ * the safe state in the same cycle. */
+static void test_error_frames_that_are_faults_at_once(void **state)
+{
+    (void)state;
+    static const struct {
+        uint32_t id;
+        uint8_t crtl;
+    } cases[] = {{CAN_ERRF_BUSOFF, 0}, {CAN_ERRF_TRX, 0}, {CAN_ERRF_CRTL, 0}, {0x400, 0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        static rig r;
+        rig_init(&r);
+        reach_active(&r);
+        queue_error(&r, cases[i].id, cases[i].crtl);
+        step(&r);
+        if (r.fw.mode != FW_FAULT || !(r.fw.out.faults & SAFE_F_COMMS))
+            fail_msg("error frame 0x%x: mode %s", (unsigned)cases[i].id, fw_mode_name(r.fw.mode));
+        assert_int_equal(r.fw.n.bus_budget_faults, 0);
+    }
+}
+
 static void test_foreign_frames_counted(void **state)
 {
     (void)state;
@@ -581,6 +658,8 @@ int main(void)
         cmocka_unit_test(test_stop_from_every_running_state),
         cmocka_unit_test(test_fault_latches_until_reset_without_cause),
         cmocka_unit_test(test_comms_fault_rules),
+        cmocka_unit_test(test_error_frames_within_the_budget),
+        cmocka_unit_test(test_error_frames_that_are_faults_at_once),
         cmocka_unit_test(test_foreign_frames_counted),
         cmocka_unit_test(test_profile_swap_only_at_heel_strike_or_outside_active),
         cmocka_unit_test(test_safe_state_command_bytes_mit),

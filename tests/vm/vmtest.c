@@ -6,6 +6,9 @@
  * and the exit status is the number of failures.
  *   vmtest selftest IFACE         the SocketCAN backend against itself
  *   vmtest exchange IFACE CYCLES  host <-> MIT drive emulator process, 1 kHz
+ *   vmtest controller A B         two real controllers (SJA1000) on one bus:
+ *                                 across the bus, local echo, a full transmit
+ *                                 queue, error frames sorted by class
  */
 #include <math.h>
 #include <signal.h>
@@ -16,6 +19,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "hal/can_error.h"
 #include "hal/can_socketcan.h"
 #include "hal/motor_mit.h"
 #include "sim_plant/drives/mit_emulator.h"
@@ -241,14 +245,117 @@ static void exchange(const char *ifname, int cycles)
     can_close(host);
 }
 
+/* Frames sent on a arrive on b (the bus), and on a second socket of a (the
+ * kernel's local echo), in order. */
+static void across_the_bus(const char *a_name, const char *b_name)
+{
+    can_port *a = open_or_die(a_name, NULL, 0), *a2 = open_or_die(a_name, NULL, 0);
+    can_port *b = open_or_die(b_name, NULL, 0);
+    int got_b = 0, got_echo = 0, order = 0;
+    for (uint32_t i = 0; i < 200; i++) {
+        can_frame f = std_frame(0x123, i), g;
+        while (can_send(a, &f) == CAN_E_FULL)
+            usleep(1000);
+        if (can_recv(b, &g, 100000) == CAN_OK && !g.error) {
+            uint32_t v;
+            memcpy(&v, g.data, sizeof v);
+            got_b++;
+            order += v != i;
+        }
+        if (can_recv(a2, &g, 100000) == CAN_OK && !g.error && g.id == 0x123)
+            got_echo++;
+    }
+    char why[160];
+    snprintf(why, sizeof why, "%d of 200 across, %d echoed, %d out of order", got_b, got_echo,
+             order);
+    printf("VMTEST NOTE controller: %s\n", why);
+    result("controller-across-the-bus", got_b == 200 && order == 0, why);
+    result("controller-local-echo", got_echo == 200, why);
+    can_close(a);
+    can_close(a2);
+    can_close(b);
+}
+
+/* A burst of 5000 frames through the real transmit path (run with the
+ * default txqueuelen of 10): a send is accepted or refused as full (CAN_E_FULL,
+ * ENOBUFS), never an I/O error, and sends work again afterwards. QEMU's
+ * SJA1000 completes a transmission at once, so under -icount the queue may
+ * not fill: how many were refused goes to the note. The receiver that does
+ * not read meanwhile loses frames from its socket buffer and its drop counter
+ * says how many: every frame accepted is received or counted. Every error
+ * frame sorts into a known class. */
+static void full_queue(const char *a_name, const char *b_name)
+{
+    can_port *a = open_or_die(a_name, NULL, 0), *b = open_or_die(b_name, NULL, 0);
+    int full = 0, other = 0, sent = 0;
+    for (uint32_t i = 0; i < 5000; i++) {
+        const can_frame f = std_frame(0x321, i);
+        const can_status st = can_send(a, &f);
+        sent += st == CAN_OK;
+        full += st == CAN_E_FULL;
+        other += st != CAN_OK && st != CAN_E_FULL;
+    }
+    usleep(2000000); /* 5000 frames at 1 Mbit/s take about 0.6 s */
+    uint32_t classes = 0;
+    int errors = 0, frames = 0;
+    can_frame g;
+    can_status after = CAN_E_IO; /* the sends after the burst */
+    for (uint32_t pass = 0; pass < 3; pass++) {
+        /* the drop count comes with the first frame queued after the drops */
+        const can_frame f = std_frame(0x321, 10000 + pass);
+        if (pass > 0) {
+            after = can_send(a, &f);
+            sent += after == CAN_OK;
+        }
+        while (can_recv(b, &g, 200000) == CAN_OK) {
+            frames += !g.error;
+            if (g.error) {
+                errors++;
+                classes |= can_error_classes(&g);
+            }
+        }
+    }
+    while (can_recv(a, &g, 0) == CAN_OK)
+        if (g.error) {
+            errors++;
+            classes |= can_error_classes(&g);
+        }
+    can_stats bst;
+    can_get_stats(b, &bst);
+    char why[360], names[160] = "";
+    size_t at = 0;
+    for (int c = 0; c < CAN_EC_COUNT; c++)
+        if (classes & (1u << c))
+            at += (size_t)snprintf(names + at, sizeof names - at, " %s",
+                                   can_error_class_name((can_error_class)c));
+    snprintf(why, sizeof why,
+             "5000 sent at once: %d queued, %d refused full, %d other errors; %d received, %llu "
+             "dropped by the receiver's socket; send after the drain %s; %d error frames "
+             "(classes:%s)",
+             sent, full, other, frames, (unsigned long long)bst.rx_dropped, can_status_text(after),
+             errors, at ? names : " none");
+    printf("VMTEST NOTE controller: %s\n", why);
+    result("controller-burst", sent + full >= 5000 && other == 0 && after == CAN_OK, why);
+    result("controller-received-or-counted", (uint64_t)frames + bst.rx_dropped == (uint64_t)sent,
+           why);
+    result("controller-error-classes-known",
+           (classes & (1u << CAN_EC_CONTROLLER)) == 0 && (classes & (1u << CAN_EC_BUS_OFF)) == 0,
+           why);
+    can_close(a);
+    can_close(b);
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 3 && strcmp(argv[1], "selftest") == 0) {
         selftest(argv[2]);
     } else if (argc >= 4 && strcmp(argv[1], "exchange") == 0) {
         exchange(argv[2], atoi(argv[3]));
+    } else if (argc >= 4 && strcmp(argv[1], "controller") == 0) {
+        across_the_bus(argv[2], argv[3]);
+        full_queue(argv[2], argv[3]);
     } else {
-        fprintf(stderr, "usage: vmtest selftest IFACE | exchange IFACE CYCLES\n");
+        fprintf(stderr, "usage: vmtest selftest IFACE | exchange IFACE CYCLES | controller A B\n");
         return 2;
     }
     return failures;

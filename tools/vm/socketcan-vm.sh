@@ -16,6 +16,12 @@
 # on an idle and on a loaded host; the host's load only changes how long the
 # run takes in wall time. Without it, a 1 kHz loop under TCG misses
 # deadlines whenever the host is busy (VM_QEMU_TIME overrides it).
+#
+# Real CAN controllers: VM_KVASER=1 adds two emulated Kvaser PCI cards
+# (SJA1000) on one QEMU CAN bus, loads sja1000 and kvaser_pci, and brings
+# them up as can0 and can1 at 1 Mbit/s (restart-ms 100, txqueuelen 1000) with
+# iproute2's own ip (busybox's cannot set a bitrate), copied in with its
+# libraries as /bin/iproute2-ip.
 set -euo pipefail
 out=${1:?output dir}; shift
 bins=()
@@ -51,12 +57,22 @@ for app in $(busybox --list); do [ "$app" = busybox ] || ln -sf busybox "$root/b
 mkdir -p "$root/etc"
 printf 'root:x:0:0::/:/bin/sh\nnobody:x:65534:65534::/tmp:/bin/sh\n' >"$root/etc/passwd"
 printf 'root:x:0:\nnobody:x:65534:\n' >"$root/etc/group"
-for m in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko; do
+mods="net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko drivers/net/can/vcan.ko"
+[ "${VM_KVASER:-0}" = 1 ] && mods="$mods drivers/net/can/sja1000/sja1000.ko drivers/net/can/sja1000/kvaser_pci.ko"
+for m in $mods; do
     src="$moddir/kernel/$m"
     if [ -f "$src" ]; then cp "$src" "$root/mods/"
     elif [ -f "$src.xz" ]; then xz -dc "$src.xz" >"$root/mods/$(basename "$m")"
     else echo "socketcan-vm: kernel module $m not found" >&2; exit 1; fi
 done
+if [ "${VM_KVASER:-0}" = 1 ]; then
+    ipbin=$(command -v ip)
+    cp "$ipbin" "$root/bin/iproute2-ip"
+    for lib in $(ldd "$ipbin" | awk '/=> \//{print $3} /^\t\/lib/{print $1}'); do
+        mkdir -p "$root$(dirname "$lib")"
+        cp -L "$lib" "$root$lib"
+    done
+fi
 mkdir -p "$root/data"
 for b in "${bins[@]}"; do
     case "$b" in
@@ -70,6 +86,13 @@ done
     echo 'mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev'
     echo 'for m in can can-raw can-dev vcan; do insmod /mods/$m.ko || echo "VMTEST FAIL insmod-$m: insmod failed"; done'
     echo 'ip link add dev vcan0 type vcan && ip link set vcan0 up || echo "VMTEST FAIL vcan0: could not create"'
+    if [ "${VM_KVASER:-0}" = 1 ]; then
+        echo 'for m in sja1000 kvaser_pci; do insmod /mods/$m.ko || echo "VMTEST FAIL insmod-$m: insmod failed"; done'
+        echo 'for i in can0 can1; do'
+        echo '    iproute2-ip link set $i type can bitrate 1000000 restart-ms 100 &&'
+        echo '        iproute2-ip link set $i txqueuelen 1000 up || echo "VMTEST FAIL $i: could not bring it up"'
+        echo 'done'
+    fi
     echo 'fails=0'
     i=0
     for c in "$@"; do
@@ -87,7 +110,11 @@ chmod +x "$root/init"
 # ---- boot --------------------------------------------------------------------
 log="$out/console.log"
 set +e
+cards=()
+[ "${VM_KVASER:-0}" = 1 ] &&
+    cards=(-object can-bus,id=cb0 -device kvaser_pci,canbus=cb0 -device kvaser_pci,canbus=cb0)
 timeout "${VM_TIMEOUT:-240}" qemu-system-x86_64 -m 512 ${VM_QEMU_TIME:--smp 1 -icount shift=3,sleep=off} -nographic -no-reboot \
+    "${cards[@]}" \
     -kernel "$vmlinuz" -initrd "$out/initramfs.gz" \
     -append "console=ttyS0 quiet panic=-1 oops=panic" </dev/null >"$log" 2>&1
 qrc=$?

@@ -112,6 +112,8 @@ static void test_standing_has_no_pattern_torque(void **state)
     (void)state;
     rig r;
     rig_init(&r);
+    /* a pattern at its peak at phase 0, where the phase sits while not walking */
+    r.prof.patterns[3] = (rf_pattern){0.9f, 0.1f, 0.5f, 1.0f};
     r.in.angle_rad = 0.1f;
     r.stride_s = 100.0; /* one very long stance: never walking */
     for (int i = 0; i < 3000; i++) {
@@ -153,15 +155,47 @@ static void test_missing_or_bad_profile_is_a_fault(void **state)
     assert_true(out.faults & SAFE_F_PROFILE);
 }
 
-static void test_bad_gait_config_is_a_fault(void **state)
+static void cfg_gait_nan(ctl_config *c)
+{
+    c->gait.load_on_n = NAN;
+}
+static void cfg_ramp_nan(ctl_config *c)
+{
+    c->toe_off_ramp_s = NAN;
+}
+static void cfg_ramp_negative(ctl_config *c)
+{
+    c->toe_off_ramp_s = -0.01f;
+}
+static void cfg_lever_nan(ctl_config *c)
+{
+    c->ff_load_lever_m = NAN;
+}
+static void cfg_lever_negative(ctl_config *c)
+{
+    c->ff_load_lever_m = -0.1f;
+}
+
+/* Every invalid controller setting is SAFE_F_CONFIG in the first cycle. */
+static void test_bad_config_is_a_fault(void **state)
 {
     (void)state;
-    rig r;
-    rig_init(&r);
-    r.cfg.gait.load_on_n = NAN;
-    const ctl_output out = rig_step(&r, &r.prof);
-    assert_true(out.cmd.safe);
-    assert_true(out.faults & SAFE_F_CONFIG);
+    static const struct {
+        const char *what;
+        void (*set)(ctl_config *c);
+    } cases[] = {
+        {"gait threshold nan", cfg_gait_nan},         {"toe-off ramp nan", cfg_ramp_nan},
+        {"toe-off ramp negative", cfg_ramp_negative}, {"load lever nan", cfg_lever_nan},
+        {"load lever negative", cfg_lever_negative},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        rig r;
+        rig_init(&r);
+        cases[i].set(&r.cfg);
+        const ctl_output out = rig_step(&r, &r.prof);
+        if (!out.cmd.safe || !(out.faults & SAFE_F_CONFIG))
+            fail_msg("%s: not a config fault (faults 0x%x)", cases[i].what, out.faults);
+    }
 }
 
 static void test_nan_angle_safe_in_same_cycle(void **state)
@@ -278,6 +312,38 @@ static void test_stale_load_is_a_fault_in_the_same_cycle(void **state)
     assert_true(out.causes & SAFE_F_STALE_LOAD);
 }
 
+/* A load sample the cell did not send again (the firmware holds its last
+ * value, age > 0) is no evidence of contact: held over the debounce time it
+ * completes no heel strike, and a fresh low sample after it cancels the
+ * pending one. */
+static void test_held_load_completes_no_heel_strike(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    const struct {
+        float load_n;
+        uint16_t age;
+        int cycles;
+    } script[] = {
+        {0.0f, 0, 100}, /* swing */
+        {600.0f, 0, 6}, /* contact, 6 ms of the 10 ms debounce */
+        {600.0f, 1, 5}, /* the cell is silent 5 cycles (within max_load_age_cycles) */
+        {0.0f, 0, 100}, /* fresh again: the foot is off the ground */
+    };
+    for (size_t k = 0; k < sizeof script / sizeof script[0]; k++)
+        for (int i = 0; i < script[k].cycles; i++) {
+            r.in.load_n = script[k].load_n;
+            r.in.load_age_cycles = script[k].age ? (uint16_t)(script[k].age + i) : 0;
+            ctl_output out;
+            ctl_step(&r.st, &r.cfg, &r.prof, &r.in, &out);
+            r.in.t_us += 1000u;
+            assert_false(out.heel_strike);
+            assert_int_equal(out.causes, 0);
+        }
+    assert_int_equal(r.st.gait.strikes, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -286,12 +352,13 @@ int main(void)
         cmocka_unit_test(test_standing_has_no_pattern_torque),
         cmocka_unit_test(test_heel_strike_reported_once_per_stride),
         cmocka_unit_test(test_missing_or_bad_profile_is_a_fault),
-        cmocka_unit_test(test_bad_gait_config_is_a_fault),
+        cmocka_unit_test(test_bad_config_is_a_fault),
         cmocka_unit_test(test_nan_angle_safe_in_same_cycle),
         cmocka_unit_test(test_load_lever_caps_plantarflexion_pattern_torque),
         cmocka_unit_test(test_load_lever_with_bad_load_gives_no_push),
         cmocka_unit_test(test_no_toe_off_ramp_stops_at_once),
         cmocka_unit_test(test_stale_load_is_a_fault_in_the_same_cycle),
+        cmocka_unit_test(test_held_load_completes_no_heel_strike),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -79,19 +79,73 @@ static void sim_stride(sim *s, double T, bool check_phase)
     }
 }
 
+static void gp_off_at_on(gait_params *q)
+{
+    q->load_off_n = q->load_on_n;
+}
+static void gp_off_negative(gait_params *q)
+{
+    q->load_off_n = -1.0f;
+}
+static void gp_debounce_negative(gait_params *q)
+{
+    q->debounce_s = -0.01f;
+}
+static void gp_min_stride_negative(gait_params *q)
+{
+    q->min_stride_s = -0.1f;
+}
+static void gp_stop_nan(gait_params *q)
+{
+    q->stop_factor = NAN;
+}
+static void gp_no_strides(gait_params *q)
+{
+    q->walk_strides = 0;
+}
+static void gp_strides_beyond_history(gait_params *q)
+{
+    q->walk_strides = GAIT_HISTORY + 1; /* could never be reached: never walking */
+}
+static void gp_off_zero(gait_params *q)
+{
+    q->load_off_n = 0.0f;
+}
+static void gp_no_debounce(gait_params *q)
+{
+    q->debounce_s = 0.0f;
+}
+static void gp_strides_whole_history(gait_params *q)
+{
+    q->walk_strides = GAIT_HISTORY;
+}
+
 static void test_params_valid(void **state)
 {
     (void)state;
+    static const struct {
+        const char *what;
+        void (*set)(gait_params *q);
+        bool valid;
+    } cases[] = {
+        {"load_off = load_on", gp_off_at_on, false},
+        {"negative load_off", gp_off_negative, false},
+        {"negative debounce", gp_debounce_negative, false},
+        {"negative min stride", gp_min_stride_negative, false},
+        {"stop factor nan", gp_stop_nan, false},
+        {"no strides to walk", gp_no_strides, false},
+        {"more strides than the history", gp_strides_beyond_history, false},
+        {"load_off 0", gp_off_zero, true},
+        {"no debounce", gp_no_debounce, true},
+        {"the whole history to walk", gp_strides_whole_history, true},
+    };
     assert_true(gait_params_valid(&P));
-    gait_params q = P;
-    q.load_off_n = q.load_on_n;
-    assert_false(gait_params_valid(&q));
-    q = P;
-    q.stop_factor = NAN;
-    assert_false(gait_params_valid(&q));
-    q = P;
-    q.walk_strides = 0;
-    assert_false(gait_params_valid(&q));
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        gait_params q = P;
+        cases[i].set(&q);
+        if (gait_params_valid(&q) != cases[i].valid)
+            fail_msg("%s: %s", cases[i].what, cases[i].valid ? "refused" : "accepted");
+    }
 }
 
 static void test_steady_walking(void **state)
@@ -298,6 +352,73 @@ static void test_dropouts(void **state)
     assert_false(o.heel_strike);
 }
 
+/* Hysteresis: a load between load_off_n and load_on_n neither starts a
+ * stance nor ends one. */
+static void test_contact_hysteresis(void **state)
+{
+    (void)state;
+    const double mid = 0.5 * (double)(P.load_on_n + P.load_off_n);
+    sim s;
+    sim_init(&s);
+    const struct {
+        double load;
+        int ms;
+        bool stance; /* at the end of the segment */
+        int strikes; /* so far */
+    } script[] = {
+        {0.0, 100, false, 0}, /* swing */
+        {mid, 500, false, 0}, /* above load_off, below load_on: no contact */
+        {600.0, 200, true, 1},
+        {mid, 300, true, 1}, /* below load_on, above load_off: still in stance */
+        {0.5 * (double)P.load_off_n, 50, false, 1}, /* toe-off */
+        {mid, 300, false, 1},
+    };
+    for (size_t k = 0; k < sizeof script / sizeof script[0]; k++) {
+        gait_out o = {0};
+        for (int i = 0; i < script[k].ms; i++)
+            o = sim_sample(&s, script[k].load, true);
+        if (o.stance != script[k].stance || s.strikes != script[k].strikes)
+            fail_msg("segment %zu (%g N): stance %d, %d strikes; want %d, %d", k, script[k].load,
+                     o.stance, s.strikes, script[k].stance, script[k].strikes);
+    }
+}
+
+/* A sample marked not valid (the load cell did not send again; the caller
+ * holds its last value) is no evidence of contact: held over the debounce
+ * time it completes no heel strike, and the next valid low sample cancels the
+ * pending one. */
+static void test_invalid_samples_hold_the_contact_state(void **state)
+{
+    (void)state;
+    sim s;
+    sim_init(&s);
+    for (int i = 0; i < 100; i++)
+        sim_sample(&s, 0.0, true);
+    for (int i = 0; i < 6; i++) /* 6 ms of the 10 ms debounce */
+        sim_sample(&s, 600.0, true);
+    for (int i = 0; i < 20; i++)
+        assert_false(sim_sample(&s, 600.0, false).heel_strike);
+    for (int i = 0; i < 100; i++)
+        assert_false(sim_sample(&s, 0.0, true).heel_strike);
+    assert_int_equal(s.strikes, 0);
+}
+
+/* Strides shorter than period_min_s (but longer than min_stride_s, so each is
+ * a heel strike) are never accepted: no period, never walking. */
+static void test_strides_below_the_period_range_never_walk(void **state)
+{
+    (void)state;
+    const double T = 0.5 * (double)(P.min_stride_s + P.period_min_s);
+    sim s;
+    sim_init(&s);
+    for (int k = 0; k < 10; k++) {
+        sim_stride(&s, T, false);
+        assert_false(s.last.walking);
+        assert_near(s.last.period_s, 0.0, 0.0);
+    }
+    assert_int_equal(s.strikes, 10);
+}
+
 int main(void)
 {
     load_params();
@@ -312,6 +433,9 @@ int main(void)
         cmocka_unit_test(test_noise_and_spikes_make_no_false_strikes),
         cmocka_unit_test(test_heel_bounce_is_one_strike),
         cmocka_unit_test(test_dropouts),
+        cmocka_unit_test(test_contact_hysteresis),
+        cmocka_unit_test(test_invalid_samples_hold_the_contact_state),
+        cmocka_unit_test(test_strides_below_the_period_range_never_walk),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

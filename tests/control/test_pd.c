@@ -1,4 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0 */
+#include <string.h>
+
 #include "control/pd.h"
 #include "tests/test_util.h"
 
@@ -53,6 +55,36 @@ static void test_torque_law(void **state)
     assert_true(pd_torque_nm(&g, 0.3f, 0.5f) < 0.0f);
 }
 
+/* Each field of a segment, one at a time, out of its range. */
+static void test_segment_rules(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *what;
+        size_t off;
+        float value;
+    } cases[] = {
+        {"phase_start nan", offsetof(pd_segment, phase_start), NAN},
+        {"phase_start negative", offsetof(pd_segment, phase_start), -0.01f},
+        {"phase_start 1", offsetof(pd_segment, phase_start), 1.0f},
+        {"kp nan", offsetof(pd_segment, kp_nm_per_rad), NAN},
+        {"kp negative", offsetof(pd_segment, kp_nm_per_rad), -1.0f},
+        {"kd inf", offsetof(pd_segment, kd_nm_s_per_rad), INFINITY},
+        {"kd negative", offsetof(pd_segment, kd_nm_s_per_rad), -0.1f},
+        {"theta_ref nan", offsetof(pd_segment, theta_ref_rad), NAN},
+        {"omega_ref nan", offsetof(pd_segment, omega_ref_rad_s), NAN},
+        {"omega_ref inf", offsetof(pd_segment, omega_ref_rad_s), -INFINITY},
+    };
+    const pd_segment good = {0.5f, 100.0f, 1.0f, -0.1f, 0.2f};
+    assert_true(pd_segment_valid(&good));
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        pd_segment g = good;
+        memcpy((char *)&g + cases[i].off, &cases[i].value, sizeof(float));
+        if (pd_segment_valid(&g))
+            fail_msg("%s: accepted", cases[i].what);
+    }
+}
+
 static void test_validation(void **state)
 {
     (void)state;
@@ -75,13 +107,30 @@ static void test_validation(void **state)
     assert_false(pd_schedule_valid(&s));
 }
 
+/* A count beyond the array is refused as it stands, even when every segment
+ * in the array is valid and in order (a corrupted count must not make the
+ * check, or a lookup, read past the array). */
+static void test_count_beyond_the_array_refused(void **state)
+{
+    (void)state;
+    pd_schedule s = {.n = PD_MAX_SEGMENTS};
+    for (int i = 0; i < PD_MAX_SEGMENTS; i++)
+        s.seg[i] = (pd_segment){0.1f * (float)i, 10.0f, 0.5f, 0.0f, 0.0f};
+    assert_true(pd_schedule_valid(&s));
+    const uint8_t counts[] = {PD_MAX_SEGMENTS + 1, 255};
+    for (size_t i = 0; i < sizeof counts / sizeof counts[0]; i++) {
+        s.n = counts[i];
+        if (pd_schedule_valid(&s))
+            fail_msg("n = %u accepted", counts[i]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_lookup_table),
-        cmocka_unit_test(test_single_segment_holds_everywhere),
-        cmocka_unit_test(test_torque_law),
-        cmocka_unit_test(test_validation),
+        cmocka_unit_test(test_lookup_table), cmocka_unit_test(test_single_segment_holds_everywhere),
+        cmocka_unit_test(test_torque_law),   cmocka_unit_test(test_segment_rules),
+        cmocka_unit_test(test_validation),   cmocka_unit_test(test_count_beyond_the_array_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

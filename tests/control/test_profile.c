@@ -37,6 +37,14 @@ static void m_name_ctrl(prof_profile *p)
 {
     p->name[1] = '\n';
 }
+static void m_name_del(prof_profile *p)
+{
+    p->name[2] = 0x7f; /* DEL */
+}
+static void m_name_utf8(prof_profile *p)
+{
+    p->name[2] = (char)0xc3; /* above 0x7e whether char is signed or not */
+}
 static void m_mode(prof_profile *p)
 {
     p->mode = (prof_mode)7;
@@ -69,6 +77,10 @@ static void m_pattern_peak(prof_profile *p)
 {
     p->patterns[10].peak = 2.0f;
 } /* 144 N*m > 130 */
+static void m_pattern_peak_negative(prof_profile *p)
+{
+    p->patterns[10].peak = -2.0f;
+} /* -144 N*m: beyond the limit in dorsiflexion */
 static void m_walk_order(prof_profile *p)
 {
     p->walk.seg[2].phase_start = 0.2f;
@@ -176,6 +188,8 @@ static const bad_case bad[] = {
     {"passive stand spring", m_passive_stand, PROF_E_PASSIVE, -1},
     {"empty name", m_name_empty, PROF_E_NAME, -1},
     {"control char in name", m_name_ctrl, PROF_E_NAME, -1},
+    {"DEL in name", m_name_del, PROF_E_NAME, -1},
+    {"non-ASCII byte in name", m_name_utf8, PROF_E_NAME, -1},
     {"mode", m_mode, PROF_E_MODE, -1},
     {"units", m_units, PROF_E_UNITS, -1},
     {"mass zero", m_mass_zero, PROF_E_MASS, -1},
@@ -184,6 +198,7 @@ static const bad_case bad[] = {
     {"negative rise", m_pattern_rise, PROF_E_PATTERN, 4},
     {"pattern longer than a stride", m_pattern_long, PROF_E_PATTERN, 2},
     {"peak above the limit", m_pattern_peak, PROF_E_PATTERN_PEAK, 10},
+    {"negative peak beyond the limit", m_pattern_peak_negative, PROF_E_PATTERN_PEAK, 10},
     {"walk order", m_walk_order, PROF_E_WALK, -1},
     {"walk gain", m_walk_gain, PROF_E_WALK, 1},
     {"walk count", m_walk_count, PROF_E_WALK, -1},

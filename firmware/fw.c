@@ -289,11 +289,13 @@ void fw_tick(fw_state *fw, uint64_t t_us)
                               .enable = enable,
                               .reset = reset};
         ctl_step(&fw->ctl, &fw->cfg.ctl, fw_active_profile(fw), &in, &fw->out);
+        /* A cause of this cycle only: the supervisor latches it, and a reset
+         * needs a cycle without new transport trouble. */
+        fw->comms_fault = false;
         if (fw->out.faults != 0 || fw->fw_faults != 0) {
             fw->mode = FW_FAULT;
         } else if (fw->mode == FW_FAULT) {
             fw->mode = FW_STANDBY; /* reset accepted: no cause left */
-            fw->comms_fault = false;
         }
         send_command(fw, t_us);
     } else {

@@ -118,7 +118,7 @@ typedef struct {
     uint16_t driver_age;
     float load_n;
     uint16_t load_age;
-    bool comms_fault;
+    bool comms_fault; /* transport trouble since the controller's last cycle */
     uint16_t tx_full_run;
     uint32_t calib_seen;
     uint64_t t_calibrate_us; /* when CALIBRATE was entered */

@@ -451,6 +451,46 @@ static void test_comms_fault_rules(void **state)
     assert_int_equal(io.fw.mode, FW_FAULT);
 }
 
+/* A comms fault latches like any other and is reset like any other: once
+ * the transport has been quiet for a cycle (no error frame, sends accepted),
+ * a reset returns to STANDBY; while the trouble lasts the reset is refused. */
+static void test_comms_fault_reset_once_the_bus_is_quiet(void **state)
+{
+    (void)state;
+    static rig r;
+    for (int kind = 0; kind < 3; kind++) {
+        rig_init(&r);
+        reach_active(&r);
+        if (kind == 0) {
+            can_frame err = {.id = 0x40, .error = true, .len = 8};
+            queue_rx(&r.can, &err);
+            step(&r);
+        } else {
+            r.can.send_status = kind == 1 ? CAN_E_FULL : CAN_E_IO;
+            steps(&r, r.fw.cfg.max_tx_full + 1);
+        }
+        assert_int_equal(r.fw.mode, FW_FAULT);
+        assert_true(r.fw.out.faults & SAFE_F_COMMS);
+        if (kind > 0) { /* still refused: the reset is refused while sends fail */
+            fw_request_mode(&r.fw, FW_REQ_RESET);
+            steps(&r, 2);
+            assert_int_equal(r.fw.mode, FW_FAULT);
+            r.can.send_status = CAN_OK;
+        }
+        steps(&r, 20); /* latched with the cause gone */
+        assert_int_equal(r.fw.mode, FW_FAULT);
+        assert_true(r.fw.out.cmd.safe);
+        fw_request_mode(&r.fw, FW_REQ_RESET);
+        step(&r);
+        if (r.fw.mode != FW_STANDBY)
+            fail_msg("comms fault %d: reset refused with the bus quiet (faults 0x%x)", kind,
+                     r.fw.out.faults);
+        steps(&r, 20);
+        assert_int_equal(r.fw.mode, FW_STANDBY);
+        assert_int_equal(r.fw.out.faults, 0);
+    }
+}
+
 static void test_foreign_frames_counted(void **state)
 {
     (void)state;
@@ -571,6 +611,7 @@ int main(void)
         cmocka_unit_test(test_stop_from_every_running_state),
         cmocka_unit_test(test_fault_latches_until_reset_without_cause),
         cmocka_unit_test(test_comms_fault_rules),
+        cmocka_unit_test(test_comms_fault_reset_once_the_bus_is_quiet),
         cmocka_unit_test(test_foreign_frames_counted),
         cmocka_unit_test(test_profile_swap_only_at_heel_strike_or_outside_active),
         cmocka_unit_test(test_safe_state_command_bytes_mit),

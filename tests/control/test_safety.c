@@ -1,4 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0 */
+#include <string.h>
+
 #include "control/safety.h"
 #include "firmware/device.h"
 #include "tests/test_util.h"
@@ -46,18 +48,19 @@ static void rig_init(rig *r)
     r->rng.s = 99;
 }
 
-/* One cycle with a request of tau_nm; the normal inputs advance (time, a little load noise). */
-static safe_command rig_cycle(rig *r, float tau_nm, bool enable, bool reset)
+/* One cycle with the request req under the limits lim; the normal inputs
+ * advance (time, a little load noise). */
+static safe_command rig_cycle_req(rig *r, const safe_limits *lim, const safe_command *req,
+                                  bool enable, bool reset)
 {
     safe_checked chk;
-    safe_check(&r->st, &P, &L, &r->in, 0.001f, &chk);
+    safe_check(&r->st, &P, lim, &r->in, 0.001f, &chk);
     safe_request(&r->st, &r->in, &chk, enable, reset);
-    const safe_command req = {.torque_nm = tau_nm};
     safe_command out;
-    safe_output(&r->st, &P, &L, &chk, &req, &out);
+    safe_output(&r->st, &P, lim, &chk, req, &out);
     assert_true(isfinite(out.torque_nm) && isfinite(out.kp_nm_per_rad) &&
                 isfinite(out.kd_nm_s_per_rad) && isfinite(out.torque_ff_nm));
-    assert_true(fabsf(out.torque_nm) <= fminf(L.torque_max_nm, P.hw_torque_max_nm));
+    assert_true(fabsf(out.torque_nm) <= fminf(lim->torque_max_nm, P.hw_torque_max_nm));
     r->in.t_us += 1000u;
     r->in.load_n = 300.0f + (float)rng_uniform(&r->rng, -5, 5);
     /* a live drive: its torque estimate follows the command, with current noise */
@@ -65,6 +68,13 @@ static safe_command rig_cycle(rig *r, float tau_nm, bool enable, bool reset)
     r->in.torque_meas_nm = out.torque_nm + (float)rng_uniform(&r->rng, -0.2, 0.2);
     r->cycle++;
     return out;
+}
+
+/* One cycle with a torque request of tau_nm under L. */
+static safe_command rig_cycle(rig *r, float tau_nm, bool enable, bool reset)
+{
+    const safe_command req = {.torque_nm = tau_nm};
+    return rig_cycle_req(r, &L, &req, enable, reset);
 }
 
 /* Enable and run past the soft start with a steady 60 N*m request. */
@@ -173,9 +183,21 @@ static void inj_angle_range(safe_input *in)
 {
     in->angle_rad = 0.6f;
 }
+static void inj_angle_below(safe_input *in)
+{
+    in->angle_rad = -0.6f;
+}
 static void inj_velocity(safe_input *in)
 {
     in->velocity_rad_s = 20.0f;
+}
+static void inj_velocity_backwards(safe_input *in)
+{
+    in->velocity_rad_s = -20.0f;
+}
+static void inj_nan_temp(safe_input *in)
+{
+    in->temp_c = NAN;
 }
 static void inj_driver_error(safe_input *in)
 {
@@ -192,6 +214,11 @@ static void inj_time_back(safe_input *in)
 static void inj_time_jump(safe_input *in)
 {
     in->t_us += 100000u;
+}
+/* The same time as the cycle before (the rig keeps it frozen while injecting). */
+static void inj_time_still(safe_input *in)
+{
+    in->t_us -= 1000u;
 }
 static void inj_profile(safe_input *in)
 {
@@ -235,12 +262,16 @@ static const fault_case faults[] = {
     {"nan angle", SAFE_F_NONFINITE, 0, inj_nan_angle, 1},
     {"inf velocity", SAFE_F_NONFINITE, 0, inj_inf_velocity, 1},
     {"nan load", SAFE_F_NONFINITE, 0, inj_nan_load, 1},
+    {"nan temperature", SAFE_F_NONFINITE, 0, inj_nan_temp, 1},
     {"angle out of range", SAFE_F_ANGLE, 1, inj_angle_range, 1},
+    {"angle below the minimum", SAFE_F_ANGLE, 1, inj_angle_below, 1},
     {"velocity too high", SAFE_F_VELOCITY, 1, inj_velocity, 1},
+    {"velocity too high backwards", SAFE_F_VELOCITY, 1, inj_velocity_backwards, 1},
     {"driver error", SAFE_F_DRIVER, 0, inj_driver_error, 1},
     {"over temperature", SAFE_F_OVERTEMP, 0, inj_overtemp, 1},
     {"time backwards", SAFE_F_TIME, 0, inj_time_back, 1},
     {"time jump", SAFE_F_TIME, 0, inj_time_jump, 1},
+    {"time stands still", SAFE_F_TIME, 0, inj_time_still, 1},
     {"profile invalid", SAFE_F_PROFILE, 0, inj_profile, 1},
     {"config invalid", SAFE_F_CONFIG, 0, inj_config, 1},
     {"comms fault", SAFE_F_COMMS, 0, inj_comms, 1},
@@ -286,11 +317,14 @@ static int run_fault_case(const fault_case *f)
                 return 1;
             }
         }
-        /* keep the cause present; restore the rest (time keeps advancing) */
+        /* keep the cause present; restore the rest (time keeps advancing, except
+         * while it is to stand still) */
         const uint64_t t = r.in.t_us;
         r.in = saved;
         r.in.t_us =
             (f->inject == inj_time_back || f->inject == inj_time_jump) ? saved.t_us + 1000u : t;
+        if (f->inject == inj_time_still)
+            r.in.t_us = saved.t_us;
         if (out.safe && safe_after < 0) {
             safe_after = c;
             /* the safe state: damping on the last good velocity, never the last torque */
@@ -563,6 +597,248 @@ static void test_random_inputs_never_escape_limits(void **state)
     }
 }
 
+/* Every supervisor parameter out of its range makes the set invalid (the
+ * supervisor then latches SAFE_F_CONFIG and damps with a fallback kd). */
+static void test_params_out_of_range_refused(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *name;
+        size_t off;
+        float value;
+    } cases[] = {
+        {"hw torque 0", offsetof(safe_params, hw_torque_max_nm), 0.0f},
+        {"hw torque nan", offsetof(safe_params, hw_torque_max_nm), NAN},
+        {"velocity limit 0", offsetof(safe_params, velocity_max_rad_s), 0.0f},
+        {"velocity limit inf", offsetof(safe_params, velocity_max_rad_s), INFINITY},
+        {"temperature limit nan", offsetof(safe_params, temp_max_c), NAN},
+        {"safe kd 0", offsetof(safe_params, kd_safe_nm_s_per_rad), 0.0f},
+        {"safe kd negative", offsetof(safe_params, kd_safe_nm_s_per_rad), -4.0f},
+        {"safe torque 0", offsetof(safe_params, safe_torque_max_nm), 0.0f},
+        {"safe torque negative", offsetof(safe_params, safe_torque_max_nm), -40.0f},
+        {"safe torque nan", offsetof(safe_params, safe_torque_max_nm), NAN},
+        {"soft start negative", offsetof(safe_params, soft_start_s), -0.1f},
+        {"soft start nan", offsetof(safe_params, soft_start_s), NAN},
+        {"max dt 0", offsetof(safe_params, max_dt_s), 0.0f},
+        {"stuck torque negative", offsetof(safe_params, driver_stuck_torque_nm), -1.0f},
+        {"stuck torque nan", offsetof(safe_params, driver_stuck_torque_nm), NAN},
+    };
+    assert_true(safe_params_valid(&P));
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        safe_params p = P;
+        memcpy((char *)&p + cases[i].off, &cases[i].value, sizeof(float));
+        if (safe_params_valid(&p))
+            fail_msg("%s: accepted", cases[i].name);
+    }
+    safe_params p = P;
+    p.soft_start_s = 0.0f; /* no soft start is allowed */
+    assert_true(safe_params_valid(&p));
+}
+
+/* Profile limits: finite, positive, an angle range that is not empty, and a
+ * torque limit at most the hardware's (which is allowed). */
+static void test_limits_out_of_range_refused(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *name;
+        safe_limits l;
+    } cases[] = {
+        {"torque 0", {0.0f, 20000.0f, -0.5f, 0.4f}},
+        {"torque above the hardware", {120.5f, 20000.0f, -0.5f, 0.4f}},
+        {"torque nan", {NAN, 20000.0f, -0.5f, 0.4f}},
+        {"rate 0", {110.0f, 0.0f, -0.5f, 0.4f}},
+        {"rate inf", {110.0f, INFINITY, -0.5f, 0.4f}},
+        {"angle min nan", {110.0f, 20000.0f, NAN, 0.4f}},
+        {"angle max nan", {110.0f, 20000.0f, -0.5f, NAN}},
+        {"empty angle range", {110.0f, 20000.0f, 0.4f, 0.4f}},
+        {"inverted angle range", {110.0f, 20000.0f, 0.4f, -0.5f}},
+    };
+    assert_true(safe_limits_valid(&L, P.hw_torque_max_nm));
+    const safe_limits at_hw = {P.hw_torque_max_nm, 20000.0f, -0.5f, 0.4f};
+    assert_true(safe_limits_valid(&at_hw, P.hw_torque_max_nm));
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        if (safe_limits_valid(&cases[i].l, P.hw_torque_max_nm))
+            fail_msg("%s: accepted", cases[i].name);
+}
+
+/* An accepted reset always goes through the soft start again, even when
+ * nothing was latched: the torque falls at the rate limit (20 N*m per
+ * cycle) to the start of the ramp, then ramps up again. */
+static void test_reset_restarts_the_soft_start(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    assert_near(rig_cycle(&r, 60.0f, true, true).torque_nm, 40.0, 1e-3);
+    assert_near(rig_cycle(&r, 60.0f, true, false).torque_nm, 20.0, 1e-3);
+    const safe_command out = rig_cycle(&r, 60.0f, true, false);
+    assert_false(out.safe);
+    assert_true(out.torque_nm < 1.0f);
+    safe_command later = out;
+    for (int i = 0; i < 600; i++)
+        later = rig_cycle(&r, 60.0f, true, false);
+    assert_near(later.torque_nm, 60.0, 1e-4);
+}
+
+/* While a fault is latched an enable request does not enable: the request
+ * itself leaves the supervisor disabled (not only the output stage after
+ * it), until a reset. */
+static void test_enable_refused_while_latched(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    r.in.driver_error = true;
+    rig_cycle(&r, 60.0f, true, false);
+    r.in.driver_error = false;
+    for (int i = 0; i < 20; i++) {
+        safe_checked chk;
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        assert_int_equal(chk.causes, 0);
+        safe_request(&r.st, &r.in, &chk, true, false);
+        assert_false(r.st.enabled);
+        const safe_command req = {.torque_nm = 60.0f};
+        safe_command out;
+        safe_output(&r.st, &P, &L, &chk, &req, &out);
+        assert_true(out.safe);
+        r.in.t_us += 1000u;
+        r.in.load_n += i % 2 ? 1.0f : -1.0f;
+    }
+    rig_cycle(&r, 60.0f, true, true);
+    assert_int_equal(r.st.latched, 0);
+    assert_true(r.st.enabled);
+}
+
+/* The latch alone makes the output safe: a caller that enables once and
+ * then only checks and outputs each cycle gets the safe state in the cycle
+ * a fault latches, and keeps it after the cause is gone. */
+static void test_latched_fault_is_safe_without_a_new_request(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    const safe_command req = {.torque_nm = 60.0f};
+    for (int c = 0; c < 30; c++) {
+        r.in.driver_error = c == 10;
+        safe_checked chk;
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        safe_command out;
+        safe_output(&r.st, &P, &L, &chk, &req, &out);
+        r.in.t_us += 1000u;
+        r.in.load_n += c % 2 ? 1.0f : -1.0f;
+        if (c < 10) {
+            assert_false(out.safe);
+            assert_near(out.torque_nm, 60.0, 1e-4);
+        } else {
+            assert_true(out.safe);
+            assert_near(out.kd_nm_s_per_rad, P.kd_safe_nm_s_per_rad, 0.0);
+        }
+    }
+}
+
+/* A lower torque limit (a profile swapped at a heel strike) holds from its
+ * first cycle: the rate limit never keeps the torque above it. */
+static void test_lower_torque_limit_holds_at_once(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    const safe_command req = {.torque_nm = 100.0f};
+    for (int i = 0; i < 20; i++)
+        rig_cycle_req(&r, &L, &req, true, false);
+    safe_limits low = L;
+    low.torque_max_nm = 50.0f;
+    low.torque_rate_nm_per_s = 1000.0f;                                  /* 1 N*m per cycle */
+    const safe_command out = rig_cycle_req(&r, &low, &req, true, false); /* asserts |tau| <= 50 */
+    assert_false(out.safe);
+    assert_near(out.torque_nm, 50.0, 1e-4);
+    assert_int_equal(r.st.latched, 0);
+}
+
+/* The output stage keeps its own promise: never above the hardware limit,
+ * whatever limits it is handed. */
+static void test_output_never_above_the_hardware_limit(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    const safe_limits above_hw = {500.0f, 1e6f, -0.5f, 0.4f};
+    const safe_command req = {.torque_nm = 5000.0f};
+    for (int i = 0; i < 20; i++) {
+        safe_checked chk;
+        safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+        safe_request(&r.st, &r.in, &chk, true, false);
+        safe_command out;
+        safe_output(&r.st, &P, &above_hw, &chk, &req, &out);
+        r.in.t_us += 1000u;
+        r.in.load_n += i % 2 ? 1.0f : -1.0f;
+        assert_true(out.torque_nm <= P.hw_torque_max_nm);
+    }
+}
+
+/* During the soft start the limit is ramped too: a request far above the
+ * limit still reaches it only at the end of the ramp. */
+static void test_soft_start_ramps_a_request_above_the_limit(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    for (int i = 0; i < 600; i++) {
+        const safe_command out = rig_cycle(&r, 5000.0f, true, false);
+        assert_true(out.torque_nm <= 110.0f * (float)i * 0.001f / 0.5f + 1e-3f);
+    }
+}
+
+/* Gains so large that the PD split overflows are refused: the safe state and
+ * SAFE_F_NONFINITE, never an infinite feed-forward torque to the driver. */
+static void test_overflowing_pd_split_is_refused(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    const safe_command req = {.torque_nm = 60.0f, .kp_nm_per_rad = 1e38f, .theta_ref_rad = 10.0f};
+    r.in.angle_rad = -0.4f;
+    const safe_command out = rig_cycle_req(&r, &L, &req, true, false);
+    assert_true(out.safe);
+    assert_true(r.st.latched & SAFE_F_NONFINITE);
+}
+
+/* A non-finite angle or velocity is SAFE_F_NONFINITE and nothing else while
+ * it lasts (its excursion bit is dropped); the last good value is used. */
+static void test_nonfinite_sample_is_only_a_nonfinite_fault(void **state)
+{
+    (void)state;
+    for (int k = 0; k < 2; k++) {
+        rig r;
+        rig_init(&r);
+        rig_run_active(&r);
+        r.in.angle_rad = 0.1f;
+        r.in.velocity_rad_s = 0.5f;
+        rig_cycle(&r, 60.0f, true, false);
+        for (int i = 0; i < 5; i++) {
+            if (k == 0)
+                r.in.angle_rad = NAN;
+            else
+                r.in.velocity_rad_s = NAN;
+            safe_checked chk;
+            safe_check(&r.st, &P, &L, &r.in, 0.001f, &chk);
+            r.in.t_us += 1000u;
+            r.in.load_n += i % 2 ? 1.0f : -1.0f;
+            assert_int_equal(chk.causes, SAFE_F_NONFINITE);
+            assert_near(chk.angle_rad, 0.1f, 0.0);
+            assert_near(chk.velocity_rad_s, 0.5f, 0.0);
+        }
+        assert_int_equal(r.st.latched, SAFE_F_NONFINITE);
+    }
+}
+
 int main(void)
 {
     load_params();
@@ -582,6 +858,16 @@ int main(void)
         cmocka_unit_test(test_nonfinite_request_latches),
         cmocka_unit_test(test_invalid_params_still_finite_and_damped),
         cmocka_unit_test(test_random_inputs_never_escape_limits),
+        cmocka_unit_test(test_params_out_of_range_refused),
+        cmocka_unit_test(test_limits_out_of_range_refused),
+        cmocka_unit_test(test_reset_restarts_the_soft_start),
+        cmocka_unit_test(test_enable_refused_while_latched),
+        cmocka_unit_test(test_latched_fault_is_safe_without_a_new_request),
+        cmocka_unit_test(test_lower_torque_limit_holds_at_once),
+        cmocka_unit_test(test_output_never_above_the_hardware_limit),
+        cmocka_unit_test(test_soft_start_ramps_a_request_above_the_limit),
+        cmocka_unit_test(test_overflowing_pd_split_is_refused),
+        cmocka_unit_test(test_nonfinite_sample_is_only_a_nonfinite_fault),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

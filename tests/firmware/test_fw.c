@@ -241,10 +241,17 @@ static void test_calibration_counts_fresh_replies_only(void **state)
     steps(&r, 100); /* no replies: nothing counted, still calibrating */
     assert_int_equal(r.fw.mode, FW_CALIBRATE);
     assert_int_equal(sent_on(&r, FAKE_START_ID), 1);
+    assert_int_equal(r.drv.commands, 0); /* nothing but the start step before a reply */
     r.drive_answers = true;
     const uint16_t need = r.fw.cfg.calibrate_replies;
     steps(&r, need - 1);
     assert_int_equal(r.fw.mode, FW_CALIBRATE);
+    /* once the drive answers it damps the joint: kd_safe, no torque, no spring */
+    assert_true(r.drv.commands > 0);
+    assert_true(r.drv.last.pd);
+    assert_near(r.drv.last.kd_nm_s_per_rad, r.fw.cfg.ctl.safety.kd_safe_nm_s_per_rad, 0.0);
+    assert_near(r.drv.last.kp_nm_per_rad, 0.0, 0.0);
+    assert_near(r.drv.last.torque_nm, 0.0, 0.0);
     step(&r);
     assert_int_equal(r.fw.mode, FW_STANDBY);
 }
@@ -282,30 +289,75 @@ static void test_calibration_timeout_is_a_bringup_fault(void **state)
     assert_int_equal(r.fw.fw_faults, 0);
 }
 
+/* A timeout outside (0, 60] s times out at once: bring-up never waits
+ * unbounded, nor for an hour. */
 static void test_invalid_timeout_never_waits(void **state)
 {
     (void)state;
-    static rig r;
-    rig_init(&r);
-    r.fw.cfg.calibrate_timeout_s = 0.0f / 0.0f; /* NaN */
-    r.drive_answers = false;
-    fw_request_mode(&r.fw, FW_REQ_START);
-    steps(&r, 3);
-    assert_int_equal(r.fw.mode, FW_FAULT);
-    assert_int_equal(r.fw.fw_faults, FW_FAULT_BRINGUP);
+    static const float bad[] = {NAN, 0.0f, -1.0f, 60.5f, 3600.0f};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        static rig r;
+        rig_init(&r);
+        r.fw.cfg.calibrate_timeout_s = bad[i];
+        r.drive_answers = false;
+        fw_request_mode(&r.fw, FW_REQ_START);
+        steps(&r, 3);
+        if (r.fw.mode != FW_FAULT || r.fw.fw_faults != FW_FAULT_BRINGUP)
+            fail_msg("timeout %g s: mode %s after 3 cycles", (double)bad[i],
+                     fw_mode_name(r.fw.mode));
+    }
 }
 
-static void test_zero_on_calibrate(void **state)
+/* A drive that answers but never completes bring-up (too few ready replies
+ * within the timeout) is a bring-up fault too, and it stays FAULT although
+ * the controller sees no cause: neither ACTIVATE nor RESET give torque. */
+static void test_bringup_fault_holds_with_a_talking_drive(void **state)
 {
     (void)state;
     static rig r;
     rig_init(&r);
-    r.fw.cfg.zero_on_calibrate = true;
-    r.angle_rad = 0.25f;
-    bring_to_standby(&r);
-    assert_near(r.fw.drv->tx.zero_rad, 0.25, 1e-6);
-    step(&r);
-    assert_near(r.fw.joint.angle_rad, 0.0, 1e-6);
+    r.fw.cfg.calibrate_replies = 60000;
+    r.fw.cfg.calibrate_timeout_s = 0.2f;
+    fw_request_mode(&r.fw, FW_REQ_START);
+    for (int i = 0; i < 300 && r.fw.mode != FW_FAULT; i++)
+        step(&r);
+    assert_int_equal(r.fw.mode, FW_FAULT);
+    assert_int_equal(r.fw.fw_faults, FW_FAULT_BRINGUP);
+    const fw_request reqs[] = {FW_REQ_NONE, FW_REQ_ACTIVATE, FW_REQ_RESET, FW_REQ_ACTIVATE};
+    for (size_t k = 0; k < sizeof reqs / sizeof reqs[0]; k++) {
+        fw_request_mode(&r.fw, reqs[k]);
+        for (int i = 0; i < 20; i++) {
+            step(&r);
+            assert_int_equal(r.fw.mode, FW_FAULT);
+            assert_true(r.fw.out.cmd.safe);
+        }
+    }
+}
+
+/* The joint zero becomes the drive's present output angle, through any
+ * transmission: the joint then reads 0 where it stands. */
+static void test_zero_on_calibrate(void **state)
+{
+    (void)state;
+    static const struct {
+        motor_transmission tx;
+        float drive_angle_rad;
+    } cases[] = {
+        {{1.0f, 1.0f, 0.0f}, 0.25f},
+        {{8.0f, -1.0f, 0.3f}, 2.0f},
+        {{6.0f, 1.0f, -1.0f}, -3.5f},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        static rig r;
+        rig_init(&r);
+        r.drv.base.tx = cases[i].tx;
+        r.fw.cfg.zero_on_calibrate = true;
+        r.angle_rad = cases[i].drive_angle_rad;
+        bring_to_standby(&r);
+        assert_near(r.fw.drv->tx.zero_rad, cases[i].drive_angle_rad, 1e-6);
+        step(&r);
+        assert_near(r.fw.joint.angle_rad, 0.0, 1e-6);
+    }
 }
 
 static void test_active_and_standby_only_on_request(void **state)
@@ -388,6 +440,43 @@ static void test_stop_from_every_running_state(void **state)
     step(&idle);
     assert_int_equal(idle.fw.mode, FW_IDLE);
     assert_int_equal(idle.drv.stops, 0); /* the motor is already off */
+}
+
+/* A load cell that goes silent is stale_load within max_load_age_cycles + 1
+ * cycles. */
+static void test_silent_load_cell_is_stale(void **state)
+{
+    (void)state;
+    static rig r;
+    rig_init(&r);
+    reach_active(&r);
+    r.load_answers = false;
+    int c = 0;
+    while (c < 100 && r.fw.mode != FW_FAULT) {
+        step(&r);
+        c++;
+    }
+    assert_int_equal(r.fw.mode, FW_FAULT);
+    assert_true(c <= r.fw.cfg.ctl.safety.max_load_age_cycles + 1);
+    assert_true(r.fw.out.faults & SAFE_F_STALE_LOAD);
+}
+
+/* A silent drive stays stale however long it is silent: the age saturates,
+ * it never wraps to "fresh", so a reset stays refused. */
+static void test_silent_drive_never_turns_fresh(void **state)
+{
+    (void)state;
+    static rig r;
+    rig_init(&r);
+    reach_fault(&r);
+    for (int i = 0; i < 70000; i++) {
+        r.load_n = i % 2 ? 10.0f : 11.0f; /* a live load cell */
+        fw_request_mode(&r.fw, FW_REQ_RESET);
+        step(&r);
+        if (r.fw.mode != FW_FAULT)
+            fail_msg("left FAULT after %d silent cycles (driver age %u)", i, r.fw.rec.driver_age);
+    }
+    assert_int_equal(r.fw.rec.driver_age, UINT16_MAX);
 }
 
 static void test_fault_latches_until_reset_without_cause(void **state)
@@ -606,6 +695,9 @@ int main(void)
         cmocka_unit_test(test_calibration_counts_fresh_replies_only),
         cmocka_unit_test(test_calibration_timeout_is_a_bringup_fault),
         cmocka_unit_test(test_invalid_timeout_never_waits),
+        cmocka_unit_test(test_bringup_fault_holds_with_a_talking_drive),
+        cmocka_unit_test(test_silent_load_cell_is_stale),
+        cmocka_unit_test(test_silent_drive_never_turns_fresh),
         cmocka_unit_test(test_zero_on_calibrate),
         cmocka_unit_test(test_active_and_standby_only_on_request),
         cmocka_unit_test(test_stop_from_every_running_state),

@@ -402,6 +402,35 @@ static void test_driver_command_transmission_and_refusal(void **state)
     assert_int_equal(f.data[7], 0xFD);
 }
 
+/* A joint command reaches the drive through the transmission, either
+ * direction: torque / ratio and gains / ratio^2, position and velocity times
+ * ratio, all with the direction's sign, the position about the zero. */
+static void test_command_through_the_transmission_both_directions(void **state)
+{
+    (void)state;
+    static const motor_transmission txs[] = {{8.0f, 1.0f, 0.0f}, {8.0f, -1.0f, 0.5f}};
+    const motor_command joint = {.torque_nm = 80.0f,
+                                 .pd = true,
+                                 .position_rad = 0.2f,
+                                 .velocity_rad_s = 0.3f,
+                                 .kp_nm_per_rad = 640.0f,
+                                 .kd_nm_s_per_rad = 64.0f};
+    for (size_t i = 0; i < sizeof txs / sizeof txs[0]; i++) {
+        const float r = txs[i].ratio, s = txs[i].direction;
+        mit_driver d;
+        mit_driver_init(&d, mit_model_ranges(MIT_AK80_9), 7, 0x000, &txs[i]);
+        can_frame f;
+        assert_int_equal(motor_send(&d.base, &joint, 5, &f, 1), 1);
+        mit_command c;
+        assert_true(mit_decode_command(&d.ranges, f.data, 8, &c));
+        assert_near(c.t_ff_nm, s * 80.0f / r, 36.0 / 4095);
+        assert_near(c.p_des_rad, txs[i].zero_rad + s * r * 0.2f, 25.0 / 65535);
+        assert_near(c.v_des_rad_s, s * r * 0.3f, 100.0 / 4095);
+        assert_near(c.kp, 640.0f / (r * r), 500.0 / 4095);
+        assert_near(c.kd, 64.0f / (r * r), 5.0 / 4095);
+    }
+}
+
 static bool start_at(mit_driver *d, uint64_t t_us, can_frame *f, bool *ready)
 {
     f->data[7] = 0;
@@ -460,6 +489,7 @@ int main(void)
         cmocka_unit_test(test_driver_checks_the_reply_arbitration_id),
         cmocka_unit_test(test_driver_saturation_and_range),
         cmocka_unit_test(test_driver_command_transmission_and_refusal),
+        cmocka_unit_test(test_command_through_the_transmission_both_directions),
         cmocka_unit_test(test_driver_enter_retried_until_reply),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

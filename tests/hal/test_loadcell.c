@@ -117,6 +117,38 @@ static void test_encode_round_trip_and_saturation(void **state)
     assert_near(back, 0.0, 0.0);
 }
 
+/* What the plant (or an ADC node) encodes, the firmware decodes, for every
+ * layout a configuration can describe: byte order, width, position in the
+ * frame, zero offset, scale, extended IDs. */
+static void test_round_trip_every_layout(void **state)
+{
+    (void)state;
+    static const loadcell_config cfgs[] = {
+        {LOADCELL_DEFAULT_ID, false, 0, 4, false, 0.01f, 0},
+        {0x121, false, 2, 4, true, 0.5f, 500},
+        {0x7FF, false, 6, 2, true, 0.05f, -300},
+        {0x1ABCDE, true, 4, 4, false, 0.02f, 123456},
+        {0x010, false, 1, 2, false, 0.1f, 2000},
+    };
+    const float values[] = {0.0f, 12.5f, -40.0f, 700.25f, -1200.0f};
+    for (size_t k = 0; k < sizeof cfgs / sizeof cfgs[0]; k++) {
+        const loadcell_config *c = &cfgs[k];
+        assert_true(loadcell_config_valid(c));
+        for (size_t i = 0; i < sizeof values / sizeof values[0]; i++) {
+            can_frame f;
+            loadcell_encode(c, values[i], 3, &f);
+            assert_int_equal(f.id, c->can_id);
+            assert_int_equal(f.extended, c->extended);
+            assert_int_equal(f.len, c->byte_offset + c->width);
+            float back = NAN;
+            if (!loadcell_decode(c, &f, &back))
+                fail_msg("layout %zu: own frame refused", k);
+            if (!(fabsf(back - values[i]) <= 0.5f * c->scale_n_per_count + 1e-3f))
+                fail_msg("layout %zu: %g N came back as %g N", k, (double)values[i], (double)back);
+        }
+    }
+}
+
 static void test_config_valid(void **state)
 {
     (void)state;
@@ -153,6 +185,7 @@ int main(void)
         cmocka_unit_test(test_big_endian_offset_and_zero),
         cmocka_unit_test(test_refused_frames),
         cmocka_unit_test(test_encode_round_trip_and_saturation),
+        cmocka_unit_test(test_round_trip_every_layout),
         cmocka_unit_test(test_config_valid),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

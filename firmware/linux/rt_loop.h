@@ -28,10 +28,10 @@
 #include "firmware/profile_mailbox.h"
 #include "firmware/spsc.h"
 
-#define RT_HIST_US     20000 /* 1 us bins; later samples go to the last bin (max is exact) */
+#define RT_HIST_US        20000 /* 1 us bins; later samples go to the last bin (max is exact) */
 #define RT_EVENT_RING     64
 #define RT_TELEMETRY_RING 4096 /* 4 s of cycles at 1 kHz between two drains */
-#define RT_STOP_DAMP_S 0.1
+#define RT_STOP_DAMP_S    0.1
 
 typedef enum { RT_EV_MODE, RT_EV_SWAP } rt_event_kind;
 

@@ -134,7 +134,7 @@ typedef struct {
     uint16_t driver_age;
     float load_n;
     uint16_t load_age;
-    bool comms_fault;
+    bool comms_fault; /* transport trouble since the controller's last cycle */
     uint16_t tx_full_run;
     uint32_t
         bus_error_level; /* leaky bucket: rate_hz per error, bus_errors_per_s drained a cycle */

@@ -5,7 +5,7 @@
 
 bool can_frame_valid(const can_frame *f)
 {
-    if (f->len > HAL_CAN_MAX_DLEN)
+    if (f->len > HAL_CAN_MAX_DLEN || (f->remote && f->error))
         return false;
     /* an error frame's id is its error class, up to 29 bits */
     return (f->extended || f->error) ? f->id <= HAL_CAN_EFF_MASK : f->id <= HAL_CAN_SFF_MASK;

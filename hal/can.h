@@ -20,6 +20,8 @@ typedef struct {
     uint32_t id; /* 11-bit, or 29-bit when extended */
     bool extended;
     bool error;  /* a controller error frame (SocketCAN CAN_ERR_FLAG); id holds the class */
+    bool remote; /* a remote frame (CAN_RTR_FLAG): a request without data; len is the DLC it
+                    carries and data means nothing (never decode it); never an error frame */
     uint8_t len; /* 0..8 */
     uint8_t data[HAL_CAN_MAX_DLEN];
     uint64_t t_us;
@@ -80,7 +82,8 @@ static inline void can_close(can_port *p)
 }
 
 /* True when the frame is well formed (id within its width, len <= 8; an
- * error frame's id is a 29-bit error class). */
+ * error frame's id is a 29-bit error class; a remote frame is not an error
+ * frame). */
 bool can_frame_valid(const can_frame *f);
 
 const char *can_status_text(can_status s);

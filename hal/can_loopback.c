@@ -73,7 +73,8 @@ static can_status lb_send(can_port *p, const can_frame *f)
             continue;
         }
         can_frame g = *f;
-        if (b->faults.corrupt_prob > 0 && g.len > 0 && rng_unit(b) < b->faults.corrupt_prob) {
+        if (b->faults.corrupt_prob > 0 && !g.remote && g.len > 0 &&
+            rng_unit(b) < b->faults.corrupt_prob) {
             const unsigned bit = (unsigned)(rng_unit(b) * 8.0 * g.len);
             g.data[bit / 8] ^= (uint8_t)(1u << (bit % 8));
             n->injected++;

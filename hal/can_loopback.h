@@ -6,7 +6,7 @@
  * frames. Fault injection is deterministic for a given seed:
  *   drop_prob       each delivery is lost with this probability
  *   delay_cycles    deliveries arrive this many ticks after the send
- *   corrupt_prob    one random payload bit is flipped
+ *   corrupt_prob    one random payload bit is flipped (a remote frame has none)
  *   duplicate_prob  the frame is delivered twice
  *   busoff window   sends in [busoff_from_us, busoff_until_us) fail (CAN_E_DOWN)
  *   node silent     a node's sends vanish (a dead or unpowered drive)

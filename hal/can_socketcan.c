@@ -42,9 +42,10 @@ static can_status sc_send(can_port *p, const can_frame *f)
     }
     struct can_frame kf;
     memset(&kf, 0, sizeof kf);
-    kf.can_id = f->extended ? (f->id | CAN_EFF_FLAG) : f->id;
+    kf.can_id = (f->extended ? (f->id | CAN_EFF_FLAG) : f->id) | (f->remote ? CAN_RTR_FLAG : 0);
     kf.can_dlc = f->len;
-    memcpy(kf.data, f->data, f->len);
+    if (!f->remote)
+        memcpy(kf.data, f->data, f->len);
     const ssize_t n = write(s->fd, &kf, sizeof kf);
     if (n == (ssize_t)sizeof kf) {
         s->stats.tx_frames++;
@@ -96,7 +97,9 @@ static can_status sc_recv(can_port *p, can_frame *f, int timeout_us)
     memset(f, 0, sizeof *f);
     f->t_us = mono_us();
     f->len = kf.can_dlc;
-    memcpy(f->data, kf.data, kf.can_dlc);
+    f->remote = (kf.can_id & CAN_RTR_FLAG) && !(kf.can_id & CAN_ERR_FLAG);
+    if (!f->remote)
+        memcpy(f->data, kf.data, kf.can_dlc); /* a remote frame carries no data */
     if (kf.can_id & CAN_ERR_FLAG) {
         f->error = true;
         f->id = kf.can_id & CAN_ERR_MASK;

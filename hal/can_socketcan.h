@@ -3,7 +3,10 @@
  * Linux SocketCAN raw-socket backend.
  *  - kernel filters pass only the configured IDs (standard or extended,
  *    exact match: CAN_EFF_FLAG is part of the mask, so an 11-bit filter
- *    does not also match a 29-bit ID);
+ *    does not also match a 29-bit ID) and only data frames (CAN_RTR_FLAG
+ *    is in the mask too);
+ *  - a remote frame (CAN_RTR_FLAG) is can_frame.remote both ways, with its
+ *    DLC in len and no data;
  *  - error frames for TX timeout, controller problems, no-ACK, bus-off and
  *    restarted, not for every bus error;
  *  - non-blocking I/O with poll; ENOBUFS is CAN_E_FULL (counted, never

@@ -24,7 +24,7 @@ bool loadcell_config_valid(const loadcell_config *c)
 
 bool loadcell_decode(const loadcell_config *c, const can_frame *f, float *load_n)
 {
-    if (f->error || f->extended != c->extended || f->id != c->can_id ||
+    if (f->error || f->remote || f->extended != c->extended || f->id != c->can_id ||
         f->len < c->byte_offset + c->width)
         return false;
     const uint8_t *d = f->data + c->byte_offset;

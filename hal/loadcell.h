@@ -31,7 +31,8 @@ void loadcell_default(loadcell_config *c);
 
 bool loadcell_config_valid(const loadcell_config *c);
 
-/* True if f is this load cell's frame and long enough; *load_n is then set. */
+/* True if f is this load cell's data frame (not an error or remote frame) and long
+ * enough; *load_n is then set. */
 bool loadcell_decode(const loadcell_config *c, const can_frame *f, float *load_n);
 
 /* The frame an ADC node (or the plant) sends for load_n; the count saturates. */

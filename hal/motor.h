@@ -101,7 +101,8 @@ void motor_joint_range(const motor_driver *d, motor_range *joint);
 /* Joint-side command to driver-side frames (transmission applied). */
 int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_frame *out, int max);
 
-/* Offer a frame; on true, *joint holds the joint-side state (transmission applied). */
+/* Offer a frame; on true, *joint holds the joint-side state (transmission applied).
+ * Error, extended and remote frames are never a drive's: false, nothing counted. */
 bool motor_receive(motor_driver *d, const can_frame *f, motor_state *joint);
 
 /* The conversions themselves, exposed for tests and the emulator. */

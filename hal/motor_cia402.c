@@ -233,7 +233,7 @@ static int c4_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
 static bool c4_receive(motor_driver *base, const can_frame *f)
 {
     cia402_driver *d = (cia402_driver *)base;
-    if (f->error || f->extended)
+    if (f->error || f->extended || f->remote)
         return false;
     const uint32_t node = d->cfg.node;
     motor_state *st = &d->base.state;

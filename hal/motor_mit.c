@@ -309,7 +309,7 @@ static int mit_stop(motor_driver *base, uint64_t t_us, can_frame *out, int max)
 static bool mit_receive(motor_driver *base, const can_frame *f)
 {
     mit_driver *d = (mit_driver *)base;
-    if (f->error || f->extended)
+    if (f->error || f->extended || f->remote)
         return false;
     if (f->id != d->reply_id) {
         d->foreign_ids++;

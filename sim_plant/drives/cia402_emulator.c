@@ -92,7 +92,7 @@ int cia402_emu_receive(cia402_emu_state *s, const cia402_emu_params *p, const ca
                        uint64_t t, can_frame *out, int max)
 {
     const uint32_t node = p->cfg.node;
-    if (in->error || in->extended)
+    if (in->error || in->extended || in->remote)
         return 0;
     if (in->id == CIA402_COB_NMT && in->len == 2 &&
         (in->data[1] == node || in->data[1] == CIA402_NODE_ALL)) {

@@ -47,7 +47,8 @@ typedef struct {
 void cia402_emu_default_params(cia402_emu_params *p, uint8_t node);
 void cia402_emu_init(cia402_emu_state *s, const cia402_emu_params *p);
 
-/* A frame from the bus: returns the number of answer frames written to out. */
+/* A frame from the bus: returns the number of answer frames written to out
+ * (none for an error, extended or remote frame). */
 int cia402_emu_receive(cia402_emu_state *s, const cia402_emu_params *p, const can_frame *in,
                        uint64_t t_us, can_frame *out, int max);
 

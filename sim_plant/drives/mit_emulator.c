@@ -41,7 +41,7 @@ static void make_reply(mit_emu_state *s, const mit_emu_params *p, uint64_t t_us,
 bool mit_emu_receive(mit_emu_state *s, const mit_emu_params *p, const can_frame *in, uint64_t t_us,
                      can_frame *reply)
 {
-    if (in->error || in->extended || in->id != p->id || in->len != 8)
+    if (in->error || in->extended || in->remote || in->id != p->id || in->len != 8)
         return false;
     mit_special kind;
     if (mit_is_special(in->data, in->len, &kind)) {

@@ -50,7 +50,8 @@ typedef struct {
 void mit_emu_default_params(mit_emu_params *p, mit_model model, uint8_t id);
 void mit_emu_init(mit_emu_state *s, const mit_emu_params *p);
 
-/* A frame seen on the bus. Returns true and fills *reply when it answers. */
+/* A frame seen on the bus. Returns true and fills *reply when it answers (never
+ * to an error, extended or remote frame). */
 bool mit_emu_receive(mit_emu_state *s, const mit_emu_params *p, const can_frame *in, uint64_t t_us,
                      can_frame *reply);
 

@@ -117,6 +117,15 @@ static void test_corrupt_flips_one_bit_and_duplicate_doubles(void **state)
             bits += __builtin_popcount((unsigned)(got.data[k] ^ 0x55));
         assert_int_equal(bits, 1);
     }
+    /* a remote frame has no payload to corrupt: it arrives as sent */
+    can_frame rtr = frame(0x10, 0x55);
+    rtr.remote = true;
+    can_send(&a->port, &rtr);
+    can_frame got;
+    assert_int_equal(can_recv(&b->port, &got, 0), CAN_OK);
+    assert_true(got.remote);
+    assert_int_equal(got.len, 8);
+    assert_memory_equal(got.data, rtr.data, 8);
     bus.faults.corrupt_prob = 0.0;
     bus.faults.duplicate_prob = 1.0;
     const can_frame f = frame(0x10, 1);
@@ -148,6 +157,24 @@ static void test_busoff_window_and_silent_node(void **state)
     assert_int_equal(drain(&a->port), 0);
 }
 
+/* A remote frame is a data frame's request, never an error frame: can_frame_valid
+ * refuses the pair, so the bus refuses to send it. */
+static void test_remote_error_frame_is_invalid(void **state)
+{
+    (void)state;
+    static canlb_bus bus;
+    canlb_init(&bus, 9);
+    canlb_node *a = canlb_add_node(&bus, NULL, 0);
+    canlb_node *b = canlb_add_node(&bus, NULL, 0);
+    can_frame f = {.id = 0x40, .len = 8, .remote = true};
+    assert_true(can_frame_valid(&f));
+    assert_int_equal(can_send(&a->port, &f), CAN_OK);
+    f.error = true;
+    assert_false(can_frame_valid(&f));
+    assert_int_equal(can_send(&a->port, &f), CAN_E_ARG);
+    assert_int_equal(drain(&b->port), 1);
+}
+
 static void test_receive_queue_overflow_counts(void **state)
 {
     (void)state;
@@ -171,6 +198,7 @@ int main(void)
         cmocka_unit_test(test_drop_probability_is_seeded),
         cmocka_unit_test(test_delay_in_cycles),
         cmocka_unit_test(test_corrupt_flips_one_bit_and_duplicate_doubles),
+        cmocka_unit_test(test_remote_error_frame_is_invalid),
         cmocka_unit_test(test_busoff_window_and_silent_node),
         cmocka_unit_test(test_receive_queue_overflow_counts),
     };

@@ -93,12 +93,61 @@ static void test_error_frames_and_reads(void **state)
     close(sv[1]);
 }
 
+/* A remote frame goes out with CAN_RTR_FLAG, its DLC and no data, and comes
+ * back as can_frame.remote with its DLC and zero data whatever bytes the
+ * kernel frame held; an error frame with the RTR bit is an error frame. */
+static void test_remote_frames_both_ways(void **state)
+{
+    (void)state;
+    int sv[2];
+    assert_int_equal(socketpair(AF_UNIX, SOCK_DGRAM, 0, sv), 0);
+    can_port *p = can_socketcan_adopt(sv[0]);
+    assert_non_null(p);
+    const can_frame rtr = {.id = 0x701, .remote = true, .len = 1, .data = {0xAA}};
+    assert_int_equal(can_send(p, &rtr), CAN_OK);
+    const can_frame rtr_eff = {.id = 0x1234567, .extended = true, .remote = true, .len = 8};
+    assert_int_equal(can_send(p, &rtr_eff), CAN_OK);
+    struct can_frame kf;
+    assert_int_equal(read(sv[1], &kf, sizeof kf), (ssize_t)sizeof kf);
+    assert_int_equal(kf.can_id, 0x701u | CAN_RTR_FLAG);
+    assert_int_equal(kf.can_dlc, 1);
+    assert_int_equal(kf.data[0], 0);
+    assert_int_equal(read(sv[1], &kf, sizeof kf), (ssize_t)sizeof kf);
+    assert_int_equal(kf.can_id, 0x1234567u | CAN_EFF_FLAG | CAN_RTR_FLAG);
+    assert_int_equal(kf.can_dlc, 8);
+
+    kf = (struct can_frame){.can_id = 0x123u | CAN_RTR_FLAG, .can_dlc = 4, .data = {1, 2, 3, 4}};
+    assert_int_equal(write(sv[1], &kf, sizeof kf), (ssize_t)sizeof kf);
+    can_frame got;
+    assert_int_equal(can_recv(p, &got, 1000), CAN_OK);
+    assert_true(got.remote && !got.extended && !got.error);
+    assert_int_equal(got.id, 0x123);
+    assert_int_equal(got.len, 4);
+    const uint8_t zero[HAL_CAN_MAX_DLEN] = {0};
+    assert_memory_equal(got.data, zero, sizeof zero);
+
+    kf = (struct can_frame){.can_id = 0x12345u | CAN_EFF_FLAG | CAN_RTR_FLAG, .can_dlc = 0};
+    assert_int_equal(write(sv[1], &kf, sizeof kf), (ssize_t)sizeof kf);
+    assert_int_equal(can_recv(p, &got, 1000), CAN_OK);
+    assert_true(got.remote && got.extended);
+    assert_int_equal(got.id, 0x12345);
+
+    kf = (struct can_frame){.can_id = CAN_ERR_FLAG | CAN_RTR_FLAG | CAN_ERR_CRTL, .can_dlc = 8};
+    assert_int_equal(write(sv[1], &kf, sizeof kf), (ssize_t)sizeof kf);
+    assert_int_equal(can_recv(p, &got, 1000), CAN_OK);
+    assert_true(got.error && !got.remote);
+    assert_true(can_frame_valid(&got));
+    can_close(p);
+    close(sv[1]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_open_errors_are_clear),
         cmocka_unit_test(test_full_buffer_is_can_e_full_and_counted),
         cmocka_unit_test(test_error_frames_and_reads),
+        cmocka_unit_test(test_remote_frames_both_ways),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

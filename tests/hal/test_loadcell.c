@@ -81,6 +81,9 @@ static void test_refused_frames(void **state)
     f = frame(0x120, d, 4);
     f.error = true;
     assert_false(loadcell_decode(&c, &f, &load));
+    f = frame(0x120, d, 4);
+    f.remote = true; /* a request for the value, its data is not one */
+    assert_false(loadcell_decode(&c, &f, &load));
     c.byte_offset = 5; /* the value would end past byte 8 */
     f = frame(0x120, d, 8);
     assert_false(loadcell_decode(&c, &f, &load));

@@ -252,8 +252,12 @@ static void test_frames_of_other_nodes_are_not_this_drives(void **state)
     assert_int_equal(d.emcy_count, 0);
     assert_false(d.heartbeat_seen);
     assert_int_equal(d.foreign_frames, 6);
-    can_frame f = {.id = 0x280 + cfg.node, .len = 8, .t_us = 11};
+    can_frame f = {.id = 0x280 + cfg.node, .len = 8, .t_us = 11, .remote = true};
     memcpy(f.data, tpdo2, 8);
+    assert_false(motor_receive(&d.base, &f, &joint)); /* a remote frame carries no TPDO */
+    assert_int_equal(d.foreign_frames, 6);
+    assert_int_equal(d.bad_frames, 0);
+    f.remote = false;
     assert_true(motor_receive(&d.base, &f, &joint));
     assert_int_equal(joint.replies, 1);
 }

@@ -328,6 +328,11 @@ static void test_driver_checks_the_reply_arbitration_id(void **state)
         f.id = reply_ids[k];
         assert_false(motor_receive(&d.base, &f, &joint));
         f.extended = false;
+        f.remote = true; /* a remote frame's bytes are no reply, whatever they hold */
+        assert_false(motor_receive(&d.base, &f, &joint));
+        assert_int_equal(d.bad_replies, 0);
+        assert_int_equal(d.foreign_ids, 4);
+        f.remote = false;
         assert_true(motor_receive(&d.base, &f, &joint));
         assert_int_equal(joint.replies, 1);
         assert_near(joint.angle_rad, 0.1, 25.0 / 65535 / 8);

@@ -4,11 +4,39 @@
 #include <stdint.h>
 #include <string.h>
 
-#define ERR_FLAG    0x20000000u
-#define US_PER_S    1000000u
-#define USEC_DIGITS 6
-#define SFF_DIGITS  3
-#define EFF_DIGITS  8
+#define ERR_FLAG            0x20000000u
+#define US_PER_S            1000000u
+#define USEC_DIGITS         6
+#define SEC_DIGITS          10 /* candump -L: "%010" */
+#define SEC_DIGITS_RELATIVE 3  /* candump -L -t z: "%03" */
+#define SFF_DIGITS          3
+#define EFF_DIGITS          8
+
+static const char hex_upper[] = "0123456789ABCDEF";
+
+const char *candump_error_text(candump_error e)
+{
+    static const char *const text[] = {
+        [CANDUMP_OK] = "a candump line",
+        [CANDUMP_E_NUL] = "a NUL byte in the line",
+        [CANDUMP_E_TIME] = "the time stamp is not (SECONDS.MICROSECONDS) with 6 digits of "
+                           "microseconds, followed by a blank",
+        [CANDUMP_E_TIME_PADDING] = "the seconds are zero-padded to a width candump never writes "
+                                   "(10 digits, or 3 with -t z)",
+        [CANDUMP_E_TIME_RANGE] = "the time stamp does not fit 64 bits of microseconds",
+        [CANDUMP_E_IFACE] = "no interface name of 1..15 printable bytes (with candump's padding) "
+                            "followed by a blank",
+        [CANDUMP_E_ID] = "the identifier is not 3 or 8 hex digits followed by '#'",
+        [CANDUMP_E_ID_RANGE] = "the identifier is out of range (3 digits up to 7FF, 8 up to "
+                               "1FFFFFFF or an error frame 2xxxxxxx)",
+        [CANDUMP_E_FD] = "a CAN FD frame (##): classic CAN only",
+        [CANDUMP_E_DATA] = "the data is not 0..8 bytes as pairs of hex digits",
+        [CANDUMP_E_RAW_DLC] = "a raw DLC (_9.._F) is not supported",
+        [CANDUMP_E_REMOTE] = "a remote frame is written R or R1..R8, and never with the error bit",
+        [CANDUMP_E_SUFFIX] = "after the frame only \" R\" or \" T\" (the direction of candump -x)",
+    };
+    return (unsigned)e < sizeof text / sizeof text[0] ? text[e] : "unknown";
+}
 
 /* The bytes of an interface name: printable ASCII without the blank. */
 static bool iface_char_ok(unsigned char c)
@@ -27,25 +55,41 @@ static bool iface_ok(const char *iface)
     return true;
 }
 
-size_t candump_format(const can_frame *f, const char *iface, char *buf, size_t n)
+static const char *dir_suffix(candump_dir dir)
 {
-    static const char hex[] = "0123456789ABCDEF";
-    if (!can_frame_valid(f) || !iface_ok(iface) || n < CANDUMP_LINE_MAX)
+    return dir == CANDUMP_DIR_RX ? " R" : dir == CANDUMP_DIR_TX ? " T" : "";
+}
+
+size_t candump_format(const can_frame *f, const char *iface, candump_dir dir, char *buf, size_t n)
+{
+    if (!can_frame_valid(f) || !iface_ok(iface) || (unsigned)dir > CANDUMP_DIR_TX ||
+        n < CANDUMP_LINE_MAX)
         return 0;
     const bool eff = f->error || f->extended;
     const unsigned id =
         f->error ? (unsigned)((f->id & HAL_CAN_EFF_MASK) | ERR_FLAG) : (unsigned)f->id;
-    const int k = snprintf(
-        buf, n, "(%llu.%06llu) %s %0*X#", (unsigned long long)(f->t_us / US_PER_S),
-        (unsigned long long)(f->t_us % US_PER_S), iface, eff ? EFF_DIGITS : SFF_DIGITS, id);
-    /* the data, the newline and the terminating 0 must fit behind the head */
-    if (k < 0 || (size_t)k + 2u * f->len + 2u > n)
+    const int k = snprintf(buf, n, "(%0*llu.%0*llu) %s %0*X#", SEC_DIGITS,
+                           (unsigned long long)(f->t_us / US_PER_S), USEC_DIGITS,
+                           (unsigned long long)(f->t_us % US_PER_S), iface,
+                           eff ? EFF_DIGITS : SFF_DIGITS, id);
+    /* the payload, the suffix, the newline and the terminating 0 must fit behind the head */
+    const size_t payload = f->remote ? 2u : 2u * f->len;
+    if (k < 0 || (size_t)k + payload + 2u + 2u > n)
         return 0;
     size_t len = (size_t)k;
-    for (int i = 0; i < f->len; i++) {
-        buf[len++] = hex[f->data[i] >> 4];
-        buf[len++] = hex[f->data[i] & 0xF];
+    if (f->remote) {
+        /* lib.c snprintf_canframe: 'R', then the DLC unless it is 0 */
+        buf[len++] = 'R';
+        if (f->len > 0)
+            buf[len++] = hex_upper[f->len];
+    } else {
+        for (int i = 0; i < f->len; i++) {
+            buf[len++] = hex_upper[f->data[i] >> 4];
+            buf[len++] = hex_upper[f->data[i] & 0xF];
+        }
     }
+    for (const char *s = dir_suffix(dir); *s; s++)
+        buf[len++] = *s;
     buf[len++] = '\n';
     buf[len] = '\0';
     return len;
@@ -62,108 +106,192 @@ static int hexval(char c)
     return -1;
 }
 
-/* Read decimal digits at *p: exactly `digits` of them, or (digits 0) as
- * many as there are; false if there are none or the value exceeds 64 bits. */
-static bool read_dec(const char **p, const char *end, int digits, uint64_t *out)
+static bool is_digit(char c)
 {
-    uint64_t v = 0;
+    return c >= '0' && c <= '9';
+}
+
+typedef struct {
+    const char *p, *end;
+} cursor;
+
+static bool at(const cursor *c, char ch)
+{
+    return c->p < c->end && *c->p == ch;
+}
+
+/* Decimal digits at c: their value (*overflow when beyond 64 bits) and count. */
+static int read_dec(cursor *c, uint64_t *v, bool *overflow)
+{
     int n = 0;
-    while (*p < end && **p >= '0' && **p <= '9' && (digits == 0 || n < digits)) {
-        const unsigned d = (unsigned)(**p - '0');
-        if (v > (UINT64_MAX - d) / 10u)
-            return false;
-        v = v * 10u + d;
-        (*p)++;
+    *v = 0;
+    *overflow = false;
+    while (c->p < c->end && is_digit(*c->p)) {
+        const unsigned d = (unsigned)(*c->p++ - '0');
+        if (*v > (UINT64_MAX - d) / 10u)
+            *overflow = true;
+        *v = *v * 10u + d;
         n++;
     }
-    *out = v;
-    return n > 0 && (digits == 0 || n == digits);
+    return n;
 }
 
-/* "(SEC.USEC) " into *t_us; false if malformed or beyond 64 bits of microseconds. */
-static bool read_time(const char **p, const char *end, uint64_t *t_us)
+/* Seconds padded to a width some writer pads to, or not padded at all. */
+static bool seconds_padding_ok(const char *digits, int n)
 {
+    return digits[0] != '0' || n == 1 || n == SEC_DIGITS || n == SEC_DIGITS_RELATIVE;
+}
+
+/* "(SEC.USEC) " into *t_us. */
+static candump_error read_time(cursor *c, uint64_t *t_us)
+{
+    if (!at(c, '('))
+        return CANDUMP_E_TIME;
+    c->p++;
+    const char *sec_digits = c->p;
     uint64_t sec, usec;
-    if (*p >= end || *(*p)++ != '(' || !read_dec(p, end, 0, &sec) || *p >= end || *(*p)++ != '.' ||
-        !read_dec(p, end, USEC_DIGITS, &usec) || end - *p < 2 || *(*p)++ != ')' || *(*p)++ != ' ')
-        return false;
-    if (sec > (UINT64_MAX - usec) / US_PER_S)
-        return false;
+    bool sec_overflow, usec_overflow;
+    const int n_sec = read_dec(c, &sec, &sec_overflow);
+    if (n_sec == 0 || !at(c, '.'))
+        return CANDUMP_E_TIME;
+    c->p++;
+    if (read_dec(c, &usec, &usec_overflow) != USEC_DIGITS || !at(c, ')'))
+        return CANDUMP_E_TIME;
+    c->p++;
+    if (!at(c, ' '))
+        return CANDUMP_E_TIME;
+    c->p++;
+    if (!seconds_padding_ok(sec_digits, n_sec))
+        return CANDUMP_E_TIME_PADDING;
+    if (sec_overflow || sec > (UINT64_MAX - usec) / US_PER_S)
+        return CANDUMP_E_TIME_RANGE;
     *t_us = sec * US_PER_S + usec;
-    return true;
+    return CANDUMP_OK;
 }
 
-/* "IFACE " into iface (at most CANDUMP_IFACE_MAX bytes with the 0). */
-static bool read_iface(const char **p, const char *end, char iface[CANDUMP_IFACE_MAX])
+/* "[BLANKS]IFACE " into iface: candump.c prints "%*s " with the longest
+ * name's width (below IFNAMSIZ), so blanks and name fit 15 bytes. */
+static candump_error read_iface(cursor *c, char iface[CANDUMP_IFACE_MAX])
 {
+    const char *field = c->p;
+    while (at(c, ' '))
+        c->p++;
     size_t ni = 0;
-    while (*p < end && **p != ' ') {
-        if (ni + 1 >= CANDUMP_IFACE_MAX || !iface_char_ok((unsigned char)**p))
-            return false;
-        iface[ni++] = *(*p)++;
+    while (c->p < c->end && *c->p != ' ') {
+        if (c->p - field >= CANDUMP_IFACE_MAX - 1 || !iface_char_ok((unsigned char)*c->p))
+            return CANDUMP_E_IFACE;
+        iface[ni++] = *c->p++;
     }
     iface[ni] = '\0';
-    return ni > 0 && *p < end && *(*p)++ == ' ';
+    if (ni == 0 || !at(c, ' '))
+        return CANDUMP_E_IFACE;
+    c->p++;
+    return CANDUMP_OK;
 }
 
 /* "ID#" into f's id and flags. */
-static bool read_id(const char **p, const char *end, can_frame *f)
+static candump_error read_id(cursor *c, can_frame *f)
 {
-    const char *id_start = *p;
+    const char *start = c->p;
     uint32_t id = 0;
-    while (*p < end && **p != '#') {
-        const int h = hexval(*(*p)++);
-        if (h < 0 || *p - id_start > EFF_DIGITS)
-            return false;
+    while (c->p < c->end && *c->p != '#') {
+        const int h = hexval(*c->p++);
+        if (h < 0 || c->p - start > EFF_DIGITS)
+            return CANDUMP_E_ID;
         id = (id << 4) | (uint32_t)h;
     }
-    const long id_digits = *p - id_start;
-    if (*p >= end || *(*p)++ != '#' || (id_digits != SFF_DIGITS && id_digits != EFF_DIGITS))
-        return false;
-    if (id_digits == SFF_DIGITS) {
+    const long digits = c->p - start;
+    if (!at(c, '#') || (digits != SFF_DIGITS && digits != EFF_DIGITS))
+        return CANDUMP_E_ID;
+    c->p++;
+    if (digits == SFF_DIGITS) {
         f->id = id;
-        return id <= HAL_CAN_SFF_MASK;
+        return id <= HAL_CAN_SFF_MASK ? CANDUMP_OK : CANDUMP_E_ID_RANGE;
     }
+    /* lib.c writes an error frame's id as can_id & (CAN_ERR_MASK | CAN_ERR_FLAG) */
     if (id & ERR_FLAG) {
         f->error = true;
-        f->id = id & ~ERR_FLAG & HAL_CAN_EFF_MASK;
-        return true;
+        f->id = id & ~ERR_FLAG;
+        return f->id <= HAL_CAN_EFF_MASK ? CANDUMP_OK : CANDUMP_E_ID_RANGE;
     }
     f->extended = true;
     f->id = id;
-    return id <= HAL_CAN_EFF_MASK;
+    return id <= HAL_CAN_EFF_MASK ? CANDUMP_OK : CANDUMP_E_ID_RANGE;
 }
 
-/* The hex pairs up to end: at most HAL_CAN_MAX_DLEN bytes into f->data. */
-static bool read_data(const char *p, const char *end, can_frame *f)
+/* "R" or "R1".."R8": the request's DLC into f->len. */
+static candump_error read_remote(cursor *c, can_frame *f)
 {
-    while (p < end) {
-        if (end - p < 2 || f->len >= HAL_CAN_MAX_DLEN)
-            return false;
-        const int hi = hexval(p[0]), lo = hexval(p[1]);
-        if (hi < 0 || lo < 0)
-            return false;
-        f->data[f->len++] = (uint8_t)(hi << 4 | lo);
-        p += 2;
+    if (f->error || !at(c, 'R'))
+        return CANDUMP_E_REMOTE;
+    c->p++;
+    f->remote = true;
+    if (c->p < c->end && *c->p >= '1' && *c->p <= '0' + HAL_CAN_MAX_DLEN)
+        f->len = (uint8_t)(*c->p++ - '0');
+    if (f->len == HAL_CAN_MAX_DLEN && at(c, '_'))
+        return CANDUMP_E_RAW_DLC;
+    return c->p == c->end || at(c, ' ') ? CANDUMP_OK : CANDUMP_E_REMOTE;
+}
+
+/* Hex pairs, at most HAL_CAN_MAX_DLEN bytes into f->data. */
+static candump_error read_data(cursor *c, can_frame *f)
+{
+    while (c->p < c->end && hexval(*c->p) >= 0) {
+        if (c->end - c->p < 2 || hexval(c->p[1]) < 0 || f->len >= HAL_CAN_MAX_DLEN)
+            return CANDUMP_E_DATA;
+        f->data[f->len++] = (uint8_t)(hexval(c->p[0]) << 4 | hexval(c->p[1]));
+        c->p += 2;
     }
-    return true;
+    if (at(c, '_'))
+        return f->len == HAL_CAN_MAX_DLEN ? CANDUMP_E_RAW_DLC : CANDUMP_E_DATA;
+    return c->p == c->end || at(c, ' ') ? CANDUMP_OK : CANDUMP_E_DATA;
 }
 
-bool candump_parse(const char *line, size_t len, can_frame *f, char iface[CANDUMP_IFACE_MAX])
+/* The payload after "ID#": remote, CAN FD or data. */
+static candump_error read_payload(cursor *c, can_frame *f)
 {
-    const char *p = line, *end = line + len;
-    if (end > p && end[-1] == '\n')
-        end--;
-    if (end > p && end[-1] == '\r')
-        end--;
-    uint64_t t_us;
-    if (!read_time(&p, end, &t_us) || !read_iface(&p, end, iface))
-        return false;
-    memset(f, 0, sizeof *f);
-    if (!read_id(&p, end, f) || !read_data(p, end, f))
-        return false;
-    f->t_us = t_us;
-    return true;
+    if (at(c, '#'))
+        return CANDUMP_E_FD;
+    if (at(c, 'R') || at(c, 'r'))
+        return read_remote(c, f);
+    return read_data(c, f);
+}
+
+/* Nothing, " R" or " T" up to the end. */
+static candump_error read_suffix(const cursor *c, candump_dir *dir)
+{
+    const size_t rest = (size_t)(c->end - c->p);
+    if (rest == 0) {
+        *dir = CANDUMP_DIR_NONE;
+        return CANDUMP_OK;
+    }
+    if (rest == 2 && c->p[0] == ' ' && (c->p[1] == 'R' || c->p[1] == 'T')) {
+        *dir = c->p[1] == 'R' ? CANDUMP_DIR_RX : CANDUMP_DIR_TX;
+        return CANDUMP_OK;
+    }
+    return CANDUMP_E_SUFFIX;
+}
+
+candump_error candump_parse(const char *line, size_t len, candump_record *out)
+{
+    if (memchr(line, '\0', len))
+        return CANDUMP_E_NUL;
+    cursor c = {line, line + len};
+    if (c.end > c.p && c.end[-1] == '\n')
+        c.end--;
+    if (c.end > c.p && c.end[-1] == '\r')
+        c.end--;
+    memset(out, 0, sizeof *out);
+    uint64_t t_us = 0;
+    candump_error e;
+    if ((e = read_time(&c, &t_us)) != CANDUMP_OK ||
+        (e = read_iface(&c, out->iface)) != CANDUMP_OK ||
+        (e = read_id(&c, &out->frame)) != CANDUMP_OK ||
+        (e = read_payload(&c, &out->frame)) != CANDUMP_OK ||
+        (e = read_suffix(&c, &out->dir)) != CANDUMP_OK)
+        return e;
+    out->frame.t_us = t_us;
+    return CANDUMP_OK;
 }
 
 candump_line_status candump_read_line(FILE *in, char *buf, size_t n, size_t *len)

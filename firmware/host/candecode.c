@@ -66,7 +66,7 @@ static json_t *decode_mit(const candecode_options *o, const can_frame *f, const 
     mit_special sp;
     mit_command c;
     mit_reply r;
-    if (f->error || f->extended)
+    if (f->error || f->extended || f->remote)
         return raw(f, iface, f->error ? "error_frame" : "other");
     if (f->id == o->id && mit_is_special(f->data, f->len, &sp))
         return head(f, iface,
@@ -98,7 +98,7 @@ static json_t *decode_cia402(const candecode_options *o, const can_frame *f, con
     int32_t pos, vel;
     uint8_t hb;
     cia402_emcy e;
-    if (f->error || f->extended)
+    if (f->error || f->extended || f->remote)
         return raw(f, iface, f->error ? "error_frame" : "other");
     if (f->id == CIA402_COB_NMT && f->len == 2)
         return json_out_merge(head(f, iface, "nmt"),
@@ -180,12 +180,14 @@ static int decode_line(const candecode_options *o, const char *line, size_t len,
                 lineno, CANDUMP_LINE_MAX - 1);
         return 1;
     }
-    can_frame f;
-    char iface[CANDUMP_IFACE_MAX];
-    if (!candump_parse(line, len, &f, iface)) {
-        fprintf(errs, "%s:%ld: error: not a candump line\n", name, lineno);
+    candump_record r;
+    const candump_error e = candump_parse(line, len, &r);
+    if (e != CANDUMP_OK) {
+        fprintf(errs, "%s:%ld: error: not a candump line: %s\n", name, lineno,
+                candump_error_text(e));
         return 1;
     }
+    const can_frame f = r.frame;
     if (f.t_us >= CANDECODE_T_US_LIMIT) {
         fprintf(errs,
                 "%s:%ld: error: time stamp %llu.%06llu s is beyond 4294967295.999999 s: a JSON "
@@ -194,7 +196,7 @@ static int decode_line(const candecode_options *o, const char *line, size_t len,
                 (unsigned long long)(f.t_us % US_PER_S));
         return 1;
     }
-    json_t *fields = candecode_frame_fields(o, &f, iface);
+    json_t *fields = candecode_frame_fields(o, &f, r.iface);
     const int rc = candecode_write_frame(out, &f, fields);
     json_decref(fields);
     if (rc != 0)

@@ -60,7 +60,7 @@ long frame_log_drain(frame_log *l, FILE *f, const char *iface, uint64_t offset_u
             continue;
         fr.t_us += offset_us;
         char line[CANDUMP_LINE_MAX];
-        const size_t len = candump_format(&fr, iface, line, sizeof line);
+        const size_t len = candump_format(&fr, iface, CANDUMP_DIR_NONE, line, sizeof line);
         if (len && fwrite(line, 1, len, f) != len)
             return -1;
     }

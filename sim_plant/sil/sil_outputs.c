@@ -204,7 +204,7 @@ static void log_can(sil_world *w)
     while (can_recv(&w->logger->port, &lg, 0) == CAN_OK)
         if (w->of.can) {
             char line[CANDUMP_LINE_MAX];
-            if (candump_format(&lg, "sim0", line, sizeof line))
+            if (candump_format(&lg, "sim0", CANDUMP_DIR_NONE, line, sizeof line))
                 fputs(line, w->of.can);
         }
 }

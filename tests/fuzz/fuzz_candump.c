@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* libFuzzer target: the candump line parser and the line reader.
- *  - What candump_parse accepts must format back to a line that parses to
- *    the same frame.
+ *  - What candump_parse accepts is a valid frame (a remote one with no
+ *    data) and formats back to a line that parses to the same record:
+ *    frame, interface and direction.
  *  - Read line by line (candump_read_line, a buffer smaller than many
  *    lines), the input gives exactly one call per line whatever the line
  *    lengths, every byte is seen once, nothing is written past the buffer,
@@ -15,25 +16,38 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-#define SMALL_BUF 24 /* shorter than most candump lines: long lines are common */
+#define SMALL_BUF    24 /* shorter than most candump lines: long lines are common */
+#define LONGEST_LINE 69 /* hal/candump.h: the longest line format writes, with its 0 */
+
+static bool same_record(const candump_record *a, const candump_record *b)
+{
+    const can_frame *f = &a->frame, *g = &b->frame;
+    return f->id == g->id && f->len == g->len && f->extended == g->extended &&
+           f->error == g->error && f->remote == g->remote && f->t_us == g->t_us &&
+           memcmp(f->data, g->data, sizeof f->data) == 0 && strcmp(a->iface, b->iface) == 0 &&
+           a->dir == b->dir;
+}
 
 static void check_round_trip(const char *line, size_t len)
 {
-    can_frame f;
-    char iface[CANDUMP_IFACE_MAX];
-    if (!candump_parse(line, len, &f, iface))
+    candump_record r;
+    if (candump_parse(line, len, &r) != CANDUMP_OK)
         return;
-    if (memchr(line, '\0', len))
-        abort(); /* a NUL byte is never part of a frame line */
-    char out[CANDUMP_LINE_MAX];
-    const size_t n = candump_format(&f, iface, out, sizeof out);
-    if (n == 0 || n >= sizeof out)
+    if (memchr(line, '\0', len) || !can_frame_valid(&r.frame))
+        abort(); /* a NUL byte is never part of a frame line; what is read is a valid frame */
+    static const uint8_t zero[HAL_CAN_MAX_DLEN];
+    if (r.frame.remote && memcmp(r.frame.data, zero, sizeof zero) != 0)
+        abort(); /* a request has no data */
+    char out[CANDUMP_LINE_MAX], again[CANDUMP_LINE_MAX];
+    const size_t n = candump_format(&r.frame, r.iface, r.dir, out, sizeof out);
+    if (n == 0 || n + 1 > LONGEST_LINE)
         abort();
-    can_frame g;
-    char iface2[CANDUMP_IFACE_MAX];
-    if (!candump_parse(out, n, &g, iface2) || g.id != f.id || g.len != f.len ||
-        g.extended != f.extended || g.error != f.error || g.t_us != f.t_us ||
-        memcmp(g.data, f.data, f.len) != 0 || strcmp(iface, iface2) != 0)
+    candump_record back;
+    if (candump_parse(out, n, &back) != CANDUMP_OK || !same_record(&r, &back))
+        abort();
+    /* what format writes is canonical: written again, the same bytes */
+    if (candump_format(&back.frame, back.iface, back.dir, again, sizeof again) != n ||
+        memcmp(out, again, n) != 0)
         abort();
 }
 

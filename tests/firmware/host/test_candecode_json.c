@@ -160,7 +160,7 @@ static void test_every_line_is_json(void **state)
             expected *e = &want[frames++];
             odd_iface(&r, e->iface);
             char line[CANDUMP_LINE_MAX];
-            assert_true(candump_format(&f, e->iface, line, sizeof line) > 0);
+            assert_true(candump_format(&f, e->iface, CANDUMP_DIR_NONE, line, sizeof line) > 0);
             snprintf(e->t_text, sizeof e->t_text, "%llu.%06llu",
                      (unsigned long long)(f.t_us / 1000000u),
                      (unsigned long long)(f.t_us % 1000000u));

@@ -1,18 +1,23 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /*
  * ankle-candecode: read a candump log (file or stdin) and print one JSON
- * object per frame with the decoded fields of the chosen driver.
+ * object per frame with the decoded fields of the chosen driver. The log
+ * may come from ankle-fw or ankle-sil, `candump -L` (with -x, several
+ * interfaces, -t z) or python-can's CanutilsLogWriter (hal/candump.h).
  *   ankle-candecode --driver mit --model ak80-9 [--id 1] [--reply-id 0] [FILE]
  *   ankle-candecode --driver cia402 [--node 1] [FILE]
  * JSON Lines, written with jansson (firmware/host/candecode.h): every object has
  * t_s (seconds, exact to the microsecond), iface, can_id and kind. Fields
  * carry units: p_des_rad, v_des_rad_s, kp, kd, t_ff_nm for MIT commands;
- * id, p_rad, v_rad_s, t_nm, temp_c, error for replies; "kind" says which.
+ * id, p_rad, v_rad_s, t_nm, temp_c, error for replies; "kind" says which
+ * ("remote" with "dlc" for a remote frame, "error_frame" with its data); a
+ * line with a direction has "dir": "rx" or "tx".
  * Values are rounded to 6 significant digits; one that is not finite is
  * null. A line that is not a frame (malformed, too long, a time stamp from
- * 2^32 s on) is reported on stderr as FILE:LINE and makes the exit status
- * 1; the other lines are still decoded. Output that cannot be written
- * (a full disk, /dev/full) is an error too: a message and exit status 1.
+ * 2^32 s on) is reported on stderr as FILE:LINE with the reason and makes
+ * the exit status 1; the other lines are still decoded. Output that
+ * cannot be written (a full disk, /dev/full) is an error too: a message
+ * and exit status 1.
  */
 #include <errno.h>
 #include <stdio.h>

@@ -14,12 +14,6 @@
 #define EPOCH_SECONDS_FROM 1000000000ull /* 10 digits of seconds: 16 significant in all */
 #define T_S_PRECISION_LONG 16
 
-static json_t *head(const can_frame *f, const char *iface, const char *kind)
-{
-    return json_pack("{s:o, s:I, s:s}", "iface", json_out_str(iface), "can_id", (json_int_t)f->id,
-                     "kind", kind);
-}
-
 /* j with key set to v (consumed); on failure both are released and NULL returned. */
 static json_t *set(json_t *j, const char *key, json_t *v)
 {
@@ -31,10 +25,21 @@ static json_t *set(json_t *j, const char *key, json_t *v)
     return j;
 }
 
+/* iface, can_id, kind and the direction if the line had one. */
+static json_t *head(const candump_record *r, const char *kind)
+{
+    json_t *j = json_pack("{s:o, s:I, s:s}", "iface", json_out_str(r->iface), "can_id",
+                          (json_int_t)r->frame.id, "kind", kind);
+    if (r->dir != CANDUMP_DIR_NONE)
+        j = set(j, "dir", json_string(r->dir == CANDUMP_DIR_RX ? "rx" : "tx"));
+    return j;
+}
+
 /* The head and the payload as hex, for frames without a decoder. */
-static json_t *raw(const can_frame *f, const char *iface, const char *kind)
+static json_t *raw(const candump_record *r, const char *kind)
 {
     static const char hex[] = "0123456789ABCDEF";
+    const can_frame *f = &r->frame;
     char text[2 * HAL_CAN_MAX_DLEN + 1];
     int k = 0;
     for (int i = 0; i < f->len && i < HAL_CAN_MAX_DLEN; i++) {
@@ -42,7 +47,24 @@ static json_t *raw(const can_frame *f, const char *iface, const char *kind)
         text[k++] = hex[f->data[i] & 0xF];
     }
     text[k] = '\0';
-    return set(head(f, iface, kind), "data", json_string(text));
+    return set(head(r, kind), "data", json_string(text));
+}
+
+/* Error and remote frames are what they are for either driver: no data to
+ * decode (a remote frame's DLC is the length it asks for); neither decoder
+ * knows an extended frame. */
+static bool undecodable(const can_frame *f)
+{
+    return f->error || f->remote || f->extended;
+}
+
+static json_t *undecoded(const candump_record *r)
+{
+    if (r->frame.error)
+        return raw(r, "error_frame");
+    if (r->frame.remote)
+        return set(head(r, "remote"), "dlc", json_integer(r->frame.len));
+    return raw(r, "other");
 }
 
 static json_t *val(float v)
@@ -61,26 +83,26 @@ static json_t *mit_reply_fields(const mit_reply *r)
     return j;
 }
 
-static json_t *decode_mit(const candecode_options *o, const can_frame *f, const char *iface)
+static json_t *decode_mit(const candecode_options *o, const candump_record *rec)
 {
+    const can_frame *f = &rec->frame;
     mit_special sp;
     mit_command c;
     mit_reply r;
-    if (f->error || f->extended || f->remote)
-        return raw(f, iface, f->error ? "error_frame" : "other");
+    if (undecodable(f))
+        return undecoded(rec);
     if (f->id == o->id && mit_is_special(f->data, f->len, &sp))
-        return head(f, iface,
-                    sp == MIT_SPECIAL_ENTER  ? "enter"
-                    : sp == MIT_SPECIAL_EXIT ? "exit"
-                                             : "zero");
+        return head(rec, sp == MIT_SPECIAL_ENTER  ? "enter"
+                         : sp == MIT_SPECIAL_EXIT ? "exit"
+                                                  : "zero");
     if (f->id == o->id && mit_decode_command(&o->ranges, f->data, f->len, &c))
-        return json_out_merge(head(f, iface, "command"),
+        return json_out_merge(head(rec, "command"),
                               json_pack("{s:o, s:o, s:o, s:o, s:o}", "p_des_rad", val(c.p_des_rad),
                                         "v_des_rad_s", val(c.v_des_rad_s), "kp", val(c.kp), "kd",
                                         val(c.kd), "t_ff_nm", val(c.t_ff_nm)));
     if (f->id == o->reply_id && mit_decode_reply(&o->ranges, f->data, f->len, &r))
-        return json_out_merge(head(f, iface, "reply"), mit_reply_fields(&r));
-    return raw(f, iface, "other");
+        return json_out_merge(head(rec, "reply"), mit_reply_fields(&r));
+    return raw(rec, "other");
 }
 
 static json_t *hex16(uint16_t v)
@@ -90,51 +112,50 @@ static json_t *hex16(uint16_t v)
     return json_string(text);
 }
 
-static json_t *decode_cia402(const candecode_options *o, const can_frame *f, const char *iface)
+static json_t *decode_cia402(const candecode_options *o, const candump_record *r)
 {
+    const can_frame *f = &r->frame;
     const unsigned node = o->node;
     uint16_t sw, cw;
     int16_t pm;
     int32_t pos, vel;
     uint8_t hb;
     cia402_emcy e;
-    if (f->error || f->extended || f->remote)
-        return raw(f, iface, f->error ? "error_frame" : "other");
+    if (undecodable(f))
+        return undecoded(r);
     if (f->id == CIA402_COB_NMT && f->len == 2)
-        return json_out_merge(head(f, iface, "nmt"),
+        return json_out_merge(head(r, "nmt"),
                               json_pack("{s:i, s:i}", "command", f->data[0], "node", f->data[1]));
     if (f->id == CIA402_COB_SYNC && f->len == 0)
-        return head(f, iface, "sync");
+        return head(r, "sync");
     if (f->id == CIA402_COB_EMCY + node && cia402_decode_emcy(f->data, f->len, &e))
-        return json_out_merge(
-            head(f, iface, "emcy"),
-            json_pack("{s:o, s:i}", "code", hex16(e.code), "error_register", e.error_register));
+        return json_out_merge(head(r, "emcy"), json_pack("{s:o, s:i}", "code", hex16(e.code),
+                                                         "error_register", e.error_register));
     if (f->id == CIA402_COB_TPDO1 + node && cia402_decode_tpdo1(f->data, f->len, &sw, &pm))
-        return json_out_merge(head(f, iface, "tpdo1"),
+        return json_out_merge(head(r, "tpdo1"),
                               json_pack("{s:o, s:s, s:i}", "statusword", hex16(sw), "state",
                                         cia402_state_name(cia402_decode_statusword(sw)),
                                         "torque_permille", pm));
     if (f->id == CIA402_COB_TPDO2 + node && cia402_decode_tpdo2(f->data, f->len, &pos, &vel))
-        return json_out_merge(head(f, iface, "tpdo2"),
+        return json_out_merge(head(r, "tpdo2"),
                               json_pack("{s:I, s:I}", "position_counts", (json_int_t)pos,
                                         "velocity_units", (json_int_t)vel));
     if (f->id == CIA402_COB_RPDO1 + node && cia402_decode_rpdo1(f->data, f->len, &cw, &pm))
-        return json_out_merge(
-            head(f, iface, "rpdo1"),
-            json_pack("{s:o, s:i}", "controlword", hex16(cw), "target_torque_permille", pm));
+        return json_out_merge(head(r, "rpdo1"), json_pack("{s:o, s:i}", "controlword", hex16(cw),
+                                                          "target_torque_permille", pm));
     if (f->id >= CIA402_COB_HEARTBEAT && f->id <= CIA402_COB_HEARTBEAT + CIA402_NODE_MAX &&
         cia402_decode_heartbeat(f->data, f->len, &hb))
         return json_out_merge(
-            head(f, iface, "heartbeat"),
+            head(r, "heartbeat"),
             json_pack("{s:i, s:i}", "node", (int)(f->id - CIA402_COB_HEARTBEAT), "nmt_state", hb));
     if (f->id == CIA402_COB_SDO_RX + node || f->id == CIA402_COB_SDO_TX + node)
-        return raw(f, iface, f->id == CIA402_COB_SDO_RX + node ? "sdo_request" : "sdo_response");
-    return raw(f, iface, "other");
+        return raw(r, f->id == CIA402_COB_SDO_RX + node ? "sdo_request" : "sdo_response");
+    return raw(r, "other");
 }
 
-json_t *candecode_frame_fields(const candecode_options *o, const can_frame *f, const char *iface)
+json_t *candecode_frame_fields(const candecode_options *o, const candump_record *r)
 {
-    return o->cia402 ? decode_cia402(o, f, iface) : decode_mit(o, f, iface);
+    return o->cia402 ? decode_cia402(o, r) : decode_mit(o, r);
 }
 
 /* jansson prints every real of one dump with the same number of digits.
@@ -196,7 +217,7 @@ static int decode_line(const candecode_options *o, const char *line, size_t len,
                 (unsigned long long)(f.t_us % US_PER_S));
         return 1;
     }
-    json_t *fields = candecode_frame_fields(o, &f, r.iface);
+    json_t *fields = candecode_frame_fields(o, &r);
     const int rc = candecode_write_frame(out, &f, fields);
     json_decref(fields);
     if (rc != 0)

@@ -30,6 +30,40 @@ echo "$out" | grep -q '"kind": "heartbeat", "node": 5, "nmt_state": 5' || fail "
 tmp=$(mktemp -d)
 err=$tmp/err
 trap 'rm -rf "$tmp"' EXIT
+
+# candump's interface padding and -x direction, python-can's "%f" seconds,
+# remote frames (never decoded, on the command ID too) and error frames
+out=$(printf '%s\n' '(0000000001.000000)  can0 001#FFFFFFFFFFFFFFFC T' \
+          '(0000000001.000100) vcan0 000#01FFFF7FFFFF2801 R' '(1.000200) can0 001#R8 T' \
+          '(000.500000) can0 00000123#R R' '(2.000000) can0 20000080#' |
+      $tool --driver mit)
+[ "$(echo "$out" | wc -l)" -eq 5 ] || fail "five frames, five lines: $out"
+echo "$out" | sed -n 1p | grep -qF '"iface": "can0", "can_id": 1, "kind": "enter", "dir": "tx"}' ||
+    fail "padded interface, direction: $(echo "$out" | sed -n 1p)"
+echo "$out" | sed -n 2p | grep -qF '"kind": "reply", "dir": "rx", "id": 1, "p_rad": 12.5' ||
+    fail "reply received: $(echo "$out" | sed -n 2p)"
+echo "$out" | sed -n 3p | grep -qF '"can_id": 1, "kind": "remote", "dir": "tx", "dlc": 8}' ||
+    fail "remote frame on the command ID: $(echo "$out" | sed -n 3p)"
+echo "$out" | sed -n 4p | grep -qF '{"t_s": 0.5, "iface": "can0", "can_id": 291, "kind": "remote", "dir": "rx", "dlc": 0}' ||
+    fail "python-can remote frame: $(echo "$out" | sed -n 4p)"
+echo "$out" | sed -n 5p | grep -qF '"can_id": 128, "kind": "error_frame", "data": ""}' ||
+    fail "python-can error frame: $(echo "$out" | sed -n 5p)"
+out=$(printf '(1.000000) can0 705#R\n' | $tool --driver cia402 --node 5)
+echo "$out" | grep -qF '"can_id": 1797, "kind": "remote", "dlc": 0}' || fail "cia402 remote: $out"
+
+# a refused line says why
+set +e
+printf '(1.000000) can0 001#00 X\n(000000001.000000) can0 001#00\n(1.000000) can0 001#R0\n' |
+    $tool --driver mit >/dev/null 2>"$err"
+rc=$?
+set -e
+[ $rc -eq 1 ] || fail "refused lines: exit $rc"
+grep -qF '<stdin>:1: error: not a candump line: after the frame only " R" or " T"' "$err" ||
+    fail "bad suffix: $(cat "$err")"
+grep -qF '<stdin>:2: error: not a candump line: the seconds are zero-padded' "$err" ||
+    fail "9-digit padding: $(cat "$err")"
+grep -qF '<stdin>:3: error: not a candump line: a remote frame is written R or R1..R8' "$err" ||
+    fail "R0: $(cat "$err")"
 set +e
 printf '(1.000000) can0 001#00\nnot a line\n' | $tool --driver mit >/dev/null 2>"$err"
 rc=$?

@@ -2,7 +2,8 @@
 /* Every line ankle-candecode prints is valid JSON (loaded back with
  * jansson's json_loads) and says what the log said: random hostile logs
  * with odd interface names, junk, long lines, comments, NUL bytes and time
- * stamps around the limits, for both drivers. */
+ * stamps around the limits, remote frames (never decoded, whatever their
+ * ID) and directions, for both drivers. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +19,9 @@
 typedef struct {
     char t_text[32]; /* SEC.USEC as in the log */
     char iface[CANDUMP_IFACE_MAX];
+    candump_dir dir;
+    bool remote, error;
+    int len;
 } expected;
 
 /* An interface name of 1..15 printable non-blank bytes, biased to the JSON specials. */
@@ -51,9 +55,10 @@ static void random_frame(test_rng *r, can_frame *f)
     static const uint32_t ids[] = {0x000, 0x001, 0x080, 0x081, 0x181, 0x201,
                                    0x281, 0x581, 0x601, 0x701, 0x7FF};
     const unsigned kind = (unsigned)(rng_next(r) % 8);
-    f->extended = kind == 0;
+    f->extended = kind == 0 || kind == 2;
     f->error = kind == 1;
-    f->id = kind <= 1 ? (uint32_t)(rng_next(r) & HAL_CAN_EFF_MASK)
+    f->remote = kind == 2 || kind == 3; /* on the drivers' IDs too: their data is never decoded */
+    f->id = kind <= 2 ? (uint32_t)(rng_next(r) & HAL_CAN_EFF_MASK)
                       : ids[rng_next(r) % (sizeof ids / sizeof ids[0])];
     f->len = (uint8_t)(rng_next(r) % (HAL_CAN_MAX_DLEN + 1));
     for (int i = 0; i < f->len; i++)
@@ -99,10 +104,21 @@ static void check_line(const char *line, const expected *e)
     if (!j)
         fail_msg("not JSON (%s): %s", jerr.text, line);
     const json_t *t = json_object_get(j, "t_s"), *iface = json_object_get(j, "iface");
+    const json_t *kind = json_object_get(j, "kind"), *dir = json_object_get(j, "dir");
     if (!json_is_real(t) || !json_is_string(iface) ||
-        !json_is_integer(json_object_get(j, "can_id")) ||
-        !json_is_string(json_object_get(j, "kind")))
+        !json_is_integer(json_object_get(j, "can_id")) || !json_is_string(kind))
         fail_msg("fields missing: %s", line);
+    static const char *const dir_text[] = {[CANDUMP_DIR_RX] = "rx", [CANDUMP_DIR_TX] = "tx"};
+    if (e->dir == CANDUMP_DIR_NONE
+            ? dir != NULL
+            : !json_is_string(dir) || strcmp(json_string_value(dir), dir_text[e->dir]) != 0)
+        fail_msg("the log's direction was %d: %s", (int)e->dir, line);
+    const char *want_kind = e->remote ? "remote" : e->error ? "error_frame" : NULL;
+    if (want_kind && strcmp(json_string_value(kind), want_kind) != 0)
+        fail_msg("kind '%s', the log's frame was %s: %s", json_string_value(kind), want_kind, line);
+    if (e->remote && (json_integer_value(json_object_get(j, "dlc")) != e->len ||
+                      json_object_get(j, "data") != NULL))
+        fail_msg("a remote frame of DLC %d: %s", e->len, line);
     char t_text[40];
     snprintf(t_text, sizeof t_text, "%.6f", json_real_value(t));
     if (strcmp(t_text, e->t_text) != 0)
@@ -159,8 +175,12 @@ static void test_every_line_is_json(void **state)
             random_frame(&r, &f);
             expected *e = &want[frames++];
             odd_iface(&r, e->iface);
+            e->dir = (candump_dir)(rng_next(&r) % 3);
+            e->remote = f.remote;
+            e->error = f.error;
+            e->len = f.len;
             char line[CANDUMP_LINE_MAX];
-            assert_true(candump_format(&f, e->iface, CANDUMP_DIR_NONE, line, sizeof line) > 0);
+            assert_true(candump_format(&f, e->iface, e->dir, line, sizeof line) > 0);
             snprintf(e->t_text, sizeof e->t_text, "%llu.%06llu",
                      (unsigned long long)(f.t_us / 1000000u),
                      (unsigned long long)(f.t_us % 1000000u));
@@ -180,8 +200,11 @@ static void test_non_finite_values_are_null(void **state)
     o.ranges = *mit_model_ranges(MIT_AK80_9);
     o.ranges.p_min_rad = NAN;
     o.ranges.v_max_rad_s = INFINITY;
-    const can_frame cmd = {.id = 1, .len = 8, .data = {0x7F, 0xFF, 0x7F, 0xF0, 0, 0, 0x07, 0xFF}};
-    json_t *fields = candecode_frame_fields(&o, &cmd, "can0");
+    const candump_record rec = {
+        .frame = {.id = 1, .len = 8, .data = {0x7F, 0xFF, 0x7F, 0xF0, 0, 0, 0x07, 0xFF}},
+        .iface = "can0"};
+    const can_frame cmd = rec.frame;
+    json_t *fields = candecode_frame_fields(&o, &rec);
     char *text = NULL;
     size_t n = 0;
     FILE *out = open_memstream(&text, &n);

@@ -10,7 +10,8 @@ run_pkgs=(gcc make libc6-dev libyaml-dev libjansson-dev)
 test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-eabi
            clang libclang-rt-14-dev clang-format cppcheck
            qemu-system-x86 busybox-static cpio gzip
-           gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64)
+           gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64
+           python3-can) # python3-can: the candump log against python-can (tests/hal/test_candump_python_can.sh)
 cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-user
             libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64 libc6-dev:armhf libyaml-dev:armhf
             libjansson-dev:armhf)

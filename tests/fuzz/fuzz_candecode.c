@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* libFuzzer target: ankle-candecode's core on any input. Every line it
  * prints loads back with jansson's json_loads as an object with t_s,
- * iface, can_id and kind; it prints no more lines than the input has; it
+ * iface, can_id and kind ("dir" rx or tx if any, a remote frame's DLC
+ * 0..8 and no data); it prints no more lines than the input has; it
  * never fails to write to memory. The first byte picks the driver and the
  * IDs, so both decoders see frames addressed to them. */
 #include <stdint.h>
@@ -12,6 +13,21 @@
 #include "firmware/host/candecode.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+/* "dir" is absent, "rx" or "tx"; a remote frame has a DLC of 0..8 and no data. */
+static void check_dir_and_remote(const json_t *j)
+{
+    const json_t *dir = json_object_get(j, "dir");
+    if (dir && (!json_is_string(dir) || (strcmp(json_string_value(dir), "rx") != 0 &&
+                                         strcmp(json_string_value(dir), "tx") != 0)))
+        abort();
+    if (strcmp(json_string_value(json_object_get(j, "kind")), "remote") != 0)
+        return;
+    const json_t *dlc = json_object_get(j, "dlc");
+    if (!json_is_integer(dlc) || json_integer_value(dlc) < 0 ||
+        json_integer_value(dlc) > HAL_CAN_MAX_DLEN || json_object_get(j, "data"))
+        abort();
+}
 
 static void check_output(char *text, size_t n, size_t max_lines)
 {
@@ -26,6 +42,7 @@ static void check_output(char *text, size_t n, size_t max_lines)
             !json_is_integer(json_object_get(j, "can_id")) ||
             !json_is_string(json_object_get(j, "kind")))
             abort();
+        check_dir_and_remote(j);
         json_decref(j);
         lines++;
     }

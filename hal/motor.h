@@ -111,7 +111,8 @@ void motor_joint_range(const motor_driver *d, motor_range *joint);
 int motor_send(motor_driver *d, const motor_command *joint, uint64_t t_us, can_frame *out, int max);
 
 /* Offer a frame; on MOTOR_RX_STATE, *joint holds the joint-side state
- * (transmission applied), otherwise it is untouched. */
+ * (transmission applied), otherwise it is untouched. Error, extended and
+ * remote frames are never a drive's: MOTOR_RX_NOT_MINE, nothing counted. */
 motor_rx motor_offer(motor_driver *d, const can_frame *f, motor_state *joint);
 
 /* motor_offer(...) == MOTOR_RX_STATE. */

@@ -294,7 +294,7 @@ static void sdo_answer(cia402_driver *d, const can_frame *f)
 static motor_rx c4_receive(motor_driver *base, const can_frame *f)
 {
     cia402_driver *d = (cia402_driver *)base;
-    if (f->error || f->extended)
+    if (f->error || f->extended || f->remote)
         return MOTOR_RX_NOT_MINE;
     const uint32_t node = d->cfg.node;
     motor_state *st = &d->base.state;

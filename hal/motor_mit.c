@@ -354,6 +354,13 @@ static const motor_driver_ops mit_ops = {
     .receive = mit_receive,
 };
 
+void mit_driver_zero_frame(const mit_driver *d, uint64_t t_us, can_frame *out)
+{
+    uint8_t data[8];
+    mit_special_frame(MIT_SPECIAL_ZERO, data);
+    can_frame_make(out, d->id, false, data, 8, t_us);
+}
+
 void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, uint32_t reply_id,
                      const motor_transmission *tx)
 {

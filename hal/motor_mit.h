@@ -108,7 +108,7 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits);
 /* The arbitration ID the drives reply on unless configured otherwise (their
  * master's ID). */
 #define MIT_DEFAULT_REPLY_ID 0x000u
-#define MIT_MOTOR_ID_MAX     0xFFu/* a reply names its motor in one byte */
+#define MIT_MOTOR_ID_MAX     0xFFu /* a reply names its motor in one byte */
 
 /* The MIT driver behind hal/motor.h. start sends the enter command, and
  * again every MIT_ENTER_RETRY_US while no reply has arrived since; it is
@@ -134,6 +134,12 @@ typedef struct {
     uint32_t foreign_replies;  /* replies on reply_id carrying another motor ID */
     uint32_t bad_replies;      /* wrong length */
 } mit_driver;
+
+/* The zero command to this drive: from its next reply on, the present
+ * position reads 0 at the drive (CubeMars keeps it across power cycles on
+ * the firmware versions that store it). Send it in motor mode, with the
+ * joint held still. */
+void mit_driver_zero_frame(const mit_driver *d, uint64_t t_us, can_frame *out);
 
 void mit_driver_init(mit_driver *d, const mit_ranges *r, uint8_t id, uint32_t reply_id,
                      const motor_transmission *tx);

@@ -21,6 +21,7 @@
 
 #include "firmware/device.h"
 #include "firmware/fw.h"
+#include "firmware/linux/calibrate.h"
 #include "firmware/linux/config_cmd.h"
 #include "firmware/linux/drive_setup.h"
 #include "hal/can_error.h"
@@ -89,6 +90,13 @@ static void handled_signals(sigset_t *set)
     sigaddset(set, SIGTERM);
     sigaddset(set, SIGHUP);
     sigaddset(set, SIGUSR1);
+}
+
+static void stop_signals(sigset_t *set)
+{
+    sigemptyset(set);
+    sigaddset(set, SIGINT);
+    sigaddset(set, SIGTERM);
 }
 
 static void install_handlers(void)
@@ -432,6 +440,8 @@ int main(int argc, char **argv)
     sigset_t sigs;
     handled_signals(&sigs);
     pthread_sigmask(SIG_BLOCK, &sigs, NULL); /* before anything: no default action on SIGHUP */
+    sigset_t stops;
+    stop_signals(&stops);
     static runtime rt;
     the_runtime = &rt;
     const int prc = fw_options_parse(argc, argv, &rt.opt);
@@ -441,7 +451,11 @@ int main(int argc, char **argv)
     case FW_CMD_CONFIG:
         return fw_config_command(&rt.opt);
     case FW_CMD_SELFCHECK:
-        return fw_selfcheck_command(&rt.opt);
+        return fw_selfcheck_command(&rt.opt, &stops);
+    case FW_CMD_ZERO:
+        return fw_zero_command(&rt.opt, &stops);
+    case FW_CMD_MONITOR:
+        return fw_monitor_command(&rt.opt, &stops);
     case FW_CMD_LATENCY:
         fprintf(stderr, "ankle-fw: this command is not built yet\n");
         return EXIT_USAGE;

@@ -33,28 +33,22 @@ static void describe(const char *file, const device_config *c)
            (double)c->fw.rate_hz);
 }
 
-static int sign(const char *file)
+int fw_config_rewrite(const char *file, const device_config *c)
 {
     char *buf;
     size_t len;
-    char why[300];
-    if (file_read_regular(file, DEVICE_CONFIG_MAX_BYTES, &buf, &len, why, sizeof why)) {
-        fprintf(stderr, "%s: error: %s\n", file, why);
+    char msg[4400];
+    if (file_read_regular(file, DEVICE_CONFIG_MAX_BYTES, &buf, &len, msg, sizeof msg)) {
+        fprintf(stderr, "%s: error: %s\n", file, msg);
         return 1;
     }
     char *header = sy_leading_comments(buf, len);
     free(buf);
-    device_config c;
-    sy_error err;
-    sy_crc crc;
-    if (!header || device_config_load_unsigned(file, &c, &err, &crc) != 0) {
-        free(header);
-        return header ? print_error(&err) : 1;
-    }
-    char msg[4400];
     file_replace r;
-    int rc = file_replace_begin(&r, file, msg, sizeof msg);
-    if (rc == 0 && device_config_write(r.f, header, &c) != 0) {
+    int rc = header ? file_replace_begin(&r, file, msg, sizeof msg) : -1;
+    if (!header)
+        snprintf(msg, sizeof msg, "out of memory reading %s", file);
+    if (rc == 0 && device_config_write(r.f, header, c) != 0) {
         file_replace_abort(&r);
         snprintf(msg, sizeof msg, "cannot write a new %s", file);
         rc = -1;
@@ -62,10 +56,26 @@ static int sign(const char *file)
         rc = file_replace_commit(&r, msg, sizeof msg);
     }
     free(header);
-    if (rc != 0) {
+    if (rc != 0)
         fprintf(stderr, "ankle-fw: %s\n", msg);
+    return rc != 0;
+}
+
+int fw_config_load_for_rewrite(const char *file, device_config *c)
+{
+    sy_error err;
+    return device_config_load_file(file, c, &err) != 0 ? print_error(&err) : 0;
+}
+
+static int sign(const char *file)
+{
+    device_config c;
+    sy_error err;
+    sy_crc crc;
+    if (device_config_load_unsigned(file, &c, &err, &crc) != 0)
+        return print_error(&err);
+    if (fw_config_rewrite(file, &c) != 0)
         return 1;
-    }
     describe(file, &c);
     printf("%s: signed; the checksum %s\n", file,
            crc == SY_CRC_VALID ? "was already valid" : "was missing or stale");

@@ -74,7 +74,6 @@ void fw_drive_counters(const fw_drive *d, const device_config *c, char *buf, siz
              "refused commands",
              k->sdo_confirmed ? "confirmed" : "not confirmed", k->sdo_requests,
              (unsigned)k->sdo_abort_code, k->nmt_starts, (unsigned)k->nmt_state,
-             k->heartbeat_seen ? "seen" : "never seen", cia402_state_name(k->state),
-             k->emcy_count, (unsigned)k->last_emcy.code, k->bad_frames, k->clamped_commands,
-             k->refused_commands);
+             k->heartbeat_seen ? "seen" : "never seen", cia402_state_name(k->state), k->emcy_count,
+             (unsigned)k->last_emcy.code, k->bad_frames, k->clamped_commands, k->refused_commands);
 }

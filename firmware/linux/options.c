@@ -13,7 +13,9 @@ static const char usage[] =
     "usage: ankle-fw [run] --profile FILE [--config FILE] [--can IFACE] [--activate]\n"
     "                [--duration S] [--log FILE] [--telemetry FILE] [overrides]\n"
     "       ankle-fw selfcheck [--config FILE] [--can IFACE] [--tare]\n"
-    "       ankle-fw latency [--rate HZ] [--duration S]\n"
+    "       ankle-fw zero [--config FILE] [--can IFACE]\n"
+    "       ankle-fw monitor [--config FILE] [--can IFACE] [--duration S]\n"
+    "       ankle-fw latency [--config FILE] [--rate HZ] [--duration S] [--histogram FILE]\n"
     "       ankle-fw config default | check FILE | sign FILE | show FILE\n"
     "  run: the firmware. --config FILE: the device configuration (YAML, signed;\n"
     "       firmware/linux/device.yaml is the default, installed as\n"
@@ -31,13 +33,18 @@ static const char usage[] =
     "  selfcheck: the drive answers, the encoder moves the right way under a small\n"
     "  test torque, the load cell reads near zero unloaded (--tare: take its offset),\n"
     "  temperature and bus counters; one line per item, exit 0 only if all pass.\n"
-    "  latency: the wake-up latency histogram at the loop rate (like cyclictest).\n"
+    "  zero: the present pose becomes the joint's zero (MIT: the drive's zero command;\n"
+    "  CiA 402: transmission.zero_deg in --config FILE). monitor: angle, velocity,\n"
+    "  load, torque and temperature ten times a second, the joint passive.\n"
+    "  latency: the wake-up latency at the loop rate as cyclictest measures it, and\n"
+    "  whether the configuration's late-cycle limit covers it.\n"
     "SIGHUP reloads the profile in a background thread (applied at the next heel\n"
     "strike or outside ACTIVE; a file that fails any check is refused and the active\n"
     "profile stays). SIGINT/SIGTERM: damping for 100 ms, the drive's exit command, exit.\n"
     "SIGUSR1: clear a latched FAULT (only when no cause is present; logged).\n"
     "Exit status: 0 clean, 1 set-up error, 2 usage or configuration error, 3 a fault\n"
-    "latched during the run, 4 the drive did not come up, 5 a self-check item failed.\n";
+    "latched during the run, 4 the drive did not come up, 5 a check failed (a self-check\n"
+    "item, zero not at 0, a latency beyond the configuration's limits).\n";
 
 #define OPT(f) CLI_FIELD(fw_options, f)
 static const cli_opt options[] = {
@@ -49,6 +56,7 @@ static const cli_opt options[] = {
     {"--profile", OPT(profile)},
     {"--log", OPT(log)},
     {"--telemetry", OPT(telemetry)},
+    {"--histogram", OPT(histogram)},
     {"--activate", OPT(activate)},
     {"--tare", OPT(tare)},
     {"--driver", OPT(driver)},
@@ -74,10 +82,9 @@ static const cli_opt options[] = {
 static const struct {
     const char *name;
     fw_command cmd;
-} commands[] = {{"run", FW_CMD_RUN},
-                {"selfcheck", FW_CMD_SELFCHECK},
-                {"latency", FW_CMD_LATENCY},
-                {"config", FW_CMD_CONFIG}};
+} commands[] = {{"run", FW_CMD_RUN},         {"selfcheck", FW_CMD_SELFCHECK},
+                {"zero", FW_CMD_ZERO},       {"monitor", FW_CMD_MONITOR},
+                {"latency", FW_CMD_LATENCY}, {"config", FW_CMD_CONFIG}};
 
 static int refuse(int argc, char **argv, int at)
 {
@@ -113,7 +120,9 @@ static int parse_command(int argc, char **argv, fw_options *o, int *first)
             *first = 2;
             return 0;
         }
-    fprintf(stderr, "ankle-fw: unknown command '%s' (run, selfcheck, latency, config)\n", argv[1]);
+    fprintf(stderr,
+            "ankle-fw: unknown command '%s' (run, selfcheck, zero, monitor, latency, config)\n",
+            argv[1]);
     return 2;
 }
 
@@ -134,8 +143,38 @@ static int parse_config_command(int argc, char **argv, int first, fw_options *o)
 }
 
 /* Options that make sense only for some commands. */
+#define CMD(c) (1u << (c))
+
+/* An option given to a command that does not use it is an error, not ignored. */
+static int check_command_options(const fw_options *o)
+{
+    const struct {
+        const char *name;
+        bool given;
+        unsigned commands;
+    } rows[] = {
+        {"--profile", o->profile != NULL, CMD(FW_CMD_RUN)},
+        {"--activate", o->activate, CMD(FW_CMD_RUN)},
+        {"--log", o->log != NULL, CMD(FW_CMD_RUN)},
+        {"--telemetry", o->telemetry != NULL, CMD(FW_CMD_RUN)},
+        {"--tare", o->tare, CMD(FW_CMD_SELFCHECK)},
+        {"--histogram", o->histogram != NULL, CMD(FW_CMD_LATENCY)},
+        {"--duration", o->duration_s > 0,
+         CMD(FW_CMD_RUN) | CMD(FW_CMD_MONITOR) | CMD(FW_CMD_LATENCY)},
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+        if (rows[i].given && !(rows[i].commands & CMD(o->cmd))) {
+            fprintf(stderr, "ankle-fw: %s does not apply to this command (run 'ankle-fw --help')\n",
+                    rows[i].name);
+            return 2;
+        }
+    return 0;
+}
+
 static int check_combination(const fw_options *o)
 {
+    if (check_command_options(o) != 0)
+        return 2;
     if (o->cmd == FW_CMD_RUN && !o->profile) {
         fprintf(stderr, "ankle-fw: --profile is required (run 'ankle-fw --help')\n");
         return 2;

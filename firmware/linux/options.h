@@ -18,13 +18,21 @@
 
 #include "firmware/host/device_config.h"
 
-typedef enum { FW_CMD_RUN, FW_CMD_SELFCHECK, FW_CMD_LATENCY, FW_CMD_CONFIG } fw_command;
+typedef enum {
+    FW_CMD_RUN,
+    FW_CMD_SELFCHECK,
+    FW_CMD_ZERO,
+    FW_CMD_MONITOR,
+    FW_CMD_LATENCY,
+    FW_CMD_CONFIG
+} fw_command;
 
 typedef struct {
     fw_command cmd;
     const char *config_action, *config_file; /* FW_CMD_CONFIG */
     const char *config, *can, *profile, *log, *telemetry, *ranges, *driver, *model;
     bool activate, tare;
+    const char *histogram; /* FW_CMD_LATENCY: "us count" lines */
     double duration_s;
     /* overrides of the device configuration; NaN: not given */
     double rate_hz, ratio, direction, loadcell_scale, id, reply_id, loadcell_id;

@@ -40,6 +40,8 @@
 #ifndef FIRMWARE_LINUX_SELFCHECK_H
 #define FIRMWARE_LINUX_SELFCHECK_H
 
+#include <signal.h>
+
 #include "firmware/linux/options.h"
 
 #define SELFCHECK_TEST_TORQUE_NM 3.0f
@@ -47,6 +49,8 @@
 #define SELFCHECK_UNLOADED_MAX_N 50.0f
 #define SELFCHECK_EXIT_FAILED    5
 
-int fw_selfcheck_command(const fw_options *o);
+/* SIGINT or SIGTERM (stop_signals, blocked) ends it early, the drive left
+ * in damping and its exit command sent. */
+int fw_selfcheck_command(const fw_options *o, const sigset_t *stop_signals);
 
 #endif

@@ -208,6 +208,7 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     f.joint = joint_named(o->joint);
     f.inertia_kgm2 = f.joint->inertia_kgm2 + d->reflected_inertia_kgm2;
     loadcell_default(&f.lc);
+    f.angle_rad = o->angle_deg * M_PI / 180.0;
     f.t0 = f.last = f.next_load = now_us();
     serve(&f);
     can_close(f.port);

@@ -34,6 +34,7 @@
 typedef struct {
     const char *can, *joint;
     double duration_s, load_n; /* load_n NaN: walking-like */
+    double angle_deg;          /* the joint's angle at the start (a free joint stays there) */
     bool realtime, reversed;
 } fixture_options;
 
@@ -45,6 +46,8 @@ typedef struct {
          .why = "--duration needs seconds, got"},                                                  \
         {"--load", CLI_FIELD(S, m.load_n), .lo = -1e5, .hi = 1e5,                                  \
          .why = "--load needs newtons, got"},                                                      \
+        {"--angle", CLI_FIELD(S, m.angle_deg), .lo = -60, .hi = 60,                                \
+         .why = "--angle needs degrees in [-60, 60], got"},                                        \
         {"--realtime", CLI_FIELD(S, m.realtime)},                                                  \
     {                                                                                              \
         "--reversed", CLI_FIELD(S, m.reversed)                                                     \
@@ -58,6 +61,7 @@ typedef struct {
     "               controller would answer: tests on a busy machine\n"                            \
     "  --joint      stiff: a foot held in a jig (default); free: a foot in the air\n"              \
     "  --reversed   the encoder counts against the torque (a polarity fault)\n"                    \
+    "  --angle DEG  the joint's angle at the start (default 0)\n"                                  \
     "  --load N     a constant load-cell reading instead of the walking-like one\n"                \
     "               (a free joint reads 0 N unless --load is given)\n"
 

@@ -210,6 +210,7 @@ bench: $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
 	@tests/bench/bench_sil.sh
 	@tests/bench/bench_walker.sh
 	@tests/bench/bench_fw_loop.sh
+	@tests/bench/bench_latency.sh
 
 mutate: deps-test
 	@tools/mutate.sh

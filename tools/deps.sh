@@ -17,7 +17,8 @@ cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-
             libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64 libc6-dev:armhf libyaml-dev:armhf
             libjansson-dev:armhf)
 
-bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user)
+bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user
+            rt-tests) # cyclictest: the latency reference of tests/bench/bench_latency.sh
 
 case "${1:-}" in
 run) pkgs=("${run_pkgs[@]}") ;;

@@ -26,6 +26,7 @@
 #include "firmware/linux/drive_setup.h"
 #include "hal/can_error.h"
 #include "firmware/linux/frame_log.h"
+#include "firmware/linux/latency.h"
 #include "firmware/linux/loader.h"
 #include "firmware/linux/options.h"
 #include "firmware/linux/rt_loop.h"
@@ -360,16 +361,16 @@ static void print_summary(const runtime *rt)
     print_faults(stdout, s->faults_seen, rt->fw.fw_faults);
     printf("%s\n", s->faults_seen || rt->fw.fw_faults ? "" : " none");
     printf("ankle-fw: wake latency p50 %llu us, p99 %llu us, p99.9 %llu us, max %llu us\n",
-           (unsigned long long)rt_hist_quantile(s->wake_hist, s->cycles, 0.5),
-           (unsigned long long)rt_hist_quantile(s->wake_hist, s->cycles, 0.99),
-           (unsigned long long)rt_hist_quantile(s->wake_hist, s->cycles, 0.999),
-           (unsigned long long)s->wake_max_us);
+           (unsigned long long)rt_hist_quantile(s->wake.hist, s->cycles, 0.5),
+           (unsigned long long)rt_hist_quantile(s->wake.hist, s->cycles, 0.99),
+           (unsigned long long)rt_hist_quantile(s->wake.hist, s->cycles, 0.999),
+           (unsigned long long)s->wake.max_us);
     printf("ankle-fw: cycle time (deadline to command sent) p50 %llu us, p99 %llu us, p99.9 %llu "
            "us, max %llu us; deadline misses %llu, overruns %llu\n",
            (unsigned long long)rt_hist_quantile(s->cycle_hist, s->cycles, 0.5),
            (unsigned long long)rt_hist_quantile(s->cycle_hist, s->cycles, 0.99),
            (unsigned long long)rt_hist_quantile(s->cycle_hist, s->cycles, 0.999),
-           (unsigned long long)s->cycle_max_us, (unsigned long long)s->misses,
+           (unsigned long long)s->cycle_max_us, (unsigned long long)s->wake.misses,
            (unsigned long long)s->overruns);
     printf("ankle-fw: frames tx %llu rx %llu (drive %llu, load cell %llu, error %llu, foreign "
            "%llu), tx full %llu, tx failed %llu, log lost %llu, events lost %llu, telemetry lost "
@@ -457,8 +458,7 @@ int main(int argc, char **argv)
     case FW_CMD_MONITOR:
         return fw_monitor_command(&rt.opt, &stops);
     case FW_CMD_LATENCY:
-        fprintf(stderr, "ankle-fw: this command is not built yet\n");
-        return EXIT_USAGE;
+        return fw_latency_command(&rt.opt, &stops);
     case FW_CMD_RUN:
         break;
     }

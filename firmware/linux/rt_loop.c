@@ -6,35 +6,8 @@
 #include <string.h>
 #include <time.h>
 
-#define NS_PER_S             1000000000L
 #define NS_PER_US            1000L
 #define PREFAULT_STACK_BYTES (64 * 1024)
-
-uint64_t rt_mono_us(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (uint64_t)t.tv_sec * 1000000u + (uint64_t)t.tv_nsec / 1000u;
-}
-
-static int64_t ts_ns(const struct timespec *t)
-{
-    return (int64_t)t->tv_sec * NS_PER_S + t->tv_nsec;
-}
-
-static void ts_add_ns(struct timespec *t, int64_t ns)
-{
-    const int64_t total = ts_ns(t) + ns;
-    t->tv_sec = (time_t)(total / NS_PER_S);
-    t->tv_nsec = (long)(total % NS_PER_S);
-}
-
-/* Sleep until the absolute deadline, whatever signals arrive. */
-static void sleep_until(const struct timespec *deadline)
-{
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, deadline, NULL) == EINTR)
-        ;
-}
 
 void rt_loop_init(rt_loop *l, fw_state *fw, profile_mailbox *mb, double rate_hz, double duration_s,
                   bool activate)
@@ -51,25 +24,6 @@ void rt_loop_init(rt_loop *l, fw_state *fw, profile_mailbox *mb, double rate_hz,
     atomic_init(&l->stop_requested, false);
     atomic_init(&l->reset_requested, false);
     atomic_init(&l->finished, false);
-}
-
-static void hist_add(uint32_t *hist, uint64_t us, uint64_t *max_us)
-{
-    hist[us > RT_HIST_US ? RT_HIST_US : us]++;
-    if (us > *max_us)
-        *max_us = us;
-}
-
-uint64_t rt_hist_quantile(const uint32_t *hist, uint64_t n, double q)
-{
-    const uint64_t want = (uint64_t)ceil(q * (double)n);
-    uint64_t acc = 0;
-    for (int i = 0; i <= RT_HIST_US; i++) {
-        acc += hist[i];
-        if (acc >= want && want > 0)
-            return (uint64_t)i;
-    }
-    return RT_HIST_US;
 }
 
 static void push_event(rt_loop *l, rt_event_kind kind, fw_mode from)
@@ -91,18 +45,7 @@ static void push_event(rt_loop *l, rt_event_kind kind, fw_mode from)
 /* Wake at the deadline; measure; apply the late-cycle rule. Returns now. */
 static uint64_t wake(rt_loop *l, struct timespec *deadline, int64_t period_ns)
 {
-    sleep_until(deadline);
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    const int64_t late_ns = ts_ns(&now) - ts_ns(deadline);
-    hist_add(l->stats.wake_hist, late_ns > 0 ? (uint64_t)(late_ns / NS_PER_US) : 0,
-             &l->stats.wake_max_us);
-    if (late_ns > period_ns) {
-        const int64_t missed = late_ns / period_ns;
-        l->stats.misses += (uint64_t)missed;
-        ts_add_ns(deadline, missed * period_ns);
-    }
-    return (uint64_t)(ts_ns(&now) / NS_PER_US);
+    return rt_wake(deadline, period_ns, &l->stats.wake);
 }
 
 /* A reset asked for in the previous cycle: refused when the fault is still there. */
@@ -122,9 +65,9 @@ static void tick(rt_loop *l, const struct timespec *deadline, int64_t period_ns,
     const uint64_t swaps = fw->n.profile_swaps;
     fw_tick(fw, now_us);
     const uint64_t end_us = rt_mono_us();
-    const uint64_t deadline_us = (uint64_t)(ts_ns(deadline) / NS_PER_US);
-    hist_add(l->stats.cycle_hist, end_us > deadline_us ? end_us - deadline_us : 0,
-             &l->stats.cycle_max_us);
+    const uint64_t deadline_us = (uint64_t)(rt_ts_ns(deadline) / NS_PER_US);
+    rt_hist_add(l->stats.cycle_hist, end_us > deadline_us ? end_us - deadline_us : 0,
+                &l->stats.cycle_max_us);
     if ((int64_t)(end_us - now_us) * NS_PER_US > period_ns)
         l->stats.overruns++;
     l->stats.cycles++;
@@ -161,12 +104,12 @@ void *rt_loop_run(void *arg)
     const uint64_t damp_cycles = (uint64_t)llround(RT_STOP_DAMP_S * l->rate_hz);
     struct timespec deadline;
     clock_gettime(CLOCK_MONOTONIC, &deadline);
-    const uint64_t start_us = (uint64_t)(ts_ns(&deadline) / NS_PER_US);
+    const uint64_t start_us = (uint64_t)(rt_ts_ns(&deadline) / NS_PER_US);
     fw_request_mode(l->fw, FW_REQ_START);
     bool stopping = false;
     uint64_t stop_cycle = 0;
     for (;;) {
-        ts_add_ns(&deadline, period_ns);
+        rt_ts_add_ns(&deadline, period_ns);
         const uint64_t now_us = wake(l, &deadline, period_ns);
         tick(l, &deadline, period_ns, now_us);
         const fw_mode m = l->fw->mode;
@@ -182,7 +125,7 @@ void *rt_loop_run(void *arg)
             continue;
         if (stopping) {
             fw_request_mode(l->fw, FW_REQ_STOP); /* the exit command goes out in this tick */
-            ts_add_ns(&deadline, period_ns);
+            rt_ts_add_ns(&deadline, period_ns);
             tick(l, &deadline, period_ns, wake(l, &deadline, period_ns));
             break;
         }

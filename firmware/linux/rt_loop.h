@@ -30,9 +30,9 @@
 
 #include "firmware/fw.h"
 #include "firmware/profile_mailbox.h"
+#include "firmware/linux/rt_clock.h"
 #include "firmware/spsc.h"
 
-#define RT_HIST_US        20000 /* 1 us bins; later samples go to the last bin (max is exact) */
 #define RT_EVENT_RING     64
 #define RT_TELEMETRY_RING 4096 /* 4 s of cycles at 1 kHz between two drains */
 #define RT_STOP_DAMP_S    0.1
@@ -50,11 +50,11 @@ typedef struct {
 } rt_event;
 
 typedef struct {
-    uint32_t wake_hist[RT_HIST_US + 1];  /* deadline to wake-up */
+    rt_latency wake; /* deadline to wake-up, misses (firmware/linux/rt_clock.h) */
     uint32_t cycle_hist[RT_HIST_US + 1]; /* deadline to the end of the tick */
-    uint64_t cycles, misses, overruns, events_lost, telemetry_lost;
+    uint64_t cycles, overruns, events_lost, telemetry_lost;
     uint32_t faults_seen; /* every safe_fault bit latched during the run */
-    uint64_t wake_max_us, cycle_max_us;
+    uint64_t cycle_max_us;
 } rt_stats;
 
 typedef struct {
@@ -81,11 +81,5 @@ void rt_loop_init(rt_loop *l, fw_state *fw, profile_mailbox *mb, double rate_hz,
 
 /* pthread entry: arg is the rt_loop. */
 void *rt_loop_run(void *arg);
-
-/* Microseconds on CLOCK_MONOTONIC (the clock of the tick and the frame log). */
-uint64_t rt_mono_us(void);
-
-/* The q-quantile (0..1) of a histogram of n samples, in us. */
-uint64_t rt_hist_quantile(const uint32_t *hist, uint64_t n, double q);
 
 #endif

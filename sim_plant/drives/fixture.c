@@ -6,6 +6,7 @@
 #include <sched.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -91,6 +92,7 @@ typedef struct {
     double inertia_kgm2, angle_rad, velocity_rad_s;
     uint64_t t0, last, last_rx, next_load;
     fixture_stats *st;
+    uint64_t *arrivals; /* --arrival-grid-us: when each answered frame arrived */
 } fixture;
 
 static void send_frames(fixture *f, const can_frame *out, int n)
@@ -155,12 +157,57 @@ static void serve(fixture *f)
         if (got) {
             f->st->frames_in++;
             f->last_rx = tn;
-            send_frames(f, out, f->d->receive(f->d->drive, &in, tn, out, MAX_ANSWERS));
+            const int n = f->d->receive(f->d->drive, &in, tn, out, MAX_ANSWERS);
+            if (n > 0 && f->arrivals && f->st->arrivals < FIXTURE_MAX_ARRIVALS)
+                f->arrivals[f->st->arrivals++] = tn; /* its own clock: an external measurement */
+            send_frames(f, out, n);
         }
         if (f->d->poll)
             send_frames(f, out, f->d->poll(f->d->drive, tn, out, MAX_ANSWERS));
         send_load(f, tn);
     }
+}
+
+static int compare_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The grid's origin: the residuals (arrival mod period) form one cluster on
+ * the circle; it starts after the largest empty arc. sorted: n residuals. */
+static double grid_origin(const double *sorted, unsigned long n, double period_us)
+{
+    double gap = sorted[0] + period_us - sorted[n - 1], origin = sorted[0];
+    for (unsigned long i = 1; i < n; i++)
+        if (sorted[i] - sorted[i - 1] > gap) {
+            gap = sorted[i] - sorted[i - 1];
+            origin = sorted[i];
+        }
+    return origin;
+}
+
+/* Each arrival's lateness after the earliest on the grid (a lateness beyond
+ * one period cannot be told from the next slot's and counts from there). */
+static void time_arrivals(fixture *f, double period_us)
+{
+    const unsigned long n = f->st->arrivals;
+    double *late = n ? malloc(n * sizeof *late) : NULL;
+    if (!late)
+        return;
+    for (unsigned long i = 0; i < n; i++)
+        late[i] = fmod((double)(f->arrivals[i] - f->arrivals[0]), period_us);
+    qsort(late, n, sizeof *late, compare_double);
+    const double origin = grid_origin(late, n, period_us);
+    for (unsigned long i = 0; i < n; i++)
+        late[i] = fmod(late[i] - origin + period_us, period_us);
+    qsort(late, n, sizeof *late, compare_double);
+    fixture_stats *st = f->st;
+    st->arrival_p50_us = late[(unsigned long)(0.5 * (double)(n - 1))];
+    st->arrival_p99_us = late[(unsigned long)(0.99 * (double)(n - 1))];
+    st->arrival_p999_us = late[(unsigned long)(0.999 * (double)(n - 1))];
+    st->arrival_max_us = late[n - 1];
+    free(late);
 }
 
 static can_port *open_port(const fixture_options *o, const fixture_drive *d, char *err, size_t n)
@@ -210,7 +257,17 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     loadcell_default(&f.lc);
     f.angle_rad = o->angle_deg * M_PI / 180.0;
     f.t0 = f.last = f.next_load = now_us();
+    if (o->arrival_grid_us > 0)
+        f.arrivals = malloc(FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals);
     serve(&f);
     can_close(f.port);
+    if (f.arrivals) {
+        time_arrivals(&f, o->arrival_grid_us);
+        printf("%s: %lu answered frames on a %.0f us grid, later than the earliest by p50 %.0f "
+               "us, p99 %.0f us, p99.9 %.0f us, max %.0f us\n",
+               prog, st->arrivals, o->arrival_grid_us, st->arrival_p50_us, st->arrival_p99_us,
+               st->arrival_p999_us, st->arrival_max_us);
+        free(f.arrivals);
+    }
     return 0;
 }

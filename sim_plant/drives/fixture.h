@@ -35,6 +35,7 @@ typedef struct {
     const char *can, *joint;
     double duration_s, load_n; /* load_n NaN: walking-like */
     double angle_deg;          /* the joint's angle at the start (a free joint stays there) */
+    double arrival_grid_us;    /* > 0: time the host's cycles (below) */
     bool realtime, reversed;
 } fixture_options;
 
@@ -46,6 +47,8 @@ typedef struct {
          .why = "--duration needs seconds, got"},                                                  \
         {"--load", CLI_FIELD(S, m.load_n), .lo = -1e5, .hi = 1e5,                                  \
          .why = "--load needs newtons, got"},                                                      \
+        {"--arrival-grid-us", CLI_FIELD(S, m.arrival_grid_us), .lo = 100, .hi = 1e5,               \
+         .why = "--arrival-grid-us needs the host's period in us, got"},                           \
         {"--angle", CLI_FIELD(S, m.angle_deg), .lo = -60, .hi = 60,                                \
          .why = "--angle needs degrees in [-60, 60], got"},                                        \
         {"--realtime", CLI_FIELD(S, m.realtime)},                                                  \
@@ -62,6 +65,9 @@ typedef struct {
     "  --joint      stiff: a foot held in a jig (default); free: a foot in the air\n"              \
     "  --reversed   the encoder counts against the torque (a polarity fault)\n"                    \
     "  --angle DEG  the joint's angle at the start (default 0)\n"                                  \
+    "  --arrival-grid-us P  an external measurement of the host's timing: the\n"                   \
+    "               arrival of each frame it answers, against a grid of period P us,\n"            \
+    "               printed as quantiles at the end\n"                                             \
     "  --load N     a constant load-cell reading instead of the walking-like one\n"                \
     "               (a free joint reads 0 N unless --load is given)\n"
 
@@ -85,8 +91,12 @@ typedef struct {
     int n_rx_ids;
 } fixture_drive;
 
+#define FIXTURE_MAX_ARRIVALS 2000000
+
 typedef struct {
     unsigned long frames_in, frames_out, send_failures, load_frames;
+    unsigned long arrivals; /* answered frames timed (--arrival-grid-us) */
+    double arrival_p50_us, arrival_p99_us, arrival_p999_us, arrival_max_us;
 } fixture_stats;
 
 /* Run until the end (see above). 0, or 1 with the reason on stderr. */

@@ -356,7 +356,10 @@ static void test_bringup_waits_for_each_answer(void **state)
     sent_count c = {0};
     uint64_t t = 1000;
     for (int k = 0; k < 350; k++, t += 1000) /* 350 ms of silence */
-        count_sent(&c, out, d.base.ops->start(&d.base, t, out, 4, &ready), cfg.node);
+    {
+        const int n = d.base.ops->start(&d.base, t, out, 4, &ready);
+        count_sent(&c, out, n, cfg.node);
+    }
     assert_false(ready);
     assert_int_equal(c.sdo, 4); /* at 0, 100, 200 and 300 ms */
     assert_int_equal(c.nmt + c.rpdo, 0);
@@ -369,8 +372,10 @@ static void test_bringup_waits_for_each_answer(void **state)
     assert_int_equal(motor_offer(&d.base, &abort_frame, &joint), MOTOR_RX_TAKEN);
     assert_int_equal(d.sdo_abort_code, 0x06020000u);
     c = (sent_count){0};
-    for (int k = 0; k < 100; k++, t += 1000)
-        count_sent(&c, out, d.base.ops->start(&d.base, t, out, 4, &ready), cfg.node);
+    for (int k = 0; k < 100; k++, t += 1000) {
+        const int n = d.base.ops->start(&d.base, t, out, 4, &ready);
+        count_sent(&c, out, n, cfg.node);
+    }
     assert_int_equal(c.sdo, 1);
     assert_int_equal(c.nmt, 0);
 
@@ -378,7 +383,10 @@ static void test_bringup_waits_for_each_answer(void **state)
     assert_int_equal(motor_offer(&d.base, &ack, &joint), MOTOR_RX_TAKEN);
     c = (sent_count){0};
     for (int k = 0; k < 250; k++, t += 1000) /* no PDO: NMT start at 0, 100, 200 ms */
-        count_sent(&c, out, d.base.ops->start(&d.base, t, out, 4, &ready), cfg.node);
+    {
+        const int n = d.base.ops->start(&d.base, t, out, 4, &ready);
+        count_sent(&c, out, n, cfg.node);
+    }
     assert_int_equal(c.sdo, 0);
     assert_int_equal(c.nmt, 3);
     assert_int_equal(c.sync, 250);

@@ -41,21 +41,8 @@ static int parse(int argc, char **argv, options *o)
     fixture_options_default(&o->fx);
     o->model_name = "ak80-9";
     o->id = 1;
-    int at = 0;
-    switch (cli_parse(table, N_TABLE, argc, argv, o, &at)) {
-    case CLI_WANTS_HELP:
-        fputs(usage, stdout);
-        return fflush(stdout) == 0 ? -1 : 1;
-    case CLI_REFUSED: {
-        const cli_opt *t = cli_find(table, N_TABLE, argv[at]);
-        fprintf(stderr, PROG ": %s %s\n", t && t->why ? t->why : "unknown option",
-                t && t->why && at + 1 < argc ? argv[at + 1] : argv[at]);
-        return 2;
-    }
-    case CLI_PARSED:
-        break;
-    }
-    return fixture_options_check(PROG, &o->fx);
+    static const fixture_cli cli = {PROG, usage, table, N_TABLE};
+    return fixture_parse(&cli, argc, argv, o, &o->fx);
 }
 
 typedef struct {

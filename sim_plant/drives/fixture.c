@@ -68,6 +68,25 @@ int fixture_options_check(const char *prog, fixture_options *o)
     return 0;
 }
 
+int fixture_parse(const fixture_cli *cli, int argc, char **argv, void *opts, fixture_options *fx)
+{
+    int at = 0;
+    switch (cli_parse(cli->table, cli->n, argc, argv, opts, &at)) {
+    case CLI_WANTS_HELP:
+        fputs(cli->usage, stdout);
+        return fflush(stdout) == 0 ? -1 : 1;
+    case CLI_REFUSED: {
+        const cli_opt *t = cli_find(cli->table, cli->n, argv[at]);
+        fprintf(stderr, "%s: %s %s\n", cli->prog, t && t->why ? t->why : "unknown option",
+                t && t->why && at + 1 < argc ? argv[at + 1] : argv[at]);
+        return 2;
+    }
+    case CLI_PARSED:
+        break;
+    }
+    return fixture_options_check(cli->prog, fx);
+}
+
 static uint64_t now_us(void)
 {
     struct timespec ts;

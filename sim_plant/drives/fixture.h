@@ -73,6 +73,18 @@ typedef struct {
 
 void fixture_options_default(fixture_options *o);
 
+/* A program's command line: its name, usage text and option rows. */
+typedef struct {
+    const char *prog, *usage;
+    const cli_opt *table;
+    size_t n;
+} fixture_cli;
+
+/* argv by cli's rows into opts (its defaults already set; fx is its
+ * fixture_options member), then fixture_options_check: 0 to go on, -1 when
+ * the usage was printed, otherwise the exit status (the reason on stderr). */
+int fixture_parse(const fixture_cli *cli, int argc, char **argv, void *opts, fixture_options *fx);
+
 /* After the parse: --can given, --joint a known name, the free joint's load.
  * 0, or 2 with the reason on stderr under prog's name. */
 int fixture_options_check(const char *prog, fixture_options *o);

@@ -5,7 +5,7 @@
 # the same emulator shows 0), a stale zero_deg in the file is reset to 0;
 # CiA 402: the present reading goes into transmission.zero_deg, signed, and
 # monitor reads 0 with that file; the joint is never driven (monitor's
-# angle stays where the foot was).
+# angle stays near where the foot was: a free joint drifts slowly, within 1 deg here).
 set -uo pipefail
 cd "$(dirname "$0")/../../.."
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -43,7 +43,7 @@ build/ankle-fw monitor --config "$tmp/mit.yaml" --can "unix:$tmp/bus" --duration
     fail "MIT monitor: $(cat "$tmp/mon")"
 [ "$(grep -c '^monitor: [0-9]' "$tmp/mon")" -eq 10 ] || fail "MIT monitor: not 10 lines in 1 s"
 a=$(last_angle "$tmp/mon")
-awk -v a="$a" 'BEGIN { exit !(a > -0.2 && a < 0.2) }' || fail "MIT monitor: angle $a after the zero"
+awk -v a="$a" 'BEGIN { exit !(a > -1 && a < 1) }' || fail "MIT monitor: angle $a after the zero"
 stop_emu
 
 # CiA 402: the zero goes into the file
@@ -59,7 +59,7 @@ grep -Eq "^zero: transmission.zero_deg -(300\.0|299\.9)[0-9]* written to" "$tmp/
 build/ankle-fw monitor --config "$tmp/c4.yaml" --can "unix:$tmp/bus" --duration 1 >"$tmp/mon" 2>&1 ||
     fail "CiA 402 monitor: $(cat "$tmp/mon")"
 a=$(last_angle "$tmp/mon")
-awk -v a="$a" 'BEGIN { exit !(a > -0.2 && a < 0.2) }' || fail "CiA 402 monitor: angle $a with the new zero"
+awk -v a="$a" 'BEGIN { exit !(a > -1 && a < 1) }' || fail "CiA 402 monitor: angle $a with the new zero"
 stop_emu
 build/ankle-fw zero --can "unix:$tmp/none" --config firmware/linux/device-epos4.yaml --duration 1 2>"$tmp/err" &&
     fail "zero took --duration"

@@ -27,20 +27,8 @@ mkdir -p "$out" "${VM_CACHE:-$out/cache}"
 cache=$(cd "${VM_CACHE:-$out/cache}" && pwd)
 
 # ---- kernel (cached) ---------------------------------------------------------
-if ! ls "$cache"/kernel/boot/vmlinuz-* >/dev/null 2>&1; then
-    pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')
-    if [ -z "$pkg" ] && [ "$(id -u)" -eq 0 ]; then
-        apt-get update -qq >/dev/null
-        pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')
-    fi
-    [ -n "$pkg" ] || { echo "socketcan-vm: cannot find the Debian kernel package (apt-get update?)" >&2; exit 1; }
-    echo "socketcan-vm: downloading $pkg (once; cached in $cache)"
-    (cd "$cache" && rm -f ./*.deb && apt-get download "$pkg" >/dev/null)
-    rm -rf "$cache/kernel"
-    dpkg -x "$cache"/*.deb "$cache/kernel"
-fi
-vmlinuz=$(ls "$cache"/kernel/boot/vmlinuz-* | head -n 1)
-moddir=$(ls -d "$cache"/kernel/lib/modules/* | head -n 1)
+. "$(dirname "$0")/kernel.sh"
+vm_kernel "$cache"
 
 # ---- initramfs ---------------------------------------------------------------
 root="$out/initramfs"

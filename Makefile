@@ -9,6 +9,9 @@
 #   make mutate     mutation testing of the safety-relevant files (slow, not part of check)
 #   make fuzz       run the fuzzers for FUZZ_SECONDS each
 #   make format     rewrite sources with clang-format
+#   make install    the device's programs, profiles, configuration and systemd units
+#                   (PREFIX, default /usr/local; DESTDIR)
+#   make deb        the Debian package build*/ankle-ctl_VERSION_ARCH.deb (dpkg-deb)
 #
 # Every folder below is one static library (two flavours: rel, san): its .c
 # files are its modules, `ankle_*.c` files are program entries and stay out.
@@ -153,7 +156,7 @@ $(B)/bench/%: $(B)/rel/tests/bench/%.o $(call libs,rel,$(LIBS))
 	@$(CC) $(CFLAGS_rel) $^ -o $@ $(EXT_LIBS)
 
 # ---- goals -----------------------------------------------------------------------
-.PHONY: all sil test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke \
+.PHONY: all sil test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS)
@@ -214,6 +217,64 @@ mutate: deps-test
 
 clean:
 	rm -rf $(B)
+
+# ---- installing on a board -------------------------------------------------------------
+# `make install` (PREFIX=/usr/local by default, DESTDIR for staging) installs
+# what a device runs; with ARCH=arm64 the build-arm64 programs. The files in
+# $(SYSCONFDIR)/ankle-ctl/ are a person's to edit: an install never replaces
+# one that exists (the shipped ones stay in $(DATADIR)/ankle-ctl/defaults/).
+PREFIX         ?= /usr/local
+BINDIR         ?= $(PREFIX)/bin
+LIBEXECDIR     ?= $(PREFIX)/libexec
+DATADIR        ?= $(PREFIX)/share
+DOCDIR         ?= $(DATADIR)/doc/ankle-ctl
+SYSCONFDIR     ?= /etc
+SYSTEMDUNITDIR ?= $(PREFIX)/lib/systemd/system
+INSTALL_PROGRAMS := ankle-fw ankle-profile ankle-candecode ankle-mitemu
+UNITS := ankle-can@.service ankle-fw@.service
+HELPERS := ankle-can-up ankle-fw-start
+SYSTEMD_SRC := firmware/linux/systemd
+# /etc/ankle-ctl/NAME from FILE
+ETC_FILES := device.yaml:firmware/linux/device.yaml profile.yaml:profiles/pow.yaml \
+             ankle-fw.env:$(SYSTEMD_SRC)/ankle-fw.env can.env:$(SYSTEMD_SRC)/can.env
+SUBST := sed -e 's|@BINDIR@|$(BINDIR)|g' -e 's|@LIBEXECDIR@|$(LIBEXECDIR)|g' \
+             -e 's|@SYSCONFDIR@|$(SYSCONFDIR)|g' -e 's|@DOCDIR@|$(DOCDIR)|g'
+install: $(addprefix $(B)/,$(INSTALL_PROGRAMS))
+	@set -e; d='$(DESTDIR)'; \
+	install -d $$d$(BINDIR) $$d$(LIBEXECDIR)/ankle-ctl $$d$(SYSTEMDUNITDIR) \
+	  $$d$(DATADIR)/ankle-ctl/profiles $$d$(DATADIR)/ankle-ctl/defaults $$d$(DOCDIR) \
+	  $$d$(SYSCONFDIR)/ankle-ctl; \
+	install -m 0755 $^ $$d$(BINDIR)/; \
+	for h in $(HELPERS); do $(SUBST) $(SYSTEMD_SRC)/$$h.in >$$d$(LIBEXECDIR)/ankle-ctl/$$h; \
+	  chmod 0755 $$d$(LIBEXECDIR)/ankle-ctl/$$h; done; \
+	for u in $(UNITS); do $(SUBST) $(SYSTEMD_SRC)/$$u.in >$$d$(SYSTEMDUNITDIR)/$$u; \
+	  chmod 0644 $$d$(SYSTEMDUNITDIR)/$$u; done; \
+	install -m 0644 profiles/*.yaml $$d$(DATADIR)/ankle-ctl/profiles/; \
+	install -m 0644 README.md LICENSE $$d$(DOCDIR)/; \
+	install -m 0644 profiles/README.md $$d$(DOCDIR)/profiles.md; \
+	for e in $(ETC_FILES); do n=$${e%%:*} f=$${e#*:}; \
+	  install -m 0644 $$f $$d$(DATADIR)/ankle-ctl/defaults/$$n; \
+	  if [ -e $$d$(SYSCONFDIR)/ankle-ctl/$$n ]; then \
+	    echo "install: kept $$d$(SYSCONFDIR)/ankle-ctl/$$n (the shipped one: $(DATADIR)/ankle-ctl/defaults/$$n)"; \
+	  else install -m 0644 $$f $$d$(SYSCONFDIR)/ankle-ctl/$$n; fi; \
+	done; \
+	echo "install: $(INSTALL_PROGRAMS) ($(B)) in $$d$(BINDIR), units in $$d$(SYSTEMDUNITDIR)"; \
+	if [ -z "$$d" ] && [ -d /run/systemd/system ]; then \
+	  echo "install: run 'systemctl daemon-reload' to load the units"; fi
+
+# `make deb`: the same install, staged with PREFIX=/usr and Debian's unit
+# folder, packed by tools/deb.sh into $(B)/ankle-ctl_VERSION_ARCH.deb.
+# The manual pages come from the programs' --help: a cross build also builds
+# this machine's programs (build/) to run them.
+DEB_ARCH := $(or $(ARCH),$(shell dpkg --print-architecture 2>/dev/null))
+deb: $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $(if $(ARCH),deb-host-programs)
+	@tools/deps.sh deb
+	@rm -rf $(B)/deb
+	@$(MAKE) --no-print-directory install DESTDIR=$(abspath $(B))/deb/root PREFIX=/usr \
+	  SYSTEMDUNITDIR=/lib/systemd/system >/dev/null
+	@tools/deb.sh $(B)/deb/root $(DEB_ARCH) $(B) build
+deb-host-programs:
+	@$(MAKE) --no-print-directory ARCH= $(addprefix build/,$(INSTALL_PROGRAMS))
 
 # ---- fuzzing (clang libFuzzer + ASan + UBSan) ---------------------------------------
 # The same libraries, built once more by clang with fuzzer instrumentation.

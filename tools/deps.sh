@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Check (and, as root with apt-get, install) the Debian packages a make goal needs.
-# Usage: tools/deps.sh run|test|bench|cross
+# Usage: tools/deps.sh run|test|bench|cross|deb
 # A package named NAME:ARCH comes from Debian's multiarch archive; the
 # architecture is added to dpkg first (root only).
 set -euo pipefail
@@ -10,19 +10,28 @@ run_pkgs=(gcc make libc6-dev libyaml-dev libjansson-dev)
 test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-eabi
            clang libclang-rt-14-dev clang-format cppcheck
            qemu-system-x86 busybox-static cpio gzip
-           gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64)
+           gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64
+           libjansson-dev:arm64
+           # the package test (tests/packaging): make deb for both architectures,
+           # systemd-analyze verify, lintian; the Debian 12 VM that boots systemd:
+           # debootstrap (its root file system), e2fsprogs (mke2fs -d: an image
+           # without mounting)
+           dpkg-dev file systemd lintian debootstrap e2fsprogs)
 cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-user
             libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64 libc6-dev:armhf libyaml-dev:armhf
             libjansson-dev:armhf)
 
 bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user)
+# make deb: dpkg-shlibdeps (dpkg-dev) for Depends, file to check each program's architecture
+deb_pkgs=(dpkg-dev file binutils)
 
 case "${1:-}" in
 run) pkgs=("${run_pkgs[@]}") ;;
 test) pkgs=("${test_pkgs[@]}") ;;
 bench) pkgs=("${bench_pkgs[@]}") ;;
 cross) pkgs=("${cross_pkgs[@]}") ;;
-*) echo "usage: $0 run|test|bench|cross" >&2; exit 2 ;;
+deb) pkgs=("${deb_pkgs[@]}") ;;
+*) echo "usage: $0 run|test|bench|cross|deb" >&2; exit 2 ;;
 esac
 
 missing=()

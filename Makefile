@@ -140,7 +140,7 @@ $(B)/tests/%: $(B)/san/tests/%.o $(call libs,san,$(LIBS))
 	@echo "LD san  $@"
 	@$(CC) $(CFLAGS_san) $^ -o $@ -lcmocka $(EXT_LIBS)
 TEST_SCRIPTS := $(shell find tests -name 'test_*.sh' -not -path 'tests/vm/*' | sort) \
-                tests/vm/test_socketcan.sh tests/vm/test_vm_harness.sh
+                tests/vm/test_socketcan.sh tests/vm/test_vm_harness.sh tests/vm/test_package.sh
 # Test helpers that are not tests themselves.
 $(B)/tests/firmware/linux/slow_open.so: tests/firmware/linux/slow_open.c
 	@mkdir -p $(dir $@)

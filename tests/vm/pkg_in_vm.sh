@@ -198,7 +198,8 @@ in_sd_log "Killing\|timed out\|Main process exited" && fail "not a clean end: $(
 wait_for 20 in_fw_log "cycles at 1000 Hz, final state" || fail "no summary: the firmware did not end by itself"
 in_fw_log "faults seen: none" || fail "a fault: $(fw_log | grep 'faults seen')"
 tail -n 1 "$frames" | grep -q "$exit_frame" || fail "the last frame is not the exit command: $(tail -n 1 "$frames")"
-pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged"
+misses=$(fw_log | sed -n 's/.*deadline misses \([0-9]*\),.*/\1/p')
+pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses"
 wait_for 20 sh -c "! systemctl -q is-active $drive" || fail "the drive emulator still hears frames"
 
 # ---- no drive: the self-check refuses, no loop ------------------------------------------------

@@ -21,7 +21,8 @@
 # The VM has one real CAN controller as well, can0: QEMU's Kvaser PCI card
 # (SJA1000), alone on its bus (no other node acknowledges: bring-up and
 # bit timing only; tools/vm/socketcan-vm.sh's vcan0 is for traffic).
-# VM_TIMEOUT bounds the whole boot and run (default 300 s of wall time).
+# VM_TIMEOUT bounds the whole boot and run (default 300 s of wall time);
+# VM_PREEMPT= (empty) boots the kernel's default preemption model.
 set -euo pipefail
 out=${1:?output dir}
 script=${2:?test script}
@@ -150,13 +151,17 @@ chmod +x "$ird/init"
 (cd "$ird" && find . | cpio -o -H newc --quiet) >"$out/initramfs.cpio"
 
 # ---- boot ----------------------------------------------------------------------------
+# A fully preemptible kernel, as an ankle's board should run: with Debian's
+# default (voluntary) the firmware's tick missed 1 or 2 deadlines in each run
+# of tests/vm/test_package.sh (wake-ups up to 1.5 ms late), with it none.
+preempt=${VM_PREEMPT-preempt=full}
 log=$out/console.log
 set +e
 timeout "${VM_TIMEOUT:-300}" qemu-system-x86_64 -m 768 -smp 1 -icount shift=3,sleep=off \
     -nographic -no-reboot -nic none -object can-bus,id=cb0 -device kvaser_pci,canbus=cb0 \
     -kernel "$vmlinuz" -initrd "$out/initramfs.cpio" \
     -drive file="$image",format=raw,if=virtio,snapshot=on,cache=unsafe \
-    -append "console=ttyS0 quiet loglevel=3 systemd.show_status=false panic=-1 oops=panic" \
+    -append "console=ttyS0 quiet loglevel=3 systemd.show_status=false panic=-1 oops=panic $preempt" \
     </dev/null >"$log" 2>&1
 qrc=$?
 set -e

@@ -53,7 +53,7 @@ bootmods=$icache/debian12-systemd-$key.mods
 
 build_image() {
     local tmp=$icache/build.$$ root m
-    rm -rf "$tmp"
+    rm -rf "$icache"/build.* # a failed build's (mounts never outlive it: below)
     mkdir -p "$tmp" "$icache/debs"
     root=$tmp/root
     say "building the Debian 12 root file system (once; cached in $icache)"
@@ -127,7 +127,8 @@ WorkingDirectory=/root/vmtest
 StandardOutput=tty
 StandardError=tty
 TTYPath=/dev/ttyS0
-ExecStart=/bin/sh -c 'sh ./run.sh || echo "VMTEST FAIL run.sh: exit $?"; echo "VMTEST DONE"; sync; systemctl poweroff --force --force'
+# (the first echo ends the firmware's last console line: results start lines)
+ExecStart=/bin/sh -c 'echo; sh ./run.sh || echo "VMTEST FAIL run.sh: exit $?"; echo "VMTEST DONE"; sync; systemctl poweroff --force --force'
 EOF
 cat >"$ird/init" <<'EOF'
 #!/bin/sh

@@ -32,7 +32,7 @@ fail() { echo "deb: $*" >&2; exit 1; }
 
 # Programs: stripped with the architecture's binutils, checked to be that architecture.
 strip=$triplet-strip
-command -v "$strip" >/dev/null || strip=strip
+command -v "$strip" >/dev/null || strip="strip"
 want=$(case $arch in amd64) echo x86-64 ;; arm64) echo aarch64 ;; armhf) echo ARM, ;; esac)
 for f in "$root"/usr/bin/*; do
     file -b "$f" | grep -q "$want" || fail "$f is not a $arch program: $(file -b "$f")"

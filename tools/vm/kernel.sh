@@ -1,4 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
+# shellcheck shell=bash
 # Sourced by the VM scripts: vm_kernel CACHE_DIR makes sure the Debian kernel
 # package is downloaded (once) and unpacked in CACHE_DIR, and sets
 #   vmlinuz  the kernel image
@@ -17,6 +18,8 @@ vm_kernel() {
         rm -rf "$cache/kernel"
         dpkg -x "$cache"/*.deb "$cache/kernel"
     fi
+    # shellcheck disable=SC2034 # for the caller
     vmlinuz=$(ls "$cache"/kernel/boot/vmlinuz-* | head -n 1)
+    # shellcheck disable=SC2034 # for the caller
     moddir=$(ls -d "$cache"/kernel/lib/modules/* | head -n 1)
 }

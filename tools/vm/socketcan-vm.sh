@@ -27,6 +27,7 @@ mkdir -p "$out" "${VM_CACHE:-$out/cache}"
 cache=$(cd "${VM_CACHE:-$out/cache}" && pwd)
 
 # ---- kernel (cached) ---------------------------------------------------------
+# shellcheck source=tools/vm/kernel.sh # sets vmlinuz and moddir
 . "$(dirname "$0")/kernel.sh"
 vm_kernel "$cache"
 

@@ -34,6 +34,7 @@ kcache=$(cd "${VM_CACHE:-$out/cache}" && pwd)
 icache=$(cd "${SYSTEMD_VM_CACHE:-$out/systemd-cache}" && pwd)
 say() { echo "systemd-vm: $*" >&2; }
 
+# shellcheck source=tools/vm/kernel.sh # sets vmlinuz and moddir
 . "$here/kernel.sh"
 vm_kernel "$kcache"
 kver=$(basename "$moddir")
@@ -81,6 +82,7 @@ build_image() {
     done
     chroot "$root" depmod "$kver"
     mkdir -p "$tmp/mods"
+    # shellcheck disable=SC2086 # a list of module names
     chroot "$root" modprobe -S "$kver" --show-depends -a $boot_mods | awk '$1 == "insmod" && !seen[$2]++ { print $2 }' |
         while read -r m; do cp "$root$m" "$tmp/mods/"; basename "$m" >>"$tmp/mods/order"; done
     # a quiet, quick system: no logins, a journal in memory, no timers' work

@@ -13,7 +13,7 @@
 #      maintainer scripts, stripped programs of the architecture, manual
 #      pages, and lintian (when installed) without an error or a warning.
 set -uo pipefail
-cd "$(dirname "$0")/../../.."
+cd "$(dirname "$0")/../../.." || exit 1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -117,6 +117,7 @@ canup vcan || fail "ankle-can-up (vcan): $(cat "$tmp/can.out")"
 [ "$(sets)" = "ip link set dev can0 down;ip link set dev can0 txqueuelen 1000;ip link set dev can0 up;" ] ||
     fail "ankle-can-up (vcan): $(sets)"
 grep -q "without bit timing" "$tmp/can.out" || fail "ankle-can-up (vcan): no note"
+# shellcheck disable=SC2089,SC2090 # quotes only in the messages, after the colon
 for c in "ether:not a CAN interface" "none:no interface can0" "can CAN_BITRATE=1M:CAN_BITRATE must be a whole number, got '1M'" \
     "can CAN_TXQUEUELEN=10x:CAN_TXQUEUELEN must be a whole number, got '10x'"; do
     # shellcheck disable=SC2086 # KIND and ENV

@@ -90,6 +90,7 @@ sed -e "s|@VERSION@|$version|" -e "s|@ARCH@|$arch|" -e "s|@MAINTAINER@|$maintain
     xargs md5sum) >"$root/DEBIAN/md5sums"
 
 mkdir -p "$out"
+rm -f "$out"/ankle-ctl_*_"$arch".deb # one package in the folder: the one to copy to a board
 pkg=$out/ankle-ctl_${version}_$arch.deb
 dpkg-deb --root-owner-group -Zxz --build "$root" "$pkg" >/dev/null
 echo "deb: $pkg ($depends)"

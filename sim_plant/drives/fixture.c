@@ -20,6 +20,9 @@
 #define WALK_PEAK_N          700.0
 #define WALK_RIPPLE_N        50.0
 #define WALK_RIPPLE_RAD_S    37.0
+/* A strain-gauge amplifier's noise, +-1 N of a 2 kN cell: a live load cell
+ * never repeats its reading for long (the supervisor's load_stuck check). */
+#define LOAD_NOISE_N 1.0
 
 /* The fixture at the drive's output: inertia (plus the rotor's), spring, damper. */
 typedef struct {
@@ -110,6 +113,7 @@ typedef struct {
     loadcell_config lc;
     double inertia_kgm2, angle_rad, velocity_rad_s;
     uint64_t t0, last, last_rx, next_load;
+    uint64_t rng; /* xorshift64*: the load cell's noise */
     fixture_stats *st;
     uint64_t *arrivals; /* --arrival-grid-us: when each answered frame arrived */
 } fixture;
@@ -139,12 +143,22 @@ static void step(fixture *f, uint64_t tn)
     f->angle_rad += (double)dt * f->velocity_rad_s;
 }
 
+static double load_noise_n(fixture *f)
+{
+    f->rng ^= f->rng >> 12;
+    f->rng ^= f->rng << 25;
+    f->rng ^= f->rng >> 27;
+    const double u = (double)((f->rng * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
+    return LOAD_NOISE_N * (2.0 * u - 1.0);
+}
+
 static void send_load(fixture *f, uint64_t tn)
 {
     if (tn < f->next_load)
         return;
     const double t_s = (double)(tn - f->t0) * 1e-6;
-    const double load = isnan(f->o->load_n) ? walking_load_n(t_s) : f->o->load_n;
+    const double load =
+        (isnan(f->o->load_n) ? walking_load_n(t_s) : f->o->load_n) + load_noise_n(f);
     can_frame lf;
     loadcell_encode(&f->lc, (float)load, tn, &lf);
     if (can_send(f->port, &lf) == CAN_OK)
@@ -276,6 +290,7 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     loadcell_default(&f.lc);
     f.angle_rad = o->angle_deg * M_PI / 180.0;
     f.t0 = f.last = f.next_load = now_us();
+    f.rng = 0x9E3779B97F4A7C15ull;
     if (o->arrival_grid_us > 0)
         f.arrivals = malloc(FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals);
     serve(&f);

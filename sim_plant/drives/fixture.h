@@ -11,7 +11,7 @@
  * its torque (a polarity fault: any feedback on it is positive, what the
  * self-check's direction item catches). The load cell sends every 1 ms a
  * walking-like load at a 1.1 s stride, or a constant one (--load N; a free
- * fixture reads 0 N unless --load is given).
+ * fixture reads 0 N unless --load is given), both with +-1 N of noise.
  *
  * The process exits after --duration seconds, or 2 s after the last frame it
  * received once one came; SIGINT and SIGTERM end it the same way.

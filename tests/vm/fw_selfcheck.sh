@@ -26,4 +26,4 @@ check healthy 0 direction PASS "plantarflexion" -- --joint free
 grep -q "^selfcheck: PASS (6 of 6 passed)$" /tmp/sc.healthy || fail "healthy: not 6 of 6"
 check wrong_id 5 drive FAIL "no reply from the drive \(MIT ak80-9, motor ID 1" -- --joint free --id 3
 check reversed 5 direction FAIL "the encoder counts against the torque" -- --joint free --reversed
-check loaded 5 "load cell" FAIL "300.0 N unloaded" -- --joint free --load 300
+check loaded 5 "load cell" FAIL "(299\.[0-9]|300\.[0-9]) N unloaded" -- --joint free --load 300

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Inside the systemd VM (tools/vm/systemd-vm.sh, from tests/vm/test_package.sh):
 # the Debian package on a Debian 12 system that boots systemd, with the MIT
-# drive emulator on vcan0 as the drive. In order:
+# drive emulator on vcan0 as the drive (a foot in the air, --joint free: what
+# the self-check asks for). In order:
 #   install (nothing starts), systemd-analyze verify, the self-check gate,
 #   ankle-can@vcan0 on a vcan, start (STANDBY, telemetry grows, SCHED_FIFO),
 #   reload (SIGHUP), stop (exit command last), a crash restarts, SIGUSR1
@@ -56,7 +57,7 @@ wait_for() {
 is_state() { [ "$(prop "$1" ActiveState)" = "$2" ]; } # UNIT STATE
 start_drive() {
     systemctl reset-failed "$drive" 2>/dev/null
-    systemd-run --quiet --unit=ankle-drive "$(command -v ankle-mitemu)" --can vcan0 --realtime ||
+    systemd-run --quiet --unit=ankle-drive "$(command -v ankle-mitemu)" --can vcan0 --realtime --joint free ||
         fail "cannot start the drive emulator"
     wait_for 10 is_state "$drive" active || fail "the drive emulator is not running"
 }
@@ -120,16 +121,9 @@ is_state "$fw" active && fail "active without a passing self-check"
 sleep 2 # RestartSec is 0.5 s: a restart would have begun
 [ "$(prop "$fw" NRestarts)" = 0 ] && is_state "$fw" failed ||
     fail "restarted after a failed self-check: $(prop "$fw" ActiveState), NRestarts $(prop "$fw" NRestarts)"
-pass "ankle-fw selfcheck exit $src: the unit failed in ExecStartPre, the firmware never ran, no restart"
-if grep -q "not built yet" selfcheck.out; then
-    echo "VMTEST NOTE ankle-fw selfcheck is not built yet (exit $src): the following starts" \
-        "use tests/vm/selfcheck_standin.sh (same contract: 0 drive answers, 5 not) through a drop-in in /run"
-    install -D -m 0755 selfcheck_standin.sh /usr/local/lib/ankle-ctl-test/selfcheck
-    mkdir -p /run/systemd/system/ankle-fw@.service.d
-    printf '[Service]\nExecStartPre=\nExecStartPre=%s --config /etc/ankle-ctl/device.yaml --can %%i\n' \
-        /usr/local/lib/ankle-ctl-test/selfcheck >/run/systemd/system/ankle-fw@.service.d/standin.conf
-    systemctl daemon-reload
-fi
+[ "$src" = 5 ] || fail "ankle-fw selfcheck without a drive: exit $src, expected 5: $(cat selfcheck.out)"
+grep -q "FAIL.*drive" selfcheck.out || fail "no drive line in: $(cat selfcheck.out)"
+pass "ankle-fw selfcheck exit $src ($(grep -m1 FAIL selfcheck.out)): the unit failed in ExecStartPre, the firmware never ran, no restart"
 
 # ---- ankle-can@vcan0 ------------------------------------------------------------------
 step ankle-can

@@ -16,5 +16,5 @@ stage=build/vm-pkg/make-install
 rm -rf "$stage"
 make -s --no-print-directory install DESTDIR="$PWD/$stage" >/dev/null
 tar -czf build/vm-pkg/make-install.tar.gz --owner=0 --group=0 -C "$stage" .
-exec tools/vm/systemd-vm.sh build/vm-pkg tests/vm/pkg_in_vm.sh "$deb" tests/vm/selfcheck_standin.sh \
+exec tools/vm/systemd-vm.sh build/vm-pkg tests/vm/pkg_in_vm.sh "$deb" \
     build/vm-pkg/make-install.tar.gz

@@ -53,7 +53,7 @@ selfcheck reversed "--joint free --reversed" ""
 expect reversed 5 direction FAIL "the encoder counts against the torque"
 
 selfcheck loaded "--joint free --load 300" ""
-expect loaded 5 "load cell" FAIL "300.0 N unloaded"
+expect loaded 5 "load cell" FAIL "(299\.[0-9]|300\.[0-9]) N unloaded"
 
 selfcheck grounded "--joint stiff --load 0" ""
 expect grounded 5 direction FAIL "did not move"

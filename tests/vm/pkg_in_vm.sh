@@ -199,13 +199,13 @@ wait_for 20 sh -c "! systemctl -q is-active $drive" || fail "the drive emulator 
 # ---- no drive: the self-check refuses, no loop ------------------------------------------------
 step no-drive
 systemctl reset-failed "$fw"
-ntel=$(ls "$logs" | grep -c telemetry)
+ntel=$(find "$logs" -name "telemetry-*" | wc -l)
 systemctl start "$fw" 2>/dev/null && fail "started without a drive"
 is_state "$fw" active && fail "active without a drive"
 sleep 2
 is_state "$fw" failed && [ "$(prop "$fw" NRestarts)" = 0 ] ||
     fail "after a failed self-check: $(prop "$fw" ActiveState), NRestarts $(prop "$fw" NRestarts)"
-[ "$(ls "$logs" | grep -c telemetry)" = "$ntel" ] || fail "the firmware ran (a new telemetry file)"
+[ "$(find "$logs" -name "telemetry-*" | wc -l)" = "$ntel" ] || fail "the firmware ran (a new telemetry file)"
 journalctl -q -u "$fw" | tail -n 20 | grep -q 'Control process exited, code=exited, status=5' ||
     fail "no exit 5 from the self-check: $(journalctl -q -u "$fw" | tail -n 5)"
 pass "ExecStartPre exit 5, unit failed, firmware never started, no restart"

@@ -96,7 +96,8 @@ $(B)/gen/refdata_bovi.c: sim_plant/analysis/data/bovi2011_adult_natural.csv tool
 # ---- programs ------------------------------------------------------------------
 # NAME_MAIN: its entry file; NAME_LIBS: the libraries it may link. ankle-fw is
 # the hardware build: no simulator library (make layers checks its link map).
-PROGRAMS := ankle-fw ankle-mitemu ankle-cia402emu ankle-sil ankle-walkopt ankle-profile ankle-fit ankle-candecode
+PROGRAMS := ankle-fw ankle-mitemu ankle-cia402emu ankle-sil ankle-walkopt ankle-profile ankle-fit ankle-candecode \
+            ankle-report
 ankle-fw_MAIN        := firmware/linux/ankle_fw.c
 ankle-fw_LIBS        := fwlinux fwhost firmware hal control
 ankle-mitemu_MAIN    := sim_plant/drives/ankle_mitemu.c
@@ -108,6 +109,7 @@ ankle-walkopt_MAIN   := tools/ankle_walkopt.c
 ankle-profile_MAIN   := tools/ankle_profile.c
 ankle-fit_MAIN       := tools/ankle_fit.c
 ankle-candecode_MAIN := tools/ankle_candecode.c
+ankle-report_MAIN    := tools/ankle_report.c
 SIM_LIBS := sim fwhost firmware hal control
 prog_libs = $(or $($(1)_LIBS),$(SIM_LIBS))
 
@@ -233,7 +235,7 @@ DATADIR        ?= $(PREFIX)/share
 DOCDIR         ?= $(DATADIR)/doc/ankle-ctl
 SYSCONFDIR     ?= /etc
 SYSTEMDUNITDIR ?= $(PREFIX)/lib/systemd/system
-INSTALL_PROGRAMS := ankle-fw ankle-profile ankle-candecode ankle-mitemu
+INSTALL_PROGRAMS := ankle-fw ankle-profile ankle-candecode ankle-mitemu ankle-report
 UNITS := ankle-can@.service ankle-fw@.service
 HELPERS := ankle-can-up ankle-fw-start
 SYSTEMD_SRC := firmware/linux/systemd

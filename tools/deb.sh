@@ -45,6 +45,7 @@ declare -A summary=(
     [ankle-profile]="check, show, plot and sign ankle-ctl torque profiles"
     [ankle-candecode]="decode a candump log of the ankle's CAN bus to JSON Lines"
     [ankle-mitemu]="emulate the ankle's MIT drive on a CAN interface (bench tests)"
+    [ankle-report]="draw ankle-ctl telemetry logs and SIL runs side by side (SVG, HTML)"
 )
 man=$root/usr/share/man/man1
 install -d "$man"

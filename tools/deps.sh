@@ -17,7 +17,10 @@ test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-e
            # systemd-analyze verify, lintian; the Debian 12 VM that boots systemd:
            # debootstrap (its root file system), e2fsprogs (mke2fs -d: an image
            # without mounting)
-           dpkg-dev file systemd lintian debootstrap e2fsprogs)
+           dpkg-dev file systemd lintian debootstrap e2fsprogs
+           # ankle-report's HTML page opened and screenshot in a browser, its pixels
+           # counted (tests/tools/test_ankle_report.sh)
+           chromium python3-pil)
 cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-user
             libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64 libc6-dev:armhf libyaml-dev:armhf
             libjansson-dev:armhf)

@@ -230,8 +230,10 @@ static int open_telemetry(runtime *rt)
     }
     char source[1200], drive[120];
     fw_drive_describe(&rt->dev, drive, sizeof drive);
-    snprintf(source, sizeof source, "ankle-fw, configuration '%s' (%s), profile %s, %s",
-             rt->dev.name, o->config ? o->config : "compiled-in default", o->profile, drive);
+    snprintf(source, sizeof source,
+             "ankle-fw, configuration '%s' (%s), profile %s, %s, body mass %.1f kg", rt->dev.name,
+             o->config ? o->config : "compiled-in default", o->profile, drive,
+             (double)rt->dev.body_mass_kg);
     telemetry_header(rt->telemetry_file, source, "");
     return 0;
 }

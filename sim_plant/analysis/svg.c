@@ -136,6 +136,41 @@ void svg_line(svg_panel *p, const double *x, const double *y, int n, const char 
     fputs("\"/>\n", p->f);
 }
 
+static const char *dash_attr(const char *dash, char *buf, size_t n)
+{
+    if (!dash)
+        return "";
+    snprintf(buf, n, " stroke-dasharray=\"%s\"", dash);
+    return buf;
+}
+
+void svg_vline(svg_panel *p, double x, const char *color, const char *dash)
+{
+    char d[64];
+    if (isfinite(x) && x >= p->x0 && x <= p->x1)
+        fprintf(p->f,
+                "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                "stroke-width=\"1.2\"%s/>\n",
+                X(p, x), p->py, X(p, x), p->py + p->ph, color, dash_attr(dash, d, sizeof d));
+}
+
+void svg_hline(svg_panel *p, double y, const char *color, const char *dash)
+{
+    char d[64];
+    if (isfinite(y) && y >= p->y0 && y <= p->y1)
+        fprintf(p->f,
+                "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
+                "stroke-width=\"1.2\"%s/>\n",
+                p->px, Y(p, y), p->px + p->pw, Y(p, y), color, dash_attr(dash, d, sizeof d));
+}
+
+void svg_text(FILE *f, double x, double y, const char *anchor, const char *color, const char *text)
+{
+    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\" fill=\"%s\">", x, y, anchor, color);
+    text_escaped(f, text);
+    fputs("</text>\n", f);
+}
+
 void svg_legend(svg_panel *p, const char *label, const char *color, bool band)
 {
     const double lx = p->px + p->pw + 12, ly = p->py + 12 + 18 * p->legend_items++;

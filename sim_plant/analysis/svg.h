@@ -29,6 +29,14 @@ void svg_line(svg_panel *p, const double *x, const double *y, int n, const char 
               double width, const char *dash);
 void svg_legend(svg_panel *p, const char *label, const char *color, bool band);
 
+/* A vertical line at data x, or a horizontal one at data y, across the
+ * plot area (dash NULL: solid). A value outside the range draws nothing. */
+void svg_vline(svg_panel *p, double x, const char *color, const char *dash);
+void svg_hline(svg_panel *p, double y, const char *color, const char *dash);
+
+/* Text at pixel (x, y); anchor "start", "middle" or "end"; escaped. */
+void svg_text(FILE *f, double x, double y, const char *anchor, const char *color, const char *text);
+
 /* Round range outwards to "nice" numbers. */
 void svg_nice_range(double *lo, double *hi);
 

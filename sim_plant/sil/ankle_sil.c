@@ -1,5 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* ankle-sil: the firmware in closed loop against the simulated drive and plant. */
+#include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -38,9 +40,10 @@ static const char usage[] =
     "                      T in [0, 36000] s and before the end of --duration, DUR in\n"
     "                      [1e-06, 36000] s, P in (0, 1], CYCLES 1..50. Each fault is\n"
     "                      reported with the time it took effect, or as not applied\n"
-    "  --out DIR           write log.csv, can.log (candump format) and report.svg, with\n"
-    "                      the walker also walker.csv and walker.svg (any failed write is\n"
-    "                      an error naming the file)\n"
+    "  --out DIR           write log.csv, can.log (candump format), report.svg and\n"
+    "                      summary.json (the --json object), with the walker also\n"
+    "                      walker.csv and walker.svg (any failed write is an error\n"
+    "                      naming the file)\n"
     "  --json              print the results as one JSON object\n";
 
 static int bad(const char *fmt, const char *a)
@@ -147,6 +150,30 @@ static int print_json(const sil_options *o, const sil_result *r)
     return rc;
 }
 
+/* --out DIR/summary.json: the --json object, for ankle-report. 0, or 1 said. */
+static int write_summary(const sil_options *o, const sil_result *r)
+{
+    char path[PATH_MAX], err[PATH_MAX + 100];
+    const int k = snprintf(path, sizeof path, "%s/summary.json", o->out_dir);
+    if (k < 0 || (size_t)k >= sizeof path) {
+        fprintf(stderr, "ankle-sil: --out %s: the path is too long\n", o->out_dir);
+        return 1;
+    }
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "ankle-sil: cannot write %s: %s\n", path, strerror(errno));
+        return 1;
+    }
+    json_t *j = run_json(o, r);
+    const int wrc = json_out_write(f, j, JSON_INDENT(1));
+    json_decref(j);
+    if (output_close(f, path, err, sizeof err) != 0 || wrc != 0) {
+        fprintf(stderr, "ankle-sil: %s\n", wrc != 0 ? "summary.json: out of memory" : err);
+        return 1;
+    }
+    return 0;
+}
+
 /* One line per fault. Only a fault that took effect gets a verdict. */
 static void print_fault(const sil_fault *f, const sil_result *r, int i)
 {
@@ -213,7 +240,7 @@ static void print_summary(const sil_options *o, const sil_result *r)
     }
     if (o->out_dir) {
         const char *d = o->out_dir;
-        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg", d, d, d);
+        printf("  wrote %s/log.csv, %s/can.log, %s/report.svg, %s/summary.json", d, d, d, d);
         if (r->walker)
             printf(", %s/walker.svg, %s/walker.csv", d, d);
         printf("\n");
@@ -346,10 +373,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "ankle-sil: %s\n", err);
         return 1;
     }
+    const int summary_rc = a.so.out_dir ? write_summary(&a.so, &r) : 0;
     if (a.json)
         print_json(&a.so, &r);
     else
         print_summary(&a.so, &r);
     const int out_rc = output_close_stdout("ankle-sil");
-    return r.nonfinite_torque || out_rc != 0 ? 1 : 0;
+    return r.nonfinite_torque || out_rc != 0 || summary_rc != 0 ? 1 : 0;
 }

@@ -186,9 +186,14 @@ int sil_open_outputs(const sil_options *o, bool walker, out_files *of, char *err
         sil_close_outputs(of, ignored, sizeof ignored);
         return -1;
     }
-    char source[SIL_PATH_MAX + 64];
-    snprintf(source, sizeof source, "ankle-sil, profile %s, plant %s, driver %s", o->profile_path,
-             o->plant, o->driver);
+    walker_model wkp;
+    walker_default_model(&wkp);
+    bench_params bp;
+    bench_default_params(&bp);
+    const double body_mass_kg = walker ? wkp.body_mass_kg : bp.body_mass_kg;
+    char source[SIL_PATH_MAX + 96];
+    snprintf(source, sizeof source, "ankle-sil, profile %s, plant %s, driver %s, body mass %.1f kg",
+             o->profile_path, o->plant, o->driver, body_mass_kg);
     telemetry_header(of->log, source, TELEMETRY_SIL_COLUMNS);
     if (walker)
         walker_csv_header(of->walker);

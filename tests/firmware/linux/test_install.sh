@@ -138,7 +138,7 @@ inst() { # DIR ARGS...
 }
 d=$tmp/local
 inst "$d"
-for f in bin/ankle-fw bin/ankle-profile bin/ankle-candecode bin/ankle-mitemu \
+for f in bin/ankle-fw bin/ankle-profile bin/ankle-candecode bin/ankle-mitemu bin/ankle-report \
     libexec/ankle-ctl/ankle-fw-start libexec/ankle-ctl/ankle-can-up; do
     [ -x "$d/usr/local/$f" ] || fail "make install: no /usr/local/$f"
 done
@@ -187,7 +187,7 @@ check_deb() { # ARCH BUILD_DIR FILE_WORD
     rm -rf "$tmp/x"
     mkdir "$tmp/x"
     dpkg-deb -x "$deb" "$tmp/x"
-    for p in ankle-fw ankle-profile ankle-candecode ankle-mitemu; do
+    for p in ankle-fw ankle-profile ankle-candecode ankle-mitemu ankle-report; do
         file "$tmp/x/usr/bin/$p" | grep -q "$word.*, stripped" || fail "$deb: $p is $(file -b "$tmp/x/usr/bin/$p")"
         [ -s "$tmp/x/usr/share/man/man1/$p.1.gz" ] || fail "$deb: no manual page for $p"
     done

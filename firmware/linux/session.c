@@ -78,13 +78,11 @@ static void take_frame(session *s, const can_frame *f)
 
 void session_next_cycle(session *s)
 {
-    s->next.tv_nsec += (long)s->period_ns;
-    while (s->next.tv_nsec >= NS_PER_S) {
-        s->next.tv_nsec -= NS_PER_S;
-        s->next.tv_sec++;
-    }
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &s->next, NULL) == EINTR)
-        ;
+    rt_ts_add_ns(&s->next, s->period_ns);
+    /* Late by more than a period (a stall: a file written, a busy machine):
+     * on from the latest deadline, not cycles back to back with no frame
+     * between them, which would read as a gap in the drive's replies. */
+    rt_wake(&s->next, s->period_ns, &s->wake);
     s->t_us = ts_us(&s->next);
     s->fresh_drive = s->fresh_load = false;
     can_frame f;

@@ -18,6 +18,7 @@
 #include <stdint.h>
 #include <time.h>
 
+#include "firmware/linux/rt_clock.h"
 #include "firmware/linux/drive_setup.h"
 #include "firmware/linux/options.h"
 
@@ -33,6 +34,7 @@ typedef struct {
     float load_n;
     int64_t period_ns;
     struct timespec next;
+    rt_latency wake;              /* the command's own wake-ups; misses: deadlines it skipped */
     uint64_t t_us;                /* the present cycle's deadline */
     bool fresh_drive, fresh_load; /* in this cycle */
     uint32_t drive_frames, load_frames, error_frames, foreign_frames, last_foreign_id;

@@ -5,8 +5,10 @@
 # drive emulator on vcan0 as the drive (a foot in the air, --joint free: what
 # the self-check asks for). In order:
 #   install (nothing starts), systemd-analyze verify, the self-check gate,
-#   ankle-can@vcan0 on a vcan, start (STANDBY, telemetry grows, SCHED_FIFO),
-#   reload (SIGHUP), stop (exit command last), a crash restarts, SIGUSR1
+#   ankle-can@vcan0 on a vcan, the bench (selfcheck --tare, zero, monitor),
+#   start (STANDBY, telemetry grows, SCHED_FIFO), a new profile replaced
+#   atomically and reloaded (SIGHUP), ACTIVE after a restart, stop (exit
+#   command last, ankle-report reads the telemetry), a crash restarts, SIGUSR1
 #   clears a latched fault, no drive: refused by the self-check and no loop,
 #   a reinstall keeps edited configuration and the running firmware,
 #   remove stops it, purge removes everything.
@@ -88,7 +90,7 @@ step install
 deb=$(ls ./ankle-ctl_*_amd64.deb)
 dpkg -i "$deb" >dpkg-i.out 2>&1 || { cat dpkg-i.out; fail "dpkg -i exit $?"; }
 dpkg-query -W -f='${Status}' ankle-ctl | grep -q 'install ok installed' || fail "not installed"
-for f in /usr/bin/ankle-fw /usr/bin/ankle-profile /usr/bin/ankle-candecode /usr/bin/ankle-mitemu; do
+for f in /usr/bin/ankle-fw /usr/bin/ankle-profile /usr/bin/ankle-candecode /usr/bin/ankle-mitemu /usr/bin/ankle-report; do
     [ -x $f ] || fail "$f missing"
 done
 ankle-fw --version >/dev/null || fail "ankle-fw does not run (libraries?)"
@@ -156,6 +158,22 @@ rm /etc/ankle-ctl/can-can0.env
 systemctl reset-failed "$c0"
 pass "can0 at 1 Mbit/s, restart-ms 100, qlen 1000, ERROR-ACTIVE; can-can0.env 500 kbit/s, sample point 0.750 (default 0.875); CAN_BITRATE=1M refused"
 
+# ---- on the bench, as the README's step 5: self-check with tare, zero, monitor ------------
+step bench
+dev=/etc/ankle-ctl/device.yaml
+start_drive
+ankle-fw selfcheck --config $dev --can vcan0 --tare >tare.out 2>&1 || fail "selfcheck --tare: exit $?: $(cat tare.out)"
+grep -q '^selfcheck: PASS (6 of 6 passed)$' tare.out || fail "selfcheck --tare: $(cat tare.out)"
+ankle-fw config check $dev >/dev/null || fail "the tared $dev does not check"
+ankle-fw zero --config $dev --can vcan0 >zero.out 2>&1 || fail "zero: exit $?: $(cat zero.out)"
+ankle-fw monitor --config $dev --can vcan0 --duration 5 >monitor.out 2>&1 || fail "monitor: exit $?: $(cat monitor.out)"
+lines=$(grep -c '^monitor: [0-9]' monitor.out)
+[ "$lines" -ge 20 ] || fail "monitor: $lines lines in 5 s: $(cat monitor.out)"
+stop_drive
+offset=$(sed -n 's/^selfcheck: tare: loadcell.offset_counts \(-\?[0-9]*\) .*/\1/p' tare.out)
+after=$(sed -n 's/^zero: after: joint angle \([-+0-9.]*\) deg.*/\1/p' zero.out)
+pass "$(grep -c ' PASS  ' tare.out) items passed, tare offset $offset counts; zero: $after deg after; monitor $lines lines"
+
 # ---- start: STANDBY, telemetry, real time ------------------------------------------------
 step start
 start_drive
@@ -176,12 +194,31 @@ fifo=$(for t in /proc/"$pid"/task/*; do awk '{print $(NF-11), $(NF-12)}' "$t"/st
 pass "pid $pid in STANDBY, $(basename "$tel") $s1 -> $s2 bytes, tick thread SCHED_FIFO 80"
 
 # ---- reload: SIGHUP -----------------------------------------------------------------------
+# the README's step 8: a new profile, replaced atomically
 step reload
+new=/usr/share/ankle-ctl/profiles/mc.yaml
+ankle-profile check $new >/dev/null || fail "ankle-profile check $new"
+tmp=$(mktemp /etc/ankle-ctl/.profile.XXXXXX)
+cp $new "$tmp" && sync "$tmp"
+mv -f "$tmp" /etc/ankle-ctl/profile.yaml && sync /etc/ankle-ctl
 systemctl reload "$fw" || fail "systemctl reload failed"
 wait_for 20 in_fw_log "staged" || fail "no reload in the journal"
-wait_for 20 in_fw_log "profile 'POW' now active (swap 1)" || fail "the reloaded profile never became active"
+wait_for 20 in_fw_log "profile 'MC' now active (swap 1)" || fail "the new profile never became active"
 [ "$(prop "$fw" MainPID)" = "$pid" ] && is_state "$fw" active || fail "the reload restarted or ended it"
 pass "$(fw_log | grep staged | head -n 1)"
+
+# ---- the first walk, as the README's step 6: ACTIVE after a restart -------------------------
+step activate
+echo ANKLE_FW_ACTIVATE=yes >/etc/ankle-ctl/ankle-fw-vcan0.env
+systemctl restart "$fw" || fail "systemctl restart with ACTIVATE=yes: $(prop "$fw" Result)"
+remember_run
+pid=$mpid
+wait_for 20 in_fw_log "STANDBY -> ACTIVE" || fail "not ACTIVE with ANKLE_FW_ACTIVATE=yes"
+tr '\0' ' ' </proc/"$pid"/cmdline | grep -q -- '--activate' || fail "no --activate with ACTIVATE=yes"
+rm /etc/ankle-ctl/ankle-fw-vcan0.env
+tel=$(newest telemetry)
+frames=$(newest frames)
+pass "pid $pid ACTIVE after a restart with the self-check"
 
 # ---- stop: damping, the drive's exit command ---------------------------------------------
 step stop
@@ -191,9 +228,15 @@ wait_for 20 in_sd_log "Deactivated successfully" || fail "not a clean end: $(sd_
 in_sd_log "Killing\|timed out\|Main process exited" && fail "not a clean end: $(sd_log | tail -n 3)"
 wait_for 20 in_fw_log "cycles at 1000 Hz, final state" || fail "no summary: the firmware did not end by itself"
 in_fw_log "faults seen: none" || fail "a fault: $(fw_log | grep 'faults seen')"
+in_fw_log "active profile 'MC'" || fail "the restart did not run the new profile: $(fw_log | grep 'active profile')"
 tail -n 1 "$frames" | grep -q "$exit_frame" || fail "the last frame is not the exit command: $(tail -n 1 "$frames")"
+# reading the trial afterwards, as the README says
+ankle-report "$tel" --label trial -o trial.svg --html trial.html >report.out 2>&1 ||
+    fail "ankle-report on $tel: $(cat report.out)"
+rows=$(($(wc -l <"$tel") - 2))
+grep -q "trial: ankle-fw, .*, $rows rows," trial.svg || fail "the report does not hold the $rows rows of $tel"
 misses=$(fw_log | sed -n 's/.*deadline misses \([0-9]*\),.*/\1/p')
-pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses"
+pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses; ankle-report read its $rows telemetry rows"
 wait_for 20 sh -c "! systemctl -q is-active $drive" || fail "the drive emulator still hears frames"
 
 # ---- no drive: the self-check refuses, no loop ------------------------------------------------

@@ -30,7 +30,7 @@ static const char usage[] =
     "  table FILE [--step S] [--mass KG]\n"
     "                                CSV: phase,torque_ff_nm,kp_nm_per_rad,kd_nm_s_per_rad,"
     "theta_ref_rad\n"
-    "  plot FILE... -o OUT.svg [--mass KG] [--ff]\n"
+    "  plot FILE... -o OUT.svg [--mass KG] [--ff] [--per-kg]\n"
     "                                torque vs %% gait cycle with the able-bodied band\n"
     "  fmt FILE [--stdout]           rewrite FILE in canonical form (its checksum must be valid)\n"
     "  sign FILE                     after a hand edit: check FILE, rewrite it in canonical form\n"
@@ -249,39 +249,103 @@ static int cmd_table(int argc, char **argv)
 
 #define PLOT_N 201
 
-/* What the plot shows: the able-bodied band and mean, one line per profile. */
+/* What the plot shows: the able-bodied band and mean (not with --ff: the
+ * patterns alone are not the total moment it measures), one line per
+ * profile as the firmware commands it (clamped to the profile's torque
+ * limit, its dashed pair), and where the clamp cut the curve the unclamped
+ * one thin and dashed; the able-bodied toe-off; --per-kg divides by the
+ * mass. */
 typedef struct {
     int nf;
     const prof_profile *profs;
-    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N];
-    double ymin, ymax, m_kg;
-    bool ff_only;
+    double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N],
+        raw[MAX_PLOT][PLOT_N];
+    bool clamped[MAX_PLOT];
+    double ymin, ymax, m_kg, scale, toe_off_pct;
+    bool ff_only, per_kg;
 } plot_data;
+
+#define TOE_OFF_SEARCH_FROM 0.4  /* of the cycle */
+#define TOE_OFF_VGRF_BW     0.05 /* the reference's vertical force below this: the foot is off */
+
+static double ref_toe_off_pct(void)
+{
+    for (int k = (int)(TOE_OFF_SEARCH_FROM * 100); k <= 100; k++)
+        if (ref_interp(REF_FIELD(vgrf_bw), k / 100.0) < TOE_OFF_VGRF_BW)
+            return k;
+    return NAN;
+}
+
+static void widen(plot_data *d, double v)
+{
+    d->ymin = fmin(d->ymin, v);
+    d->ymax = fmax(d->ymax, v);
+}
+
+static void plot_profile(plot_data *d, int i, double mass_override_kg)
+{
+    prof_profile q = d->profs[i];
+    if (mass_override_kg > 0 && q.units == PROF_UNITS_NM_PER_KG)
+        q.body_mass_kg = (float)mass_override_kg;
+    const double lim = (double)q.limits.torque_max_nm;
+    for (int k = 0; k < PLOT_N; k++) {
+        const double ph = k / (PLOT_N - 1.0);
+        const double tau = d->ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
+                                      : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
+        d->raw[i][k] = d->scale * tau;
+        d->y[i][k] = d->scale * fmax(-lim, fmin(lim, tau));
+        d->clamped[i] |= fabs(tau) > lim;
+        widen(d, d->raw[i][k]);
+    }
+}
 
 static void plot_compute(plot_data *d, double mass_override_kg)
 {
     d->m_kg = mass_of(&d->profs[0], mass_override_kg);
+    d->scale = d->per_kg ? 1.0 / d->m_kg : 1.0;
+    const double ref_scale = d->per_kg ? 1.0 : d->m_kg;
     d->ymin = d->ymax = 0;
+    d->toe_off_pct = ref_toe_off_pct();
     for (int k = 0; k < PLOT_N; k++) {
         const double ph = k / (PLOT_N - 1.0);
         d->x[k] = 100.0 * ph;
-        d->mean[k] = d->m_kg * ref_ankle_moment_nm_kg(ph);
-        const double sd = d->m_kg * ref_ankle_moment_sd_nm_kg(ph);
+        d->mean[k] = ref_scale * ref_ankle_moment_nm_kg(ph);
+        const double sd = ref_scale * ref_ankle_moment_sd_nm_kg(ph);
         d->lo[k] = d->mean[k] - sd;
         d->hi[k] = d->mean[k] + sd;
-        d->ymin = fmin(d->ymin, d->lo[k]);
-        d->ymax = fmax(d->ymax, d->hi[k]);
-        for (int i = 0; i < d->nf; i++) {
-            prof_profile q = d->profs[i];
-            if (mass_override_kg > 0 && q.units == PROF_UNITS_NM_PER_KG)
-                q.body_mass_kg = (float)mass_override_kg;
-            d->y[i][k] = d->ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
-                                    : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
-            d->ymin = fmin(d->ymin, d->y[i][k]);
-            d->ymax = fmax(d->ymax, d->y[i][k]);
+        if (!d->ff_only) {
+            widen(d, d->lo[k]);
+            widen(d, d->hi[k]);
         }
     }
+    for (int i = 0; i < d->nf; i++) {
+        d->clamped[i] = false;
+        plot_profile(d, i, mass_override_kg);
+        const double lim = d->scale * (double)d->profs[i].limits.torque_max_nm;
+        widen(d, 1.05 * lim);
+        widen(d, -1.05 * lim);
+    }
     svg_nice_range(&d->ymin, &d->ymax);
+}
+
+static void plot_curves(svg_panel *panel, const plot_data *d)
+{
+    for (int i = 0; i < d->nf; i++) {
+        char label[PROF_NAME_LEN + 64];
+        svg_line(panel, d->x, d->y[i], PLOT_N, svg_color(i), 2.0, NULL);
+        svg_legend(panel, d->profs[i].name, svg_color(i), false);
+        if (d->clamped[i]) {
+            svg_line(panel, d->x, d->raw[i], PLOT_N, svg_color(i), 0.8, "2 2");
+            snprintf(label, sizeof label, "%s before the clamp", d->profs[i].name);
+            svg_legend(panel, label, svg_color(i), false);
+        }
+        const double lim = d->scale * (double)d->profs[i].limits.torque_max_nm;
+        svg_hline(panel, lim, svg_color(i), "8 4");
+        svg_hline(panel, -lim, svg_color(i), "8 4");
+        snprintf(label, sizeof label, "%s limit +-%.0f N*m", d->profs[i].name,
+                 (double)d->profs[i].limits.torque_max_nm);
+        svg_legend(panel, label, svg_color(i), false);
+    }
 }
 
 static void plot_write(FILE *f, const plot_data *d)
@@ -293,14 +357,16 @@ static void plot_write(FILE *f, const plot_data *d)
     svg_begin(f, 900, 520, title);
     svg_panel panel;
     svg_panel_begin(&panel, f, 10, 35, 880, 480, 0, 100, d->ymin, d->ymax, "gait cycle (%)",
-                    "ankle torque, plantarflexion + (N*m)");
-    svg_band(&panel, d->x, d->lo, d->hi, PLOT_N, "#888888", 0.3);
-    svg_line(&panel, d->x, d->mean, PLOT_N, "#555555", 1.0, "4 3");
-    svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
-    for (int i = 0; i < d->nf; i++) {
-        svg_line(&panel, d->x, d->y[i], PLOT_N, svg_color(i), 2.0, NULL);
-        svg_legend(&panel, d->profs[i].name, svg_color(i), false);
+                    d->per_kg ? "ankle torque, plantarflexion + (N*m/kg)"
+                              : "ankle torque, plantarflexion + (N*m)");
+    if (!d->ff_only) {
+        svg_band(&panel, d->x, d->lo, d->hi, PLOT_N, "#888888", 0.3);
+        svg_line(&panel, d->x, d->mean, PLOT_N, "#555555", 1.0, "4 3");
+        svg_legend(&panel, "able-bodied mean +- 1 SD", "#888888", true);
     }
+    svg_vline(&panel, d->toe_off_pct, "#555555", "3 3");
+    svg_legend(&panel, "- - able-bodied toe-off", "#555555", false);
+    plot_curves(&panel, d);
     svg_end(f);
 }
 
@@ -345,7 +411,7 @@ static int cmd_plot(int argc, char **argv)
     static prof_profile profs[MAX_PLOT];
     double mass = 0;
     d.nf = 0;
-    d.ff_only = false;
+    d.ff_only = d.per_kg = false;
     for (int i = 0; i < argc; i++) {
         if (strcmp(argv[i], "-o") == 0) {
             if (i + 1 >= argc)
@@ -356,6 +422,8 @@ static int cmd_plot(int argc, char **argv)
                 return 2;
         } else if (strcmp(argv[i], "--ff") == 0) {
             d.ff_only = true;
+        } else if (strcmp(argv[i], "--per-kg") == 0) {
+            d.per_kg = true;
         } else if (argv[i][0] == '-') {
             return usage_error("plot: unknown option %s", argv[i]);
         } else if (d.nf < MAX_PLOT) {

@@ -291,10 +291,6 @@ static void measure_cycle(sil_world *w, double t_s, double tau_del, sil_result *
     st->n_track++;
     st->measured_cycles++;
     st->walking_cycles += rec->walking;
-    sil_bin_add(&w->rb.tau_cmd, pv->phase, (double)rec->torque_cmd_nm);
-    sil_bin_add(&w->rb.tau_del, pv->phase, tau_del);
-    sil_bin_add(&w->rb.angle, pv->phase, pv->theta * 180.0 / M_PI);
-    sil_bin_add(&w->rb.power, pv->phase, power);
 }
 
 /* One control cycle; false when the run is over (the strides asked for, or a fall). */

@@ -12,73 +12,9 @@
 #include "firmware/host/output.h"
 #include "firmware/host/telemetry.h"
 #include "hal/candump.h"
-#include "sim_plant/analysis/refdata.h"
-#include "sim_plant/analysis/svg.h"
+#include "firmware/host/version.h"
+#include "sim_plant/analysis/run_report.h"
 #include "sim_plant/sil/sil_world.h"
-
-/* ---- statistics per gait-cycle bin --------------------------------------- */
-
-void sil_bin_add(binstat *b, double phase, double v)
-{
-    int i = (int)lround(phase * (SIL_NBIN - 1));
-    i = i < 0 ? 0 : (i >= SIL_NBIN ? SIL_NBIN - 1 : i);
-    b->s[i] += v;
-    b->ss[i] += v * v;
-    b->n[i]++;
-}
-
-static void bin_mean_sd(const binstat *b, double *mean, double *lo, double *hi)
-{
-    for (int i = 0; i < SIL_NBIN; i++) {
-        const double m = b->n[i] ? b->s[i] / b->n[i] : NAN;
-        const double var = b->n[i] > 1 ? fmax(0.0, b->ss[i] / b->n[i] - m * m) : 0.0;
-        mean[i] = m;
-        lo[i] = m - sqrt(var);
-        hi[i] = m + sqrt(var);
-    }
-}
-
-static void range_of(const double *a, int n, double *lo, double *hi)
-{
-    for (int i = 0; i < n; i++)
-        if (isfinite(a[i])) {
-            *lo = fmin(*lo, a[i]);
-            *hi = fmax(*hi, a[i]);
-        }
-}
-
-static void panel(FILE *f, double top, const char *ylabel, const binstat *b, const double *ref,
-                  const double *ref_lo, const double *ref_hi, const binstat *b2, const char *l1,
-                  const char *l2)
-{
-    double x[SIL_NBIN], m[SIL_NBIN], lo[SIL_NBIN], hi[SIL_NBIN], m2[SIL_NBIN], lo2[SIL_NBIN],
-        hi2[SIL_NBIN];
-    for (int i = 0; i < SIL_NBIN; i++)
-        x[i] = i;
-    bin_mean_sd(b, m, lo, hi);
-    double y0 = 0, y1 = 0;
-    range_of(lo, SIL_NBIN, &y0, &y1);
-    range_of(hi, SIL_NBIN, &y0, &y1);
-    range_of(ref_lo, SIL_NBIN, &y0, &y1);
-    range_of(ref_hi, SIL_NBIN, &y0, &y1);
-    if (b2) {
-        bin_mean_sd(b2, m2, lo2, hi2);
-        range_of(m2, SIL_NBIN, &y0, &y1);
-    }
-    svg_nice_range(&y0, &y1);
-    svg_panel p;
-    svg_panel_begin(&p, f, 10, top, 880, 330, 0, 100, y0, y1, "gait cycle (%)", ylabel);
-    svg_band(&p, x, ref_lo, ref_hi, SIL_NBIN, "#888888", 0.25);
-    svg_line(&p, x, ref, SIL_NBIN, "#555555", 1.0, "4 3");
-    svg_legend(&p, "able-bodied mean +- 1 SD", "#888888", true);
-    svg_band(&p, x, lo, hi, SIL_NBIN, svg_color(0), 0.25);
-    svg_line(&p, x, m, SIL_NBIN, svg_color(0), 2.0, NULL);
-    svg_legend(&p, l1, svg_color(0), false);
-    if (b2) {
-        svg_line(&p, x, m2, SIL_NBIN, svg_color(1), 1.5, "6 3");
-        svg_legend(&p, l2, svg_color(1), false);
-    }
-}
 
 /* The path of an output file in --out DIR; false (and a message) if it does not fit. */
 static bool out_path(const char *dir, const char *file, char *path, size_t path_n, char *err,
@@ -104,39 +40,42 @@ static FILE *open_out(const char *dir, const char *file, char *path, size_t path
     return f;
 }
 
-static int write_report(const char *dir, const report_bins *rb, double mass, const char *name,
-                        double stride_s, char *err, size_t n)
+static int write_svg_file(const char *path, const report_run *run, const report_options *ro,
+                          char *err, size_t n)
 {
-    char path[SIL_PATH_MAX];
-    FILE *f = open_out(dir, "report.svg", path, sizeof path, err, n);
-    if (!f)
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        snprintf(err, n, "cannot write %s: %s", path, strerror(errno));
         return -1;
-    double ref_t[SIL_NBIN], ref_tl[SIL_NBIN], ref_th[SIL_NBIN], ref_a[SIL_NBIN], ref_al[SIL_NBIN],
-        ref_ah[SIL_NBIN];
-    double ref_p[SIL_NBIN], ref_pl[SIL_NBIN], ref_ph[SIL_NBIN];
-    for (int i = 0; i < SIL_NBIN; i++) {
-        const ref_sample *r = &ref_bovi2011_natural[i];
-        ref_t[i] = mass * (double)r->ankle_moment_nm_kg;
-        ref_tl[i] = ref_t[i] - mass * (double)r->ankle_moment_sd;
-        ref_th[i] = ref_t[i] + mass * (double)r->ankle_moment_sd;
-        ref_a[i] = -((double)r->ankle_angle_deg + REF_ANKLE_OFFSET_DEG);
-        ref_al[i] = ref_a[i] - (double)r->ankle_angle_sd;
-        ref_ah[i] = ref_a[i] + (double)r->ankle_angle_sd;
-        ref_p[i] = mass * (double)r->ankle_power_w_kg;
-        ref_pl[i] = ref_p[i] - mass * (double)r->ankle_power_sd;
-        ref_ph[i] = ref_p[i] + mass * (double)r->ankle_power_sd;
     }
-    char title[200];
-    snprintf(title, sizeof title,
-             "ankle-sil, bench plant: %s, stride %.2f s (mean +- SD over strides)", name, stride_s);
-    svg_begin(f, 900, 1060, title);
-    panel(f, 35, "ankle torque, plantarflexion + (N*m)", &rb->tau_del, ref_t, ref_tl, ref_th,
-          &rb->tau_cmd, "delivered", "commanded");
-    panel(f, 375, "ankle angle, plantarflexion + (deg)", &rb->angle, ref_a, ref_al, ref_ah, NULL,
-          "prosthesis", NULL);
-    panel(f, 715, "ankle power (W)", &rb->power, ref_p, ref_pl, ref_ph, NULL, "prosthesis", NULL);
-    svg_end(f);
-    return output_close(f, path, err, n);
+    char close_err[SIL_PATH_MAX + 100];
+    const int rc = report_write_svg(f, run, 1, ro, err, n);
+    if (output_close(f, path, close_err, sizeof close_err) != 0 && rc == 0) {
+        snprintf(err, n, "%s", close_err);
+        return -1;
+    }
+    return rc;
+}
+
+/* report.svg: the run drawn by ankle-report's code (sim_plant/analysis/run_report.h)
+ * from the log.csv just closed, so the two never disagree. */
+static int write_report(const sil_world *w, const sil_result *r, char *err, size_t n)
+{
+    char log[SIL_PATH_MAX], path[SIL_PATH_MAX];
+    if (!out_path(w->o->out_dir, "log.csv", log, sizeof log, err, n) ||
+        !out_path(w->o->out_dir, "report.svg", path, sizeof path, err, n))
+        return -1;
+    json_t *fall = r->walker && r->pt.fell ? json_pack("{s:f}", "t_fell_s", r->pt.t_fell_s) : NULL;
+    report_run run;
+    int rc = report_read_run(&run, log, fall, err, n);
+    if (rc == 0) {
+        snprintf(run.label, sizeof run.label, "%s", w->prof.name);
+        const report_options ro = {.torque_limit_nm = (double)w->prof.limits.torque_max_nm,
+                                   .version = ankle_version};
+        rc = write_svg_file(path, &run, &ro, err, n);
+    }
+    report_free_run(&run);
+    return rc;
 }
 
 /* Close them all; 0, or -1 with the first failure in err (every file is closed). */
@@ -260,8 +199,7 @@ int sil_write_reports(sil_world *w, const sil_result *r, char *err, size_t n)
 {
     int rc = sil_close_outputs(&w->of, err, n);
     if (rc == 0 && w->o->out_dir)
-        rc = write_report(w->o->out_dir, &w->rb, w->bp.body_mass_kg, w->prof.name, w->o->stride_s,
-                          err, n);
+        rc = write_report(w, r, err, n);
     if (rc == 0 && w->o->out_dir && w->walker)
         rc = write_walker_svg(w, r, err, n);
     return rc;

@@ -26,7 +26,6 @@
 #include "sim_plant/sil/sil.h"
 #include "sim_plant/walker/walker_report.h"
 
-#define SIL_NBIN     101 /* gait-cycle bins of the report */
 #define SIL_PATH_MAX 600 /* an --out file name */
 
 /* What the cycle reads from either plant. */
@@ -34,15 +33,6 @@ typedef struct {
     double theta, omega, load_n, grf_y, phase;
     uint32_t strides;
 } plant_view;
-
-typedef struct {
-    double s[SIL_NBIN], ss[SIL_NBIN];
-    int n[SIL_NBIN];
-} binstat;
-
-typedef struct {
-    binstat tau_cmd, tau_del, angle, power;
-} report_bins;
 
 /* The files --out DIR writes while the run goes (NULL: not written). */
 typedef struct {
@@ -117,7 +107,6 @@ struct sil_world {
     bool measuring_walker;
     fault_sched fs;
     run_stats st;
-    report_bins rb;
     pose_log poses;
     out_files of;
 };
@@ -144,7 +133,6 @@ void sil_rearm_c4_spike(sil_world *w);
 int sil_open_outputs(const sil_options *o, bool walker, out_files *of, char *err, size_t n);
 int sil_close_outputs(out_files *of, char *err, size_t n);
 void sil_log_cycle(sil_world *w, double t_s, double tau_del_nm, bool frozen);
-void sil_bin_add(binstat *b, double phase, double v);
 int sil_write_reports(sil_world *w, const sil_result *r, char *err, size_t n);
 
 #endif

@@ -32,7 +32,9 @@ void walker_report_capture(walker_report_pose *o, const patient_state *s, const 
     }
 }
 
-/* One panel of cycle curves: the mean of bins, against a reference field. */
+/* One panel of cycle curves: the mean of bins, against a reference field;
+ * scale applies to both (-1: the ankle, stored dorsiflexion +, drawn
+ * plantarflexion + as on every plot of the project). */
 static void cycle_panel(FILE *f, double left, double top, const char *ylabel,
                         const patient_state *s, int row, double scale, size_t ref_field,
                         size_t ref_sd, double ref_add)
@@ -41,7 +43,7 @@ static void cycle_panel(FILE *f, double left, double top, const char *ylabel,
     double y0 = INFINITY, y1 = -INFINITY;
     for (int i = 0; i < REF_N; i++) {
         rx[i] = i;
-        rm[i] = ref_interp(ref_field, i / 100.0) + ref_add;
+        rm[i] = scale * (ref_interp(ref_field, i / 100.0) + ref_add);
         const double sd = ref_interp(ref_sd, i / 100.0);
         rl[i] = rm[i] - sd, rh[i] = rm[i] + sd;
         y0 = fmin(y0, rl[i]), y1 = fmax(y1, rh[i]);
@@ -108,8 +110,8 @@ int walker_report_write_svg(const char *path, const patient_state *s, const pati
                 REF_FIELD(hip_angle_sd), 0);
     cycle_panel(f, 460, 35, "knee flexion (deg)", s, 1, 1.0, REF_FIELD(knee_angle_deg),
                 REF_FIELD(knee_angle_sd), 0);
-    cycle_panel(f, 10, 305, "ankle dorsiflexion (deg)", s, 2, 1.0, REF_FIELD(ankle_angle_deg),
-                REF_FIELD(ankle_angle_sd), REF_ANKLE_OFFSET_DEG);
+    cycle_panel(f, 10, 305, "ankle angle, plantarflexion + (deg)", s, 2, -1.0,
+                REF_FIELD(ankle_angle_deg), REF_FIELD(ankle_angle_sd), REF_ANKLE_OFFSET_DEG);
     cycle_panel(f, 460, 305, "vertical ground force (BW)", s, 3, 1.0, REF_FIELD(vgrf_bw),
                 REF_FIELD(vgrf_sd), 0);
     activation_panel(f, 10, 575, s, p, 1);

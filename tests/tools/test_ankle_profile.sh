@@ -183,6 +183,19 @@ head -c 200 "$tmp/p.svg" | grep -q '<svg' || fail "no svg element"
 tail -n 1 "$tmp/p.svg" | grep -q '</svg>' || fail "svg not closed"
 grep -q '>POW</text>' "$tmp/p.svg" && grep -q '>PASS</text>' "$tmp/p.svg" || fail "legend"
 grep -q 'gait cycle (%)' "$tmp/p.svg" || fail "axis label"
+# never misleading: each profile's limit as a dashed pair, the curve as the
+# firmware commands it (PASS on the able-bodied path runs past -150 N*m:
+# clamped, the unclamped curve beside it), the able-bodied toe-off
+[ "$(grep -c 'stroke-dasharray="8 4"' "$tmp/p.svg")" = 4 ] || fail "not 2 limit lines per profile"
+grep -q '>PASS limit +-150 N\*m</text>' "$tmp/p.svg" && grep -q '>POW limit +-140 N\*m</text>' "$tmp/p.svg" ||
+    fail "limit legends"
+grep -q '>PASS before the clamp</text>' "$tmp/p.svg" || fail "PASS's clamp not shown"
+grep -q '>POW before the clamp</text>' "$tmp/p.svg" && fail "POW is within its limit, yet a clamp is drawn"
+grep -q 'able-bodied toe-off' "$tmp/p.svg" || fail "toe-off"
+$tool plot profiles/pow.yaml --ff -o "$tmp/ff.svg"
+grep -q 'able-bodied mean' "$tmp/ff.svg" && fail "--ff drew the total-moment band against the patterns alone"
+$tool plot profiles/pow.yaml --per-kg -o "$tmp/kg.svg"
+grep -q 'plantarflexion + (N\*m/kg)' "$tmp/kg.svg" || fail "--per-kg axis"
 # to a pipe it is written in place (a regular file is replaced atomically)
 $tool plot profiles/pow.yaml profiles/pass.yaml -o /dev/stdout | cmp -s - "$tmp/p.svg" || fail "plot -o /dev/stdout"
 echo "test_ankle_profile: ok"

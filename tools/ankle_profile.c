@@ -15,6 +15,7 @@
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
 #include "firmware/host/profile_yaml.h"
+#include "sim_plant/analysis/profile_lint.h"
 #include "sim_plant/analysis/refdata.h"
 #include "sim_plant/analysis/profile_metrics.h"
 #include "sim_plant/analysis/svg.h"
@@ -25,7 +26,11 @@
 
 static const char usage[] =
     "usage: ankle-profile [--hw-max NM] COMMAND ...\n"
-    "  check FILE...                 validate; exit 0 only if all are valid\n"
+    "  check [--strict] FILE...      validate, and warn where a valid profile may still hurt\n"
+    "                                (the patterns' sum or patterns + PD beyond the limit, a\n"
+    "                                value that looks like a unit mistake, patterns that\n"
+    "                                overlap); exit 0 only if all are valid (--strict: and\n"
+    "                                without a warning)\n"
     "  show FILE                     print the profile as a table with units\n"
     "  table FILE [--step S] [--mass KG]\n"
     "                                CSV: phase,torque_ff_nm,kp_nm_per_rad,kd_nm_s_per_rad,"
@@ -133,18 +138,44 @@ static int replace_profile(const char *path, const char *header, const prof_prof
     return 0;
 }
 
+/* The warnings of a loaded profile, as FILE:LINE:COL: warning: ...; how many. */
+static int print_warnings(const char *path, const profile_file *pf)
+{
+    lint_warning w[LINT_MAX_WARNINGS];
+    const int n = profile_lint(&pf->p, pf->buf, pf->len, w, LINT_MAX_WARNINGS);
+    for (int k = 0; k < n; k++)
+        printf("%s:%d:%d: warning: %s\n", path, w[k].line, w[k].col, w[k].msg);
+    return n;
+}
+
 static int cmd_check(int argc, char **argv)
 {
-    if (argc < 1)
-        return usage_error("check needs at least one FILE");
-    int bad = 0;
+    bool strict = false;
+    int bad = 0, files = 0;
     for (int i = 0; i < argc; i++) {
-        prof_profile p;
-        if (load(argv[i], &p) == 0)
-            printf("%s: ok (%s)\n", argv[i], p.name);
-        else
+        if (strcmp(argv[i], "--strict") == 0) {
+            strict = true;
+            continue;
+        }
+        if (argv[i][0] == '-')
+            return usage_error("check: unknown option %s", argv[i]);
+        files++;
+        profile_file pf = {0};
+        if (load_whole(argv[i], 0, &pf) != 0) {
             bad++;
+            continue;
+        }
+        const int warnings = print_warnings(argv[i], &pf);
+        if (warnings == 0)
+            printf("%s: ok (%s)\n", argv[i], pf.p.name);
+        else
+            printf("%s: %s (%s), %d warning%s\n", argv[i], strict ? "refused" : "valid", pf.p.name,
+                   warnings, warnings == 1 ? "" : "s");
+        bad += strict && warnings > 0;
+        free(pf.buf);
     }
+    if (files == 0)
+        return usage_error("check needs at least one FILE");
     return bad ? 1 : 0;
 }
 

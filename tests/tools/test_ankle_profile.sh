@@ -176,6 +176,39 @@ rc=0; $tool check /dev/null 2>"$tmp/err" || rc=$?
 [ $rc -eq 1 ] && grep -q "^/dev/null: error: is not a regular file (a character device)" "$tmp/err" ||
     fail "/dev/null: $(cat "$tmp/err")"
 
+# check warns where a valid profile may still hurt, each warning at its node;
+# --strict refuses it. The shipped profiles: only PASS, whose PD on the
+# able-bodied path runs past its limit.
+lint() { # NAME SED-EXPRESSION...: a signed copy of pow.yaml with the edits
+    local name=$1
+    shift
+    sed "$@" profiles/pow.yaml >"$tmp/$name.yaml"
+    $tool sign "$tmp/$name.yaml" >/dev/null || fail "sign $name"
+    out=$($tool check "$tmp/$name.yaml") || fail "$name: check refused a valid profile: $out"
+    if $tool check --strict "$tmp/$name.yaml" >/dev/null; then fail "$name: --strict accepted it"; fi
+}
+at() { grep -n -- "$2" "$tmp/$1.yaml" | head -n 1 | cut -d: -f1; } # NAME TEXT: its line
+lint rad -e 's/angle_max_deg: [0-9.]*/angle_max_deg: 0.61/'
+grep -q "^$tmp/rad.yaml:$(at rad 'angle_max_deg: 0.61'):[0-9]*: warning: angle_max_deg 0.61 is under 2 degrees: typed in radians" <<<"$out" ||
+    fail "radians: $out"
+lint frac -e 's/start_pct: 51.15,/start_pct: 0.5115,/'
+grep -q "^$tmp/frac.yaml:$(at frac 'start_pct: 0.5115'):[0-9]*: warning: pattern 9: start_pct 0.5115 .*a fraction typed as a percent" <<<"$out" ||
+    fail "fraction: $out"
+lint units -e 's/torque_units: N\*m\/kg/torque_units: N*m/' -e '/^body_mass_kg/d'
+grep -q "^$tmp/units.yaml:$(at units 'torque_units'):[0-9]*: warning: a powered profile in N\*m whose largest peak is 0.487 N\*m" <<<"$out" ||
+    fail "units: $out"
+same='{start_pct: 44, rise_pct: 8, fall_pct: 8, peak: 1.5}'
+lint sum -e "s/{start_pct: 37.05, [^}]*}/$same/" -e "s/{start_pct: 44, [^}]*}/$same/" \
+    -e "s/{start_pct: 51.15, [^}]*}/{start_pct: 44.5, rise_pct: 8, fall_pct: 8, peak: 1.5}/"
+grep -q "^$tmp/sum.yaml:$(at sum "$same"):5: warning: the patterns sum to 32[0-9.]* N\*m at 5[0-9.]* % of the cycle, beyond the torque limit +-140 N\*m" <<<"$out" ||
+    fail "sum: $out"
+[ "$(grep -c 'the same pattern' <<<"$out")" = 2 ] || fail "sum: not 2 overlap warnings: $out"
+grep -q ': valid (POW), 3 warnings$' <<<"$out" || fail "sum: the summary line: $out"
+out=$($tool check profiles/*.yaml) || fail "the shipped profiles: $out"
+[ "$(grep -c ': warning: ' <<<"$out")" = 1 ] && grep -q '^profiles/pass.yaml:[0-9]*:[0-9]*: warning: patterns plus PD on the able-bodied path reach -2[0-9.]* N\*m' <<<"$out" ||
+    fail "shipped profiles: $out"
+$tool check --strict profiles/pow.yaml >/dev/null || fail "--strict refused POW"
+
 # show has units; plot writes a complete SVG with a legend entry per profile
 $tool show profiles/pow.yaml | grep -q 'peak_N\*m' || fail "show"
 $tool plot profiles/pow.yaml profiles/pass.yaml -o "$tmp/p.svg"

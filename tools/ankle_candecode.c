@@ -25,15 +25,19 @@
 #include <string.h>
 
 #include "firmware/host/candecode.h"
+#include "firmware/host/cli_opt.h"
 #include "firmware/host/output.h"
+
+static const char usage_text[] =
+    "usage: ankle-candecode --driver mit [--model ak80-9] [--ranges v=22.5,...] [--id 1] "
+    "[--reply-id 0] [FILE]\n"
+    "       ankle-candecode --driver cia402 [--node 1] [FILE]\n"
+    "Reads a candump log (FILE or stdin), prints one JSON object per frame.\n"
+    "Exit status: 0 every line decoded, 1 a line refused or a read/write error, 2 usage.\n";
 
 static int usage(FILE *to, int rc)
 {
-    fprintf(to,
-            "usage: ankle-candecode --driver mit [--model ak80-9] [--ranges v=22.5,...] [--id 1] "
-            "[--reply-id 0] [FILE]\n"
-            "       ankle-candecode --driver cia402 [--node 1] [FILE]\n"
-            "Reads a candump log (FILE or stdin), prints one JSON object per frame.\n");
+    fputs(usage_text, to);
     return rc;
 }
 
@@ -53,6 +57,9 @@ int main(int argc, char **argv)
     candecode_options o = {.id = 1, .reply_id = 0, .node = 1};
     const char *driver = NULL, *file = NULL, *ranges = NULL;
     mit_model model = MIT_AK80_9;
+    const int asked = cli_help_version(argc, argv, "ankle-candecode", usage_text);
+    if (asked >= 0)
+        return asked;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0) {

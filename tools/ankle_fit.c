@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "firmware/host/cli_opt.h"
 #include "firmware/host/file_replace.h"
 #include "firmware/host/profile_yaml.h"
 #include "sim_plant/analysis/refdata.h"
@@ -345,14 +346,18 @@ static void report(const char *name, const prof_profile *p, double w_pow)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2 || strcmp(argv[1], "--help") == 0) {
-        FILE *to = argc == 2 ? stdout : stderr;
-        fprintf(to,
-                "usage: ankle-fit OUT_DIR\n"
-                "Derives profiles/*.yaml (each replaced atomically); see profiles/README.md.\n");
-        if (argc == 2 && (fflush(stdout) != 0 || ferror(stdout)))
-            return 1;
-        return argc == 2 ? 0 : 2;
+    static const char usage[] =
+        "usage: ankle-fit OUT_DIR\n"
+        "Derives profiles/*.yaml (each replaced atomically); see profiles/README.md.\n"
+        "Exit status: 0 written, 1 a file could not be written, 2 usage.\n";
+    const int asked = cli_help_version(argc, argv, "ankle-fit", usage);
+    if (asked >= 0)
+        return asked;
+    if (argc != 2 || argv[1][0] == '-') {
+        fprintf(stderr,
+                argc == 2 ? "ankle-fit: unknown option %s\n%s" : "ankle-fit: one OUT_DIR\n%s%s",
+                argc == 2 ? argv[1] : "", usage);
+        return 2;
     }
     prof_profile pow, pass;
     base_profile(&pow, "POW",

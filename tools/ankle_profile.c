@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "firmware/device.h"
+#include "firmware/host/version.h"
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
 #include "firmware/host/profile_yaml.h"
@@ -571,6 +572,10 @@ int main(int argc, char **argv)
     while (i < argc && argv[i][0] == '-') {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             printf(usage, (double)DEVICE_HW_TORQUE_MAX_NM);
+            return finish_stdout(0);
+        }
+        if (strcmp(argv[i], "--version") == 0) {
+            printf("ankle-profile %s\n", ankle_version);
             return finish_stdout(0);
         }
         if (strcmp(argv[i], "--hw-max") == 0) {

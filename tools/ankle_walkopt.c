@@ -236,13 +236,18 @@ static const cli_opt options[] = {
 /* The arguments into o: -1 to go on, else the exit status (help, a refused argument). */
 static int parse_options(int argc, char **argv, opts *o)
 {
+    const int asked = cli_help_version(argc, argv, "ankle-walkopt", usage);
+    if (asked >= 0)
+        return asked;
     int at = 0;
     switch (cli_parse(options, sizeof options / sizeof options[0], argc, argv, o, &at)) {
     case CLI_WANTS_HELP:
         fputs(usage, stdout);
         return output_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
     case CLI_REFUSED:
-        fprintf(stderr, "ankle-walkopt: bad or incomplete option '%s'\n%s", argv[at], usage);
+        fprintf(stderr,
+                "ankle-walkopt: unknown option or a missing value: '%s' (ankle-walkopt --help)\n",
+                argv[at]);
         return 2;
     case CLI_PARSED:
         break;

@@ -3,8 +3,12 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "firmware/host/output.h"
+#include "firmware/host/version.h"
 
 const cli_opt *cli_find(const cli_opt *table, size_t n, const char *arg)
 {
@@ -75,4 +79,19 @@ cli_status cli_parse(const cli_opt *table, size_t n, int argc, char **argv, void
         i += used;
     }
     return CLI_PARSED;
+}
+
+int cli_help_version(int argc, char **argv, const char *program, const char *usage)
+{
+    for (int i = 1; i < argc; i++) {
+        const bool help = strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0;
+        if (!help && strcmp(argv[i], "--version") != 0)
+            continue;
+        if (help)
+            fputs(usage, stdout);
+        else
+            printf("%s %s\n", program, ankle_version);
+        return output_close_stdout(program) == 0 ? 0 : 1;
+    }
+    return -1;
 }

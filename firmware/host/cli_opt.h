@@ -61,4 +61,11 @@ bool cli_number(const char *s, char end, double lo, double hi, double *v);
  * fields already set stay set. */
 cli_status cli_parse(const cli_opt *table, size_t n, int argc, char **argv, void *opts, int *at);
 
+/* The grammar every program shares: -h or --help anywhere prints usage on
+ * stdout, --version prints "PROGRAM VERSION" (git describe at build time);
+ * both exit 0 (1 if stdout cannot be written). Returns that exit status,
+ * or -1 when neither was asked for. An argument that is the value of an
+ * option (a file named "-h") is taken for the flag: name it ./-h. */
+int cli_help_version(int argc, char **argv, const char *program, const char *usage);
+
 #endif

@@ -34,6 +34,7 @@
 #include "firmware/linux/selfcheck.h"
 #include "firmware/host/profile_file.h"
 #include "firmware/host/telemetry.h"
+#include "firmware/host/version.h"
 #include "hal/can_socketcan.h"
 #include "hal/can_unix.h"
 #include "hal/motor_mit.h"
@@ -282,6 +283,11 @@ static int set_up(runtime *rt)
         return EXIT_SETUP;
     }
     rt->wall_offset_us = wall_offset_us();
+    char drive[120];
+    fw_drive_describe(&rt->dev, drive, sizeof drive);
+    fprintf(stderr, "ankle-fw %s: configuration '%s', profile %s ('%s'), %s on %s, %.0f Hz\n",
+            ankle_version, rt->dev.name, o->profile, prof.name, drive, o->can,
+            (double)rt->cfg.rate_hz);
     frame_log_init(&rt->log, rt->can, rt_mono_us);
     fw_init(&rt->fw, &rt->cfg, rt->drive.base, &rt->log.port, &prof);
     pmb_init(&rt->mailbox);

@@ -73,6 +73,9 @@ int fixture_options_check(const char *prog, fixture_options *o)
 
 int fixture_parse(const fixture_cli *cli, int argc, char **argv, void *opts, fixture_options *fx)
 {
+    const int asked = cli_help_version(argc, argv, cli->prog, cli->usage);
+    if (asked >= 0)
+        return asked == 0 ? -1 : asked;
     int at = 0;
     switch (cli_parse(cli->table, cli->n, argc, argv, opts, &at)) {
     case CLI_WANTS_HELP:

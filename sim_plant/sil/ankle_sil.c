@@ -12,6 +12,7 @@
 #include "firmware/host/cli_opt.h"
 #include "firmware/host/json_out.h"
 #include "firmware/host/output.h"
+#include "firmware/host/version.h"
 
 static const char usage[] =
     "usage: ankle-sil [--plant walker|bench] [--walker-params FILE] [--driver mit|cia402]\n"
@@ -110,13 +111,14 @@ static json_t *json_walker(const sil_options *o, const patient_result *p)
 static json_t *run_json(const sil_options *o, const sil_result *r)
 {
     json_t *j = json_pack(
-        "{s:o, s:o, s:o, s:o, s:o, s:i, s:I, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:b}",
-        "plant", json_out_str(o->plant), "driver", json_out_str(o->driver), "profile",
-        json_out_str(o->profile_path), "rate_hz", json_out_sig(o->rate_hz, 6), "seed",
-        json_out_uint(o->seed), "strides", r->strides, "heel_strikes_detected",
-        (json_int_t)r->heel_strikes, "stride_time_s", json_out_fixed(r->stride_time_s, 4),
-        "peak_torque_nm", json_out_fixed(r->peak_torque_nm, 3), "profile_peak_nm",
-        json_out_fixed(r->profile_peak_nm, 3), "net_work_j_per_stride",
+        "{s:o, s:o, s:o, s:o, s:o, s:o, s:i, s:I, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, "
+        "s:b}",
+        "version", json_out_str(ankle_version), "plant", json_out_str(o->plant), "driver",
+        json_out_str(o->driver), "profile", json_out_str(o->profile_path), "rate_hz",
+        json_out_sig(o->rate_hz, 6), "seed", json_out_uint(o->seed), "strides", r->strides,
+        "heel_strikes_detected", (json_int_t)r->heel_strikes, "stride_time_s",
+        json_out_fixed(r->stride_time_s, 4), "peak_torque_nm", json_out_fixed(r->peak_torque_nm, 3),
+        "profile_peak_nm", json_out_fixed(r->profile_peak_nm, 3), "net_work_j_per_stride",
         json_out_fixed(r->net_work_j_per_stride, 3), "positive_work_j_per_stride",
         json_out_fixed(r->positive_work_j_per_stride, 3), "negative_work_j_per_stride",
         json_out_fixed(r->negative_work_j_per_stride, 3), "torque_tracking_rmse_nm",
@@ -318,12 +320,15 @@ static int refuse(int argc, char **argv, int at)
         return bad(t->why, v);
     if (t && t->kind == CLI_PARSE && v)
         return 2; /* the parser has said why */
-    return bad("unknown or incomplete option", a);
+    return bad("unknown option or a missing value", a);
 }
 
 /* The arguments into a: -1 to go on, else the exit status (help, a refused argument). */
 static int parse_options(int argc, char **argv, args *a)
 {
+    const int asked = cli_help_version(argc, argv, "ankle-sil", usage);
+    if (asked >= 0)
+        return asked;
     int at = 0;
     switch (cli_parse(options, N_OPTIONS, argc, argv, a, &at)) {
     case CLI_WANTS_HELP:

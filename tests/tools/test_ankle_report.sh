@@ -108,7 +108,10 @@ build/ankle-mitemu --can "unix:$tmp/bus" --duration 20 >/dev/null 2>&1 &
 emu=$!
 for _ in $(seq 50); do [ -S "$tmp/bus" ] && break; sleep 0.1; done
 build/ankle-fw run --can "unix:$tmp/bus" --profile profiles/pow.yaml --activate --duration 4 \
-    --telemetry "$tmp/trial.csv" >/dev/null 2>&1
+    --telemetry "$tmp/trial.csv" >/dev/null 2>"$tmp/trial.err"
+v=$(build/ankle-fw --version | cut -d' ' -f2)
+head -n 1 "$tmp/trial.err" | grep -q "^ankle-fw $v: configuration 'default', profile profiles/pow.yaml ('POW'), MIT ak80-9" ||
+    fail "ankle-fw's log does not start with its version: $(head -n 1 "$tmp/trial.err")"
 build/ankle-report "$tmp/trial.csv" -o "$tmp/t.svg" --label trial >/dev/null || fail "trial: refused"
 rows=$(($(wc -l <"$tmp/trial.csv") - 2))
 texts "$tmp/t.svg" | grep -Eq "^trial: ankle-fw, configuration 'default' .*, body mass 72.2 kg \(ankle-ctl [^)]*\), [0-9.]+ s, $rows rows," ||

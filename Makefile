@@ -9,6 +9,7 @@
 #   make mutate     mutation testing of the safety-relevant files (slow, not part of check)
 #   make fuzz       run the fuzzers for FUZZ_SECONDS each
 #   make format     rewrite sources with clang-format
+#   make compare    PROFILES side by side on the simulated patient (build/compare/report.html)
 #   make install    the device's programs, profiles, configuration and systemd units
 #                   (PREFIX, default /usr/local; DESTDIR)
 #   make deb        the Debian package build*/ankle-ctl_VERSION_ARCH.deb (dpkg-deb)
@@ -160,7 +161,7 @@ $(B)/bench/%: $(B)/rel/tests/bench/%.o $(call libs,rel,$(LIBS))
 	@$(CC) $(CFLAGS_rel) $^ -o $@ $(EXT_LIBS)
 
 # ---- goals -----------------------------------------------------------------------
-.PHONY: all sil test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
+.PHONY: all sil compare test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS)
@@ -190,6 +191,16 @@ SIL_ARGS ?= --plant walker --profile profiles/pow.yaml --duration 30 --out $(B)/
 sil: deps-run
 	@$(MAKE) --no-print-directory $(B)/ankle-sil
 	@$(B)/ankle-sil $(SIL_ARGS)
+
+# `make compare`: each of PROFILES for 30 s on the simulated patient, drawn
+# side by side by ankle-report into $(B)/compare/report.html (and .svg).
+PROFILES ?= profiles/pow.yaml profiles/pass.yaml
+compare: deps-run
+	@$(MAKE) --no-print-directory $(B)/ankle-sil $(B)/ankle-report
+	@set -e; mkdir -p $(B)/compare; runs=; for p in $(PROFILES); do n=$$(basename $$p .yaml); \
+	  $(B)/ankle-sil --profile $$p --duration 30 --out $(B)/compare/$$n >$(B)/compare/$$n.txt; \
+	  sed -n '1,2p;/FELL/p' $(B)/compare/$$n.txt; runs="$$runs $(B)/compare/$$n"; done; \
+	$(B)/ankle-report $$runs -o $(B)/compare/report.svg --html $(B)/compare/report.html
 
 profiles: $(B)/ankle-fit
 	$(B)/ankle-fit profiles

@@ -122,6 +122,14 @@ onsets=$(awk -F, 'NR > 2 { f = $15 != ""; if (f && !was) n++; was = f } END { pr
 views=$(texts "$tmp/t.svg" | grep -c '^trial: fault ')
 [ "$views" = "$((onsets > 6 ? 6 : onsets))" ] || fail "trial: $onsets fault onsets, $views views"
 
+# ---- the README's first screen: make compare ------------------------------------------------
+out=$(make -s --no-print-directory compare PROFILES="profiles/pow.yaml profiles/mc.yaml" 2>&1) ||
+    fail "make compare: $out"
+grep -q '^ankle-report: wrote build/compare/report.svg and build/compare/report.html$' <<<"$out" ||
+    fail "make compare: $out"
+grep -q '<th style="color:#1f77b4">pow</th><th style="color:#d62728">mc (difference to the first)</th>' \
+    build/compare/report.html || fail "make compare: the table's runs"
+
 # ---- refused input, each with its place ---------------------------------------------------
 expect_refused() { # NAME PATTERN ARGS...
     local name=$1 pat=$2

@@ -9,17 +9,20 @@
 #   make mutate     mutation testing of the safety-relevant files (slow, not part of check)
 #   make fuzz       run the fuzzers for FUZZ_SECONDS each
 #   make format     rewrite sources with clang-format
-#   make install    the device's programs, profiles, configuration and systemd units
-#                   (PREFIX, default /usr/local; DESTDIR)
+#   make install    the device's programs, profiles, configuration and systemd units,
+#                   and libankle with the Python module ankle_ctl (PREFIX, default
+#                   /usr/local; DESTDIR; PYTHON_API=no leaves the last two out)
 #   make deb        the Debian package build*/ankle-ctl_VERSION_ARCH.deb (dpkg-deb)
 #
 # Every folder below is one static library (two flavours: rel, san): its .c
 # files are its modules, `ankle_*.c` files are program entries and stay out.
 # A new module needs no line here; a new test (tests/<folder>/test_*.c) is
 # found by name and links every library (the linker takes what it uses).
+# A third flavour, pic, builds the sources of libankle.so.1 (the C API,
+# api/ankle_api.h) position-independent.
 .DEFAULT_GOAL := all
 # Objects made through pattern chains (tests, benchmarks, fuzzers) are kept.
-.PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/fuzz/obj/%.o
+.PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/pic/%.o $(B)/fuzz/obj/%.o
 
 # Cross builds: `make ARCH=arm64` (or armhf) builds the programs with Debian's
 # cross compiler and multiarch libraries (tools/deps.sh cross) into their own
@@ -45,24 +48,26 @@ SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 CFLAGS_rel := $(CSTD) $(WARN) -O2 -g
 CFLAGS_san := $(CSTD) $(WARN) -O1 -g $(SAN)
 # control/ runs on a single-precision FPU: no silent double arithmetic there.
-$(B)/rel/control/%.o $(B)/san/control/%.o: WARN += -Wdouble-promotion
+$(B)/rel/control/%.o $(B)/san/control/%.o $(B)/pic/control/%.o: WARN += -Wdouble-promotion
 EXT_LIBS := -Wl,--as-needed -lyaml -ljansson -lpthread -lm
 FUZZ_SECONDS ?= 20
 
 # ---- libraries: one per folder -----------------------------------------------
 # In link order (a library may use only those after it; make layers checks it).
-LIBS := sim fwlinux fwhost firmware hal control
+LIBS := api sim fwlinux fwhost firmware hal control
+api_DIRS      := api
 control_DIRS  := control
 hal_DIRS      := hal
 firmware_DIRS := firmware
 fwhost_DIRS   := firmware/host
 fwlinux_DIRS  := firmware/linux
 sim_DIRS      := $(sort $(dir $(wildcard sim_plant/*/*.c)))
-lib_src = $(filter-out %/ankle_%.c,$(foreach d,$($(1)_DIRS),$(wildcard $(d:%/=%)/*.c)))
+# (a make pattern has one %: the entries are told by their file name)
+lib_src = $(foreach f,$(foreach d,$($(1)_DIRS),$(wildcard $(d:%/=%)/*.c)),$(if $(filter ankle_%.c,$(notdir $(f))),,$(f)))
 GEN_SRC := $(B)/gen/refdata_bovi.c $(B)/gen/version.c
 sim_EXTRA := $(B)/gen/refdata_bovi.c
 fwhost_EXTRA := $(B)/gen/version.c
-SOURCES := $(shell find control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
+SOURCES := $(shell find api control hal firmware sim_plant tools tests -name '*.[ch]' 2>/dev/null)
 
 define lib_rule # flavour, library
 $(B)/$(1)/lib/lib$(2).a: $(patsubst %.c,$(B)/$(1)/%.o,$(call lib_src,$(2)) $($(2)_EXTRA))
@@ -81,6 +86,10 @@ $(B)/san/%.o: %.c
 	@mkdir -p $(dir $@)
 	@echo "CC san  $<"
 	@$(CC) $(CPPFLAGS) $(CFLAGS_san) -c $< -o $@
+$(B)/pic/%.o: %.c
+	@mkdir -p $(dir $@)
+	@echo "CC pic  $<"
+	@$(CC) $(CPPFLAGS) $(CFLAGS_rel) -fPIC -c $< -o $@
 # The version: rewritten only when `git describe` changes, so a build that
 # did not change the code does not rebuild.
 VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
@@ -118,6 +127,18 @@ $(B)/$(1): $(B)/rel/$(patsubst %.c,%.o,$($(1)_MAIN)) $(call libs,rel,$(call prog
 endef
 $(foreach p,$(PROGRAMS),$(eval $(call program_rule,$(p))))
 TOOLS := $(addprefix $(B)/,$(PROGRAMS))
+
+# ---- libankle.so.1: the C API for other languages (api/ankle_api.h) -------------------------
+# The same libraries as ankle-sil's, position-independent; only the functions
+# of the header are exported (api/libankle.map). The Python module over it:
+# api/python/ankle_ctl (cffi, ABI mode: nothing to compile for it).
+SO_LIBS := api $(SIM_LIBS)
+SO_OBJS := $(patsubst %.c,$(B)/pic/%.o,$(foreach l,$(SO_LIBS),$(call lib_src,$(l)) $($(l)_EXTRA)))
+SO_NAME := libankle.so.1
+$(B)/$(SO_NAME): $(SO_OBJS) api/libankle.map
+	@echo "LD so   $@"
+	@$(CC) -shared -Wl,-soname,$(SO_NAME) -Wl,--version-script=api/libankle.map -Wl,--no-undefined \
+	  $(SO_OBJS) -o $@ $(EXT_LIBS)
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
 VM_PROGRAMS := ankle-fw ankle-mitemu ankle-cia402emu
@@ -161,7 +182,7 @@ $(B)/bench/%: $(B)/rel/tests/bench/%.o $(call libs,rel,$(LIBS))
 .PHONY: all sil test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
-	@$(MAKE) --no-print-directory $(TOOLS)
+	@$(MAKE) --no-print-directory $(TOOLS) $(B)/$(SO_NAME)
 
 deps-run:
 	@tools/deps.sh run
@@ -171,7 +192,7 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-run-tests: $(TEST_BINS) $(TOOLS) $(VM_BINS) $(TEST_HELPERS)
+run-tests: $(TEST_BINS) $(TOOLS) $(B)/$(SO_NAME) $(VM_BINS) $(TEST_HELPERS)
 	@tools/run-tests.sh $(TEST_BINS) -- $(TEST_SCRIPTS)
 
 test-socketcan: deps-test $(VM_BINS)
@@ -233,6 +254,13 @@ DATADIR        ?= $(PREFIX)/share
 DOCDIR         ?= $(DATADIR)/doc/ankle-ctl
 SYSCONFDIR     ?= /etc
 SYSTEMDUNITDIR ?= $(PREFIX)/lib/systemd/system
+LIBDIR         ?= $(PREFIX)/lib
+INCLUDEDIR     ?= $(PREFIX)/include
+# The Python module, where Debian's /usr/bin/python3 finds it: /usr/lib/python3/dist-packages
+# for PREFIX=/usr, $(PREFIX)/lib/python3.X/dist-packages otherwise (Debian's site.py).
+PYTHON_API     ?= yes
+PYTHON_VERSION := $(shell /usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+PYTHONDIR      ?= $(if $(filter /usr,$(PREFIX)),$(PREFIX)/lib/python3/dist-packages,$(PREFIX)/lib/python$(PYTHON_VERSION)/dist-packages)
 INSTALL_PROGRAMS := ankle-fw ankle-profile ankle-candecode ankle-mitemu
 UNITS := ankle-can@.service ankle-fw@.service
 HELPERS := ankle-can-up ankle-fw-start
@@ -242,12 +270,12 @@ ETC_FILES := device.yaml:firmware/linux/device.yaml profile.yaml:profiles/pow.ya
              ankle-fw.env:$(SYSTEMD_SRC)/ankle-fw.env can.env:$(SYSTEMD_SRC)/can.env
 SUBST := sed -e 's|@BINDIR@|$(BINDIR)|g' -e 's|@LIBEXECDIR@|$(LIBEXECDIR)|g' \
              -e 's|@SYSCONFDIR@|$(SYSCONFDIR)|g' -e 's|@DOCDIR@|$(DOCDIR)|g'
-install: $(addprefix $(B)/,$(INSTALL_PROGRAMS))
+install: $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $(if $(filter yes,$(PYTHON_API)),$(B)/$(SO_NAME))
 	@set -e; d='$(DESTDIR)'; \
 	install -d $$d$(BINDIR) $$d$(LIBEXECDIR)/ankle-ctl $$d$(SYSTEMDUNITDIR) \
 	  $$d$(DATADIR)/ankle-ctl/profiles $$d$(DATADIR)/ankle-ctl/defaults $$d$(DOCDIR) \
 	  $$d$(SYSCONFDIR)/ankle-ctl; \
-	install -m 0755 $^ $$d$(BINDIR)/; \
+	install -m 0755 $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $$d$(BINDIR)/; \
 	for h in $(HELPERS); do $(SUBST) $(SYSTEMD_SRC)/$$h.in >$$d$(LIBEXECDIR)/ankle-ctl/$$h; \
 	  chmod 0755 $$d$(LIBEXECDIR)/ankle-ctl/$$h; done; \
 	for u in $(UNITS); do $(SUBST) $(SYSTEMD_SRC)/$$u.in >$$d$(SYSTEMDUNITDIR)/$$u; \
@@ -261,11 +289,23 @@ install: $(addprefix $(B)/,$(INSTALL_PROGRAMS))
 	    echo "install: kept $$d$(SYSCONFDIR)/ankle-ctl/$$n (the shipped one: $(DATADIR)/ankle-ctl/defaults/$$n)"; \
 	  else install -m 0644 $$f $$d$(SYSCONFDIR)/ankle-ctl/$$n; fi; \
 	done; \
+	$(if $(filter yes,$(PYTHON_API)),$(INSTALL_PYTHON_API)) \
 	echo "install: $(INSTALL_PROGRAMS) ($(B)) in $$d$(BINDIR), units in $$d$(SYSTEMDUNITDIR)"; \
 	if [ -z "$$d" ] && [ -d /run/systemd/system ]; then \
 	  echo "install: run 'systemctl daemon-reload' to load the units"; fi
 
-# `make deb`: the same install, staged with PREFIX=/usr and Debian's unit
+# libankle, its header, and ankle_ctl told where the library is (_library.py).
+INSTALL_PYTHON_API = \
+	install -d $$d$(LIBDIR) $$d$(INCLUDEDIR) $$d$(PYTHONDIR)/ankle_ctl; \
+	install -m 0644 $(B)/$(SO_NAME) $$d$(LIBDIR)/; ln -sf $(SO_NAME) $$d$(LIBDIR)/libankle.so; \
+	install -m 0644 api/ankle_api.h $$d$(INCLUDEDIR)/; \
+	install -m 0644 api/python/ankle_ctl/__init__.py $$d$(PYTHONDIR)/ankle_ctl/; \
+	printf '%s\n%s\n' '"""Where make install put libankle."""' 'LIBRARY = "$(LIBDIR)/$(SO_NAME)"' \
+	  >$$d$(PYTHONDIR)/ankle_ctl/_library.py; \
+	echo "install: $(SO_NAME) in $$d$(LIBDIR), ankle_ctl in $$d$(PYTHONDIR)";
+
+# `make deb`: the same install without the Python API (a library package of
+# its own would be Debian's way), staged with PREFIX=/usr and Debian's unit
 # folder, packed by tools/deb.sh into $(B)/ankle-ctl_VERSION_ARCH.deb.
 # The manual pages come from the programs' --help: a cross build also builds
 # this machine's programs (build/) to run them.
@@ -274,7 +314,7 @@ deb: $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $(if $(ARCH),deb-host-programs)
 	@tools/deps.sh deb
 	@rm -rf $(B)/deb
 	@$(MAKE) --no-print-directory install DESTDIR=$(abspath $(B))/deb/root PREFIX=/usr \
-	  SYSTEMDUNITDIR=/lib/systemd/system >/dev/null
+	  SYSTEMDUNITDIR=/lib/systemd/system PYTHON_API=no >/dev/null
 	@tools/deb.sh $(B)/deb/root $(DEB_ARCH) $(B) build
 deb-host-programs:
 	@$(MAKE) --no-print-directory ARCH= $(addprefix build/,$(INSTALL_PROGRAMS))

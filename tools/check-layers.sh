@@ -4,7 +4,7 @@
 # which, no cycle between folders, and no simulator or tool code linked into
 # the hardware programs. Fails with the offending file and line.
 # Usage: tools/check-layers.sh SOURCE_ROOT BUILD_DIR
-#   SOURCE_ROOT  the tree to check (its control/ hal/ firmware/ sim_plant/ tools/)
+#   SOURCE_ROOT  the tree to check (its api/ control/ hal/ firmware/ sim_plant/ tools/)
 #   BUILD_DIR    where the link maps of the programs are (PROGRAM.map); a
 #                missing map is an error for the hardware programs
 set -euo pipefail
@@ -25,6 +25,7 @@ declare -A allowed=(
     [sim_plant/walker]="sim_plant/analysis firmware/host firmware hal control"
     [sim_plant/bench]="sim_plant/walker sim_plant/analysis firmware/host firmware hal control"
     [sim_plant/sil]="sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
+    [api]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
     [tools]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control"
 )
 # PROGRAM: libraries (build/rel/lib/libNAME.a) it must never contain.
@@ -70,7 +71,7 @@ while IFS= read -r f; do
                 "(from $from: ${allowed[$from]:-nothing else})"
         fi
     done < <(grep -nE '^\s*#\s*include\s*"' "$f" | cut -d: -f1,2- || true)
-done < <(find control hal firmware sim_plant tools -name '*.[ch]' 2>/dev/null | sort)
+done < <(find api control hal firmware sim_plant tools -name '*.[ch]' 2>/dev/null | sort)
 
 # No cycle between folders (tsort reports one; the table above allows none).
 if sort -u "$edges" | tsort >/dev/null 2>"$edges.err"; then :; else

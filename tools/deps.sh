@@ -12,6 +12,7 @@ test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-e
            qemu-system-x86 busybox-static cpio gzip
            iproute2 # its own ip, copied into the VM: busybox's cannot set a CAN bitrate
            python3-can # the candump log against python-can (tests/hal/test_candump_python_can.sh)
+           python3-cffi python3-pytest # the Python module over libankle and its tests (tests/api/)
            gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64
            # the package test (tests/vm/test_package.sh): make deb for both architectures,
            # systemd-analyze verify, lintian; the Debian 12 VM that boots systemd:

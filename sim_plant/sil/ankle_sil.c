@@ -2,11 +2,11 @@
 /* ankle-sil: the firmware in closed loop against the simulated drive and plant. */
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "control/safety.h"
 #include "firmware/fw.h"
 #include "sim_plant/sil/sil.h"
+#include "sim_plant/sil/sil_cli.h"
 #include "firmware/host/cli_opt.h"
 #include "firmware/host/json_out.h"
 #include "firmware/host/output.h"
@@ -42,13 +42,6 @@ static const char usage[] =
     "                      the walker also walker.csv and walker.svg (any failed write is\n"
     "                      an error naming the file)\n"
     "  --json              print the results as one JSON object\n";
-
-static int bad(const char *fmt, const char *a)
-{
-    fprintf(stderr, "ankle-sil: ");
-    fprintf(stderr, "%s '%s'\n(run 'ankle-sil --help')\n", fmt, a ? a : "");
-    return 2;
-}
 
 /* The controller's faults, then the firmware's own (bring-up). */
 static json_t *json_faults(uint32_t mask, uint32_t fw_mask)
@@ -220,90 +213,26 @@ static void print_summary(const sil_options *o, const sil_result *r)
     }
 }
 
-typedef struct {
-    sil_options so;
-    const char *walker_params; /* --walker-params; NULL: the profile's own set if there is one */
-    bool json;
-    char derived[512]; /* the profile's own set */
-} args;
-
-/* T=STRIDE_S: from time T, change the stride time. Says why it refuses. */
-static bool parse_speed_change(void *a, const char *value)
-{
-    sil_options *o = &((args *)a)->so;
-    const char *eq = strchr(value, '=');
-    double t, s;
-    if (!eq || o->n_speeds >= SIL_MAX_SPEEDS) {
-        bad("--speed-change needs T=STRIDE_S, got", value);
-        return false;
-    }
-    if (!cli_number(value, '=', 0, 36000, &t) || !cli_number(eq + 1, '\0', 0.6, 2.5, &s)) {
-        bad("--speed-change needs T=STRIDE_S (stride 0.6..2.5 s), got", value);
-        return false;
-    }
-    o->speed_t_s[o->n_speeds] = t;
-    o->speed_stride_s[o->n_speeds++] = s;
-    return true;
-}
-
-/* One --fault SPEC. Says why it refuses. */
-static bool parse_fault(void *a, const char *value)
-{
-    char err[600];
-    if (sil_parse_fault(&((args *)a)->so, value, err, sizeof err))
-        return true;
-    fprintf(stderr, "ankle-sil: --fault %s\n", err);
-    return false;
-}
-
-/* .why: the words for a refused or missing value. */
-#define OPT(f) CLI_FIELD(args, f)
-static const cli_opt options[] = {
-    {"--help", .kind = CLI_HELP},
-    {"-h", .kind = CLI_HELP},
-    {"--json", OPT(json)},
-    {"--plant", OPT(so.plant)},
-    {"--walker-params", OPT(walker_params)},
-    {"--driver", OPT(so.driver)},
-    {"--profile", OPT(so.profile_path)},
-    {"--out", OPT(so.out_dir)},
-    {"--strides", OPT(so.strides), .lo = 1, .hi = 10000, .whole = true,
-     .why = "--strides needs a whole number 1..10000, got"},
-    {"--duration", OPT(so.duration_s), .lo = 0.01, .hi = 36000,
-     .why = "--duration needs seconds in [0.01, 36000], got"},
-    {"--rate", OPT(so.rate_hz), .lo = 500, .hi = 2000, .why = "--rate needs 500..2000 Hz, got"},
-    {"--seed", OPT(so.seed), .lo = 0, .hi = 1e15, .whole = true,
-     .why = "--seed needs a whole number, got"},
-    {"--stride-time", OPT(so.stride_s), .lo = 0.6, .hi = 2.5,
-     .why = "--stride-time needs 0.6..2.5 s, got"},
-    {"--stop-at", OPT(so.stop_at_s), .lo = 0, .hi = 36000, .why = "--stop-at needs seconds, got"},
-    {"--speed-change", .kind = CLI_PARSE, .parse = parse_speed_change},
-    {"--fault", .kind = CLI_PARSE, .parse = parse_fault},
-};
-#define N_OPTIONS (sizeof options / sizeof options[0])
-
 /* Why argv[at] was refused; exit status 2. */
-static int refuse(int argc, char **argv, int at)
+static int refuse(const sil_cli_args *a, int argc, char **argv, int at)
 {
-    const char *a = argv[at], *v = at + 1 < argc ? argv[at + 1] : NULL;
-    const cli_opt *t = cli_find(options, N_OPTIONS, a);
-    if (t && t->why)
-        return bad(t->why, v);
-    if (t && t->kind == CLI_PARSE && v)
-        return 2; /* the parser has said why */
-    return bad("unknown or incomplete option", a);
+    char msg[700];
+    const bool hint =
+        sil_cli_refusal(a, argv[at], at + 1 < argc ? argv[at + 1] : NULL, msg, sizeof msg);
+    fprintf(stderr, "ankle-sil: %s\n%s", msg, hint ? "(run 'ankle-sil --help')\n" : "");
+    return 2;
 }
 
 /* The arguments into a: -1 to go on, else the exit status (help, a refused argument). */
-static int parse_options(int argc, char **argv, args *a)
+static int parse_options(int argc, char **argv, sil_cli_args *a)
 {
     int at = 0;
-    switch (cli_parse(options, N_OPTIONS, argc, argv, a, &at)) {
+    switch (cli_parse(sil_cli_options, sil_cli_n_options, argc, argv, a, &at)) {
     case CLI_WANTS_HELP:
         fputs(usage, stdout);
         return output_close_stdout("ankle-sil") == 0 ? 0 : 1;
     case CLI_REFUSED:
-        return refuse(argc, argv, at);
+        return refuse(a, argc, argv, at);
     case CLI_PARSED:
         break;
     }
@@ -315,31 +244,14 @@ static int parse_options(int argc, char **argv, args *a)
     return -1;
 }
 
-/* --walker-params, else the set optimised for the profile if there is one, else the default. */
-static void choose_walker_params(args *a)
-{
-    if (a->walker_params) {
-        a->so.walker_params = a->walker_params;
-        return;
-    }
-    const char *base = strrchr(a->so.profile_path, '/');
-    base = base ? base + 1 : a->so.profile_path;
-    const size_t len = strcspn(base, ".");
-    snprintf(a->derived, sizeof a->derived, "sim_plant/walker/params/walker_%.*s.yaml", (int)len,
-             base);
-    if (access(a->derived, R_OK) == 0)
-        a->so.walker_params = a->derived;
-}
-
 int main(int argc, char **argv)
 {
-    args a = {.json = false};
-    sil_default_options(&a.so);
-    a.so.plant = "walker";
+    sil_cli_args a;
+    sil_cli_defaults(&a);
     const int parsed = parse_options(argc, argv, &a);
     if (parsed >= 0)
         return parsed;
-    choose_walker_params(&a);
+    sil_cli_choose_walker_params(&a);
     sil_result r;
     char err[600];
     if (sil_run(&a.so, &r, err, sizeof err) != 0) {

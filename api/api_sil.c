@@ -1,0 +1,256 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* libankle: the SIL by ankle-sil's option names, and its summary measures
+ * by ankle-sil --json's names (api/ankle_api.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "api/ankle_api.h"
+#include "api/api_util.h"
+#include "sim_plant/sil/sil.h"
+#include "sim_plant/sil/sil_cli.h"
+
+/* Option values are kept as pointers (sil_cli.h): their copies live here. */
+#define API_SIL_MAX_STRINGS 64
+
+struct ankle_sil_options {
+    sil_cli_args a;
+    char *strings[API_SIL_MAX_STRINGS];
+    size_t n_strings;
+};
+
+struct ankle_sil_result {
+    sil_result r;
+    char final_state[sizeof(((sil_result *)0)->final_mode)];
+};
+
+ankle_status ankle_sil_options_new(ankle_sil_options **out)
+{
+    if (!out)
+        return ANKLE_E_ARG;
+    ankle_sil_options *o = calloc(1, sizeof *o);
+    if (!o)
+        return ANKLE_E_NOMEM;
+    sil_cli_defaults(&o->a);
+    *out = o;
+    return ANKLE_OK;
+}
+
+void ankle_sil_options_free(ankle_sil_options *o)
+{
+    if (!o)
+        return;
+    for (size_t i = 0; i < o->n_strings; i++)
+        free(o->strings[i]);
+    free(o);
+}
+
+/* The row of a run option named NAME (without the dashes), or NULL: help
+ * and --json are the program's, not the run's. */
+static const cli_opt *run_option(const char *name, char *opt, size_t n)
+{
+    if ((size_t)snprintf(opt, n, "--%s", name) >= n)
+        return NULL;
+    const cli_opt *t = cli_find(sil_cli_options, sil_cli_n_options, opt);
+    if (!t || t->kind == CLI_HELP || strcmp(opt, "--json") == 0)
+        return NULL;
+    return t;
+}
+
+ankle_status ankle_sil_options_set(ankle_sil_options *o, const char *name, const char *value,
+                                   char *err, size_t err_len)
+{
+    if (!o || !name || !value) {
+        api_error(err, err_len, "ankle_sil_options_set: options, name and value must not be NULL");
+        return ANKLE_E_ARG;
+    }
+    char opt[64];
+    const cli_opt *t = run_option(name, opt, sizeof opt);
+    if (!t) {
+        api_error(err, err_len,
+                  "unknown option '%s' (plant, walker-params, driver, profile, out, strides, "
+                  "duration, rate, seed, stride-time, stop-at, speed-change, fault)",
+                  name);
+        return ANKLE_E_ARG;
+    }
+    if (o->n_strings == API_SIL_MAX_STRINGS) {
+        api_error(err, err_len, "ankle_sil_options_set: more than %d options set",
+                  API_SIL_MAX_STRINGS);
+        return ANKLE_E_ARG;
+    }
+    char *copy = strdup(value);
+    if (!copy) {
+        api_error(err, err_len, "ankle_sil_options_set: out of memory");
+        return ANKLE_E_NOMEM;
+    }
+    char prog[] = "ankle_sil_options_set";
+    char *argv[] = {prog, opt, copy};
+    int at = 0;
+    if (cli_parse(sil_cli_options, sil_cli_n_options, 3, argv, &o->a, &at) != CLI_PARSED) {
+        char msg[700];
+        sil_cli_refusal(&o->a, opt, copy, msg, sizeof msg);
+        api_error(err, err_len, "%s", msg);
+        free(copy);
+        return ANKLE_E_ARG;
+    }
+    if (t->kind == CLI_STRING)
+        o->strings[o->n_strings++] = copy; /* the options point to it now */
+    else
+        free(copy);
+    return ANKLE_OK;
+}
+
+ankle_status ankle_sil_run(const ankle_sil_options *o, ankle_sil_result **out, char *err,
+                           size_t err_len)
+{
+    if (!o || !out) {
+        api_error(err, err_len, "ankle_sil_run: options and out must not be NULL");
+        return ANKLE_E_ARG;
+    }
+    ankle_sil_result *r = calloc(1, sizeof *r);
+    sil_cli_args *a = malloc(sizeof *a);
+    if (!r || !a) {
+        free(r);
+        free(a);
+        api_error(err, err_len, "ankle_sil_run: out of memory");
+        return ANKLE_E_NOMEM;
+    }
+    *a = o->a; /* the walker set chosen as ankle-sil chooses it, into a copy */
+    sil_cli_choose_walker_params(a);
+    char msg[600];
+    const int rc = sil_run(&a->so, &r->r, msg, sizeof msg);
+    free(a);
+    if (rc != 0) {
+        api_error(err, err_len, "%s", msg);
+        free(r);
+        return ANKLE_E_SIL;
+    }
+    snprintf(r->final_state, sizeof r->final_state, "%s", r->r.final_mode);
+    *out = r;
+    return ANKLE_OK;
+}
+
+void ankle_sil_result_free(ankle_sil_result *r)
+{
+    free(r);
+}
+
+/* ---- the measures --------------------------------------------------------------------- */
+typedef enum { M_INT, M_U32, M_U64, M_DOUBLE, M_BOOL } measure_type;
+
+typedef struct {
+    const char *name; /* ankle-sil --json's */
+    measure_type type;
+    size_t offset; /* in sil_result */
+    bool walker;   /* only on the walker plant */
+} measure;
+
+#define RUN(n, f, t)                                                                               \
+    {                                                                                              \
+        n, t, offsetof(sil_result, f), false                                                       \
+    }
+#define WALKER(n, f, t)                                                                            \
+    {                                                                                              \
+        n, t, offsetof(sil_result, pt.f), true                                                     \
+    }
+static const measure measures[] = {
+    RUN("strides", strides, M_INT),
+    RUN("heel_strikes_detected", heel_strikes, M_U32),
+    RUN("stride_time_s", stride_time_s, M_DOUBLE),
+    RUN("peak_torque_nm", peak_torque_nm, M_DOUBLE),
+    RUN("profile_peak_nm", profile_peak_nm, M_DOUBLE),
+    RUN("net_work_j_per_stride", net_work_j_per_stride, M_DOUBLE),
+    RUN("positive_work_j_per_stride", positive_work_j_per_stride, M_DOUBLE),
+    RUN("negative_work_j_per_stride", negative_work_j_per_stride, M_DOUBLE),
+    RUN("torque_tracking_rmse_nm", torque_tracking_rmse_nm, M_DOUBLE),
+    RUN("max_abs_torque_nm", max_abs_torque_nm, M_DOUBLE),
+    RUN("max_abs_delivered_torque_nm", max_abs_delivered_nm, M_DOUBLE),
+    RUN("nonfinite_torque", nonfinite_torque, M_BOOL),
+    RUN("walking_fraction", walking_fraction, M_DOUBLE),
+    RUN("deadline_misses", deadline_misses, M_U64),
+    RUN("glitches_tolerated", glitches, M_U64),
+    RUN("frames_faulted_by_injection", frames_dropped, M_U64),
+    RUN("profile_swaps", profile_swaps, M_U64),
+    RUN("profile_rejects", profile_rejects, M_U64),
+    RUN("sim_s", sim_s, M_DOUBLE),
+    RUN("wall_s", wall_s, M_DOUBLE),
+    RUN("realtime_factor", realtime_factor, M_DOUBLE),
+    WALKER("fell", fell, M_BOOL),
+    WALKER("t_fell_s", t_fell_s, M_DOUBLE),
+    WALKER("walking_speed_m_s", walking_speed_m_s, M_DOUBLE),
+    WALKER("metabolic_cost_j_per_kg_m", metabolic_cost_j_per_kg_m, M_DOUBLE),
+    WALKER("knee_load_peak_bw_intact", knee_load_peak_bw_intact, M_DOUBLE),
+    WALKER("knee_load_peak_bw_residual", knee_load_peak_bw_residual, M_DOUBLE),
+    WALKER("wbam_range_first_half", wbam_range_first_half, M_DOUBLE),
+    WALKER("wbam_range_second_half", wbam_range_second_half, M_DOUBLE),
+    WALKER("wbam_range_difference", wbam_range_difference, M_DOUBLE),
+    WALKER("kinematics_rmse_deg", kinematics_rmse_deg, M_DOUBLE),
+    WALKER("grf_rmse_bw", grf_rmse_bw, M_DOUBLE),
+    WALKER("step_length_asymmetry", step_length_asymmetry, M_DOUBLE),
+    WALKER("stride_time_intact_s", stride_time_intact_s, M_DOUBLE),
+    WALKER("stride_time_residual_s", stride_time_residual_s, M_DOUBLE),
+    WALKER("strides_intact", strides_intact, M_INT),
+    WALKER("strides_residual", strides_residual, M_INT),
+};
+#define N_MEASURES (sizeof measures / sizeof measures[0])
+
+static double measure_value(const sil_result *r, const measure *m)
+{
+    const char *at = (const char *)r + m->offset;
+    if (m->offset == offsetof(sil_result, pt.t_fell_s) && !r->pt.fell)
+        return NAN; /* ankle-sil --json: null */
+    switch (m->type) {
+    case M_INT:
+        return *(const int *)(const void *)at;
+    case M_U32:
+        return *(const uint32_t *)(const void *)at;
+    case M_U64:
+        return (double)*(const uint64_t *)(const void *)at;
+    case M_BOOL:
+        return *(const bool *)(const void *)at ? 1.0 : 0.0;
+    case M_DOUBLE:
+        break;
+    }
+    return *(const double *)(const void *)at;
+}
+
+ankle_status ankle_sil_result_get(const ankle_sil_result *r, const char *name, double *value,
+                                  char *err, size_t err_len)
+{
+    if (!r || !name || !value) {
+        api_error(err, err_len, "ankle_sil_result_get: result, name and value must not be NULL");
+        return ANKLE_E_ARG;
+    }
+    for (size_t i = 0; i < N_MEASURES; i++)
+        if (strcmp(measures[i].name, name) == 0 && (!measures[i].walker || r->r.walker)) {
+            *value = measure_value(&r->r, &measures[i]);
+            return ANKLE_OK;
+        }
+    api_error(err, err_len, "'%s' is not a measure of this run%s", name,
+              r->r.walker ? "" : " (the bench plant has no walker measures)");
+    return ANKLE_E_ARG;
+}
+
+const char *ankle_sil_result_measure(const ankle_sil_result *r, size_t i)
+{
+    if (!r)
+        return NULL;
+    for (size_t k = 0; k < N_MEASURES; k++)
+        if (!measures[k].walker || r->r.walker) {
+            if (i == 0)
+                return measures[k].name;
+            i--;
+        }
+    return NULL;
+}
+
+uint32_t ankle_sil_result_faults(const ankle_sil_result *r)
+{
+    return r ? r->r.faults : 0;
+}
+
+const char *ankle_sil_result_final_state(const ankle_sil_result *r)
+{
+    return r ? r->final_state : NULL;
+}

@@ -140,7 +140,8 @@ void ankle_sil_options_free(ankle_sil_options *o);
 ankle_status ankle_sil_options_set(ankle_sil_options *o, const char *name, const char *value,
                                    char *err, size_t err_len);
 
-/* Run (sil_run) and give the result. */
+/* Run (sil_run) and give the result: ANKLE_E_ARG for a fault the run cannot
+ * reach (sil_check_faults), ANKLE_E_SIL for a run that could not run. */
 ankle_status ankle_sil_run(const ankle_sil_options *o, ankle_sil_result **out, char *err,
                            size_t err_len);
 void ankle_sil_result_free(ankle_sil_result *r);

@@ -108,6 +108,11 @@ ankle_status ankle_sil_run(const ankle_sil_options *o, ankle_sil_result **out, c
         api_error(err, err_len, "ankle_sil_run: options and out must not be NULL");
         return ANKLE_E_ARG;
     }
+    char msg[600];
+    if (!sil_check_faults(&o->a.so, msg, sizeof msg)) { /* as ankle-sil says it */
+        api_error(err, err_len, "--fault %s", msg);
+        return ANKLE_E_ARG;
+    }
     ankle_sil_result *r = calloc(1, sizeof *r);
     sil_cli_args *a = malloc(sizeof *a);
     if (!r || !a) {
@@ -118,7 +123,6 @@ ankle_status ankle_sil_run(const ankle_sil_options *o, ankle_sil_result **out, c
     }
     *a = o->a; /* the walker set chosen as ankle-sil chooses it, into a copy */
     sil_cli_choose_walker_params(a);
-    char msg[600];
     const int rc = sil_run(&a->so, &r->r, msg, sizeof msg);
     free(a);
     if (rc != 0) {

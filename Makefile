@@ -294,12 +294,14 @@ install: $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $(if $(filter yes,$(PYTHON_API))
 	if [ -z "$$d" ] && [ -d /run/systemd/system ]; then \
 	  echo "install: run 'systemctl daemon-reload' to load the units"; fi
 
-# libankle, its header, and ankle_ctl told where the library is (_library.py).
+# libankle, its header, ankle_ctl told where the library is (_library.py),
+# and the Python example.
 INSTALL_PYTHON_API = \
 	install -d $$d$(LIBDIR) $$d$(INCLUDEDIR) $$d$(PYTHONDIR)/ankle_ctl; \
 	install -m 0644 $(B)/$(SO_NAME) $$d$(LIBDIR)/; ln -sf $(SO_NAME) $$d$(LIBDIR)/libankle.so; \
 	install -m 0644 api/ankle_api.h $$d$(INCLUDEDIR)/; \
 	install -m 0644 api/python/ankle_ctl/__init__.py $$d$(PYTHONDIR)/ankle_ctl/; \
+	install -d $$d$(DOCDIR)/examples; install -m 0644 api/python/examples/*.py $$d$(DOCDIR)/examples/; \
 	printf '%s\n%s\n' '"""Where make install put libankle."""' 'LIBRARY = "$(LIBDIR)/$(SO_NAME)"' \
 	  >$$d$(PYTHONDIR)/ankle_ctl/_library.py; \
 	echo "install: $(SO_NAME) in $$d$(LIBDIR), ankle_ctl in $$d$(PYTHONDIR)";

@@ -149,13 +149,33 @@ ankle_status ankle_controller_reset(ankle_controller *c)
 /* t_s in microseconds; a time that is not finite, negative, beyond the
  * clock, or not after the previous one repeats the previous time, which
  * ctl_step latches as a time fault (time did not advance). */
-static uint64_t step_time_us(const ankle_controller *c, double t_s)
+static bool time_ok(double t_s)
 {
     const double us = t_s * 1e6;
-    if (!(us >= 0.0 && us < 1.8e19))
-        return c->have_t ? c->t_prev_us : 0;
-    const uint64_t t_us = (uint64_t)llround(us);
+    return us >= 0.0 && us < 1.8e19;
+}
+
+static uint64_t step_time_us(const ankle_controller *c, double t_s)
+{
+    if (!time_ok(t_s))
+        return c->t_prev_us;
+    const uint64_t t_us = (uint64_t)llround(t_s * 1e6);
     return c->have_t && t_us <= c->t_prev_us ? c->t_prev_us : t_us;
+}
+
+/* A bad time in the very first step has no previous time to repeat: one
+ * disabled cycle at t = 0 first gives it one, so the step that follows
+ * latches the time fault as any later bad time does. */
+static void start_clock(ankle_controller *c, const ctl_input *first)
+{
+    ctl_input in = *first;
+    in.t_us = 0;
+    in.enable = false;
+    in.reset = false;
+    ctl_output ignored;
+    ctl_step(&c->st, &c->cfg, &c->prof, &in, &ignored);
+    c->t_prev_us = 0;
+    c->have_t = true;
 }
 
 /* A reading as the controller's float; beyond float's range it is the
@@ -180,15 +200,17 @@ ankle_status ankle_controller_step(ankle_controller *c, const ankle_input *in, a
 {
     if (!c || !in || !out)
         return ANKLE_E_ARG;
-    const ctl_input ci = {.t_us = step_time_us(c, in->t_s),
-                          .angle_rad = reading(in->angle_rad),
-                          .velocity_rad_s = reading(in->velocity_rad_s),
-                          .temp_c = reading(in->temp_c),
-                          .load_n = reading(in->load_n),
-                          .torque_meas_nm = reading(in->torque_meas_nm),
-                          .torque_cmd_prev_nm = c->torque_prev_nm,
-                          .enable = c->enable,
-                          .reset = c->reset};
+    ctl_input ci = {.angle_rad = reading(in->angle_rad),
+                    .velocity_rad_s = reading(in->velocity_rad_s),
+                    .temp_c = reading(in->temp_c),
+                    .load_n = reading(in->load_n),
+                    .torque_meas_nm = reading(in->torque_meas_nm),
+                    .torque_cmd_prev_nm = c->torque_prev_nm,
+                    .enable = c->enable,
+                    .reset = c->reset};
+    if (!c->have_t && !time_ok(in->t_s))
+        start_clock(c, &ci);
+    ci.t_us = step_time_us(c, in->t_s);
     ctl_output co;
     ctl_step(&c->st, &c->cfg, &c->prof, &ci, &co);
     c->t_prev_us = ci.t_us;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The layer check passes on the tree and fails, naming the edge, on copies
-# with one rule broken each: an include upwards, a cycle between two
+# with one rule broken each: an include upwards (into firmware, into the C
+# API), a cycle between two
 # simulator rooms, a folder with no rule, and a hardware program whose link
 # map holds simulator code.
 set -euo pipefail
@@ -14,7 +15,7 @@ printf 'build/rel/lib/libfirmware.a(fw.o)\n' >"$tmp/build/ankle-fw.map"
 
 tree() { # NAME: a fresh copy of the sources
     mkdir -p "$tmp/$1"
-    cp -r control hal firmware sim_plant tools "$tmp/$1/"
+    cp -r api control hal firmware sim_plant tools "$tmp/$1/"
 }
 expect_fail() { # NAME MESSAGE_PATTERN
     if tools/check-layers.sh "$tmp/$1" "$tmp/build" 2>"$tmp/$1.err"; then
@@ -34,6 +35,11 @@ tree fwsim
 sed -i '0,/#include "firmware\/fw.h"/s//#include "firmware\/fw.h"\n#include "sim_plant\/walker\/walker.h"/' \
     "$tmp/fwsim/firmware/fw.c"
 expect_fail fwsim 'firmware -> sim_plant/walker is not allowed'
+
+tree apidown # the C API is above the SIL: nothing below may use it
+sed -i '0,/#include "sim_plant\/sil\/sil.h"/s//#include "sim_plant\/sil\/sil.h"\n#include "api\/ankle_api.h"/' \
+    "$tmp/apidown/sim_plant/sil/sil_cli.h"
+expect_fail apidown 'sim_plant/sil/sil_cli.h:[0-9]* includes "api/ankle_api.h": sim_plant/sil -> api is not allowed'
 
 tree cycle
 echo '#include "sim_plant/walker/walker.h"' >>"$tmp/cycle/sim_plant/analysis/svg.h"

@@ -7,11 +7,13 @@
 #      that never overwrite, yes/no only, reload and reset signals ignored
 #      until ankle-fw has its handlers; ankle-can-up's ip calls for a real
 #      controller, a vcan, a non-CAN link and a bad value;
-#   3. make install (default PREFIX, PREFIX=/usr, ARCH=arm64): paths, no
-#      placeholder left, and a second install keeps an edited /etc file;
+#   3. make install (default PREFIX, PREFIX=/usr, ARCH=arm64, PYTHON_API=no):
+#      paths, no placeholder left, a second install keeps an edited /etc
+#      file, libankle and the Python module ankle_ctl where Debian's python3
+#      finds it, the installed module loading an installed profile;
 #   4. make deb and make deb ARCH=arm64: name, control fields, conffiles,
 #      maintainer scripts, stripped programs of the architecture, manual
-#      pages, and lintian (when installed) without an error or a warning.
+#      pages, no Python API, and lintian (when installed) without an error or a warning.
 set -uo pipefail
 cd "$(dirname "$0")/../../.." || exit 1
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -153,6 +155,28 @@ grep -rl '@[A-Z]*DIR@' "$d" && fail "a placeholder left in the installed files"
 grep -q '^ExecStartPre=/usr/local/bin/ankle-fw selfcheck --config /etc/ankle-ctl/device.yaml --can %i$' \
     "$d/usr/local/lib/systemd/system/ankle-fw@.service" || fail "ExecStartPre: $(grep ExecStartPre "$d/usr/local/lib/systemd/system/ankle-fw@.service")"
 file "$d/usr/local/bin/ankle-fw" | grep -q x86-64 || fail "not this machine's ankle-fw"
+# the C API and the Python module: the library where ankle_ctl says it is,
+# and the installed module over the installed library loads an installed profile
+py=$(/usr/bin/python3 -c 'import sys; print("python%d.%d" % sys.version_info[:2])')
+pydir=$d/usr/local/lib/$py/dist-packages
+for f in lib/libankle.so.1 include/ankle_api.h lib/$py/dist-packages/ankle_ctl/__init__.py \
+    share/doc/ankle-ctl/examples/osl_loop.py; do
+    [ -f "$d/usr/local/$f" ] || fail "make install: no /usr/local/$f"
+done
+[ "$(readlink "$d/usr/local/lib/libankle.so")" = libankle.so.1 ] || fail "libankle.so is not a link to libankle.so.1"
+objdump -p "$d/usr/local/lib/libankle.so.1" | grep -q 'SONAME *libankle\.so\.1$' || fail "libankle.so.1: no SONAME"
+grep -qx 'LIBRARY = "/usr/local/lib/libankle.so.1"' "$pydir/ankle_ctl/_library.py" ||
+    fail "ankle_ctl/_library.py: $(cat "$pydir/ankle_ctl/_library.py")"
+(cd "$tmp" && env -i PATH=/usr/bin:/bin PYTHONPATH="$pydir" PYTHONDONTWRITEBYTECODE=1 \
+    ANKLE_CTL_LIBRARY="$d/usr/local/lib/libankle.so.1" /usr/bin/python3 -c '
+import sys, ankle_ctl
+assert ankle_ctl.__file__.startswith(sys.argv[1]), ankle_ctl.__file__
+assert ankle_ctl.api_version() == ankle_ctl.API_VERSION
+p = ankle_ctl.Profile(sys.argv[2])
+out = ankle_ctl.Controller(p, 1000).step(0.0, 0.0, 0.0, 0.0)
+assert p.name == "POW" and out.state == "damping", (p.name, out)
+' "$pydir" "$d/usr/local/share/ankle-ctl/profiles/pow.yaml") >"$tmp/py.out" 2>&1 ||
+    fail "the installed ankle_ctl: $(cat "$tmp/py.out")"
 echo "# edited" >>"$d/etc/ankle-ctl/device.yaml"
 cp "$d/etc/ankle-ctl/device.yaml" "$tmp/edited"
 inst "$d"
@@ -163,9 +187,16 @@ inst "$tmp/usr" PREFIX=/usr
     fail "make install PREFIX=/usr"
 grep -q '^ExecStart=/usr/libexec/ankle-ctl/ankle-fw-start %i$' "$tmp/usr/usr/lib/systemd/system/ankle-fw@.service" ||
     fail "PREFIX=/usr: $(grep ^ExecStart= "$tmp/usr/usr/lib/systemd/system/ankle-fw@.service")"
+grep -qx 'LIBRARY = "/usr/lib/libankle.so.1"' "$tmp/usr/usr/lib/python3/dist-packages/ankle_ctl/_library.py" ||
+    fail "PREFIX=/usr: ankle_ctl not in /usr/lib/python3/dist-packages, or not told /usr/lib/libankle.so.1"
+inst "$tmp/nopy" PYTHON_API=no
+[ ! -e "$tmp/nopy/usr/local/lib/libankle.so.1" ] && [ -z "$(find "$tmp/nopy" -name 'ankle_ctl' -o -name 'ankle_api.h')" ] ||
+    fail "PYTHON_API=no installed the Python API"
 inst "$tmp/arm64" ARCH=arm64
 file "$tmp/arm64/usr/local/bin/ankle-fw" | grep -q 'ARM aarch64' || fail "ARCH=arm64 installed $(file -b "$tmp/arm64/usr/local/bin/ankle-fw")"
-echo "make install: ok (PREFIX /usr/local and /usr, ARCH=arm64; an edited /etc file kept)"
+file -L "$tmp/arm64/usr/local/lib/libankle.so.1" | grep -q 'shared object, ARM aarch64' ||
+    fail "ARCH=arm64 installed libankle $(file -b "$tmp/arm64/usr/local/lib/libankle.so.1")"
+echo "make install: ok (PREFIX /usr/local and /usr, ARCH=arm64, PYTHON_API=no; an edited /etc file kept; the installed ankle_ctl loads a profile)"
 
 # ---- 4. make deb ---------------------------------------------------------------------------------
 check_deb() { # ARCH BUILD_DIR FILE_WORD
@@ -193,6 +224,7 @@ check_deb() { # ARCH BUILD_DIR FILE_WORD
     done
     [ -f "$tmp/x/lib/systemd/system/ankle-fw@.service" ] || fail "$deb: units not in /lib/systemd/system"
     [ ! -e "$tmp/x/usr/local" ] || fail "$deb: files under /usr/local"
+    [ -z "$(find "$tmp/x" -name 'libankle*' -o -name ankle_ctl)" ] || fail "$deb: holds the Python API (make deb leaves it out)"
     if command -v lintian >/dev/null; then
         lintian --tag-display-limit 0 "$deb" >"$tmp/lintian" 2>&1
         ! grep -E '^(E|W): ' "$tmp/lintian" || fail "lintian: $deb"

@@ -21,8 +21,6 @@
 # A third flavour, pic, builds the sources of libankle.so.1 (the C API,
 # api/ankle_api.h) position-independent.
 .DEFAULT_GOAL := all
-# Objects made through pattern chains (tests, benchmarks, fuzzers) are kept.
-.PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/pic/%.o $(B)/fuzz/obj/%.o
 
 # Cross builds: `make ARCH=arm64` (or armhf) builds the programs with Debian's
 # cross compiler and multiarch libraries (tools/deps.sh cross) into their own
@@ -40,6 +38,9 @@ CC       := arm-linux-gnueabihf-gcc
 else
 $(error ARCH is arm64 or armhf (empty: this machine))
 endif
+# Objects made through pattern chains (tests, benchmarks, fuzzers) are kept
+# (after B is set: the patterns are expanded where they are read).
+.PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/pic/%.o $(B)/fuzz/obj/%.o
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
             -Wformat=2 -Wvla -Wundef
 CSTD     := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE

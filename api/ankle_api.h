@@ -16,6 +16,8 @@
  *    (a profile error reads "FILE:LINE:COL: error: MESSAGE"), and the out
  *    parameters are left untouched;
  *  - units are in the names, angle and torque positive in plantarflexion.
+ *  - a function without an err parameter fails only on a NULL handle or
+ *    pointer (ANKLE_E_ARG);
  * Only the functions named ankle_* are exported (api/libankle.map).
  */
 #ifndef API_ANKLE_API_H
@@ -155,6 +157,17 @@ ankle_status ankle_sil_result_get(const ankle_sil_result *r, const char *name, d
 
 /* The i-th measure name this run has (0-based), NULL past the last. */
 const char *ankle_sil_result_measure(const ankle_sil_result *r, size_t i);
+
+/* One injected fault of the run (the i-th "fault" option set, 0-based),
+ * as ankle-sil --json's time_to_safe_ms entries: its name ("angle-nan",
+ * ...) and time T (s; 0 for can-drop and can-delay), when it took effect
+ * (t_applied_s, s; < 0: never, the run ended first), whether the firmware
+ * was already in its safe state then (already_safe, 1 or 0: no verdict),
+ * and the time from taking effect to the safe state (time_to_safe_ms; < 0:
+ * never safe). ANKLE_E_ARG past the last (or a NULL pointer). */
+ankle_status ankle_sil_result_fault(const ankle_sil_result *r, size_t i, const char **name,
+                                    double *t_s, double *t_applied_s, int *already_safe,
+                                    double *time_to_safe_ms);
 
 /* The controller faults latched in the run (mask, ankle_fault_name). */
 uint32_t ankle_sil_result_faults(const ankle_sil_result *r);

@@ -23,6 +23,9 @@ struct ankle_sil_options {
 struct ankle_sil_result {
     sil_result r;
     char final_state[sizeof(((sil_result *)0)->final_mode)];
+    int n_faults; /* the injected faults of the options, in order */
+    sil_fault_kind fault_kind[SIL_MAX_FAULTS];
+    double fault_t_s[SIL_MAX_FAULTS];
 };
 
 ankle_status ankle_sil_options_new(ankle_sil_options **out)
@@ -131,6 +134,11 @@ ankle_status ankle_sil_run(const ankle_sil_options *o, ankle_sil_result **out, c
         return ANKLE_E_SIL;
     }
     snprintf(r->final_state, sizeof r->final_state, "%s", r->r.final_mode);
+    r->n_faults = o->a.so.n_faults;
+    for (int i = 0; i < r->n_faults; i++) {
+        r->fault_kind[i] = o->a.so.faults[i].kind;
+        r->fault_t_s[i] = o->a.so.faults[i].t_s;
+    }
     *out = r;
     return ANKLE_OK;
 }
@@ -247,6 +255,21 @@ const char *ankle_sil_result_measure(const ankle_sil_result *r, size_t i)
             i--;
         }
     return NULL;
+}
+
+ankle_status ankle_sil_result_fault(const ankle_sil_result *r, size_t i, const char **name,
+                                    double *t_s, double *t_applied_s, int *already_safe,
+                                    double *time_to_safe_ms)
+{
+    if (!r || i >= (size_t)r->n_faults || !name || !t_s || !t_applied_s || !already_safe ||
+        !time_to_safe_ms)
+        return ANKLE_E_ARG;
+    *name = sil_fault_name(r->fault_kind[i]);
+    *t_s = r->fault_t_s[i];
+    *t_applied_s = r->r.fault_applied_s[i];
+    *already_safe = r->r.already_safe[i];
+    *time_to_safe_ms = r->r.time_to_safe_ms[i];
+    return ANKLE_OK;
 }
 
 uint32_t ankle_sil_result_faults(const ankle_sil_result *r)

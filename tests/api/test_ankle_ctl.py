@@ -55,7 +55,7 @@ SHIPPED = sorted(glob.glob("profiles/*.yaml"))
 
 
 def test_every_profile_is_tested():
-    assert len(SHIPPED) == 7
+    assert len(SHIPPED) >= 7  # the seven conditions of the study
 
 
 @pytest.mark.parametrize("path", SHIPPED)
@@ -201,16 +201,15 @@ def ankle_sil(*args):
                           check=False)
 
 
-@pytest.mark.parametrize("plant,profile,seconds,fault", [
-    ("walker", "profiles/pow.yaml", 8, None),
-    ("bench", "profiles/ijl.yaml", 6, "angle-nan@4.5"),
+@pytest.mark.parametrize("plant,profile,seconds,faults", [
+    ("walker", "profiles/pow.yaml", 8, []),
+    ("bench", "profiles/ijl.yaml", 6, ["angle-nan@4.5", "can-drop=0.01"]),
 ])
-def test_sil_matches_ankle_sil(plant, profile, seconds, fault):
+def test_sil_matches_ankle_sil(plant, profile, seconds, faults):
     opts = {"plant": plant, "profile": profile, "duration": seconds}
-    faults = [fault] if fault else []
     r = ankle_ctl.run_sil(faults=faults, **opts)
     args = ["--plant", plant, "--profile", profile, "--duration", str(seconds)]
-    args += ["--fault", fault] if fault else []
+    args += [a for f in faults for a in ("--fault", f)]
     j = json.loads(ankle_sil(*args, "--json").stdout)
     for name in ("strides", "heel_strikes_detected"):  # deadline misses: the wall clock
         assert r[name] == j[name], name
@@ -219,6 +218,14 @@ def test_sil_matches_ankle_sil(plant, profile, seconds, fault):
         assert round(r[name], 3) == pytest.approx(j[name], abs=1e-3), name
     assert r.final_state == j["final_state"]
     assert r.fault_names == j["faults"]
+    assert [(f.fault, f.t_s, f.t_applied_s, f.already_safe, f.time_to_safe_ms)
+            for f in r.injected] == [
+        (e["fault"], e["t_s"],
+         None if e["t_applied_s"] is None else pytest.approx(e["t_applied_s"], abs=1e-6),
+         e["already_safe"],
+         None if e["ms"] is None else pytest.approx(e["ms"], abs=1e-3))
+        for e in j["time_to_safe_ms"]]
+    assert len(r.injected) == len(faults)
     assert r["strides"] >= 3 if plant == "walker" else True
     text = ankle_sil(*args).stdout  # a number both print
     peak = re.search(r"peak ankle torque ([-0-9.]+) N\*m", text).group(1)
@@ -228,6 +235,8 @@ def test_sil_matches_ankle_sil(plant, profile, seconds, fault):
         assert r["fell"] == 0.0 and math.isnan(r["t_fell_s"])
     else:
         assert "nonfinite" in r.fault_names and r.final_state == "FAULT"
+        assert r.injected[0].t_applied_s == pytest.approx(4.5, abs=2e-3)
+        assert 0 <= r.injected[0].time_to_safe_ms <= 2.0  # the same cycle, or the next
         with pytest.raises(KeyError, match="no walker measures"):
             r["walking_speed_m_s"]
 

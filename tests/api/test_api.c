@@ -179,6 +179,12 @@ static void test_sil_options_copy_strings(void **state)
     assert_int_equal(n, 21); /* the bench: no walker measures */
     assert_string_equal(ankle_sil_result_final_state(r), "ACTIVE");
     assert_int_equal(ankle_sil_result_faults(r), 0);
+    const char *name = NULL;
+    double t_s, applied_s, ms;
+    int safe;
+    assert_int_equal(ankle_sil_result_fault(r, 0, &name, &t_s, &applied_s, &safe, &ms),
+                     ANKLE_E_ARG); /* no fault was injected */
+    assert_null(name);
     ankle_sil_result_free(r);
     ankle_sil_options_free(o);
 }

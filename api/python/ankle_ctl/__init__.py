@@ -25,7 +25,7 @@ import cffi
 
 __all__ = [
     "API_VERSION", "AnkleError", "ArgumentError", "ProfileError", "SilError",
-    "Profile", "Controller", "Output", "SilResult", "api_version", "build_version",
+    "Profile", "Controller", "Output", "SilResult", "InjectedFault", "api_version", "build_version",
     "fault_names", "run_sil",
 ]
 
@@ -85,6 +85,9 @@ void ankle_sil_result_free(ankle_sil_result *r);
 ankle_status ankle_sil_result_get(const ankle_sil_result *r, const char *name, double *value,
                                   char *err, size_t err_len);
 const char *ankle_sil_result_measure(const ankle_sil_result *r, size_t i);
+ankle_status ankle_sil_result_fault(const ankle_sil_result *r, size_t i, const char **name,
+                                    double *t_s, double *t_applied_s, int *already_safe,
+                                    double *time_to_safe_ms);
 uint32_t ankle_sil_result_faults(const ankle_sil_result *r);
 const char *ankle_sil_result_final_state(const ankle_sil_result *r);
 """
@@ -135,7 +138,7 @@ class SilError(AnkleError):
 
 
 _ERRORS = {_lib.ANKLE_E_ARG: ArgumentError, _lib.ANKLE_E_PROFILE: ProfileError,
-           _lib.ANKLE_E_SIL: SilError, _lib.ANKLE_E_NOMEM: AnkleError}
+           _lib.ANKLE_E_SIL: SilError}
 
 
 def _check(status, err=None, what=""):
@@ -270,8 +273,20 @@ class Controller:
                       bool(o.walking), bool(o.stance), bool(o.heel_strike))
 
 
+@dataclasses.dataclass(frozen=True)
+class InjectedFault:
+    """One injected fault of a SIL run (ankle-sil --json's time_to_safe_ms)."""
+    fault: str
+    t_s: float
+    t_applied_s: float  # None: never took effect (no verdict)
+    already_safe: bool  # the firmware was already safe then (no verdict)
+    time_to_safe_ms: float  # from taking effect; None: never safe
+
+
 class SilResult:
-    """A SIL run's summary (ankle-sil --json's measures, by the same names)."""
+    """A SIL run's summary: measures by ankle-sil --json's names (r[name],
+    r.measures), the latched controller faults, the final state, and the
+    injected faults with their times (r.injected)."""
 
     def __init__(self, r):
         self._r = r
@@ -285,6 +300,17 @@ class SilResult:
             i += 1
         self.faults = _lib.ankle_sil_result_faults(r)
         self.final_state = _text(_lib.ankle_sil_result_final_state(r))
+        self.injected = list(self._injected())
+
+    def _injected(self):
+        name = _ffi.new("const char **")
+        t, applied, ms = (_ffi.new("double *") for _ in range(3))
+        safe = _ffi.new("int *")
+        i = 0
+        while _lib.ankle_sil_result_fault(self._r, i, name, t, applied, safe, ms) == _lib.ANKLE_OK:
+            yield InjectedFault(_text(name[0]), t[0], applied[0] if applied[0] >= 0 else None,
+                                bool(safe[0]), ms[0] if ms[0] >= 0 else None)
+            i += 1
 
     def __getitem__(self, name):
         err = _ffi.new("char[]", _ERR_LEN)

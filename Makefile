@@ -258,9 +258,10 @@ SYSTEMDUNITDIR ?= $(PREFIX)/lib/systemd/system
 LIBDIR         ?= $(PREFIX)/lib
 INCLUDEDIR     ?= $(PREFIX)/include
 # The Python module, where Debian's /usr/bin/python3 finds it: /usr/lib/python3/dist-packages
-# for PREFIX=/usr, $(PREFIX)/lib/python3.X/dist-packages otherwise (Debian's site.py).
+# for PREFIX=/usr, $(PREFIX)/lib/python3.X/dist-packages otherwise (Debian's site.py;
+# asked only when installing, python3 for X when there is no python3).
 PYTHON_API     ?= yes
-PYTHON_VERSION := $(shell /usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+PYTHON_VERSION = $(or $(shell /usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null),3)
 PYTHONDIR      ?= $(if $(filter /usr,$(PREFIX)),$(PREFIX)/lib/python3/dist-packages,$(PREFIX)/lib/python$(PYTHON_VERSION)/dist-packages)
 INSTALL_PROGRAMS := ankle-fw ankle-profile ankle-candecode ankle-mitemu
 UNITS := ankle-can@.service ankle-fw@.service

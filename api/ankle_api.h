@@ -70,7 +70,8 @@ typedef struct ankle_controller ankle_controller;
 
 /* One cycle's sensor readings. */
 typedef struct {
-    double t_s;            /* monotonic time, s, >= 0; advancing by about 1/rate per step */
+    double t_s;            /* monotonic time, s, >= 0; advancing by about 1/rate per step
+                              (more than 5/rate after the previous step is a time fault) */
     double angle_rad;      /* joint angle */
     double velocity_rad_s; /* joint velocity */
     double load_n;         /* axial foot load, compression positive */
@@ -150,8 +151,10 @@ void ankle_sil_result_free(ankle_sil_result *r);
 
 /* A summary measure by its ankle-sil --json name ("peak_torque_nm",
  * "strides", "walking_speed_m_s", ...; ankle_sil_result_measure lists
- * them). ANKLE_E_ARG for a name that is not a measure of this run (the
- * walker's measures exist only on the walker plant). */
+ * them); a yes/no measure is 1 or 0, and one that --json writes as null
+ * (t_fell_s when the walker did not fall) is NaN. ANKLE_E_ARG for a name
+ * that is not a measure of this run (the walker's measures exist only on
+ * the walker plant). */
 ankle_status ankle_sil_result_get(const ankle_sil_result *r, const char *name, double *value,
                                   char *err, size_t err_len);
 

@@ -183,6 +183,15 @@ def test_bad_time_is_a_time_fault(pow_profile, bad_t):
     assert o.torque_nm == 0.0 or abs(o.torque_nm) <= 40.0
 
 
+@pytest.mark.parametrize("periods,faults", [(4.9, []), (5.1, ["time"])])
+def test_a_loop_that_falls_behind_faults(pow_profile, periods, faults):
+    """A step more than 5 periods after the previous one is a time fault."""
+    ctl = ankle_ctl.Controller(pow_profile, RATE_HZ)
+    walk(ctl, 0.0, 0.1)
+    t = 0.1 - 1 / RATE_HZ + periods / RATE_HZ
+    assert ctl.step(t, *gait_reading(t)).fault_names == faults
+
+
 def test_disabled_controller_damps(pow_profile):
     ctl = ankle_ctl.Controller(pow_profile, RATE_HZ)
     outs = walk(ctl, 0.0, 3 * STRIDE_S)

@@ -34,6 +34,16 @@ def test_build_version_is_the_builds():
     assert ankle_ctl.build_version() not in ("", "unknown")
 
 
+def test_a_missing_library_is_an_import_error(tmp_path):
+    env = {"PATH": "/usr/bin:/bin", "PYTHONPATH": "api/python", "PYTHONDONTWRITEBYTECODE": "1",
+           "ANKLE_CTL_LIBRARY": str(tmp_path / "libankle.so.1")}
+    r = subprocess.run(["/usr/bin/python3", "-c", "import ankle_ctl"], capture_output=True,
+                       text=True, env=env, check=False)
+    assert r.returncode == 1
+    assert "ImportError: ankle_ctl: cannot load libankle (%s" % (tmp_path / "libankle.so.1") \
+        in r.stderr
+
+
 def _header_functions():
     text = re.sub(r"/\*.*?\*/", "", open(HEADER).read(), flags=re.S)
     return set(re.findall(r"\b(ankle_\w+)\s*\(", text))

@@ -110,7 +110,11 @@ def _library_path():
 
 _ffi = cffi.FFI()
 _ffi.cdef(_CDEF)
-_lib = _ffi.dlopen(_library_path())
+try:
+    _lib = _ffi.dlopen(_library_path())
+except OSError as e:
+    raise ImportError("ankle_ctl: cannot load libankle (%s; set ANKLE_CTL_LIBRARY to its path, "
+                      "e.g. build/libankle.so.1 after make): %s" % (_library_path(), e)) from e
 
 
 class AnkleError(Exception):

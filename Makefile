@@ -10,17 +10,18 @@
 #   make fuzz       run the fuzzers for FUZZ_SECONDS each
 #   make format     rewrite sources with clang-format
 #   make compare    PROFILES side by side on the simulated patient (build/compare/report.html)
-#   make install    the device's programs, profiles, configuration and systemd units
-#                   (PREFIX, default /usr/local; DESTDIR)
+#   make install    the device's programs, profiles, configuration and systemd units,
+#                   and libankle with the Python module ankle_ctl (PREFIX, default
+#                   /usr/local; DESTDIR; PYTHON_API=no leaves the last two out)
 #   make deb        the Debian package build*/ankle-ctl_VERSION_ARCH.deb (dpkg-deb)
 #
 # Every folder below is one static library (two flavours: rel, san): its .c
 # files are its modules, `ankle_*.c` files are program entries and stay out.
 # A new module needs no line here; a new test (tests/<folder>/test_*.c) is
 # found by name and links every library (the linker takes what it uses).
+# A third flavour, pic, builds the sources of libankle.so.1 (the C API,
+# sim_plant/api/ankle_api.h) position-independent.
 .DEFAULT_GOAL := all
-# Objects made through pattern chains (tests, benchmarks, fuzzers) are kept.
-.PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/fuzz/obj/%.o
 
 # Cross builds: `make ARCH=arm64` (or armhf) builds the programs with Debian's
 # cross compiler and multiarch libraries (tools/deps.sh cross) into their own
@@ -38,6 +39,9 @@ CC       := arm-linux-gnueabihf-gcc
 else
 $(error ARCH is arm64 or armhf (empty: this machine))
 endif
+# Objects made through pattern chains (tests, benchmarks, fuzzers) are kept
+# (after B is set: the patterns are expanded where they are read).
+.PRECIOUS: $(B)/rel/%.o $(B)/san/%.o $(B)/pic/%.o $(B)/fuzz/obj/%.o
 WARN     := -Wall -Wextra -Werror -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
             -Wformat=2 -Wvla -Wundef
 CSTD     := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
@@ -46,20 +50,22 @@ SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 CFLAGS_rel := $(CSTD) $(WARN) -O2 -g
 CFLAGS_san := $(CSTD) $(WARN) -O1 -g $(SAN)
 # control/ runs on a single-precision FPU: no silent double arithmetic there.
-$(B)/rel/control/%.o $(B)/san/control/%.o: WARN += -Wdouble-promotion
+$(B)/rel/control/%.o $(B)/san/control/%.o $(B)/pic/control/%.o: WARN += -Wdouble-promotion
 EXT_LIBS := -Wl,--as-needed -lyaml -ljansson -lpthread -lm
 FUZZ_SECONDS ?= 20
 
 # ---- libraries: one per folder -----------------------------------------------
 # In link order (a library may use only those after it; make layers checks it).
-LIBS := sim fwlinux fwhost firmware hal control
+LIBS := api sim fwlinux fwhost firmware hal control
+api_DIRS      := sim_plant/api
 control_DIRS  := control
 hal_DIRS      := hal
 firmware_DIRS := firmware
 fwhost_DIRS   := firmware/host
 fwlinux_DIRS  := firmware/linux
-sim_DIRS      := $(sort $(dir $(wildcard sim_plant/*/*.c)))
-lib_src = $(filter-out %/ankle_%.c,$(foreach d,$($(1)_DIRS),$(wildcard $(d:%/=%)/*.c)))
+sim_DIRS      := $(filter-out sim_plant/api/,$(sort $(dir $(wildcard sim_plant/*/*.c))))
+# (a make pattern has one %: the entries are told by their file name)
+lib_src = $(foreach f,$(foreach d,$($(1)_DIRS),$(wildcard $(d:%/=%)/*.c)),$(if $(filter ankle_%.c,$(notdir $(f))),,$(f)))
 GEN_SRC := $(B)/gen/refdata_bovi.c $(B)/gen/version.c
 sim_EXTRA := $(B)/gen/refdata_bovi.c
 fwhost_EXTRA := $(B)/gen/version.c
@@ -82,6 +88,10 @@ $(B)/san/%.o: %.c
 	@mkdir -p $(dir $@)
 	@echo "CC san  $<"
 	@$(CC) $(CPPFLAGS) $(CFLAGS_san) -c $< -o $@
+$(B)/pic/%.o: %.c
+	@mkdir -p $(dir $@)
+	@echo "CC pic  $<"
+	@$(CC) $(CPPFLAGS) $(CFLAGS_rel) -fPIC -c $< -o $@
 # The version: rewritten only when `git describe` changes, so a build that
 # did not change the code does not rebuild.
 VERSION := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
@@ -121,6 +131,18 @@ $(B)/$(1): $(B)/rel/$(patsubst %.c,%.o,$($(1)_MAIN)) $(call libs,rel,$(call prog
 endef
 $(foreach p,$(PROGRAMS),$(eval $(call program_rule,$(p))))
 TOOLS := $(addprefix $(B)/,$(PROGRAMS))
+
+# ---- libankle.so.1: the C API for other languages (sim_plant/api/ankle_api.h) -------------------------
+# The same libraries as ankle-sil's, position-independent; only the functions
+# of the header are exported (sim_plant/api/libankle.map). The Python module over it:
+# sim_plant/api/python/ankle_ctl (cffi, ABI mode: nothing to compile for it).
+SO_LIBS := api $(SIM_LIBS)
+SO_OBJS := $(patsubst %.c,$(B)/pic/%.o,$(foreach l,$(SO_LIBS),$(call lib_src,$(l)) $($(l)_EXTRA)))
+SO_NAME := libankle.so.1
+$(B)/$(SO_NAME): $(SO_OBJS) sim_plant/api/libankle.map
+	@echo "LD so   $@"
+	@$(CC) -shared -Wl,-soname,$(SO_NAME) -Wl,--version-script=sim_plant/api/libankle.map -Wl,--no-undefined \
+	  $(SO_OBJS) -o $@ $(EXT_LIBS)
 
 # Static binaries for the SocketCAN VM (no sanitizers: they do not link statically).
 VM_PROGRAMS := ankle-fw ankle-mitemu ankle-cia402emu
@@ -164,7 +186,7 @@ $(B)/bench/%: $(B)/rel/tests/bench/%.o $(call libs,rel,$(LIBS))
 .PHONY: all sil compare test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
-	@$(MAKE) --no-print-directory $(TOOLS)
+	@$(MAKE) --no-print-directory $(TOOLS) $(B)/$(SO_NAME)
 
 deps-run:
 	@tools/deps.sh run
@@ -174,7 +196,7 @@ deps-test:
 test: deps-test
 	@$(MAKE) --no-print-directory run-tests
 
-run-tests: $(TEST_BINS) $(TOOLS) $(VM_BINS) $(TEST_HELPERS)
+run-tests: $(TEST_BINS) $(TOOLS) $(B)/$(SO_NAME) $(VM_BINS) $(TEST_HELPERS)
 	@tools/run-tests.sh $(TEST_BINS) -- $(TEST_SCRIPTS)
 
 test-socketcan: deps-test $(VM_BINS)
@@ -246,6 +268,14 @@ DATADIR        ?= $(PREFIX)/share
 DOCDIR         ?= $(DATADIR)/doc/ankle-ctl
 SYSCONFDIR     ?= /etc
 SYSTEMDUNITDIR ?= $(PREFIX)/lib/systemd/system
+LIBDIR         ?= $(PREFIX)/lib
+INCLUDEDIR     ?= $(PREFIX)/include
+# The Python module, where Debian's /usr/bin/python3 finds it: /usr/lib/python3/dist-packages
+# for PREFIX=/usr, $(PREFIX)/lib/python3.X/dist-packages otherwise (Debian's site.py;
+# asked only when installing, python3 for X when there is no python3).
+PYTHON_API     ?= yes
+PYTHON_VERSION = $(or $(shell /usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null),3)
+PYTHONDIR      ?= $(if $(filter /usr,$(PREFIX)),$(PREFIX)/lib/python3/dist-packages,$(PREFIX)/lib/python$(PYTHON_VERSION)/dist-packages)
 INSTALL_PROGRAMS := ankle-fw ankle-profile ankle-candecode ankle-mitemu ankle-report
 UNITS := ankle-can@.service ankle-fw@.service
 HELPERS := ankle-can-up ankle-fw-start
@@ -255,12 +285,12 @@ ETC_FILES := device.yaml:firmware/linux/device.yaml profile.yaml:profiles/pow.ya
              ankle-fw.env:$(SYSTEMD_SRC)/ankle-fw.env can.env:$(SYSTEMD_SRC)/can.env
 SUBST := sed -e 's|@BINDIR@|$(BINDIR)|g' -e 's|@LIBEXECDIR@|$(LIBEXECDIR)|g' \
              -e 's|@SYSCONFDIR@|$(SYSCONFDIR)|g' -e 's|@DOCDIR@|$(DOCDIR)|g'
-install: $(addprefix $(B)/,$(INSTALL_PROGRAMS))
+install: $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $(if $(filter yes,$(PYTHON_API)),$(B)/$(SO_NAME))
 	@set -e; d='$(DESTDIR)'; \
 	install -d $$d$(BINDIR) $$d$(LIBEXECDIR)/ankle-ctl $$d$(SYSTEMDUNITDIR) \
 	  $$d$(DATADIR)/ankle-ctl/profiles $$d$(DATADIR)/ankle-ctl/defaults $$d$(DOCDIR) \
 	  $$d$(SYSCONFDIR)/ankle-ctl; \
-	install -m 0755 $^ $$d$(BINDIR)/; \
+	install -m 0755 $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $$d$(BINDIR)/; \
 	for h in $(HELPERS); do $(SUBST) $(SYSTEMD_SRC)/$$h.in >$$d$(LIBEXECDIR)/ankle-ctl/$$h; \
 	  chmod 0755 $$d$(LIBEXECDIR)/ankle-ctl/$$h; done; \
 	for u in $(UNITS); do $(SUBST) $(SYSTEMD_SRC)/$$u.in >$$d$(SYSTEMDUNITDIR)/$$u; \
@@ -274,11 +304,25 @@ install: $(addprefix $(B)/,$(INSTALL_PROGRAMS))
 	    echo "install: kept $$d$(SYSCONFDIR)/ankle-ctl/$$n (the shipped one: $(DATADIR)/ankle-ctl/defaults/$$n)"; \
 	  else install -m 0644 $$f $$d$(SYSCONFDIR)/ankle-ctl/$$n; fi; \
 	done; \
+	$(if $(filter yes,$(PYTHON_API)),$(INSTALL_PYTHON_API)) \
 	echo "install: $(INSTALL_PROGRAMS) ($(B)) in $$d$(BINDIR), units in $$d$(SYSTEMDUNITDIR)"; \
 	if [ -z "$$d" ] && [ -d /run/systemd/system ]; then \
 	  echo "install: run 'systemctl daemon-reload' to load the units"; fi
 
-# `make deb`: the same install, staged with PREFIX=/usr and Debian's unit
+# libankle, its header, ankle_ctl told where the library is (_library.py),
+# and the Python example.
+INSTALL_PYTHON_API = \
+	install -d $$d$(LIBDIR) $$d$(INCLUDEDIR) $$d$(PYTHONDIR)/ankle_ctl; \
+	install -m 0644 $(B)/$(SO_NAME) $$d$(LIBDIR)/; ln -sf $(SO_NAME) $$d$(LIBDIR)/libankle.so; \
+	install -m 0644 sim_plant/api/ankle_api.h $$d$(INCLUDEDIR)/; \
+	install -m 0644 sim_plant/api/python/ankle_ctl/__init__.py $$d$(PYTHONDIR)/ankle_ctl/; \
+	install -d $$d$(DOCDIR)/examples; install -m 0644 sim_plant/api/python/examples/*.py $$d$(DOCDIR)/examples/; \
+	printf '%s\n%s\n' '"""Where make install put libankle."""' 'LIBRARY = "$(LIBDIR)/$(SO_NAME)"' \
+	  >$$d$(PYTHONDIR)/ankle_ctl/_library.py; \
+	echo "install: $(SO_NAME) in $$d$(LIBDIR), ankle_ctl in $$d$(PYTHONDIR)";
+
+# `make deb`: the same install without the Python API (a library package of
+# its own would be Debian's way), staged with PREFIX=/usr and Debian's unit
 # folder, packed by tools/deb.sh into $(B)/ankle-ctl_VERSION_ARCH.deb.
 # The manual pages come from the programs' --help: a cross build also builds
 # this machine's programs (build/) to run them.
@@ -287,7 +331,7 @@ deb: $(addprefix $(B)/,$(INSTALL_PROGRAMS)) $(if $(ARCH),deb-host-programs)
 	@tools/deps.sh deb
 	@rm -rf $(B)/deb
 	@$(MAKE) --no-print-directory install DESTDIR=$(abspath $(B))/deb/root PREFIX=/usr \
-	  SYSTEMDUNITDIR=/lib/systemd/system >/dev/null
+	  SYSTEMDUNITDIR=/lib/systemd/system PYTHON_API=no >/dev/null
 	@tools/deb.sh $(B)/deb/root $(DEB_ARCH) $(B) build
 deb-host-programs:
 	@$(MAKE) --no-print-directory ARCH= $(addprefix build/,$(INSTALL_PROGRAMS))

@@ -25,6 +25,7 @@ declare -A allowed=(
     [sim_plant/walker]="sim_plant/analysis firmware/host firmware hal control"
     [sim_plant/bench]="sim_plant/walker sim_plant/analysis firmware/host firmware hal control"
     [sim_plant/sil]="sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
+    [sim_plant/api]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
     [tools]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control"
 )
 # PROGRAM: libraries (build/rel/lib/libNAME.a) it must never contain.

@@ -97,7 +97,7 @@ static void check_torque(linter *l)
 {
     const prof_profile *p = l->p;
     const double lim = p->limits.torque_max_nm;
-    double ph, tau;
+    double ph = 0, tau = 0;
     const bool ff = worst_excess(p, false, &ph, &tau);
     if (ff) {
         const int i = main_pattern(p, (float)ph, tau);

@@ -157,8 +157,46 @@ $(B)/bench/%: $(B)/rel/tests/bench/%.o $(call libs,rel,$(LIBS))
 	@echo "LD      $@"
 	@$(CC) $(CFLAGS_rel) $^ -o $@ $(EXT_LIBS)
 
+# ---- the STM32F405 images (firmware/stm32f4/) ---------------------------------------
+# Bare metal, arm-none-eabi-gcc and newlib-nano (no heap: no _sbrk is linked,
+# so any allocation would fail to link). Two images from the same sources:
+#   ankle-stm32.elf      the board image: 1 kHz SysTick tick, bxCAN to the drive
+#   ankle-stm32-pil.elf  processor in the loop: CAN over USART1 to ankle-sil --pil
+# Each prints its flash, RAM and worst-case stack (tools/mcu-size.sh) and the
+# build fails when one does not fit the STM32F405.
+MCU_CC    := arm-none-eabi-gcc
+MCU_B     := $(B)/stm32f4
+MCU_ARCH  := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+MCU_CFLAGS := $(MCU_ARCH) -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) -Wdouble-promotion -O2 -g -ffunction-sections \
+              -fdata-sections -fstack-usage -fcallgraph-info=su -fno-common
+MCU_LDFLAGS := $(MCU_ARCH) -nostartfiles --specs=nano.specs -T firmware/stm32f4/stm32f405.ld \
+               -Wl,--gc-sections -Wl,--no-warn-rwx-segments
+# What an image links: the core, the codecs it speaks, the control law.
+MCU_CORE := $(wildcard control/*.c) firmware/fw.c firmware/device.c firmware/profile_bin.c \
+            hal/can.c hal/can_error.c hal/can_link.c hal/loadcell.c hal/motor.c hal/motor_mit.c \
+            firmware/stm32f4/startup.c firmware/stm32f4/clock.c firmware/stm32f4/usart.c \
+            firmware/stm32f4/iwdg.c firmware/stm32f4/systick.c firmware/stm32f4/board.c \
+            firmware/stm32f4/link_port.c firmware/stm32f4/format.c
+ankle-stm32-pil_SRC := $(MCU_CORE) firmware/stm32f4/ankle_stm32_pil.c firmware/stm32f4/board_drive_pil.c
+MCU_IMAGES := ankle-stm32-pil
+$(MCU_B)/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	@echo "CC m4   $<"
+	@$(MCU_CC) $(CPPFLAGS) $(MCU_CFLAGS) -c $< -o $@
+define mcu_rule
+$(MCU_B)/$(1).elf: $(patsubst %.c,$(MCU_B)/obj/%.o,$($(1)_SRC)) firmware/stm32f4/stm32f405.ld tools/mcu-size.sh
+	@echo "LD m4   $$@"
+	@$(MCU_CC) $(MCU_LDFLAGS) $(patsubst %.c,$(MCU_B)/obj/%.o,$($(1)_SRC)) -o $$@ \
+	  -Wl,-Map,$$@.map -lm -lc -lgcc
+	@tools/mcu-size.sh $$@
+endef
+$(foreach i,$(MCU_IMAGES),$(eval $(call mcu_rule,$(i))))
+stm32f4 mcu:
+	@tools/deps.sh mcu
+	@$(MAKE) --no-print-directory $(addprefix $(MCU_B)/,$(addsuffix .elf,$(MCU_IMAGES)))
+
 # ---- goals -----------------------------------------------------------------------
-.PHONY: all sil test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
+.PHONY: stm32f4 mcu all sil test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS)

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "firmware/device.h"
+#include "firmware/profile_bin.h"
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
 #include "firmware/host/profile_yaml.h"
@@ -35,6 +36,9 @@ static const char usage[] =
     "  fmt FILE [--stdout]           rewrite FILE in canonical form (its checksum must be valid)\n"
     "  sign FILE                     after a hand edit: check FILE, rewrite it in canonical form\n"
     "                                with a fresh checksum line, and say what was signed\n"
+    "  pack FILE -o OUT.bin          the binary form for a microcontroller's flash\n"
+    "                                (firmware/profile_bin.h: 584 bytes with a CRC-32;\n"
+    "                                STM32F405: st-flash write OUT.bin 0x080E0000)\n"
     "--hw-max NM: hardware torque limit to validate against (default %.0f N*m).\n"
     "Exit status: 0 ok, 1 invalid profile or I/O error, 2 usage error.\n";
 
@@ -455,6 +459,52 @@ static int cmd_sign(int argc, char **argv)
     return 0;
 }
 
+/* The binary form of a valid, signed profile, written atomically; it is
+ * decoded back and compared before it is written. */
+static int cmd_pack(int argc, char **argv)
+{
+    const char *file = NULL, *out = NULL;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "-o") == 0 && i + 1 < argc)
+            out = argv[++i];
+        else if (!file && argv[i][0] != '-')
+            file = argv[i];
+        else
+            return usage_error("pack: unexpected argument %s", argv[i]);
+    }
+    if (!file || !out)
+        return usage_error("pack needs FILE and -o OUT.bin");
+    prof_profile p, back;
+    if (load(file, &p) != 0)
+        return 1;
+    uint8_t bin[PROF_BIN_SIZE];
+    const size_t n = prof_bin_encode(&p, bin);
+    const prof_bin_error e = prof_bin_decode(bin, n, hw_max_nm, &back);
+    if (e != PROF_BIN_OK) {
+        fprintf(stderr, "ankle-profile: %s: the binary form does not decode: %s\n", file,
+                prof_bin_error_text(e));
+        return 1;
+    }
+    char err[4400];
+    file_replace r;
+    if (file_replace_begin(&r, out, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
+        return 1;
+    }
+    if (fwrite(bin, 1, n, r.f) != n) {
+        file_replace_abort(&r);
+        fprintf(stderr, "ankle-profile: cannot write %s\n", out);
+        return 1;
+    }
+    if (file_replace_commit(&r, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-profile: %s\n", err);
+        return 1;
+    }
+    printf("%s: packed \"%s\" into %s (%zu bytes, crc32 %08x)\n", file, p.name, out, n,
+           (unsigned)prof_crc32(bin, n - 4));
+    return 0;
+}
+
 /* Standard output is checked once at the end: a buffered write to a full
  * device only fails when it is flushed. */
 static int finish_stdout(int rc)
@@ -489,8 +539,8 @@ int main(int argc, char **argv)
     static const struct {
         const char *name;
         int (*fn)(int, char **);
-    } cmds[] = {{"check", cmd_check}, {"show", cmd_show}, {"table", cmd_table},
-                {"plot", cmd_plot},   {"fmt", cmd_fmt},   {"sign", cmd_sign}};
+    } cmds[] = {{"check", cmd_check}, {"show", cmd_show}, {"table", cmd_table}, {"plot", cmd_plot},
+                {"fmt", cmd_fmt},     {"sign", cmd_sign}, {"pack", cmd_pack}};
     for (size_t c = 0; c < sizeof cmds / sizeof cmds[0]; c++)
         if (strcmp(argv[i], cmds[c].name) == 0)
             return finish_stdout(cmds[c].fn(argc - i - 1, argv + i + 1));

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Check (and, as root with apt-get, install) the Debian packages a make goal needs.
-# Usage: tools/deps.sh run|test|bench|cross|deb
+# Usage: tools/deps.sh run|test|bench|cross|deb|mcu
 # A package named NAME:ARCH comes from Debian's multiarch archive; the
 # architecture is added to dpkg first (root only).
 set -euo pipefail
@@ -11,6 +11,7 @@ test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-e
            clang libclang-rt-14-dev clang-format cppcheck
            qemu-system-x86 busybox-static cpio gzip
            iproute2 # its own ip, copied into the VM: busybox's cannot set a CAN bitrate
+           qemu-system-arm # the STM32F405 images in QEMU's netduinoplus2 (tests/firmware/stm32f4/)
            python3-can # the candump log against python-can (tests/hal/test_candump_python_can.sh)
            gcc-aarch64-linux-gnu qemu-user libc6-dev:arm64 libyaml-dev:arm64 libjansson-dev:arm64
            # the package test (tests/vm/test_package.sh): make deb for both architectures,
@@ -24,6 +25,8 @@ cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-
 
 bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user
             rt-tests) # cyclictest: the latency reference of tests/bench/bench_latency.sh
+# make stm32f4: the bare-metal images (newlib-nano is in libnewlib-arm-none-eabi)
+mcu_pkgs=(gcc-arm-none-eabi libnewlib-arm-none-eabi)
 # make deb: dpkg-shlibdeps (dpkg-dev) for Depends, file to check each program's architecture
 deb_pkgs=(dpkg-dev file binutils)
 
@@ -31,9 +34,10 @@ case "${1:-}" in
 run) pkgs=("${run_pkgs[@]}") ;;
 test) pkgs=("${test_pkgs[@]}") ;;
 bench) pkgs=("${bench_pkgs[@]}") ;;
+mcu) pkgs=("${mcu_pkgs[@]}") ;;
 cross) pkgs=("${cross_pkgs[@]}") ;;
 deb) pkgs=("${deb_pkgs[@]}") ;;
-*) echo "usage: $0 run|test|bench|cross|deb" >&2; exit 2 ;;
+*) echo "usage: $0 run|test|bench|cross|deb|mcu" >&2; exit 2 ;;
 esac
 
 missing=()

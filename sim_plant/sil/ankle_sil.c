@@ -17,6 +17,7 @@ static const char usage[] =
     "                 [--strides N | --duration S] [--rate HZ]\n"
     "                 [--seed N] [--fault SPEC]... [--out DIR] [--json]\n"
     "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
+    "                 [--pil IMAGE.elf [--qemu PROGRAM]]\n"
     "Runs the firmware (1 kHz default) over the loopback CAN bus against the MIT drive\n"
     "emulator and a plant, on a lockstep simulated clock.\n"
     "  --plant P           walker (default): the neuromuscular patient "
@@ -41,7 +42,12 @@ static const char usage[] =
     "  --out DIR           write log.csv, can.log (candump format) and report.svg, with\n"
     "                      the walker also walker.csv and walker.svg (any failed write is\n"
     "                      an error naming the file)\n"
-    "  --json              print the results as one JSON object\n";
+    "  --json              print the results as one JSON object\n"
+    "  --pil IMAGE         processor in the loop: the firmware is this STM32F405 image\n"
+    "                      (build/stm32f4/ankle-stm32-pil.elf) in QEMU's netduinoplus2\n"
+    "                      (-icount shift=0), its CAN over USART1, in lockstep with the\n"
+    "                      simulation (sim_plant/sil/sil_pil.h); MIT drive, 1000 Hz\n"
+    "  --qemu PROGRAM      default qemu-system-arm\n";
 
 static int bad(const char *fmt, const char *a)
 {
@@ -103,6 +109,23 @@ static json_t *json_walker(const sil_options *o, const patient_result *p)
         p->strides_intact, "strides_residual", p->strides_residual);
 }
 
+/* PIL: the tick's instructions, mean, max and the histogram (bins of
+ * SIL_PIL_HIST_INSTR instructions, the last one open). */
+static json_t *json_pil(const sil_options *o, const sil_pil_result *p)
+{
+    json_t *hist = json_array();
+    for (int b = 0; hist && b < SIL_PIL_HIST_BINS; b++)
+        json_array_append_new(hist, json_integer(p->hist[b]));
+    const double per = SIL_PIL_INSTR_PER_COUNT;
+    return json_pack(
+        "{s:{s:o, s:o, s:o, s:o, s:o, s:i, s:o, s:o}}", "pil", "image", json_out_str(o->pil_image),
+        "ticks", json_out_uint(p->ticks), "tick_instructions_mean",
+        json_out_fixed(p->ticks ? p->counts_sum / (double)p->ticks * per : 0, 1),
+        "tick_instructions_max", json_out_fixed(p->counts_max * per, 1), "link_errors",
+        json_out_uint(p->link_errors), "histogram_bin_instructions", SIL_PIL_HIST_INSTR,
+        "histogram", hist ? hist : json_null(), "boot", json_out_str(p->text));
+}
+
 /* The results as one JSON object (NULL when out of memory). */
 static json_t *run_json(const sil_options *o, const sil_result *r)
 {
@@ -132,6 +155,8 @@ static json_t *run_json(const sil_options *o, const sil_result *r)
                                     json_out_str(r->final_mode)));
     if (r->walker)
         j = json_out_merge(j, json_walker(o, &r->pt));
+    if (r->pil.on)
+        j = json_out_merge(j, json_pil(o, &r->pil));
     return json_out_merge(j, json_pack("{s:o, s:o, s:o}", "sim_s", json_out_fixed(r->sim_s, 3),
                                        "wall_s", json_out_fixed(r->wall_s, 3), "realtime_factor",
                                        json_out_fixed(r->realtime_factor, 1)));
@@ -173,6 +198,32 @@ static void print_fault(const sil_fault *f, const sil_result *r, int i)
     }
 }
 
+/* Percentile q of the PIL histogram, in instructions (a bin's upper edge). */
+static double pil_percentile(const sil_pil_result *p, double q)
+{
+    uint64_t seen = 0;
+    for (int b = 0; b < SIL_PIL_HIST_BINS; b++) {
+        seen += p->hist[b];
+        if ((double)seen >= q * (double)p->ticks)
+            return (b + 1) * (double)SIL_PIL_HIST_INSTR;
+    }
+    return SIL_PIL_HIST_BINS * (double)SIL_PIL_HIST_INSTR;
+}
+
+static void print_pil(const sil_options *o, const sil_pil_result *p)
+{
+    if (!p->on || p->ticks == 0)
+        return;
+    const double mean = p->counts_sum / (double)p->ticks * SIL_PIL_INSTR_PER_COUNT;
+    const double max = p->counts_max * SIL_PIL_INSTR_PER_COUNT;
+    printf("  PIL: %s on the emulated STM32F405 (QEMU netduinoplus2, -icount shift=0), %llu ticks "
+           "in lockstep, link errors %u\n",
+           o->pil_image, (unsigned long long)p->ticks, p->link_errors);
+    printf("  PIL tick (fw_tick, SysTick): mean %.0f, p99 <= %.0f, max %.0f instructions; at "
+           "168 MHz and CPI 1..2 the max is %.1f..%.1f us of the 1000 us period\n",
+           mean, pil_percentile(p, 0.99), max, max / 168.0, 2 * max / 168.0);
+}
+
 static void print_summary(const sil_options *o, const sil_result *r)
 {
     printf("ankle-sil: %s on the %s plant, %.0f Hz, %.1f s simulated in %.2f s (%.0fx real time)\n",
@@ -196,6 +247,7 @@ static void print_summary(const sil_options *o, const sil_result *r)
         if (r->fw_faults & (1u << i))
             printf("%s ", fw_fault_name(1u << i));
     printf("; final state %s\n", r->final_mode);
+    print_pil(o, &r->pil);
     for (int i = 0; i < o->n_faults; i++)
         print_fault(&o->faults[i], r, i);
     if (r->walker) {
@@ -279,6 +331,8 @@ static const cli_opt options[] = {
     {"--stop-at", OPT(so.stop_at_s), .lo = 0, .hi = 36000, .why = "--stop-at needs seconds, got"},
     {"--speed-change", .kind = CLI_PARSE, .parse = parse_speed_change},
     {"--fault", .kind = CLI_PARSE, .parse = parse_fault},
+    {"--pil", OPT(so.pil_image)},
+    {"--qemu", OPT(so.qemu)},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
 

@@ -59,6 +59,26 @@ static int fail(char *err, size_t n, const char *msg)
     return -1;
 }
 
+/* What the PIL image can run: its compiled-in drive and rate, and faults
+ * that stay on the simulation's side of the wire. */
+static int check_pil_options(const sil_options *o, char *err, size_t n)
+{
+    if (strcmp(o->driver, "mit") != 0 || o->rate_hz != 1000.0)
+        return fail(err, n,
+                    "--pil: the image runs the MIT drive at 1000 Hz (--driver mit --rate 1000)");
+    for (int i = 0; i < o->n_faults; i++) {
+        const sil_fault_kind k = o->faults[i].kind;
+        if (k == SIL_F_ANGLE_NAN || k == SIL_F_PROFILE_SWAP || k == SIL_F_PROFILE_CORRUPT) {
+            snprintf(err, n,
+                     "--pil: fault %s reaches into the firmware's memory or driver, which run in "
+                     "the image",
+                     sil_fault_name(k));
+            return -1;
+        }
+    }
+    return 0;
+}
+
 static int check_options(const sil_options *o, char *err, size_t n)
 {
     if (!sil_check_faults(o, err, n))
@@ -78,7 +98,7 @@ static int check_options(const sil_options *o, char *err, size_t n)
     }
     if (!(o->rate_hz >= 500 && o->rate_hz <= 2000))
         return fail(err, n, "--rate must be 500..2000 Hz");
-    return 0;
+    return o->pil_image ? check_pil_options(o, err, n) : 0;
 }
 
 static int load_walker_set(const sil_options *o, walker_params_set *ws, char *err, size_t n)
@@ -150,6 +170,13 @@ static int set_up(sil_world *w, const walker_params_set *ws, sil_result *r, char
     w->stride_s = o->stride_s;
     sil_faults_start(w, r);
     w->st.stride_peak = -INFINITY;
+    if (o->pil_image) {
+        w->pil = sil_pil_start(o->pil_image, o->qemu, &w->prof, err, n);
+        if (!w->pil)
+            return -1;
+        r->pil.on = true;
+        snprintf(r->pil.text, sizeof r->pil.text, "%s", sil_pil_text(w->pil));
+    }
     return 0;
 }
 
@@ -169,24 +196,73 @@ static void follow_speed_changes(sil_world *w, double t_s)
     }
 }
 
-/* The firmware tick, timed in wall-clock time. */
-static void tick_firmware(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
+/* PIL: the tick runs in the image; its report fills the mirror w->fw (what
+ * the measures and the fault verdicts read). A tick is late when its
+ * instructions at CPI 1 would not fit the period at SIL_PIL_CORE_HZ. */
+static bool tick_image(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
+{
+    canlink_report rep;
+    if (sil_pil_tick(w->pil, &w->host->port, (uint32_t)k, (uint8_t)w->fw.req, t_us, &rep,
+                     w->pil_error, sizeof w->pil_error) != 0)
+        return false;
+    w->fw.req = FW_REQ_NONE;
+    fw_state *fw = &w->fw;
+    fw->mode = (fw_mode)rep.mode;
+    fw->out.cmd.safe = (rep.flags & CANLINK_R_SAFE) != 0;
+    fw->out.faults = rep.faults;
+    fw->fw_faults = rep.fw_faults;
+    fw->ctl.gait.strikes = rep.heel_strikes;
+    fw->ctl.safe.glitches = rep.glitches;
+    fw->n.frames_tx = rep.frames_tx;
+    fw->cycle = k;
+    fw->rec = (fw_record){.t_us = t_us,
+                          .cycle = k,
+                          .mode = fw->mode,
+                          .phase = rep.phase,
+                          .walking = (rep.flags & CANLINK_R_WALKING) != 0,
+                          .heel_strike = (rep.flags & CANLINK_R_HEEL) != 0,
+                          .angle_rad = rep.angle_rad,
+                          .load_n = rep.load_n,
+                          .torque_cmd_nm = rep.torque_cmd_nm,
+                          .faults = rep.faults,
+                          .fw_faults = rep.fw_faults};
+    sil_pil_result *p = &r->pil;
+    p->ticks++;
+    p->counts_sum += rep.tick_counts;
+    if (rep.tick_counts > p->counts_max)
+        p->counts_max = rep.tick_counts;
+    const double instr = rep.tick_counts * SIL_PIL_INSTR_PER_COUNT;
+    const int bin = (int)(instr / SIL_PIL_HIST_INSTR);
+    p->hist[bin < SIL_PIL_HIST_BINS ? bin : SIL_PIL_HIST_BINS - 1]++;
+    if (instr > SIL_PIL_CORE_HZ * w->dt_s)
+        r->deadline_misses++;
+    return true;
+}
+
+/* The firmware tick, timed in wall-clock time (PIL: in the image's instructions). */
+static bool tick_firmware(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
 {
     if (k == 2)
         fw_request_mode(&w->fw, FW_REQ_START);
     if (w->fw.mode == FW_STANDBY && w->st.seen_faults == 0)
         fw_request_mode(&w->fw, FW_REQ_ACTIVATE);
     sil_faults_before_tick(w, r);
-    const double tw = wall_s();
-    fw_tick(&w->fw, t_us);
-    if (wall_s() - tw > w->dt_s)
-        r->deadline_misses++;
+    if (w->pil) {
+        if (!tick_image(w, k, t_us, r))
+            return false;
+    } else {
+        const double tw = wall_s();
+        fw_tick(&w->fw, t_us);
+        if (wall_s() - tw > w->dt_s)
+            r->deadline_misses++;
+    }
     const fw_record *rec = &w->fw.rec;
     w->st.seen_faults |= rec->faults;
     sil_faults_after_tick(w, (double)t_us * 1e-6, r);
     if (!isfinite(rec->torque_cmd_nm))
         r->nonfinite_torque = true;
     r->max_abs_torque_nm = fmax(r->max_abs_torque_nm, fabs((double)rec->torque_cmd_nm));
+    return true;
 }
 
 /* The plant in sub-steps, driven by the emulated actuator; the torque it
@@ -305,7 +381,8 @@ static bool run_cycle(sil_world *w, uint64_t k, sil_result *r)
     canlb_tick(&w->bus, t_us);
     follow_speed_changes(w, t_s);
     sil_faults_due(w, t_us, r);
-    tick_firmware(w, k, t_us, r);
+    if (!tick_firmware(w, k, t_us, r))
+        return false;
     w->drive_ops->answer(w, t_us, r);
     if (w->walker && w->release_s < 0 && w->fw.mode == FW_ACTIVE)
         w->release_s = t_s + w->cfg.ctl.safety.soft_start_s;
@@ -393,6 +470,7 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     if (!w)
         return -1;
     if (set_up(w, &ws, r, err, n) != 0) {
+        sil_pil_stop(w->pil);
         char ignored[SIL_PATH_MAX + 100];
         sil_close_outputs(&w->of, ignored, sizeof ignored);
         free(w);
@@ -404,6 +482,17 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     while (k <= max_cycles && run_cycle(w, k, r))
         k++;
     r->wall_s = wall_s() - t0;
+    if (w->pil) {
+        r->pil.link_errors = sil_pil_link_errors(w->pil);
+        sil_pil_stop(w->pil);
+    }
+    if (w->pil_error[0]) {
+        snprintf(err, n, "%s", w->pil_error);
+        char ignored[SIL_PATH_MAX + 100];
+        sil_close_outputs(&w->of, ignored, sizeof ignored);
+        free(w);
+        return -1;
+    }
     finish(w, k > max_cycles ? max_cycles : k, r);
     const int rc = sil_write_reports(w, r, err, n);
     free(w);

@@ -69,7 +69,30 @@ typedef struct {
     int n_faults;
     const char *out_dir; /* NULL: no files */
     int warmup_strides;
+    /* Processor in the loop (sim_plant/sil/sil_pil.h): the firmware is this
+     * STM32F405 image in QEMU, not the host build (NULL: SIL). MIT drive,
+     * 1000 Hz; no fault that reaches into the firmware's memory or driver
+     * (angle-nan, profile-swap, profile-corrupt). */
+    const char *pil_image;
+    const char *qemu; /* NULL: qemu-system-arm */
 } sil_options;
+
+/* PIL: the image's tick, timed by its SysTick on the emulated core clock
+ * (168 MHz). Under QEMU -icount shift=0 one instruction takes 1 ns of
+ * emulated time, so SIL_PIL_INSTR_PER_COUNT instructions per count. */
+#define SIL_PIL_CORE_HZ         168e6
+#define SIL_PIL_INSTR_PER_COUNT (1e9 / SIL_PIL_CORE_HZ)
+#define SIL_PIL_HIST_BINS       48
+#define SIL_PIL_HIST_INSTR      250 /* instructions per histogram bin; the last is open */
+typedef struct {
+    bool on;
+    uint64_t ticks;
+    uint32_t counts_max;
+    double counts_sum;
+    uint32_t hist[SIL_PIL_HIST_BINS];
+    uint32_t link_errors;
+    char text[512]; /* what the image said at boot */
+} sil_pil_result;
 
 typedef struct {
     int strides;           /* measured (plant) strides */
@@ -101,8 +124,9 @@ typedef struct {
     double walking_fraction; /* of measured time */
     double profile_peak_nm;  /* the profile's peak (patterns + PD) on the able-bodied path */
     char final_mode[16];
-    bool walker;       /* the walker plant ran: */
-    patient_result pt; /* its measures */
+    sil_pil_result pil; /* pil.on: the firmware ran on the emulated STM32F405 */
+    bool walker;        /* the walker plant ran: */
+    patient_result pt;  /* its measures */
 } sil_result;
 
 void sil_default_options(sil_options *o);

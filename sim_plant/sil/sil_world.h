@@ -24,6 +24,7 @@
 #include "sim_plant/drives/mit_emulator.h"
 #include "sim_plant/sil/fault_driver.h"
 #include "sim_plant/sil/sil.h"
+#include "sim_plant/sil/sil_pil.h"
 #include "sim_plant/walker/walker_report.h"
 
 #define SIL_NBIN     101 /* gait-cycle bins of the report */
@@ -120,6 +121,8 @@ struct sil_world {
     report_bins rb;
     pose_log poses;
     out_files of;
+    sil_pil *pil;        /* PIL: the image in QEMU; w->fw is then only its mirror */
+    char pil_error[600]; /* PIL: the link failed mid-run (empty: it did not) */
 };
 
 /* sil_drives.c: "mit" or "cia402"; NULL for another name. */

@@ -141,6 +141,14 @@ $(B)/tests/%: $(B)/san/tests/%.o $(call libs,san,$(LIBS))
 	@mkdir -p $(dir $@)
 	@echo "LD san  $@"
 	@$(CC) $(CFLAGS_san) $^ -o $@ -lcmocka $(EXT_LIBS)
+# The bxCAN driver is platform code (no host library holds it): its test links
+# it with the register model it runs against.
+$(B)/tests/firmware/stm32f4/test_bxcan: $(B)/san/tests/firmware/stm32f4/test_bxcan.o \
+    $(B)/san/tests/firmware/stm32f4/bxcan_model.o $(B)/san/firmware/stm32f4/bxcan.o \
+    $(call libs,san,$(LIBS))
+	@mkdir -p $(dir $@)
+	@echo "LD san  $@"
+	@$(CC) $(CFLAGS_san) $^ -o $@ -lcmocka $(EXT_LIBS)
 TEST_SCRIPTS := $(shell find tests -name 'test_*.sh' -not -path 'tests/vm/*' | sort) \
                 tests/vm/test_socketcan.sh tests/vm/test_vm_harness.sh tests/vm/test_package.sh
 # Test helpers that are not tests themselves.
@@ -177,8 +185,10 @@ MCU_CORE := $(wildcard control/*.c) firmware/fw.c firmware/device.c firmware/pro
             firmware/stm32f4/startup.c firmware/stm32f4/clock.c firmware/stm32f4/usart.c \
             firmware/stm32f4/iwdg.c firmware/stm32f4/systick.c firmware/stm32f4/board.c \
             firmware/stm32f4/link_port.c firmware/stm32f4/format.c
+ankle-stm32_SRC     := $(MCU_CORE) firmware/stm32f4/ankle_stm32.c firmware/stm32f4/board_drive_hw.c \
+                       firmware/stm32f4/bxcan.c firmware/stm32f4/bxcan_io.c firmware/stm32f4/console.c
 ankle-stm32-pil_SRC := $(MCU_CORE) firmware/stm32f4/ankle_stm32_pil.c firmware/stm32f4/board_drive_pil.c
-MCU_IMAGES := ankle-stm32-pil
+MCU_IMAGES := ankle-stm32 ankle-stm32-pil
 $(MCU_B)/obj/%.o: %.c
 	@mkdir -p $(dir $@)
 	@echo "CC m4   $<"

@@ -81,20 +81,20 @@
 #define GPIO_AF9_CAN1   9u
 
 /* ---- USART1 (RM0090 section 30.6) ---- */
-#define USART1_BASE   0x40011000u
-#define USART_SR      0x00u
-#define USART_DR      0x04u
-#define USART_BRR     0x08u
-#define USART_CR1     0x0Cu
-#define USART_SR_ORE  (1u << 3)
-#define USART_SR_RXNE (1u << 5)
-#define USART_SR_TC   (1u << 6)
-#define USART_SR_TXE  (1u << 7)
-#define USART_CR1_RE  (1u << 2)
-#define USART_CR1_TE  (1u << 3)
+#define USART1_BASE      0x40011000u
+#define USART_SR         0x00u
+#define USART_DR         0x04u
+#define USART_BRR        0x08u
+#define USART_CR1        0x0Cu
+#define USART_SR_ORE     (1u << 3)
+#define USART_SR_RXNE    (1u << 5)
+#define USART_SR_TC      (1u << 6)
+#define USART_SR_TXE     (1u << 7)
+#define USART_CR1_RE     (1u << 2)
+#define USART_CR1_TE     (1u << 3)
 #define USART_CR1_RXNEIE (1u << 5)
-#define USART_CR1_UE  (1u << 13)
-#define USART1_IRQ    37u /* RM0090 table 61 */
+#define USART_CR1_UE     (1u << 13)
+#define USART1_IRQ       37u /* RM0090 table 61 */
 
 /* ---- NVIC ---- */
 #define NVIC_ISER0 0xE000E100u /* set-enable, 32 interrupts per word */

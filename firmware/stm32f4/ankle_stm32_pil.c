@@ -153,12 +153,12 @@ int main(void)
                                         profile_flash, why, sizeof why);
     link_say(why);
     if (st != BOARD_OK) {
-        link_say("ankle-stm32-pil: not started: the drive is never commanded");
+        link_say("not started: the drive is never commanded");
         for (;;)
             __asm__ volatile("wfi");
     }
     iwdg_start(PIL_WATCHDOG_MS);
-    snprintf(why, sizeof why, "calibration: %u instructions in %u SysTick counts",
+    snprintf(why, sizeof why, "calibration: %u instructions, %u counts",
              2u * CALIBRATION_LOOPS, (unsigned)calibrate_counts());
     link_say(why);
     usart1_rx_irq_enable();

@@ -70,9 +70,9 @@ def main():
     srv.settimeout(wait)
     conn, _ = srv.accept()
     conn.settimeout(0.2)
-    buf, ready, sent_crash, tick = b"", False, False, 0
+    buf, ready, sent_crash, tick, finished = b"", False, False, 0, False
     until = time.monotonic() + wait
-    while time.monotonic() < until:
+    while time.monotonic() < until and not finished:
         try:
             chunk = conn.recv(4096)
             if not chunk:
@@ -87,12 +87,14 @@ def main():
                 text = p.decode("ascii", "replace")
                 print("TEXT", text, flush=True)
                 ready = ready or text == "ankle-stm32-pil: ready"
+                finished = finished or text.startswith("not started")
             elif kind == 1:
                 word, dlc = struct.unpack("<IB", p[:5])
                 print("FRAME %03x %s" % (word & 0x1FFFFFFF, p[5:5 + dlc].hex()), flush=True)
             elif kind == 3:
                 t, counts, mode = struct.unpack("<IIB", p[:9])
                 print("DONE", t, counts, mode, flush=True)
+                finished = t == ticks and not crash
                 if tick < ticks:
                     tick += 1
                     conn.sendall(encode(2, struct.pack("<IB", tick, 1 if tick == 2 else 0)))

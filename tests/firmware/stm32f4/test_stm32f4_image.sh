@@ -17,7 +17,8 @@ link() { timeout 60 python3 tests/firmware/stm32f4/pil_link.py "$@"; }
 make --no-print-directory stm32f4 build/ankle-profile >"$tmp/build.log" 2>&1 ||
     { cat "$tmp/build.log"; fail "make stm32f4"; }
 for img in ankle-stm32 ankle-stm32-pil; do
-    grep -E "^$img.elf: flash [0-9]+ bytes .* worst stack [0-9]+ bytes" "$tmp/build.log" ||
+    tools/mcu-size.sh "build/stm32f4/$img.elf" | tee "$tmp/size.log"
+    grep -qE "^$img.elf: flash [0-9]+ bytes .* worst stack [0-9]+ bytes" "$tmp/size.log" ||
         fail "$img: no size line"
 done
 image=build/stm32f4/ankle-stm32-pil.elf
@@ -48,7 +49,7 @@ build/ankle-profile pack profiles/pow.yaml -o "$tmp/pow.bin" | grep -q 'packed "
 [ "$(stat -c %s "$tmp/pow.bin")" -eq 584 ] || fail "packed profile is not 584 bytes"
 link "$image" "$tmp/pow.bin" --ticks 3 --wait 10 >"$tmp/good.out"
 grep -qx "TEXT profile POW" "$tmp/good.out" || { cat "$tmp/good.out"; fail "profile not read"; }
-grep -qx "TEXT calibration: 20000 instructions in 3360 SysTick counts" "$tmp/good.out" ||
+grep -qx "TEXT calibration: 20000 instructions, 3360 counts" "$tmp/good.out" ||
     { cat "$tmp/good.out"; fail "SysTick is not 0.168 counts per instruction"; }
 grep -qx "TEXT ankle-stm32-pil: ready" "$tmp/good.out" || fail "not ready"
 grep -qE "^DONE 1 [0-9]+ 1$" "$tmp/good.out" || { cat "$tmp/good.out"; fail "tick 1 not IDLE"; }
@@ -88,4 +89,16 @@ assert kp == 0, kp
 assert abs(kd_drive - 4.0 / 64) < 5.0 / 4095, kd_drive
 print("damping frame: kd %.4f N*m*s/rad at the drive, kp 0, torque 0" % kd_drive)
 PY
+# the board image in QEMU: profile and configuration accepted; QEMU has no
+# bxCAN (its registers read 0), so the bounded wait for the initialisation
+# acknowledge ends and the image refuses to start
+timeout 4 qemu-system-arm -M netduinoplus2 -display none -monitor none -serial "file:$tmp/board.out" \
+    -kernel build/stm32f4/ankle-stm32.elf -device "loader,file=$tmp/pow.bin,addr=0x080E0000" \
+    -icount shift=0 -no-reboot 2>/dev/null || true
+tr -d '\r' <"$tmp/board.out" >"$tmp/board.txt"
+for line in "ankle-stm32: boot" "profile POW" \
+    "bxcan: I/O error (no initialisation acknowledge or no bit timing)" \
+    "ankle-stm32: not started: the drive is never commanded"; do
+    grep -qxF "$line" "$tmp/board.txt" || { cat "$tmp/board.txt"; fail "board image: no '$line'"; }
+done
 echo "test_stm32f4_image: ok"

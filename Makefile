@@ -258,6 +258,7 @@ bench: $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
 	@tools/deps.sh bench
 	@for b in $(BENCH_BINS); do $$b || exit 1; done
 	@tests/bench/bench_m4.sh
+	@tests/bench/bench_m4_tick.sh
 	@tests/bench/bench_sil.sh
 	@tests/bench/bench_walker.sh
 	@tests/bench/bench_fw_loop.sh

@@ -228,7 +228,7 @@ test-socketcan: deps-test $(VM_BINS)
 cross:
 	@tools/check-purity.sh control $(B)/cross
 
-layers: $(TOOLS)
+layers: $(TOOLS) $(addprefix $(MCU_B)/,$(addsuffix .elf,$(MCU_IMAGES)))
 	@tools/check-layers.sh . $(B)
 
 # The main job: the SIL demo, default profile, against the built-in plant.

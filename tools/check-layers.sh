@@ -94,5 +94,14 @@ for prog in "${!forbidden_libs[@]}"; do
     bad=$(grep -oE '[^ ()]+\.o\b' "$map" | grep -E "$hardware_forbidden_paths" | sort -u | head -n 3 || true)
     [ -z "$bad" ] || say "$prog links $(tr '\n' ' ' <<<"$bad")"
 done
+# The STM32F405 images (make stm32f4), when built: no simulator or tool
+# object either (the PIL image's simulation is on the host's side of the link).
+mcu_images=0
+for map in "$build"/stm32f4/*.elf.map; do
+    [ -f "$map" ] || continue
+    mcu_images=$((mcu_images + 1))
+    bad=$(grep -oE '[^ ()]+\.o\b' "$map" | grep -E "$hardware_forbidden_paths" | sort -u | head -n 3 || true)
+    [ -z "$bad" ] || say "$(basename "$map" .map) links $(tr '\n' ' ' <<<"$bad")"
+done
 [ $fail -eq 0 ] || exit 1
-echo "layers: ok ($(sort -u "$edges" 2>/dev/null | wc -l) folder edges, all allowed; ${!forbidden_libs[*]} free of simulator code)"
+echo "layers: ok ($(sort -u "$edges" 2>/dev/null | wc -l) folder edges, all allowed; ${!forbidden_libs[*]} free of simulator code; $mcu_images STM32F405 images checked)"

@@ -158,8 +158,8 @@ int main(void)
             __asm__ volatile("wfi");
     }
     iwdg_start(PIL_WATCHDOG_MS);
-    snprintf(why, sizeof why, "calibration: %u instructions, %u counts",
-             2u * CALIBRATION_LOOPS, (unsigned)calibrate_counts());
+    snprintf(why, sizeof why, "calibration: %u instructions, %u counts", 2u * CALIBRATION_LOOPS,
+             (unsigned)calibrate_counts());
     link_say(why);
     usart1_rx_irq_enable();
     link_say("ankle-stm32-pil: ready");

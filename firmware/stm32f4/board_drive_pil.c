@@ -12,5 +12,5 @@ const board_drive board_drive_config = {
     .tx = {.ratio = 8.0f, .direction = 1.0f, .zero_rad = 0.0f},
     .velocity_field_rad_s = 400.0f,
     .velocity_max_rad_s = 45.0f,
-    .name = "PIL: the SIL's emulated ak80-9 (velocity field 400 rad/s, limit 45 rad/s)",
+    .name = "PIL drive: sim ak80-9, field 400, limit 45 rad/s",
 };

@@ -62,15 +62,18 @@ static void put_double(sink *s, double x)
     }
     const double scaled = x * FIXED_DECIMALS + 0.5;
     const uint32_t whole = (uint32_t)(scaled / FIXED_DECIMALS);
-    uint32_t frac = (uint32_t)(scaled - (double)whole * FIXED_DECIMALS);
+    const uint32_t frac = (uint32_t)(scaled - (double)whole * FIXED_DECIMALS);
     put_unsigned(s, whole, 10);
     if (frac == 0)
         return;
+    const char digits[3] = {(char)('0' + frac / 100), (char)('0' + frac / 10 % 10),
+                            (char)('0' + frac % 10)};
+    int last = 2;
+    while (digits[last] == '0')
+        last--; /* frac > 0: some digit is not 0 */
     put(s, '.');
-    for (uint32_t p = 100; p > 0 && frac > 0; p /= 10) {
-        put(s, (char)('0' + frac / p));
-        frac %= p;
-    }
+    for (int i = 0; i <= last; i++)
+        put(s, digits[i]);
 }
 
 static const char *skip_spec(const char *f, va_list *ap, int *precision)

@@ -1,12 +1,14 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 #include "firmware/stm32f4/startup.h"
 
+#include <stddef.h>
+
 #include "firmware/stm32f4/regs.h"
 
 #define STM32F405_IRQS 82 /* RM0090 table 61: positions 0..81 */
 
 /* From the linker script. */
-extern uint32_t _estack, _sidata, _sdata, _edata, _sbss, _ebss;
+extern uint32_t _estack[], _sidata[], _sdata[], _edata[], _sbss[], _ebss[];
 
 void reset_handler(void) __attribute__((noreturn));
 void nmi_handler(void);
@@ -33,11 +35,13 @@ static void enable_fpu(void)
 
 void reset_handler(void)
 {
-    const uint32_t *src = &_sidata;
-    for (uint32_t *dst = &_sdata; dst < &_edata;)
-        *dst++ = *src++;
-    for (uint32_t *dst = &_sbss; dst < &_ebss;)
-        *dst++ = 0;
+    /* word counts from the linker's symbols (addresses only, no object behind them) */
+    const size_t data_words = ((uintptr_t)_edata - (uintptr_t)_sdata) / sizeof(uint32_t);
+    const size_t bss_words = ((uintptr_t)_ebss - (uintptr_t)_sbss) / sizeof(uint32_t);
+    for (size_t i = 0; i < data_words; i++)
+        _sdata[i] = _sidata[i];
+    for (size_t i = 0; i < bss_words; i++)
+        _sbss[i] = 0;
     enable_fpu();
     /* MemManage, BusFault and UsageFault get their own handlers (else they
      * escalate to HardFault); an integer division by zero traps. */
@@ -92,7 +96,7 @@ typedef void (*vector)(void);
 
 /* Cortex-M4 system exceptions, then the STM32F405's interrupts. */
 __attribute__((section(".isr_vector"), used)) const vector vector_table[16 + STM32F405_IRQS] = {
-    [0] = (vector)(uintptr_t)&_estack,
+    [0] = (vector)(uintptr_t)_estack,
     [1] = reset_handler,
     [2] = nmi_handler,
     [3] = hard_fault_handler,

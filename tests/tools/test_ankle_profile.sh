@@ -185,4 +185,19 @@ grep -q '>POW</text>' "$tmp/p.svg" && grep -q '>PASS</text>' "$tmp/p.svg" || fai
 grep -q 'gait cycle (%)' "$tmp/p.svg" || fail "axis label"
 # to a pipe it is written in place (a regular file is replaced atomically)
 $tool plot profiles/pow.yaml profiles/pass.yaml -o /dev/stdout | cmp -s - "$tmp/p.svg" || fail "plot -o /dev/stdout"
+
+# pack: the binary form of firmware/profile_bin.h (584 bytes, "ANKP", the
+# CRC-32 of bytes 0..579 in the last 4, little-endian); a profile that does
+# not load is not packed and the output is not made
+$tool pack profiles/pow.yaml -o "$tmp/pow.bin" | grep -q '^profiles/pow.yaml: packed "POW" into' ||
+    fail "pack message"
+[ "$(stat -c %s "$tmp/pow.bin")" -eq 584 ] || fail "pack size"
+[ "$(head -c 4 "$tmp/pow.bin")" = ANKP ] || fail "pack magic"
+[ "$(head -c 580 "$tmp/pow.bin" | crc32_hex)" = "$(tail -c 4 "$tmp/pow.bin" | od -An -tx1 | awk '{print $4 $3 $2 $1}')" ] ||
+    fail "pack CRC"
+cp profiles/pow.yaml "$tmp/stale.yaml"
+sed -i 's/^name: .*/name: "EDITED"/' "$tmp/stale.yaml"
+expect_rc 1 $tool pack "$tmp/stale.yaml" -o "$tmp/stale.bin" 2>/dev/null
+[ ! -e "$tmp/stale.bin" ] || fail "a profile with a stale checksum was packed"
+expect_rc 2 $tool pack profiles/pow.yaml 2>/dev/null
 echo "test_ankle_profile: ok"

@@ -24,6 +24,7 @@ cross_pkgs=("${run_pkgs[@]}" gcc-aarch64-linux-gnu gcc-arm-linux-gnueabihf qemu-
             libjansson-dev:armhf)
 
 bench_pkgs=("${run_pkgs[@]}" gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-user
+            qemu-system-arm # the whole tick on the emulated STM32F405 (tests/bench/bench_m4_tick.sh)
             rt-tests) # cyclictest: the latency reference of tests/bench/bench_latency.sh
 # make stm32f4: the bare-metal images (newlib-nano is in libnewlib-arm-none-eabi)
 mcu_pkgs=(gcc-arm-none-eabi libnewlib-arm-none-eabi)

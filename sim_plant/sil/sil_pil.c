@@ -18,10 +18,10 @@
 
 #define PROFILE_FLASH_ADDR "0x080E0000" /* firmware/stm32f4/stm32f405.ld: sector 11 */
 #define TEXT_MAX           4096
-#ifndef ICOUNT
-#define ICOUNT "shift=0"
-#endif
-#define OUT_MAX            (64 * CANLINK_MAX_MSG)
+/* one instruction per nanosecond of emulated time; sleep, align and auto
+ * shift were no faster here (the link's latency is in QEMU's USART) */
+#define QEMU_ICOUNT "shift=0"
+#define OUT_MAX     (64 * CANLINK_MAX_MSG)
 
 struct sil_pil {
     pid_t qemu;
@@ -97,7 +97,7 @@ static pid_t spawn_qemu(const sil_pil *s, const char *image, const char *qemu)
         dup2(null, 0);
     char *const argv[] = {(char *)qemu,  "-M",      "netduinoplus2", "-display", "none",
                           "-monitor",    "none",    "-serial",       serial,     "-kernel",
-                          (char *)image, "-device", loader,          "-icount",  ICOUNT,
+                          (char *)image, "-device", loader,          "-icount",  QEMU_ICOUNT,
                           "-no-reboot",  NULL};
     execvp(qemu, argv);
     fprintf(stderr, "ankle-sil: cannot run %s: %s\n", qemu, strerror(errno));

@@ -72,8 +72,10 @@ typedef struct {
 #define CANLINK_R_HEEL      (1u << 1)
 #define CANLINK_R_SAFE      (1u << 2) /* the command sent this tick was the safe output */
 
-/* CRC-16/CCITT-FALSE of n bytes, continuing from crc (start with 0xFFFF). */
+/* CRC-16/CCITT-FALSE of n bytes, continuing from crc (start with 0xFFFF):
+ * table-driven; canlink_crc16_bitwise is the same by definition (for tests). */
 uint16_t canlink_crc16(uint16_t crc, const uint8_t *data, size_t n);
+uint16_t canlink_crc16_bitwise(uint16_t crc, const uint8_t *data, size_t n);
 
 /* One message of kind with n payload bytes into out (at least
  * n + CANLINK_OVERHEAD bytes); returns its length, 0 if n > CANLINK_MAX_PAYLOAD. */

@@ -21,6 +21,21 @@ static void test_crc_check_value(void **state)
     (void)state;
     const uint8_t s[] = "123456789";
     assert_int_equal(canlink_crc16(0xFFFFu, s, 9), 0x29B1);
+    assert_int_equal(canlink_crc16_bitwise(0xFFFFu, s, 9), 0x29B1);
+    /* the table against the definition: every byte value, from several starting values */
+    test_rng r = {42};
+    for (int k = 0; k < 64; k++) {
+        uint8_t d[37];
+        for (size_t i = 0; i < sizeof d; i++)
+            d[i] = (uint8_t)rng_next(&r);
+        const uint16_t start = (uint16_t)rng_next(&r);
+        assert_int_equal(canlink_crc16(start, d, sizeof d),
+                         canlink_crc16_bitwise(start, d, sizeof d));
+    }
+    for (int b = 0; b < 256; b++) {
+        const uint8_t one = (uint8_t)b;
+        assert_int_equal(canlink_crc16(0, &one, 1), canlink_crc16_bitwise(0, &one, 1));
+    }
 }
 
 static void test_frame_round_trip(void **state)

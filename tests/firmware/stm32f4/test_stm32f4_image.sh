@@ -49,7 +49,10 @@ build/ankle-profile pack profiles/pow.yaml -o "$tmp/pow.bin" | grep -q 'packed "
 [ "$(stat -c %s "$tmp/pow.bin")" -eq 584 ] || fail "packed profile is not 584 bytes"
 link "$image" "$tmp/pow.bin" --ticks 3 --wait 10 >"$tmp/good.out"
 grep -qx "TEXT profile POW" "$tmp/good.out" || { cat "$tmp/good.out"; fail "profile not read"; }
-grep -qx "TEXT calibration: 20000 instructions, 3360 counts" "$tmp/good.out" ||
+# 20000 instructions (and the few that read the counter) at 1 ns each on a
+# 168 MHz counter: 3360 counts, +-1 for where the first count edge falls
+counts=$(sed -n 's/^TEXT calibration: 20000 instructions, \([0-9]*\) counts$/\1/p' "$tmp/good.out")
+[ -n "$counts" ] && [ "$counts" -ge 3359 ] && [ "$counts" -le 3362 ] ||
     { cat "$tmp/good.out"; fail "SysTick is not 0.168 counts per instruction"; }
 grep -qx "TEXT ankle-stm32-pil: ready" "$tmp/good.out" || fail "not ready"
 grep -qE "^DONE 1 [0-9]+ 1$" "$tmp/good.out" || { cat "$tmp/good.out"; fail "tick 1 not IDLE"; }

@@ -21,6 +21,8 @@
 /* one instruction per nanosecond of emulated time; sleep, align and auto
  * shift were no faster here (the link's latency is in QEMU's USART) */
 #define QEMU_ICOUNT "shift=0"
+#define STR_(x)     #x
+#define STR(x)      STR_(x)
 #define OUT_MAX     (64 * CANLINK_MAX_MSG)
 
 struct sil_pil {
@@ -140,8 +142,9 @@ static bool take(sil_pil *s, int want, can_port *port, uint64_t t_us)
     return want ? s->dec.kind == want : s->ready;
 }
 
-/* Read and decode until take() says so (1) or wait_s passed or the link
- * ended (0). Bytes after the message stay for the next call. */
+/* Read and decode until take() says so (1), wait_s passed (0) or the link
+ * ended (-1: QEMU exited or closed it). Bytes after the message stay for
+ * the next call. */
 static int read_until(sil_pil *s, int want, double wait_s, can_port *port, uint64_t t_us)
 {
     const double until = mono_s() + wait_s;
@@ -159,8 +162,10 @@ static int read_until(sil_pil *s, int want, double wait_s, can_port *port, uint6
         if (pr <= 0)
             return 0;
         const ssize_t got = read(s->fd, s->pend, sizeof s->pend);
+        if (got < 0 && errno == EINTR)
+            continue;
         if (got <= 0)
-            return 0;
+            return -1;
         s->pend_len = (size_t)got;
         s->pend_off = 0;
     }
@@ -214,7 +219,7 @@ sil_pil *sil_pil_start(const char *image, const char *qemu, const prof_profile *
 static int write_all(int fd, const uint8_t *p, size_t n)
 {
     while (n > 0) {
-        const ssize_t w = write(fd, p, n);
+        const ssize_t w = send(fd, p, n, MSG_NOSIGNAL); /* QEMU gone: an error, not SIGPIPE */
         if (w < 0 && errno == EINTR)
             continue;
         if (w <= 0)
@@ -240,9 +245,12 @@ int sil_pil_tick(sil_pil *s, can_port *port, uint32_t tick, uint8_t request, uin
         snprintf(err, n, "PIL: the link to the image closed at tick %u: %s", tick, strerror(errno));
         return -1;
     }
-    if (read_until(s, CANLINK_DONE, SIL_PIL_REPLY_S, port, t_us) != 1) {
-        snprintf(err, n, "PIL: no answer to tick %u within %.0f s; the image said: %s", tick,
-                 SIL_PIL_REPLY_S, s->text_len ? s->text : "nothing");
+    const int got = read_until(s, CANLINK_DONE, SIL_PIL_REPLY_S, port, t_us);
+    if (got != 1) {
+        snprintf(err, n, "PIL: %s tick %u; the image said: %s",
+                 got < 0 ? "the link closed (QEMU exited?) before the answer to"
+                         : "no answer within " STR(SIL_PIL_REPLY_S) " s to",
+                 tick, s->text_len ? s->text : "nothing");
         return -1;
     }
     canlink_unpack_report(s->dec.payload, rep);

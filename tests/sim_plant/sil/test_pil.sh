@@ -19,6 +19,17 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 make --no-print-directory stm32f4 build/ankle-sil >"$tmp/build.log" 2>&1 ||
     { cat "$tmp/build.log"; exit 1; }
+# what --pil refuses: a fault inside the firmware, a missing image, another driver
+expect_refusal() { # WHAT ARGS...: exit status 1 and a message matching WHAT
+    local what=$1 rc=0
+    shift
+    build/ankle-sil --duration 1 "$@" >/dev/null 2>"$tmp/err" || rc=$?
+    [ $rc -eq 1 ] && grep -q "$what" "$tmp/err" || { cat "$tmp/err"; echo "FAIL: $*" >&2; exit 1; }
+}
+expect_refusal "fault profile-corrupt reaches into the firmware" \
+    --pil build/stm32f4/ankle-stm32-pil.elf --fault profile-corrupt@0.5
+expect_refusal "cannot read the image" --pil "$tmp/none.elf"
+expect_refusal "runs the MIT drive at 1000 Hz" --pil build/stm32f4/ankle-stm32-pil.elf --driver cia402
 fault_t=$(awk -v s="$secs" 'BEGIN { print s - 1 }')
 args=(--profile profiles/pow.yaml --duration "$secs" --fault "driver-silent@$fault_t" --json)
 build/ankle-sil "${args[@]}" >"$tmp/host.json"

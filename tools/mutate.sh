@@ -34,6 +34,7 @@ tests_for() {
         build/tests/firmware/test_{fw,fw_sensors,profile_mailbox} ;;
     hal/loadcell.c) echo build/tests/hal/test_loadcell build/tests/firmware/test_{fw,fw_sensors} ;;
     hal/motor_cia402.c) echo build/tests/hal/test_motor_cia402 build/tests/firmware/test_fw_sensors ;;
+    firmware/stm32f4/bxcan.c) echo build/tests/firmware/stm32f4/test_bxcan ;;
     *) echo "mutate: no test set for $1" >&2; return 1 ;;
     esac
 }

@@ -102,7 +102,7 @@ static void write_mcr(uint32_t v)
     if ((v & CAN_MCR_INRQ) && !(v & CAN_MCR_SLEEP)) {
         if (model.ack_init)
             model.msr = (model.msr | CAN_MSR_INAK) & ~CAN_MSR_SLAK;
-    } else if (!(v & CAN_MCR_INRQ)) {
+    } else if (!(v & CAN_MCR_INRQ) && !model.rx_stuck) {
         model.msr &= ~CAN_MSR_INAK;
         if (v & CAN_MCR_SLEEP)
             model.msr |= CAN_MSR_SLAK;

@@ -6,7 +6,8 @@
  *   - reset values of MCR (SLEEP, DBF), MSR (SLAK), TSR (3 mailboxes
  *     empty), BTR, FMR (FINIT, CAN2SB 14)
  *   - MCR.INRQ with SLEEP clear is acknowledged in MSR.INAK (unless
- *     ack_init is false); INRQ clear leaves it; BTR is written only while INAK
+ *     ack_init is false); INRQ clear leaves it (unless rx_stuck: the bus never
+ *     shows the 11 recessive bits); BTR is written only while INAK
  *   - filter mode, scale and FIFO registers only while FMR.FINIT; a bank's
  *     values only while FINIT or the bank is inactive; 32-bit identifier-list
  *     matching of active banks
@@ -37,6 +38,7 @@ typedef struct {
     uint32_t rir[3], rdtr[3], rdlr[3], rdhr[3]; /* FIFO 0, oldest first */
     int fifo_n;
     bool ack_init; /* the peripheral acknowledges initialisation requests */
+    bool rx_stuck; /* RX held dominant: init is never left (11 recessive bits needed) */
     bool stalled;  /* nothing on the bus acknowledges: pending mailboxes stay */
     can_frame sent[MODEL_SENT];
     int n_sent;

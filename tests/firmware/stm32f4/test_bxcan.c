@@ -65,6 +65,10 @@ static void test_init_without_acknowledge(void **state)
     const bxcan_config c = drive_and_loadcell();
     assert_int_equal(bxcan_init(&p, &c), CAN_E_IO);
     assert_int_equal(model.btr_written_in_init, 0);
+    model_reset();
+    model.rx_stuck = true; /* initialisation acknowledged, but never left */
+    assert_int_equal(bxcan_init(&p, &c), CAN_E_IO);
+    assert_true(model.msr & CAN_MSR_INAK);
 }
 
 static void test_bit_timing(void **state)
@@ -116,15 +120,18 @@ static void test_filters_pass_only_the_configured_ids(void **state)
     assert_memory_equal(f.data, load.data, 4);
     assert_int_equal(can_recv(&p.base, &f, 0), CAN_E_AGAIN);
 
-    /* an odd number of IDs, and extended ones */
+    /* an odd number of IDs, and extended ones; nothing else passes (not ID 0) */
     model_reset();
-    bxcan_config c = drive_and_loadcell();
-    c.ids[2] = 0x1ABCDE;
-    c.extended[2] = true;
-    c.n_ids = 3;
+    bxcan_config c = {.apb1_hz = APB1_HZ,
+                      .bitrate = 1000000u,
+                      .ids = {0x120, 0x7FF, 0x1ABCDE},
+                      .extended = {false, false, true},
+                      .n_ids = 3};
     assert_int_equal(bxcan_init(&p, &c), CAN_OK);
     assert_true(model_deliver(&(can_frame){.id = 0x1ABCDE, .extended = true, .len = 0}));
     assert_false(model_deliver(&(can_frame){.id = 0x1ABCDF, .extended = true, .len = 0}));
+    assert_false(model_deliver(&(can_frame){.id = 0x000, .len = 8}));
+    assert_false(model_deliver(&(can_frame){.id = 0x000, .extended = true, .len = 8}));
     assert_int_equal(can_recv(&p.base, &f, 0), CAN_OK);
     assert_true(f.extended);
     assert_int_equal(f.id, 0x1ABCDE);

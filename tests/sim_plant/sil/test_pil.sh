@@ -10,8 +10,8 @@
 #   instruction count per tick beyond 168,000: the period at 168 MHz, CPI 1),
 #   no link errors; not fallen; walking speed within 5 % of the host's;
 #   the same latched faults; time to the safe state <= the host's
-# About 9 ms of wall time per tick on a loaded 2-core machine: 30 s took
-# 264 s (README, STM32F405). PIL_SECONDS=30 for the whole walk.
+# About 8..9 ms of wall time per tick on a loaded 2-core machine: 30 s took
+# 244..264 s (README, STM32F405). PIL_SECONDS=30 for the whole walk.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 secs=${PIL_SECONDS:-8}

@@ -12,8 +12,10 @@
  * (drive emulator, walker, load cell). Time is the tick count on both
  * sides; no wall clock is involved, so the run is the same at any host
  * load. The image's DONE report fills the SIL's mirror of the firmware's
- * record (mode, faults, torques), so the measures and fault verdicts are
- * the SIL's own code.
+ * record (mode, faults, the commanded torque, phase, angle, load), so the
+ * measures and fault verdicts are the SIL's own code. With --out, log.csv's
+ * other firmware columns (velocity, the pattern and PD parts, the drive's
+ * torque and temperature) read 0: the report does not carry them.
  */
 #ifndef SIM_PLANT_SIL_SIL_PIL_H
 #define SIM_PLANT_SIL_SIL_PIL_H

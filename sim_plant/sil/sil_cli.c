@@ -69,6 +69,8 @@ const cli_opt sil_cli_options[] = {
     {"--stop-at", OPT(so.stop_at_s), .lo = 0, .hi = 36000, .why = "--stop-at needs seconds, got"},
     {"--speed-change", .kind = CLI_PARSE, .parse = parse_speed_change},
     {"--fault", .kind = CLI_PARSE, .parse = parse_fault},
+    {"--pil", OPT(so.pil_image)},
+    {"--qemu", OPT(so.qemu)},
 };
 const size_t sil_cli_n_options = sizeof sil_cli_options / sizeof sil_cli_options[0];
 

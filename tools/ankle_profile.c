@@ -153,11 +153,11 @@ static int cmd_check(int argc, char **argv)
 {
     bool strict = false;
     int bad = 0, files = 0;
+    for (int i = 0; i < argc; i++) /* --strict anywhere holds for every FILE */
+        strict = strict || strcmp(argv[i], "--strict") == 0;
     for (int i = 0; i < argc; i++) {
-        if (strcmp(argv[i], "--strict") == 0) {
-            strict = true;
+        if (strcmp(argv[i], "--strict") == 0)
             continue;
-        }
         if (argv[i][0] == '-')
             return usage_error("check: unknown option %s", argv[i]);
         files++;
@@ -285,7 +285,7 @@ static int cmd_table(int argc, char **argv)
  * patterns alone are not the total moment it measures), one line per
  * profile as the firmware commands it (clamped to the profile's torque
  * limit, its dashed pair), and where the clamp cut the curve the unclamped
- * one thin and dashed; the able-bodied toe-off; --per-kg divides by the
+ * one thin and dashed; the able-bodied toe-off; --per-kg divides each by its
  * mass. */
 typedef struct {
     int nf;
@@ -293,7 +293,8 @@ typedef struct {
     double x[PLOT_N], lo[PLOT_N], hi[PLOT_N], mean[PLOT_N], y[MAX_PLOT][PLOT_N],
         raw[MAX_PLOT][PLOT_N];
     bool clamped[MAX_PLOT];
-    double ymin, ymax, m_kg, scale, toe_off_pct;
+    double ymin, ymax, m_kg, toe_off_pct;
+    double scale[MAX_PLOT]; /* 1, or per kg: 1 / the profile's own mass */
     bool ff_only, per_kg;
 } plot_data;
 
@@ -320,12 +321,13 @@ static void plot_profile(plot_data *d, int i, double mass_override_kg)
     if (mass_override_kg > 0 && q.units == PROF_UNITS_NM_PER_KG)
         q.body_mass_kg = (float)mass_override_kg;
     const double lim = (double)q.limits.torque_max_nm;
+    d->scale[i] = d->per_kg ? 1.0 / mass_of(&d->profs[i], mass_override_kg) : 1.0;
     for (int k = 0; k < PLOT_N; k++) {
         const double ph = k / (PLOT_N - 1.0);
         const double tau = d->ff_only ? (double)prof_ff_torque_nm(&q, (float)ph)
                                       : metrics_torque_nm(&q, ph, DEFAULT_STRIDE_S);
-        d->raw[i][k] = d->scale * tau;
-        d->y[i][k] = d->scale * fmax(-lim, fmin(lim, tau));
+        d->raw[i][k] = d->scale[i] * tau;
+        d->y[i][k] = d->scale[i] * fmax(-lim, fmin(lim, tau));
         d->clamped[i] |= fabs(tau) > lim;
         widen(d, d->raw[i][k]);
     }
@@ -334,7 +336,6 @@ static void plot_profile(plot_data *d, int i, double mass_override_kg)
 static void plot_compute(plot_data *d, double mass_override_kg)
 {
     d->m_kg = mass_of(&d->profs[0], mass_override_kg);
-    d->scale = d->per_kg ? 1.0 / d->m_kg : 1.0;
     const double ref_scale = d->per_kg ? 1.0 : d->m_kg;
     d->ymin = d->ymax = 0;
     d->toe_off_pct = ref_toe_off_pct();
@@ -353,7 +354,7 @@ static void plot_compute(plot_data *d, double mass_override_kg)
     for (int i = 0; i < d->nf; i++) {
         d->clamped[i] = false;
         plot_profile(d, i, mass_override_kg);
-        const double lim = d->scale * (double)d->profs[i].limits.torque_max_nm;
+        const double lim = d->scale[i] * (double)d->profs[i].limits.torque_max_nm;
         widen(d, 1.05 * lim);
         widen(d, -1.05 * lim);
     }
@@ -371,7 +372,7 @@ static void plot_curves(svg_panel *panel, const plot_data *d)
             snprintf(label, sizeof label, "%s before the clamp", d->profs[i].name);
             svg_legend(panel, label, svg_color(i), false);
         }
-        const double lim = d->scale * (double)d->profs[i].limits.torque_max_nm;
+        const double lim = d->scale[i] * (double)d->profs[i].limits.torque_max_nm;
         svg_hline(panel, lim, svg_color(i), "8 4");
         svg_hline(panel, -lim, svg_color(i), "8 4");
         snprintf(label, sizeof label, "%s limit +-%.0f N*m", d->profs[i].name,

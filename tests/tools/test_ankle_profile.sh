@@ -208,6 +208,9 @@ out=$($tool check profiles/*.yaml) || fail "the shipped profiles: $out"
 [ "$(grep -c ': warning: ' <<<"$out")" = 1 ] && grep -q '^profiles/pass.yaml:[0-9]*:[0-9]*: warning: patterns plus PD on the able-bodied path reach -2[0-9.]* N\*m' <<<"$out" ||
     fail "shipped profiles: $out"
 $tool check --strict profiles/pow.yaml >/dev/null || fail "--strict refused POW"
+# --strict holds for every FILE wherever it is (after the file too)
+if $tool check profiles/pass.yaml --strict >/dev/null; then fail "check FILE --strict accepted PASS"; fi
+if $tool check profiles/pow.yaml profiles/pass.yaml --strict >/dev/null; then fail "--strict last accepted PASS"; fi
 
 # show has units; plot writes a complete SVG with a legend entry per profile
 $tool show profiles/pow.yaml | grep -q 'peak_N\*m' || fail "show"
@@ -229,6 +232,13 @@ $tool plot profiles/pow.yaml --ff -o "$tmp/ff.svg"
 grep -q 'able-bodied mean' "$tmp/ff.svg" && fail "--ff drew the total-moment band against the patterns alone"
 $tool plot profiles/pow.yaml --per-kg -o "$tmp/kg.svg"
 grep -q 'plantarflexion + (N\*m/kg)' "$tmp/kg.svg" || fail "--per-kg axis"
+# per kg, each profile by its own mass: the patterns of POW for 100 kg are POW's
+sed -e 's/^body_mass_kg: 72.2/body_mass_kg: 100/' -e 's/^name: "POW"/name: "POW100"/' profiles/pow.yaml >"$tmp/pow100.yaml"
+$tool sign "$tmp/pow100.yaml" >/dev/null
+$tool plot profiles/pow.yaml "$tmp/pow100.yaml" --ff --per-kg -o "$tmp/kg2.svg"
+[ "$(grep -c 'stroke-width="2.0"' "$tmp/kg2.svg")" = 2 ] || fail "--per-kg: not 2 curves"
+[ "$(grep 'stroke-width="2.0"' "$tmp/kg2.svg" | sed 's/.*points="\([^"]*\)".*/\1/' | sort -u | wc -l)" = 1 ] ||
+    fail "--per-kg: one profile for two masses drawn as two curves"
 # to a pipe it is written in place (a regular file is replaced atomically)
 $tool plot profiles/pow.yaml profiles/pass.yaml -o /dev/stdout | cmp -s - "$tmp/p.svg" || fail "plot -o /dev/stdout"
 echo "test_ankle_profile: ok"

@@ -131,8 +131,10 @@ static int read_summary(const char *dir, json_t **summary, char *err, size_t n)
         return 0;
     json_error_t je;
     if (!(*summary = json_load_file(path, 0, &je)) || !json_is_object(*summary)) {
-        snprintf(err, n, "%s:%d:%d: %s", path, je.line, je.column,
-                 *summary ? "not a JSON object" : je.text);
+        if (*summary)
+            snprintf(err, n, "%s: not a JSON object", path);
+        else
+            snprintf(err, n, "%s:%d:%d: %s", path, je.line, je.column, je.text);
         json_decref(*summary);
         *summary = NULL;
         return -1;
@@ -161,22 +163,41 @@ static int load_run(report_run *r, const char *arg, const char *label, double ma
         if (read_summary(arg, &summary, err, sizeof err) != 0)
             return bad(err, NULL);
     } else {
+        if (strlen(arg) >= sizeof path)
+            return bad("path too long:", arg);
         snprintf(path, sizeof path, "%s", arg);
     }
     if (report_read_run(r, path, summary, err, sizeof err) != 0) {
         report_free_run(r);
         return bad(err, NULL);
     }
+    if (r->cut_line)
+        fprintf(
+            stderr,
+            "ankle-report: warning: %s:%lu: the last row is cut short (no end of line), left out\n",
+            path, r->cut_line);
     if (label)
         snprintf(r->label, sizeof r->label, "%s", label);
     else
         default_label(r, arg);
-    if (!(r->body_mass_kg > 0) || mass_kg > 0)
+    if (!(r->body_mass_kg > 0)) /* --mass: for a log that names none */
         r->body_mass_kg = mass_kg > 0 ? mass_kg : NAN;
     return 0;
 }
 
 typedef int (*writer)(FILE *, const report_run *, int, const report_options *, char *, size_t);
+
+/* path names the same file as one of the logs read: writing it would destroy the trial. */
+static bool is_a_run(const char *path, const report_run *runs, int n)
+{
+    struct stat out, in;
+    if (stat(path, &out) != 0)
+        return false;
+    for (int i = 0; i < n; i++)
+        if (stat(runs[i].path, &in) == 0 && in.st_dev == out.st_dev && in.st_ino == out.st_ino)
+            return true;
+    return false;
+}
 
 static int write_file(const char *path, writer w, const report_run *runs, int n,
                       const report_options *o)
@@ -215,6 +236,9 @@ int main(int argc, char **argv)
         loaded--;
     const report_options o = {
         .per_kg = a.per_kg, .torque_limit_nm = a.torque_limit_nm, .version = ankle_version};
+    if (rc == 0 && (is_a_run(a.svg, runs, a.nruns) || (a.html && is_a_run(a.html, runs, a.nruns))))
+        rc = bad("refusing to write over a log it reads:",
+                 is_a_run(a.svg, runs, a.nruns) ? a.svg : a.html);
     if (rc == 0)
         rc = write_file(a.svg, report_write_svg, runs, a.nruns, &o);
     if (rc == 0 && a.html)

@@ -24,9 +24,13 @@ void run_events_free(run_events *e)
 
 static void append(run_event *ev, const event_sample *x)
 {
+    if (x->t_s > ev->t_s + EVENTS_POST_S) { /* after a gap in time it may be far beyond */
+        ev->open = false;
+        return;
+    }
     if (ev->nrows < EVENTS_ROWS_MAX)
         ev->rows[ev->nrows++] = *x;
-    if (x->t_s > ev->t_s + EVENTS_POST_S || ev->nrows == EVENTS_ROWS_MAX)
+    if (ev->nrows == EVENTS_ROWS_MAX)
         ev->open = false;
 }
 
@@ -54,7 +58,7 @@ void run_events_add(run_events *e, const run_row *row)
     const double *v = row->v;
     const double joint =
         isnan(v[RUN_TORQUE_DELIVERED_NM]) ? v[RUN_TORQUE_MEAS_NM] : v[RUN_TORQUE_DELIVERED_NM];
-    const event_sample x = {(float)v[RUN_T_S], (float)v[RUN_TORQUE_CMD_NM], (float)joint,
+    const event_sample x = {v[RUN_T_S], (float)v[RUN_TORQUE_CMD_NM], (float)joint,
                             (float)v[RUN_ANGLE_DEG], row->state};
     const bool faulted = row->faults[0] != '\0';
     if (faulted && !e->was_faulted)

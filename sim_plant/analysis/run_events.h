@@ -22,7 +22,8 @@
 typedef enum { EVENT_FAULT, EVENT_FALL } event_kind;
 
 typedef struct {
-    float t_s, torque_cmd_nm, torque_joint_nm, angle_deg;
+    double t_s;
+    float torque_cmd_nm, torque_joint_nm, angle_deg;
     fw_mode state;
 } event_sample;
 

@@ -44,11 +44,16 @@ static bool read_line(run_reader *r, char *buf, size_t n, bool *too_long)
     if (!fgets(buf, (int)n, r->f))
         return false;
     r->line++;
-    const size_t len = strlen(buf);
-    if (len > 0 && buf[len - 1] == '\n')
-        buf[len - 1] = '\0';
-    else if (!feof(r->f))
+    size_t len = strlen(buf);
+    if (len > 0 && buf[len - 1] == '\n') {
+        buf[--len] = '\0';
+        if (len > 0 && buf[len - 1] == '\r') /* a log that went through Windows */
+            buf[--len] = '\0';
+    } else if (!feof(r->f)) {
         *too_long = true;
+    } else {
+        r->unterminated = true; /* the last line, without its end of line */
+    }
     return true;
 }
 
@@ -103,8 +108,11 @@ static int parse_header(run_reader *r, char *line, char *err, size_t n)
     for (int c = 0; c < RUN_NCOLUMNS; c++) {
         r->field_of[c] = -1;
         for (int i = 0; i < k; i++)
-            if (strcmp(field[i], column_names[c]) == 0)
+            if (strcmp(field[i], column_names[c]) == 0) {
+                if (r->field_of[c] >= 0)
+                    return fail(r, err, n, "a column twice: ", column_names[c]);
                 r->field_of[c] = i;
+            }
         if (c < FIRST_SIL_COLUMN && r->field_of[c] < 0)
             return fail(r, err, n, "no column ", column_names[c]);
     }
@@ -185,7 +193,11 @@ int run_next(run_reader *r, run_row *row, char *err, size_t n)
     if (!read_line(r, line, sizeof line, &too_long))
         return ferror(r->f) ? fail(r, err, n, "read error", NULL) : 0;
     if (too_long)
-        return fail(r, err, n, "line too long", NULL);
+        return fail(r, err, n, "line too long (or a NUL byte in it)", NULL);
+    if (r->unterminated) { /* every writer ends a row with its end of line */
+        r->cut_line = r->line;
+        return 0;
+    }
     const int k = split(line, field, RUN_FIELDS_MAX);
     if (k != r->nfields) {
         char what[80];

@@ -7,10 +7,10 @@
  * columns are optional, every column of TELEMETRY_COLUMNS is required, and
  * columns it does not know are skipped. The format is this project's own
  * (numbers, state and fault names; never a quoted field), so a field is the
- * text between two commas.
+ * text between two commas; a line may end in CR LF.
  *
  * Every refusal names the place: "PATH:LINE: what" (a missing column, a
- * field that is not a number, a row with too few or too many fields, an
+ * column named twice, a field that is not a number, a row with too few or too many fields, an
  * unknown state, time going backwards).
  */
 #ifndef SIM_PLANT_ANALYSIS_RUN_LOG_H
@@ -64,6 +64,8 @@ typedef struct {
     int field_of[RUN_NCOLUMNS]; /* the field index of each column, -1 when absent */
     int nfields;
     double last_t_s;
+    bool unterminated;      /* the line just read had no end of line */
+    unsigned long cut_line; /* a last row cut short (no end of line), left out; 0: none */
 } run_reader;
 
 /* The name of a column as the header spells it. */
@@ -73,7 +75,10 @@ const char *run_column_name(run_column c);
  * in err (nothing left open). */
 int run_open(run_reader *r, const char *path, char *err, size_t n);
 
-/* The next row: 1, 0 at the end of the file, -1 with "PATH:LINE: reason". */
+/* The next row: 1, 0 at the end of the file, -1 with "PATH:LINE: reason".
+ * A last line without its end of line is a row whose write stopped (a full
+ * disk, a crash, a power cut): it ends the file, its line in cut_line, so a
+ * trial is read up to its last whole row. */
 int run_next(run_reader *r, run_row *row, char *err, size_t n);
 
 void run_close(run_reader *r);

@@ -64,6 +64,7 @@ int report_read_run(report_run *run, const char *path, json_t *summary, char *er
         snprintf(err, n, "%s: out of memory", path);
     else
         rc = read_rows(run, &rd, err, n);
+    run->cut_line = rd.cut_line;
     run_close(&rd);
     return rc < 0 ? -1 : 0;
 }
@@ -125,7 +126,8 @@ static int table_strides(const report_run *runs, int n, const report_options *o,
 {
     int k = 0;
     snprintf(t[k].name, sizeof t[k].name, "strides counted");
-    snprintf(t[k + 1].name, sizeof t[k + 1].name, "strides rejected (not ACTIVE, a fault, length)");
+    snprintf(t[k + 1].name, sizeof t[k + 1].name,
+             "strides rejected (not ACTIVE, fault, gap, length)");
     for (int i = 0; i < n; i++) {
         t[k].v[i] = runs[i].st.strides;
         t[k + 1].v[i] = runs[i].st.rejected;
@@ -186,11 +188,15 @@ static void cell(const table_row *t, int i, bool with_diff, char *out, size_t n)
         snprintf(out, n, "-");
         return;
     }
-    int k = snprintf(out, n, "%.*f", t->decimals, v);
+    /* beyond 1e9 in %g: %f's hundreds of digits would be cut to a wrong number */
+    const bool big =
+        fabs(v) >= 1e9 || fabs(t->sd[i]) >= 1e9 || (with_diff && i > 0 && fabs(v - t->v[0]) >= 1e9);
+    const int d = big ? 4 : t->decimals;
+    int k = snprintf(out, n, big ? "%.*g" : "%.*f", d, v);
     if (isfinite(t->sd[i]) && k > 0 && (size_t)k < n)
-        k += snprintf(out + k, n - (size_t)k, " +- %.*f", t->decimals, t->sd[i]);
+        k += snprintf(out + k, n - (size_t)k, big ? " +- %.*g" : " +- %.*f", d, t->sd[i]);
     if (with_diff && i > 0 && isfinite(t->v[0]) && k > 0 && (size_t)k < n)
-        snprintf(out + k, n - (size_t)k, " (%+.*f)", t->decimals, v - t->v[0]);
+        snprintf(out + k, n - (size_t)k, big ? " (%+.*g)" : " (%+.*f)", d, v - t->v[0]);
 }
 
 /* ---- the gait cycle --------------------------------------------------------------- */
@@ -332,8 +338,13 @@ static void draw_event(FILE *f, double top, const report_run *run, int color, co
         x[i] = ev->rows[i].t_s - ev->t_s;
         cmd[i] = ev->rows[i].torque_cmd_nm;
         joint[i] = ev->rows[i].torque_joint_nm;
-        y0 = fmin(y0, fmin(cmd[i], joint[i]));
-        y1 = fmax(y1, fmax(cmd[i], joint[i]));
+        for (int c = 0; c < 2; c++) { /* an infinite value would make the scale NaN */
+            const double v = c ? joint[i] : cmd[i];
+            if (isfinite(v)) {
+                y0 = fmin(y0, v);
+                y1 = fmax(y1, v);
+            }
+        }
     }
     svg_nice_range(&y0, &y1);
     char title[2 * RUN_TEXT_MAX + 96];

@@ -36,6 +36,7 @@ typedef struct {
     double body_mass_kg; /* NaN: unknown */
     bool sil;
     unsigned long rows;
+    unsigned long cut_line; /* a last row cut short and left out (run_log.h); 0: none */
     double duration_s;
     strides st;
     run_events ev;

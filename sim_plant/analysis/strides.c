@@ -10,6 +10,7 @@
 int strides_init(strides *s)
 {
     memset(s, 0, sizeof *s);
+    s->last_cycle = NAN;
     s->rows = malloc(STRIDES_ROWS_MAX * sizeof *s->rows);
     return s->rows ? 0 : -1;
 }
@@ -119,12 +120,15 @@ void strides_add(strides *s, const run_row *row)
     const double *v = row->v;
     const double joint =
         isnan(v[RUN_TORQUE_DELIVERED_NM]) ? v[RUN_TORQUE_MEAS_NM] : v[RUN_TORQUE_DELIVERED_NM];
-    const stride_sample x = {(float)v[RUN_T_S],
+    const stride_sample x = {v[RUN_T_S],
                              (float)v[RUN_TORQUE_CMD_NM],
                              (float)joint,
                              (float)v[RUN_ANGLE_DEG],
                              (float)(v[RUN_VELOCITY_DEG_S] * RAD_PER_DEG),
                              (float)v[RUN_LOAD_N]};
+    if (!isnan(s->last_cycle) && !(v[RUN_CYCLE] == s->last_cycle + 1))
+        s->clean = false; /* a row missing: the stride under way ends here or later */
+    s->last_cycle = v[RUN_CYCLE];
     if (v[RUN_HEEL_STRIKE] == 1.0) {
         if (s->started)
             end_stride(s, v[RUN_T_S]);

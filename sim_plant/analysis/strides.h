@@ -2,8 +2,11 @@
 /*
  * Strides of a telemetry log, fed one row at a time: a stride runs from one
  * heel strike the firmware detected to the next. A stride counts when every
- * row of it is ACTIVE with no fault latched and it lasts STRIDES_MIN_S to
- * STRIDES_MAX_S; the others are counted as rejected. Each counted stride is
+ * row of it is ACTIVE with no fault latched, no row is missing (the cycle
+ * numbers follow one another up to the next heel strike: a telemetry row
+ * the device lost may be a heel strike, and two strides would pass for one)
+ * and it lasts STRIDES_MIN_S to STRIDES_MAX_S; the others are counted as
+ * rejected. Each counted stride is
  * resampled onto STRIDES_BINS points over its own duration (0..100 % from
  * heel strike to heel strike: the gait cycle as measured, not the
  * firmware's phase estimate) and added to the mean and SD of
@@ -61,7 +64,8 @@ typedef enum {
 } stride_measure_id;
 
 typedef struct {
-    float t_s, torque_cmd_nm, torque_joint_nm, angle_deg, velocity_rad_s, load_n;
+    double t_s; /* a float would lose the millisecond after a few hours */
+    float torque_cmd_nm, torque_joint_nm, angle_deg, velocity_rad_s, load_n;
 } stride_sample;
 
 typedef struct {
@@ -73,6 +77,7 @@ typedef struct {
     stride_sample *rows; /* STRIDES_ROWS_MAX of them */
     int nrows;
     bool started, clean;
+    double last_cycle; /* of the previous row; NaN before the first */
 } strides;
 
 /* 0, or -1 when out of memory. */

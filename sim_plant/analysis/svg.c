@@ -3,9 +3,51 @@
 
 #include <math.h>
 
+/* The length of the UTF-8 character at p that XML takes (1..4), 0 if it is
+ * none: a malformed sequence, U+FFFE, U+FFFF, a control but tab, LF, CR. */
+static int xml_char_len(const unsigned char *p)
+{
+    if (p[0] < 0x80)
+        return p[0] >= 0x20 || p[0] == '\t' || p[0] == '\n' || p[0] == '\r' ? 1 : 0;
+    int n;
+    unsigned lo = 0x80, hi = 0xBF; /* the second byte's range */
+    if (p[0] >= 0xC2 && p[0] <= 0xDF)
+        n = 2;
+    else if (p[0] >= 0xE0 && p[0] <= 0xEF) {
+        n = 3;
+        lo = p[0] == 0xE0 ? 0xA0 : 0x80;
+        hi = p[0] == 0xED ? 0x9F : 0xBF;
+    } else if (p[0] >= 0xF0 && p[0] <= 0xF4) {
+        n = 4;
+        lo = p[0] == 0xF0 ? 0x90 : 0x80;
+        hi = p[0] == 0xF4 ? 0x8F : 0xBF;
+    } else
+        return 0;
+    if (p[1] < lo || p[1] > hi)
+        return 0;
+    for (int i = 2; i < n; i++)
+        if (p[i] < 0x80 || p[i] > 0xBF)
+            return 0;
+    if (n == 3 && p[0] == 0xEF && p[1] == 0xBF && p[2] >= 0xBE)
+        return 0;
+    return n;
+}
+
+/* Text for XML: escaped, and a byte XML does not take (a file name in
+ * Latin-1, a control character) as U+FFFD, so the SVG stays well-formed. */
 static void text_escaped(FILE *f, const char *s)
 {
     for (; *s; s++) {
+        const int len = xml_char_len((const unsigned char *)s);
+        if (len == 0) {
+            fputs("\xEF\xBF\xBD", f);
+            continue;
+        }
+        if (len > 1) {
+            fwrite(s, 1, (size_t)len, f);
+            s += len - 1;
+            continue;
+        }
         switch (*s) {
         case '<':
             fputs("&lt;", f);

@@ -160,6 +160,58 @@ expect_refused "summary" "badsum/summary.json:3:[0-9]+: " "$tmp/badsum"
 expect_refused "no run" "no run given" --per-kg
 expect_refused "unknown option" "unknown option --colour" "$tmp/pow" --colour
 expect_refused "mass range" "--mass needs kilograms 20..250, got 7" "$tmp/pow" --mass 7
+sed '2s/$/,t_s/; 3,$s/$/,0/' "$tmp/pow/log.csv" >"$tmp/dup.csv"
+expect_refused "a column twice" "dup.csv:2: a column twice: t_s" "$tmp/dup.csv"
+expect_refused "a path too long" "path too long" "$tmp/$(printf 'p%.0s' $(seq 300)).csv"
+# the output over a log it reads: refused before anything is written, the log intact
+cp "$tmp/pow/log.csv" "$tmp/keep.csv"
+for o in "-o $tmp/keep.csv" "--html $tmp/./keep.csv"; do
+    rm -f "$tmp/k.svg"
+    build/ankle-report "$tmp/keep.csv" -o "$tmp/k.svg" $o >/dev/null 2>&1 && fail "$o: wrote over its log"
+    cmp -s "$tmp/keep.csv" "$tmp/pow/log.csv" || fail "$o: the log was overwritten"
+    [ ! -e "$tmp/k.svg" ] || fail "$o: an SVG was written"
+done
+build/ankle-report "$tmp/pow" -o "$tmp/pow/log.csv" >/dev/null 2>&1 && fail "wrote over a SIL folder's log.csv"
+# a trial whose write stopped mid-row (a full disk, a crash): read up to the
+# last whole row, the cut one named on stderr
+head -c 300000 "$tmp/pow/log.csv" >"$tmp/tail.csv"
+out=$(build/ankle-report "$tmp/tail.csv" -o "$tmp/tail.svg" 2>&1) || fail "a cut last row: $out"
+whole=$(($(wc -l <"$tmp/tail.csv") - 2))
+grep -q "warning: $tmp/tail.csv:$((whole + 3)): the last row is cut short" <<<"$out" || fail "a cut last row: $out"
+texts "$tmp/tail.svg" | grep -q " $whole rows," || fail "a cut last row: not $whole rows read"
+# a log through Windows (CR LF) reads the same (the device's columns: faults last)
+cut -d, -f1-15 "$tmp/pow/log.csv" | sed 's/$/\r/' >"$tmp/crlf.csv"
+build/ankle-report "$tmp/crlf.csv" -o "$tmp/crlf.svg" >/dev/null || fail "CR LF refused"
+grep -A1 '^strides counted$' <(texts "$tmp/crlf.svg") | tail -n 1 | grep -qx "$n" || fail "CR LF: not $n strides"
+# a telemetry row lost at a heel strike: the two strides around it are one
+# of twice the length, which must not count (cycle numbers not consecutive)
+hs=$(awk -F, 'NR > 2 && $6 == 1 { k++; if (k == 4) { print NR; exit } }' "$tmp/pow/log.csv")
+sed "${hs}d" "$tmp/pow/log.csv" >"$tmp/lost.csv"
+build/ankle-report "$tmp/lost.csv" -o "$tmp/lost.svg" >/dev/null || fail "a lost row refused"
+lost=$(texts "$tmp/lost.svg" | grep -A1 '^strides counted$' | tail -n 1)
+[ "$lost" -eq $((n - 2)) ] || fail "a lost heel strike: $lost strides counted, want $((n - 2))"
+# --mass is for a log that names none: POW names 72.2 kg, --mass 100 leaves it
+kg100=$(build/ankle-report "$tmp/pow" -o "$tmp/kg100.svg" --per-kg --mass 100 >/dev/null &&
+    texts "$tmp/kg100.svg" | grep -A1 '^peak plantarflexion torque (N\*m/kg)$' | tail -n 1 | awk '{print $1}')
+[ "$kg100" = "$kg" ] || fail "--mass 100 changed a named mass: $kg100 N*m/kg, not $kg"
+# whatever bytes a name or the log's first line holds, the SVG is well-formed
+# XML; an infinite torque in a fault's time view leaves its scale finite
+sed "1s/, ankle-sil/, \x01ankle-sil \xe9/" "$tmp/silent/log.csv" >"$tmp/bytes.csv"
+onset=$(awk -F, 'NR > 2 && $15 != "" { print NR; exit }' "$tmp/bytes.csv")
+sed -i "${onset}s/^\(\([^,]*,\)\{11\}\)[^,]*/\1inf/" "$tmp/bytes.csv"
+build/ankle-report "$tmp/bytes.csv" --label "$(printf 'caf\xe9 \x02')" -o "$tmp/bytes.svg" >/dev/null ||
+    fail "bytes refused"
+/usr/bin/python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' "$tmp/bytes.svg" ||
+    fail "bytes: the SVG is not well-formed XML"
+grep -q 'nan' "$tmp/bytes.svg" && fail "inf in a time view: NaN coordinates"
+texts "$tmp/bytes.svg" | grep -q ' fault stale_driver at ' || fail "bytes: no fault view"
+# a number too large for its decimals is written in %g, not cut to other digits
+mkdir "$tmp/big" && cp "$tmp/pow/log.csv" "$tmp/big/"
+/usr/bin/python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); j["walking_speed_m_s"] = 1e300; json.dump(j, open(sys.argv[2], "w"))' \
+    "$tmp/pow/summary.json" "$tmp/big/summary.json"
+build/ankle-report "$tmp/big" -o "$tmp/big.svg" >/dev/null || fail "a big number refused"
+grep -A1 '^walking speed (m/s)$' <(texts "$tmp/big.svg") | tail -n 1 | grep -qx '1e+300' ||
+    fail "1e300: $(grep -A1 '^walking speed' <(texts "$tmp/big.svg"))"
 build/ankle-report --version | grep -Eq '^ankle-report [0-9a-g~+.-]+' || fail "--version"
 build/ankle-report -h | grep -q '^usage: ankle-report RUN' || fail "-h"
 echo "test_ankle_report: ok ($n strides of POW, fault at $t s, $rows trial rows; screenshot ${w}x$h, $blue/$red pixels of the runs' colours)"

@@ -208,10 +208,13 @@ static int write_file(const char *path, writer w, const report_run *runs, int n,
         fprintf(stderr, "ankle-report: cannot write %s: %s\n", path, strerror(errno));
         return 1;
     }
+    struct stat st;
+    const bool regular = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode);
     const int rc = w(f, runs, n, o, err, sizeof err);
     const int crc = output_close(f, path, close_err, sizeof close_err);
     if (rc != 0) {
-        remove(path);
+        if (regular) /* never /dev/null or /dev/stdout (as root, the device's own) */
+            remove(path);
         return bad(err, NULL);
     }
     if (crc != 0) {

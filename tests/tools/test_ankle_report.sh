@@ -152,6 +152,11 @@ expect_refused "a state" "state.csv:300: unknown state: WALKING" "$tmp/state.csv
 sed '1s/, body mass 72.2 kg//' "$tmp/pow/log.csv" >"$tmp/nomass.csv"
 expect_refused "no mass" "nomass.csv: the log names no body mass .*--mass KG" "$tmp/nomass.csv"
 build/ankle-report "$tmp/nomass.csv" --mass 80 -o "$tmp/m.svg" >/dev/null || fail "--mass 80 refused"
+# a refused drawing removes the file it began, never what is not a regular
+# file (-o /dev/null as root would delete /dev/null): here a link to one
+ln -s /dev/null "$tmp/null.svg"
+build/ankle-report "$tmp/nomass.csv" -o "$tmp/null.svg" >/dev/null 2>&1 && fail "no mass: drawn"
+[ -L "$tmp/null.svg" ] || fail "a refused drawing removed the link to /dev/null it wrote to"
 sed '400,402d' "$tmp/pow/log.csv" | sed '400s/^[0-9.]*,/0.1,/' >"$tmp/back.csv"
 expect_refused "time back" "back.csv:400: t_s does not advance" "$tmp/back.csv"
 expect_refused "no file" "cannot read $tmp/none.csv: No such file" "$tmp/none.csv"

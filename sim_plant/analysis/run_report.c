@@ -548,6 +548,8 @@ int report_write_html(FILE *f, const report_run *runs, int n, const report_optio
           f);
     html_table(f, runs, n, o);
     const int rc = inline_svg(f, runs, n, o, err, errn);
-    fprintf(f, "<p>ankle-report %s</p>\n</body>\n</html>\n", o->version);
+    fputs("<p>ankle-report ", f);
+    html_escaped(f, o->version ? o->version : "");
+    fputs("</p>\n</body>\n</html>\n", f);
     return rc;
 }

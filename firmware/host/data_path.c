@@ -32,16 +32,13 @@ static int try_in(const char *dir, const char *rel, char *out, size_t n)
 
 int data_path(const char *rel, char *out, size_t n)
 {
-    char root[PATH_MAX], first[PATH_MAX] = "";
-    if (program_root(root, sizeof root) == 0) {
-        if (try_in(root, rel, out, n) == 0)
-            return 0;
-        snprintf(first, sizeof first, "%s", out);
-    }
+    char root[PATH_MAX];
+    if (program_root(root, sizeof root) == 0 && try_in(root, rel, out, n) == 0)
+        return 0;
 #ifdef ANKLE_CTL_DATADIR
     if (try_in(ANKLE_CTL_DATADIR, rel, out, n) == 0)
         return 0;
 #endif
-    snprintf(out, n, "%s", first[0] ? first : rel);
+    snprintf(out, n, "%s", rel);
     return -1;
 }

@@ -13,8 +13,9 @@
 #include <stddef.h>
 
 /* The readable file for rel (e.g. "profiles/pow.yaml") in out: 0, or -1
- * when none of the places has it (out then holds the first place tried, for
- * the message). */
+ * when none of the places has it (out then holds rel itself: a program
+ * embedding the library, python3 say, lives elsewhere, and its caller may
+ * run from the tree). */
 int data_path(const char *rel, char *out, size_t n);
 
 #endif

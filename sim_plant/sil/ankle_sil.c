@@ -26,11 +26,12 @@ static const char usage[] =
     "  --plant P           walker (default): the neuromuscular patient "
     "(sim_plant/walker/patient.h);\n"
     "                      bench: prescribed able-bodied leg kinematics\n"
-    "  --walker-params F   the walker's reflex parameters (default\n"
-    "                      sim_plant/walker/params/walker_<profile>.yaml if it exists, else\n"
-    "                      sim_plant/walker/params/walker_pow.yaml)\n"
+    "  --walker-params F   the walker's reflex parameters (default: the profile's own,\n"
+    "                      sim_plant/walker/params/walker_<profile>.yaml, else POW's,\n"
+    "                      with a note; found beside the program, not in the working\n"
+    "                      directory)\n"
     "  --driver D          mit: AK80-9 MIT-mode emulator (default); cia402: CST drive emulator\n"
-    "  --profile FILE      default profiles/pow.yaml\n"
+    "  --profile FILE      default profiles/pow.yaml beside the program\n"
     "  --strides N         measure N strides after 3 warm-up strides\n"
     "  --duration S        simulated seconds (default 20)\n"
     "  --stride-time S     the bench's stride time (default 1.1 s)\n"
@@ -336,6 +337,9 @@ int main(int argc, char **argv)
     if (parsed >= 0)
         return parsed;
     sil_cli_choose_walker_params(&a);
+    a.so.progress = true; /* only on a terminal */
+    if (a.note[0])
+        fprintf(stderr, "ankle-sil: note: %s\n", a.note);
     sil_result r;
     char err[600];
     if (sil_run(&a.so, &r, err, sizeof err) != 0) {

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "firmware/host/progress.h"
 #include "firmware/host/profile_yaml.h"
 #include "sim_plant/analysis/profile_metrics.h"
 #include "sim_plant/sil/sil_world.h"
@@ -475,8 +476,15 @@ int sil_run(const sil_options *o, sil_result *r, char *err, size_t n)
     const uint64_t max_cycles = (uint64_t)((o->strides > 0 ? 1e5 : o->duration_s) * o->rate_hz);
     const double t0 = wall_s();
     uint64_t k = 1;
-    while (k <= max_cycles && run_cycle(w, k, r))
+    progress pg;
+    progress_begin(&pg, "ankle-sil", "s simulated", o->strides > 0 ? 0.0 : o->duration_s,
+                   o->progress);
+    while (k <= max_cycles && run_cycle(w, k, r)) {
+        if (k % (uint64_t)o->rate_hz == 0)
+            progress_update(&pg, (double)k / o->rate_hz);
         k++;
+    }
+    progress_end(&pg);
     r->wall_s = wall_s() - t0;
     if (w->pil) {
         r->pil.link_errors = sil_pil_link_errors(w->pil);

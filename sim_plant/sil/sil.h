@@ -68,6 +68,7 @@ typedef struct {
     sil_fault faults[SIL_MAX_FAULTS];
     int n_faults;
     const char *out_dir; /* NULL: no files */
+    bool progress; /* a progress line on stderr when it is a terminal (firmware/host/progress.h) */
     int warmup_strides;
     /* Processor in the loop (sim_plant/sil/sil_pil.h): the firmware is this
      * STM32F405 image in QEMU, not the host build (NULL: SIL). MIT drive,
@@ -76,6 +77,11 @@ typedef struct {
     const char *pil_image;
     const char *qemu; /* NULL: qemu-system-arm */
 } sil_options;
+
+/* The shipped defaults, relative to the tree (sil_cli finds them beside
+ * the program: firmware/host/data_path.h). */
+extern const char sil_default_profile[];
+extern const char sil_default_walker[];
 
 /* PIL: the image's tick, timed by its SysTick on the emulated core clock
  * (168 MHz). Under QEMU -icount shift=0 one instruction takes 1 ns of

@@ -5,6 +5,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "firmware/host/data_path.h"
+
 void sil_cli_defaults(sil_cli_args *a)
 {
     memset(a, 0, sizeof *a);
@@ -91,15 +93,29 @@ bool sil_cli_refusal(const sil_cli_args *a, const char *arg, const char *value, 
 
 void sil_cli_choose_walker_params(sil_cli_args *a)
 {
+    a->note[0] = '\0';
+    if (a->so.profile_path == sil_default_profile) {
+        data_path(sil_default_profile, a->profile_found, sizeof a->profile_found);
+        a->so.profile_path = a->profile_found;
+    }
     if (a->walker_params) {
         a->so.walker_params = a->walker_params;
         return;
     }
     const char *base = strrchr(a->so.profile_path, '/');
     base = base ? base + 1 : a->so.profile_path;
-    const size_t len = strcspn(base, ".");
-    snprintf(a->derived, sizeof a->derived, "sim_plant/walker/params/walker_%.*s.yaml", (int)len,
+    char rel[300];
+    snprintf(rel, sizeof rel, "sim_plant/walker/params/walker_%.*s.yaml", (int)strcspn(base, "."),
              base);
-    if (access(a->derived, R_OK) == 0)
+    if (data_path(rel, a->derived, sizeof a->derived) == 0 || access(a->derived, R_OK) == 0) {
         a->so.walker_params = a->derived;
+        return;
+    }
+    data_path(sil_default_walker, a->walker_found, sizeof a->walker_found);
+    a->so.walker_params = a->walker_found;
+    if (a->so.plant && strcmp(a->so.plant, "walker") == 0)
+        snprintf(a->note, sizeof a->note,
+                 "no walker set for profile %s (no %s beside the program): the patient walks "
+                 "with POW's reflexes (%s); find its own with ankle-walkopt",
+                 a->so.profile_path, rel, a->walker_found);
 }

@@ -20,6 +20,9 @@ typedef struct {
     const char *walker_params; /* --walker-params; NULL: the profile's own set if there is one */
     bool json;                 /* --json (the program's; not a run option) */
     char derived[512];         /* the profile's own walker set */
+    char profile_found[512];   /* the default profile, found beside the program */
+    char walker_found[512];    /* the default walker set, found beside the program */
+    char note[1200];           /* said out loud by the caller: no walker set of the profile's own */
     char why[640];             /* a CLI_PARSE option's refusal (sil_cli_refusal) */
     bool why_hint;             /* the refusal is about the syntax: point to --help */
 } sil_cli_args;
@@ -35,8 +38,11 @@ void sil_cli_defaults(sil_cli_args *a);
 bool sil_cli_refusal(const sil_cli_args *a, const char *arg, const char *value, char *msg,
                      size_t n);
 
-/* --walker-params, else sim_plant/walker/params/walker_<profile>.yaml if it
- * is readable, else the default of sil_default_options; into a->so. */
+/* The shipped files found beside the program, not in the working directory
+ * (firmware/host/data_path.h): the default profile when no --profile was
+ * given; then --walker-params, else sim_plant/walker/params/walker_<profile>.yaml
+ * if there is one, else POW's set, with a->note saying so (walker plant
+ * only); into a->so. */
 void sil_cli_choose_walker_params(sil_cli_args *a);
 
 #endif

@@ -20,13 +20,16 @@ const char *sil_fault_name(sil_fault_kind k)
     return (unsigned)k < SIL_F_NUM ? fault_names[k] : "unknown";
 }
 
+const char sil_default_profile[] = "profiles/pow.yaml";
+const char sil_default_walker[] = "sim_plant/walker/params/walker_pow.yaml";
+
 void sil_default_options(sil_options *o)
 {
     memset(o, 0, sizeof *o);
     o->plant = "bench";
-    o->walker_params = "sim_plant/walker/params/walker_pow.yaml";
+    o->walker_params = sil_default_walker;
     o->driver = "mit";
-    o->profile_path = "profiles/pow.yaml";
+    o->profile_path = sil_default_profile;
     o->strides = 0;
     o->duration_s = 20.0;
     o->rate_hz = 1000.0;

@@ -44,4 +44,23 @@ for j in "$tmp/run.json" "$tmp/run/summary.json"; do
 done
 head -n 1 "$tmp/run/log.csv" | grep -q "^# ankle-ctl $version, ankle-sil," || fail "log.csv: $(head -n 1 "$tmp/run/log.csv")"
 grep -q "ankle-ctl $version" "$tmp/run/report.svg" || fail "report.svg names no version"
+# shipped files beside the program, not in the working directory; a profile
+# without its own walker set is said out loud
+root=$PWD
+(cd "$tmp" && "$root/build/ankle-sil" --duration 1 --json >"$tmp/elsewhere.json" 2>"$tmp/elsewhere.err") ||
+    fail "ankle-sil from another folder: $(cat "$tmp/elsewhere.err")"
+grep -q "\"profile\": \"$root/profiles/pow.yaml\"" "$tmp/elsewhere.json" || fail "default profile: $(cat "$tmp/elsewhere.json")"
+grep -q "\"walker_params\": \"$root/sim_plant/walker/params/walker_pow.yaml\"" "$tmp/elsewhere.json" ||
+    fail "default walker set: $(cat "$tmp/elsewhere.json")"
+[ ! -s "$tmp/elsewhere.err" ] || fail "a note for a profile with its own set: $(cat "$tmp/elsewhere.err")"
+cp profiles/mc.yaml "$tmp/mine.yaml"
+build/ankle-sil --profile "$tmp/mine.yaml" --duration 1 >/dev/null 2>"$tmp/mine.err" || fail "mine.yaml"
+grep -q "^ankle-sil: note: no walker set for profile $tmp/mine.yaml (no sim_plant/walker/params/walker_mine.yaml beside the program): the patient walks with POW's reflexes" "$tmp/mine.err" ||
+    fail "no note for a profile without a walker set: $(cat "$tmp/mine.err")"
+# a progress line on a terminal only (script(1) gives it one)
+script -qec "build/ankle-sil --duration 400 --plant walker >/dev/null" "$tmp/tty.log" >/dev/null 2>&1 ||
+    fail "ankle-sil under script"
+grep -aq 'ankle-sil: [0-9.]* of 400.0 s simulated ([0-9]* %)' "$tmp/tty.log" || fail "no progress line on a terminal"
+build/ankle-sil --duration 400 >/dev/null 2>"$tmp/file.err" || fail "ankle-sil to a file"
+[ ! -s "$tmp/file.err" ] || fail "progress written to a file: $(head -c 200 "$tmp/file.err")"
 echo "test_cli_grammar: ok ($n programs, version $version, also in the JSON, the CSV and the report)"

@@ -387,16 +387,34 @@ static void draw_head(FILE *f, const report_run *runs, int n)
     }
 }
 
+/* With more than TABLE_ONE_LINE_RUNS runs a cell's difference to the first
+ * run goes on a second line: a column is too narrow for both. */
+#define TABLE_ONE_LINE_RUNS 3
+
+static int table_lines_per_row(int n)
+{
+    return n > TABLE_ONE_LINE_RUNS ? 2 : 1;
+}
+
 static void draw_table(FILE *f, double top, const table_row *t, int rows, int n)
 {
     const double name_w = 300, col_w = (WIDTH_PX - 40 - name_w) / n;
+    const int lines = table_lines_per_row(n);
     for (int r = 0; r < rows; r++) {
-        const double y = top + TABLE_LINE_PX * (r + 1);
+        const double y = top + TABLE_LINE_PX * (lines * r + 1);
         svg_text(f, 20, y, "start", TEXT_COLOR, t[r].name);
         for (int i = 0; i < n; i++) {
             char c[96];
-            cell(&t[r], i, true, c, sizeof c);
+            cell(&t[r], i, lines == 1, c, sizeof c);
             svg_text(f, 20 + name_w + col_w * i, y, "start", svg_color(i), c);
+            if (lines == 2 && i > 0 && isfinite(t[r].v[i]) && isfinite(t[r].v[0])) {
+                const double d = t[r].v[i] - t[r].v[0];
+                if (fabs(d) >= 1e9)
+                    snprintf(c, sizeof c, "(%+.4g)", d);
+                else
+                    snprintf(c, sizeof c, "(%+.*f)", t[r].decimals, d);
+                svg_text(f, 20 + name_w + col_w * i, y + TABLE_LINE_PX, "start", svg_color(i), c);
+            }
         }
     }
 }
@@ -433,7 +451,7 @@ static int write_svg(FILE *f, const report_run *runs, int n, const report_option
     const double gait_top = HEAD_TOP_PX + HEAD_LINE_PX * n;
     const double events_top = gait_top + 3 * GAIT_PANEL_PX;
     const double table_top = events_top + EVENT_PANEL_PX * count_events(runs, n) + 10;
-    const int height = (int)(table_top + TABLE_LINE_PX * (rows + 2));
+    const int height = (int)(table_top + TABLE_LINE_PX * (table_lines_per_row(n) * rows + 2));
     char title[REPORT_RUNS_MAX * RUN_TEXT_MAX];
     title_of(runs, n, title, sizeof title);
     svg_begin(f, WIDTH_PX, height, title);

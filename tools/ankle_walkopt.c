@@ -36,13 +36,13 @@
 #include "firmware/host/output.h"
 
 static const char usage[] =
-    "usage: ankle-walkopt --init FILE --out FILE [--profile FILE] [--seed N] [--jobs N]\n"
+    "usage: ankle-walkopt --init FILE -o FILE [--profile FILE] [--seed N] [--jobs N]\n"
     "                     [--generations N] [--pop N] [--duration S] [--speed LO:HI]\n"
     "                     [--std-factor F] [--kin-weight W] [--grf-weight W] [--state FILE]\n"
     "                     [--resume]\n"
     "                     [--w-effort W] [--w-knee-intact W] [--w-knee-residual W] [--w-wbam W]\n"
     "Optimises the walker's parameters (starting from --init) for the profile, writes the\n"
-    "best set to --out after every generation, and the optimiser state to --state\n"
+    "best set to -o FILE after every generation, and the optimiser state to --state\n"
     "(default OUT.cmaes); --resume continues from that state.\n";
 
 #define MAX_JOBS 64 /* worker processes at once */
@@ -210,12 +210,25 @@ static bool parse_speed(void *opts_, const char *value)
     return true;
 }
 
+/* --out names a folder in every program (ankle-sil --out DIR): here the
+ * output is one file, -o FILE, as in ankle-report and ankle-profile plot. */
+static bool refuse_out(void *options_struct, const char *value)
+{
+    (void)options_struct;
+    fprintf(stderr,
+            "ankle-walkopt: --out %s: --out is a folder in ankle-ctl's programs; the "
+            "parameter set is one file: -o FILE\n",
+            value);
+    return false;
+}
+
 #define OPT(f) CLI_FIELD(opts, f)
 static const cli_opt options[] = {
     {"--help", .kind = CLI_HELP},
     {"--resume", OPT(resume)},
     {"--init", OPT(init)},
-    {"--out", OPT(out)},
+    {"-o", OPT(out)},
+    {"--out", .kind = CLI_PARSE, .parse = refuse_out},
     {"--profile", OPT(profile)},
     {"--state", OPT(state)},
     {"--seed", OPT(seed), .lo = 0, .hi = 1e15},
@@ -244,11 +257,15 @@ static int parse_options(int argc, char **argv, opts *o)
     case CLI_WANTS_HELP:
         fputs(usage, stdout);
         return output_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
-    case CLI_REFUSED:
-        fprintf(stderr,
+    case CLI_REFUSED: {
+        const cli_opt *t = cli_find(options, sizeof options / sizeof options[0], argv[at]);
+        if (!(t && t->kind == CLI_PARSE && at + 1 < argc)) /* else the parser has said why */
+            fprintf(
+                stderr,
                 "ankle-walkopt: unknown option or a missing value: '%s' (ankle-walkopt --help)\n",
                 argv[at]);
         return 2;
+    }
     case CLI_PARSED:
         break;
     }
@@ -327,7 +344,7 @@ static int save_result(const walkopt *w)
     char header[900], err[600];
     snprintf(header, sizeof header,
              "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
-             "Reproduce: build/ankle-walkopt --init %s --out %s --profile %s --seed %llu\n"
+             "Reproduce: build/ankle-walkopt --init %s -o %s --profile %s --seed %llu\n"
              "  --generations %d --pop %d --duration %g --speed %g:%g --std-factor %g\n"
              "  --kin-weight %g --grf-weight %g --w-effort %g --w-knee-intact %g "
              "--w-knee-residual %g\n"

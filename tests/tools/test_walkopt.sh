@@ -11,19 +11,19 @@ trap 'rm -rf "$tmp"' EXIT
 common=(--init sim_plant/walker/params/walker.yaml --profile profiles/pow.yaml --duration 2 --pop 6 --seed 9)
 fail() { echo "FAIL: $*"; exit 1; }
 
-$opt "${common[@]}" --generations 3 --jobs 1 --out "$tmp/a.yaml" >"$tmp/a.log"
-$opt "${common[@]}" --generations 3 --jobs 3 --out "$tmp/b.yaml" >"$tmp/b.log"
+$opt "${common[@]}" --generations 3 --jobs 1 -o "$tmp/a.yaml" >"$tmp/a.log"
+$opt "${common[@]}" --generations 3 --jobs 3 -o "$tmp/b.yaml" >"$tmp/b.log"
 cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/b.yaml") || fail "jobs 1 and 3 differ"
 grep -q 'gen    3/3  best' "$tmp/a.log" || fail "no progress line: $(cat "$tmp/a.log")"
 grep -q 'left' "$tmp/a.log" || fail "no time-left estimate"
 
-$opt "${common[@]}" --generations 1 --jobs 2 --out "$tmp/c.yaml" >/dev/null
-$opt "${common[@]}" --generations 3 --jobs 2 --out "$tmp/c.yaml" --resume >/dev/null
+$opt "${common[@]}" --generations 1 --jobs 2 -o "$tmp/c.yaml" >/dev/null
+$opt "${common[@]}" --generations 3 --jobs 2 -o "$tmp/c.yaml" --resume >/dev/null
 cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/c.yaml") || fail "resumed run differs"
 cmp -s "$tmp/a.yaml.cmaes" "$tmp/c.yaml.cmaes" || fail "resumed optimiser state differs"
 
 # a different seed explores differently
-$opt "${common[@]}" --generations 3 --seed 10 --out "$tmp/d.yaml" >/dev/null
+$opt "${common[@]}" --generations 3 --seed 10 -o "$tmp/d.yaml" >/dev/null
 cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/d.yaml") && fail "seed has no effect"
 
 # the result is a loadable parameter file
@@ -32,27 +32,32 @@ build/ankle-sil --plant walker --walker-params "$tmp/a.yaml" --duration 1 --json
 
 # results that cannot be written: an error naming what and why, non-zero exit
 one=(--generations 1 --jobs 1 --pop 2 --duration 1)
-if $opt "${common[@]}" "${one[@]}" --out "$tmp/e.yaml" >/dev/full 2>"$tmp/err"; then
+if $opt "${common[@]}" "${one[@]}" -o "$tmp/e.yaml" >/dev/full 2>"$tmp/err"; then
     fail "stdout to /dev/full: exit 0"
 fi
 grep -q 'ankle-walkopt: cannot write standard output: ' "$tmp/err" || fail "stdout to /dev/full: $(cat "$tmp/err")"
 # a file size limit makes every write past the first block fail (EFBIG); the
 # results are replaced atomically, so the old files must survive untouched
 echo "old result" >"$tmp/keep.yaml"
-if (ulimit -f 1; trap '' XFSZ; exec $opt "${common[@]}" "${one[@]}" --out "$tmp/keep.yaml") \
+if (ulimit -f 1; trap '' XFSZ; exec $opt "${common[@]}" "${one[@]}" -o "$tmp/keep.yaml") \
     >/dev/null 2>"$tmp/err"; then
-    fail "--out past the file size limit: exit 0"
+    fail "-o past the file size limit: exit 0"
 fi
-grep -q "cannot write .*keep.yaml: File too large" "$tmp/err" || fail "--out: $(cat "$tmp/err")"
-[ "$(cat "$tmp/keep.yaml")" = "old result" ] || fail "--out: the old file was changed"
+grep -q "cannot write .*keep.yaml: File too large" "$tmp/err" || fail "-o: $(cat "$tmp/err")"
+[ "$(cat "$tmp/keep.yaml")" = "old result" ] || fail "-o: the old file was changed"
 # a device is never written in place of a result
 ln -s /dev/full "$tmp/full.yaml"
-if $opt "${common[@]}" "${one[@]}" --out "$tmp/full.yaml" >/dev/null 2>"$tmp/err"; then
+if $opt "${common[@]}" "${one[@]}" -o "$tmp/full.yaml" >/dev/null 2>"$tmp/err"; then
     fail "--out on a device: exit 0"
 fi
 grep -qF "/dev/full is not a regular file" "$tmp/err" || fail "--out on a device: $(cat "$tmp/err")"
 
-if $opt --init /nonexistent.yaml --out "$tmp/x.yaml" 2>"$tmp/err"; then fail "missing init accepted"; fi
+if $opt --init /nonexistent.yaml -o "$tmp/x.yaml" 2>"$tmp/err"; then fail "missing init accepted"; fi
 grep -q '/nonexistent.yaml: error: cannot open' "$tmp/err" || fail "bad message: $(cat "$tmp/err")"
-if $opt --init sim_plant/walker/params/walker.yaml --out "$tmp/x.yaml" --jobs 0 2>/dev/null; then fail "--jobs 0 accepted"; fi
+if $opt --init sim_plant/walker/params/walker.yaml -o "$tmp/x.yaml" --jobs 0 2>/dev/null; then fail "--jobs 0 accepted"; fi
+# --out is a folder in every program: here it is refused with the flag to use
+if $opt --init sim_plant/walker/params/walker.yaml --out "$tmp/x.yaml" 2>"$tmp/err"; then fail "--out FILE accepted"; fi
+grep -q "^ankle-walkopt: --out $tmp/x.yaml: --out is a folder in ankle-ctl's programs; the parameter set is one file: -o FILE$" "$tmp/err" ||
+    fail "--out: $(cat "$tmp/err")"
+[ "$(wc -l <"$tmp/err")" = 1 ] || fail "--out: more than one message: $(cat "$tmp/err")"
 echo "test_walkopt: ok"

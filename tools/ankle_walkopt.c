@@ -43,7 +43,8 @@ static const char usage[] =
     "                     [--w-effort W] [--w-knee-intact W] [--w-knee-residual W] [--w-wbam W]\n"
     "Optimises the walker's parameters (starting from --init) for the profile, writes the\n"
     "best set to -o FILE after every generation, and the optimiser state to --state\n"
-    "(default OUT.cmaes); --resume continues from that state.\n";
+    "(default OUT.cmaes); --resume continues from that state.\n"
+    "Exit status: 0 done, 1 a file could not be read or written, 2 usage.\n";
 
 #define MAX_JOBS 64 /* worker processes at once */
 

@@ -69,7 +69,9 @@ typedef struct {
     "               arrival of each frame it answers, against a grid of period P us,\n"            \
     "               printed as quantiles at the end\n"                                             \
     "  --load N     a constant load-cell reading instead of the walking-like one\n"                \
-    "               (a free joint reads 0 N unless --load is given)\n"
+    "               (a free joint reads 0 N unless --load is given)\n"                             \
+    "Exit status: 0 ended (--duration, or 2 s after the last frame), 1 a CAN or set-up error,\n"   \
+    "2 usage.\n"
 
 void fixture_options_default(fixture_options *o);
 

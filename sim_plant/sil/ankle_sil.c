@@ -52,7 +52,9 @@ static const char usage[] =
     "                      (build/stm32f4/ankle-stm32-pil.elf) in QEMU's netduinoplus2\n"
     "                      (-icount shift=0), its CAN over USART1, in lockstep with the\n"
     "                      simulation (sim_plant/sil/sil_pil.h); MIT drive, 1000 Hz\n"
-    "  --qemu PROGRAM      default qemu-system-arm\n";
+    "  --qemu PROGRAM      default qemu-system-arm\n"
+    "Exit status: 0 the run ended (walked, fell or faulted: the summary says which), 1 a\n"
+    "set-up error, a torque that was not finite or an output not written, 2 usage.\n";
 
 /* The controller's faults, then the firmware's own (bring-up). */
 static json_t *json_faults(uint32_t mask, uint32_t fw_mask)

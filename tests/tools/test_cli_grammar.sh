@@ -21,6 +21,7 @@ for p in $programs; do
         out=$(timeout 10 "$bin" $h 2>&1 >/dev/null) || fail "$p $h: exit $?"
         [ -z "$out" ] || fail "$p $h wrote to stderr: $out"
         timeout 10 "$bin" $h | head -n 1 | grep -q "^usage: $p" || fail "$p $h: no 'usage: $p' line"
+        timeout 10 "$bin" $h | grep -q "^Exit status: 0 " || fail "$p $h: no 'Exit status:' line"
     done
     v=$(timeout 10 "$bin" --version) || fail "$p --version: exit $?"
     [[ "$v" =~ ^$p\ ([^ ]+)$ ]] || fail "$p --version printed '$v'"

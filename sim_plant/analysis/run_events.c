@@ -53,6 +53,19 @@ static void begin(run_events *e, event_kind kind, const char *what, const event_
     }
 }
 
+void run_events_expect(run_events *e, double t_s, const char *what)
+{
+    if (e->n_expect == EVENTS_EXPECT_MAX || !isfinite(t_s))
+        return;
+    int i = e->n_expect++;
+    for (; i > 0 && e->expect_t_s[i - 1] > t_s; i--) { /* kept in time order */
+        e->expect_t_s[i] = e->expect_t_s[i - 1];
+        memcpy(e->expect_what[i], e->expect_what[i - 1], sizeof e->expect_what[i]);
+    }
+    e->expect_t_s[i] = t_s;
+    snprintf(e->expect_what[i], sizeof e->expect_what[i], "%s", what);
+}
+
 void run_events_add(run_events *e, const run_row *row)
 {
     const double *v = row->v;
@@ -61,8 +74,14 @@ void run_events_add(run_events *e, const run_row *row)
     const event_sample x = {v[RUN_T_S], (float)v[RUN_TORQUE_CMD_NM], (float)joint,
                             (float)v[RUN_ANGLE_DEG], row->state};
     const bool faulted = row->faults[0] != '\0';
-    if (faulted && !e->was_faulted)
+    if (faulted && !e->was_faulted) {
+        e->faults_seen++;
         begin(e, EVENT_FAULT, row->faults, &x);
+    }
+    while (e->expect_taken < e->n_expect && v[RUN_T_S] >= e->expect_t_s[e->expect_taken]) {
+        begin(e, EVENT_INJECTED, e->expect_what[e->expect_taken], &x);
+        e->expect_taken++;
+    }
     e->was_faulted = faulted;
     if (!e->fall_taken && v[RUN_T_S] >= e->fall_t_s) {
         e->fall_taken = true;

@@ -30,6 +30,22 @@ static double summary_number(const json_t *summary, const char *key)
     return json_is_number(v) ? json_number_value(v) : NAN;
 }
 
+/* What a SIL run injected and when it took effect (summary.json's
+ * time_to_safe_ms), as events of the run. */
+static void expect_injected(run_events *ev, const json_t *summary)
+{
+    const json_t *list = summary ? json_object_get(summary, "time_to_safe_ms") : NULL;
+    size_t i;
+    const json_t *f;
+    json_array_foreach(list, i, f)
+    {
+        const json_t *name = json_object_get(f, "fault"), *t = json_object_get(f, "t_applied_s");
+        if (json_is_true(json_object_get(f, "applied")) && json_is_string(name) &&
+            json_is_number(t))
+            run_events_expect(ev, json_number_value(t), json_string_value(name));
+    }
+}
+
 static int read_rows(report_run *run, run_reader *rd, char *err, size_t n)
 {
     run_row row;
@@ -62,8 +78,10 @@ int report_read_run(report_run *run, const char *path, json_t *summary, char *er
     if (strides_init(&run->st) != 0 ||
         run_events_init(&run->ev, summary_number(summary, "t_fell_s")) != 0)
         snprintf(err, n, "%s: out of memory", path);
-    else
+    else {
+        expect_injected(&run->ev, summary);
         rc = read_rows(run, &rd, err, n);
+    }
     run->cut_line = rd.cut_line;
     run_close(&rd);
     return rc < 0 ? -1 : 0;
@@ -165,7 +183,7 @@ static int table_summary(const report_run *runs, int n, table_row *t)
     snprintf(t[k].name, sizeof t[k].name, "faults latched");
     snprintf(t[k + 1].name, sizeof t[k + 1].name, "duration (s)");
     for (int i = 0; i < n; i++) {
-        t[k].v[i] = runs[i].ev.seen - (runs[i].ev.fall_taken ? 1 : 0);
+        t[k].v[i] = runs[i].ev.faults_seen;
         t[k + 1].v[i] = runs[i].duration_s;
         t[k].sd[i] = t[k + 1].sd[i] = NAN;
     }
@@ -350,7 +368,9 @@ static void draw_event(FILE *f, double top, const report_run *run, int color, co
     char title[2 * RUN_TEXT_MAX + 96];
     const double ms = ms_to_fault_state(ev);
     int k = snprintf(title, sizeof title, "%s: %s%s at %.3f s", run->label,
-                     ev->kind == EVENT_FALL ? "" : "fault ", ev->what, ev->t_s);
+                     ev->kind == EVENT_FALL ? ""
+                                            : (ev->kind == EVENT_INJECTED ? "injected " : "fault "),
+                     ev->what, ev->t_s);
     if (isfinite(ms) && k > 0 && (size_t)k < sizeof title)
         snprintf(title + k, sizeof title - (size_t)k, ", state FAULT after %.0f ms", ms);
     svg_text(f, WIDTH_PX / 2.0, top + 14, "middle", TEXT_COLOR, title);

@@ -88,7 +88,8 @@ near "$kg" "$(awk -v p="$peak" 'BEGIN { print p / 72.2 }')" 0.006 || fail "per k
 texts "$tmp/kg.svg" | grep -q 'ankle power, generation + (W/kg)' || fail "per kg: the power axis"
 
 # ---- a fault: the time around it --------------------------------------------------------------
-build/ankle-sil --duration 9 --fault driver-silent@6 --out "$tmp/silent" >/dev/null
+build/ankle-sil --duration 9 --fault driver-silent@6 --fault profile-swap@3=profiles/mc.yaml \
+    --out "$tmp/silent" >/dev/null
 build/ankle-report "$tmp/silent" -o "$tmp/f.svg" >/dev/null || fail "fault run"
 line=$(texts "$tmp/f.svg" | grep '^pow: fault ')
 [ "$(texts "$tmp/f.svg" | grep -c '^pow: fault ')" = 1 ] || fail "not one fault panel: $(texts "$tmp/f.svg" | grep fault)"
@@ -97,6 +98,10 @@ ms=$(json "$tmp/silent/summary.json" "['time_to_safe_ms'][0]['ms']")
 awk -v t="$t" -v ms="$ms" 'BEGIN { exit !(t >= 6.0 && t <= 6.0 + ms / 1000 + 0.002) }' ||
     fail "fault at '$t' s, the SIL says safe $ms ms after 6 s: $line"
 grep -A1 '^faults latched$' <(texts "$tmp/f.svg") | tail -n 1 | grep -qx 1 || fail "faults latched != 1"
+# what the run injected, from its summary: the swap and the silent drive, each with its view
+texts "$tmp/f.svg" | grep -q '^pow: injected profile-swap at 3.000 s$' || fail "no view of the profile swap"
+texts "$tmp/f.svg" | grep -Eq '^pow: injected driver-silent at 6.000 s, state FAULT after [0-9] ms$' ||
+    fail "no view of the injected silent drive"
 # no stride with the fault in it counts: at most the 5 whole strides before 6 s
 counted=$(texts "$tmp/f.svg" | grep -A1 '^strides counted$' | tail -n 1)
 rejected=$(texts "$tmp/f.svg" | grep -A1 '^strides rejected' | tail -n 1)

@@ -5,7 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "firmware/host/profile_yaml.h"
 #include "sim_plant/analysis/refdata.h"
+#include "sim_plant/analysis/profile_metrics.h"
 #include "sim_plant/analysis/svg.h"
 
 #define WIDTH_PX       1000
@@ -46,6 +48,26 @@ static void expect_injected(run_events *ev, const json_t *summary)
     }
 }
 
+#define PROFILE_KEY       ", profile "
+#define PROFILE_HW_MAX_NM 1000.0f /* the profile as it is: the device's own limit applied it */
+
+/* The profile the run names, if it reads: summary.json's "profile", else
+ * the source's ", profile PATH,". */
+static void read_profile_of(report_run *run)
+{
+    char path[RUN_TEXT_MAX] = "";
+    const json_t *p = run->summary ? json_object_get(run->summary, "profile") : NULL;
+    const char *at = strstr(run->source, PROFILE_KEY);
+    if (json_is_string(p))
+        snprintf(path, sizeof path, "%s", json_string_value(p));
+    else if (at)
+        snprintf(path, sizeof path, "%.*s", (int)strcspn(at + strlen(PROFILE_KEY), ","),
+                 at + strlen(PROFILE_KEY));
+    prof_yaml_error e;
+    run->has_profile =
+        path[0] && prof_yaml_load_file(path, PROFILE_HW_MAX_NM, &run->profile, &e) == 0;
+}
+
 static int read_rows(report_run *run, run_reader *rd, char *err, size_t n)
 {
     run_row row;
@@ -81,6 +103,7 @@ int report_read_run(report_run *run, const char *path, json_t *summary, char *er
     else {
         expect_injected(&run->ev, summary);
         rc = read_rows(run, &rd, err, n);
+        read_profile_of(run);
     }
     run->cut_line = rd.cut_line;
     run_close(&rd);
@@ -335,6 +358,50 @@ static void draw_gait_panel(FILE *f, double top, panel_kind kind, const report_r
         draw_limits(&p, runs, o);
 }
 
+/* The profiles, as the firmware commands them on the able-bodied path. */
+static void draw_profile_panel(FILE *f, double top, const report_run *runs, int n,
+                               const report_options *o)
+{
+    panel_data d;
+    fill_panel(&d, &panels[PANEL_TORQUE], runs, 0, o);
+    for (int i = 0; i < n; i++) {
+        if (!runs[i].has_profile)
+            continue;
+        const prof_profile *q = &runs[i].profile;
+        const double lim = q->limits.torque_max_nm,
+                     s = o->per_kg ? 1.0 / runs[i].body_mass_kg : 1.0;
+        for (int k = 0; k < STRIDES_BINS; k++) {
+            const double tau = metrics_torque_nm(q, k / (STRIDES_BINS - 1.0), REF_STRIDE_S);
+            d.m[i][k] = s * fmax(-lim, fmin(lim, tau));
+            widen(&d, d.m[i][k]);
+        }
+    }
+    svg_nice_range(&d.y0, &d.y1);
+    svg_panel p;
+    svg_panel_begin(&p, f, 10, top, WIDTH_PX - 20, GAIT_PANEL_PX, 0, 100, d.y0, d.y1,
+                    "gait cycle (%), the able-bodied path",
+                    o->per_kg ? "the profile's torque, plantarflexion + (N*m/kg)"
+                              : "the profile's torque, plantarflexion + (N*m)");
+    svg_band(&p, d.x, d.ref_lo, d.ref_hi, STRIDES_BINS, REF_COLOR, REF_OPACITY);
+    svg_legend(&p, "able-bodied moment +- 1 SD", REF_COLOR, true);
+    for (int i = 0; i < n; i++) {
+        if (!runs[i].has_profile)
+            continue;
+        char label[RUN_TEXT_MAX + 32];
+        snprintf(label, sizeof label, "%s: '%s'", runs[i].label, runs[i].profile.name);
+        svg_line(&p, d.x, d.m[i], STRIDES_BINS, svg_color(i), 2.0, "6 2");
+        svg_legend(&p, label, svg_color(i), false);
+    }
+}
+
+static bool any_profile(const report_run *runs, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (runs[i].has_profile)
+            return true;
+    return false;
+}
+
 /* ---- around each event -------------------------------------------------------------- */
 
 /* Milliseconds from the event to the first row in FAULT; NaN if none. */
@@ -469,7 +536,8 @@ static int write_svg(FILE *f, const report_run *runs, int n, const report_option
     table_row t[TABLE_ROWS_MAX];
     const int rows = with_table ? build_table(runs, n, o, t) : -2;
     const double gait_top = HEAD_TOP_PX + HEAD_LINE_PX * n;
-    const double events_top = gait_top + 3 * GAIT_PANEL_PX;
+    const int gait_panels = any_profile(runs, n) ? 4 : 3;
+    const double events_top = gait_top + gait_panels * GAIT_PANEL_PX;
     const double table_top = events_top + EVENT_PANEL_PX * count_events(runs, n) + 10;
     const int height = (int)(table_top + TABLE_LINE_PX * (table_lines_per_row(n) * rows + 2));
     char title[REPORT_RUNS_MAX * RUN_TEXT_MAX];
@@ -478,6 +546,8 @@ static int write_svg(FILE *f, const report_run *runs, int n, const report_option
     draw_head(f, runs, n);
     for (panel_kind k = PANEL_TORQUE; k <= PANEL_POWER; k++)
         draw_gait_panel(f, gait_top + GAIT_PANEL_PX * k, k, runs, n, o);
+    if (gait_panels == 4)
+        draw_profile_panel(f, gait_top + 3 * GAIT_PANEL_PX, runs, n, o);
     double top = events_top;
     for (int i = 0; i < n; i++)
         for (int e = 0; e < runs[i].ev.kept; e++, top += EVENT_PANEL_PX)

@@ -14,6 +14,10 @@
  * mass, or per kilogram with per_kg. Each run's curve is its mean over n
  * strides with a +-1 SD band, n in the legend; its mean toe-off is a dashed
  * vertical line; the torque limit, when known, a dashed horizontal pair.
+ * When the profile a run names (summary.json's "profile", or ", profile
+ * PATH," in the log's first line) can be read, a fourth panel draws it as
+ * the firmware commands it on the able-bodied path (patterns + PD,
+ * profile_metrics.h, clamped to its limit).
  */
 #ifndef SIM_PLANT_ANALYSIS_RUN_REPORT_H
 #define SIM_PLANT_ANALYSIS_RUN_REPORT_H
@@ -22,6 +26,7 @@
 #include <stdbool.h>
 #include <stdio.h>
 
+#include "control/profile.h"
 #include "sim_plant/analysis/run_events.h"
 #include "sim_plant/analysis/run_log.h"
 #include "sim_plant/analysis/strides.h"
@@ -40,7 +45,9 @@ typedef struct {
     double duration_s;
     strides st;
     run_events ev;
-    json_t *summary; /* a SIL run's summary.json; NULL without */
+    json_t *summary;  /* a SIL run's summary.json; NULL without */
+    bool has_profile; /* the profile the run names could be read */
+    prof_profile profile;
 } report_run;
 
 typedef struct {

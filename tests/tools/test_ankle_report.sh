@@ -29,7 +29,8 @@ texts "$tmp/r.svg" >"$tmp/r.txt"
 [ "$(grep -c '^gait cycle, heel strike to heel strike (%)$' "$tmp/r.txt")" = 3 ] || fail "not 3 gait panels"
 for w in 'ankle torque, plantarflexion + (N\*m)' 'ankle angle, plantarflexion + (deg)' \
     'ankle power, generation + (W)' 'able-bodied mean +- 1 SD' 'torque limit +-140 N\*m' \
-    '^ankle-report: pow vs pass$'; do
+    '^ankle-report: pow vs pass$' "^the profile's torque, plantarflexion + (N\*m)$" "^pow: 'POW'$" \
+    "^pass: 'PASS'$"; do
     grep -q "$w" "$tmp/r.txt" || fail "no '$w' in the SVG"
 done
 # n in the legend = the strides counted in the table; SIL's own figures agree
@@ -119,6 +120,7 @@ head -n 1 "$tmp/trial.err" | grep -q "^ankle-fw $v: configuration 'default', pro
     fail "ankle-fw's log does not start with its version: $(head -n 1 "$tmp/trial.err")"
 build/ankle-report "$tmp/trial.csv" -o "$tmp/t.svg" --label trial >/dev/null || fail "trial: refused"
 rows=$(($(wc -l <"$tmp/trial.csv") - 2))
+texts "$tmp/t.svg" | grep -q "^trial: 'POW'$" || fail "trial: the profile its log names is not drawn"
 texts "$tmp/t.svg" | grep -Eq "^trial: ankle-fw, configuration 'default' .*, body mass 72.2 kg \(ankle-ctl [^)]*\), [0-9.]+ s, $rows rows," ||
     fail "trial: the head line ($rows rows): $(texts "$tmp/t.svg" | grep '^trial:')"
 # one time view per fault onset in the CSV (up to 6; on a loaded machine the

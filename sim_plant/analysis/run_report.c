@@ -387,7 +387,7 @@ static void draw_profile_panel(FILE *f, double top, const report_run *runs, int 
     for (int i = 0; i < n; i++) {
         if (!runs[i].has_profile)
             continue;
-        char label[RUN_TEXT_MAX + 32];
+        char label[RUN_TEXT_MAX + PROF_NAME_LEN + 8];
         snprintf(label, sizeof label, "%s: '%s'", runs[i].label, runs[i].profile.name);
         svg_line(&p, d.x, d.m[i], STRIDES_BINS, svg_color(i), 2.0, "6 2");
         svg_legend(&p, label, svg_color(i), false);

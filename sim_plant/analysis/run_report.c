@@ -564,24 +564,6 @@ int report_write_svg(FILE *f, const report_run *runs, int n, const report_option
     return write_svg(f, runs, n, o, true, err, errn);
 }
 
-static void html_escaped(FILE *f, const char *s)
-{
-    for (; *s; s++)
-        switch (*s) {
-        case '<':
-            fputs("&lt;", f);
-            break;
-        case '>':
-            fputs("&gt;", f);
-            break;
-        case '&':
-            fputs("&amp;", f);
-            break;
-        default:
-            fputc(*s, f);
-        }
-}
-
 static void html_table(FILE *f, const report_run *runs, int n, const report_options *o)
 {
     table_row t[TABLE_ROWS_MAX];
@@ -589,13 +571,13 @@ static void html_table(FILE *f, const report_run *runs, int n, const report_opti
     fputs("<table>\n<tr><th>measure</th>", f);
     for (int i = 0; i < n; i++) {
         fprintf(f, "<th style=\"color:%s\">", svg_color(i));
-        html_escaped(f, runs[i].label);
+        svg_escaped(f, runs[i].label);
         fputs(i ? " (difference to the first)</th>" : "</th>", f);
     }
     fputs("</tr>\n", f);
     for (int r = 0; r < rows; r++) {
         fputs("<tr><td>", f);
-        html_escaped(f, t[r].name);
+        svg_escaped(f, t[r].name);
         fputs("</td>", f);
         for (int i = 0; i < n; i++) {
             char c[96];
@@ -633,22 +615,22 @@ int report_write_html(FILE *f, const report_run *runs, int n, const report_optio
     char title[REPORT_RUNS_MAX * RUN_TEXT_MAX];
     title_of(runs, n, title, sizeof title);
     fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>", f);
-    html_escaped(f, title);
+    svg_escaped(f, title);
     fputs("</title>\n<style>body{font-family:sans-serif;margin:1em 2em}"
           "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px;"
           "text-align:left}td+td{font-variant-numeric:tabular-nums}</style>\n</head>\n<body>\n<h1>",
           f);
-    html_escaped(f, title);
+    svg_escaped(f, title);
     fputs("</h1>\n<ul>\n", f);
     for (int i = 0; i < n; i++) {
         fprintf(f, "<li style=\"color:%s\">", svg_color(i));
-        html_escaped(f, runs[i].label);
+        svg_escaped(f, runs[i].label);
         fputs(": ", f);
-        html_escaped(f, runs[i].source);
+        svg_escaped(f, runs[i].source);
         fputs(" (", f);
-        html_escaped(f, runs[i].path);
+        svg_escaped(f, runs[i].path);
         fputs(", ankle-ctl ", f);
-        html_escaped(f, runs[i].version);
+        svg_escaped(f, runs[i].version);
         fputs(")</li>\n", f);
     }
     fputs("</ul>\n<p>Plantarflexion positive; power positive when the ankle gives energy; mean "
@@ -657,7 +639,7 @@ int report_write_html(FILE *f, const report_run *runs, int n, const report_optio
     html_table(f, runs, n, o);
     const int rc = inline_svg(f, runs, n, o, err, errn);
     fputs("<p>ankle-report ", f);
-    html_escaped(f, o->version ? o->version : "");
+    svg_escaped(f, o->version ? o->version : "");
     fputs("</p>\n</body>\n</html>\n", f);
     return rc;
 }

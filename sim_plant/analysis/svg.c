@@ -35,7 +35,7 @@ static int xml_char_len(const unsigned char *p)
 
 /* Text for XML: escaped, and a byte XML does not take (a file name in
  * Latin-1, a control character) as U+FFFD, so the SVG stays well-formed. */
-static void text_escaped(FILE *f, const char *s)
+void svg_escaped(FILE *f, const char *s)
 {
     for (; *s; s++) {
         const int len = xml_char_len((const unsigned char *)s);
@@ -77,7 +77,7 @@ void svg_begin(FILE *f, int width, int height, const char *title)
             width, height, width, height);
     if (title && *title) {
         fprintf(f, "<text x=\"%d\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">", width / 2);
-        text_escaped(f, title);
+        svg_escaped(f, title);
         fputs("</text>\n", f);
     }
 }
@@ -146,12 +146,12 @@ void svg_panel_begin(svg_panel *p, FILE *f, double left, double top, double widt
                 p->px, Y(p, 0), p->px + p->pw, Y(p, 0));
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">", p->px + p->pw / 2,
             p->py + p->ph + 36);
-    text_escaped(f, xlabel);
+    svg_escaped(f, xlabel);
     fprintf(f,
             "</text>\n<text transform=\"translate(%.1f,%.1f) rotate(-90)\" "
             "text-anchor=\"middle\">",
             left + 16, p->py + p->ph / 2);
-    text_escaped(f, ylabel);
+    svg_escaped(f, ylabel);
     fputs("</text>\n", f);
 }
 
@@ -209,7 +209,7 @@ void svg_hline(svg_panel *p, double y, const char *color, const char *dash)
 void svg_text(FILE *f, double x, double y, const char *anchor, const char *color, const char *text)
 {
     fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"%s\" fill=\"%s\">", x, y, anchor, color);
-    text_escaped(f, text);
+    svg_escaped(f, text);
     fputs("</text>\n", f);
 }
 
@@ -227,7 +227,7 @@ void svg_legend(svg_panel *p, const char *label, const char *color, bool band)
                 "stroke-width=\"2\"/>\n",
                 lx, ly - 3, lx + 22, ly - 3, color);
     fprintf(p->f, "<text x=\"%.1f\" y=\"%.1f\">", lx + 28, ly + 1);
-    text_escaped(p->f, label);
+    svg_escaped(p->f, label);
     fputs("</text>\n", p->f);
 }
 

@@ -34,6 +34,10 @@ void svg_legend(svg_panel *p, const char *label, const char *color, bool band);
 void svg_vline(svg_panel *p, double x, const char *color, const char *dash);
 void svg_hline(svg_panel *p, double y, const char *color, const char *dash);
 
+/* s as XML (and HTML) text: <, >, & and " escaped, a byte XML does not
+ * accept (a control byte, invalid UTF-8) written as U+FFFD. */
+void svg_escaped(FILE *f, const char *s);
+
 /* Text at pixel (x, y); anchor "start", "middle" or "end"; escaped. */
 void svg_text(FILE *f, double x, double y, const char *anchor, const char *color, const char *text);
 

@@ -8,6 +8,7 @@ void ctl_init(ctl_state *s)
 {
     gait_init(&s->gait);
     safe_init(&s->safe);
+    guard_init(&s->guard);
     s->steps = 0;
 }
 
@@ -17,10 +18,7 @@ static const safe_limits no_limits = {0};
 void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, const ctl_input *in,
               ctl_output *out)
 {
-    /* Validated every cycle: a profile corrupted in memory is a fault at once. */
-    int where;
-    const bool prof_ok =
-        prof != NULL && prof_validate(prof, cfg->safety.hw_torque_max_nm, &where) == PROF_OK;
+    const bool prof_ok = guard_check(&s->guard, prof, cfg->safety.hw_torque_max_nm);
     const safe_limits *lim = prof_ok ? &prof->limits : &no_limits;
 
     const safe_input si = {.t_us = in->t_us,
@@ -63,7 +61,8 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
         ff = g.walking ? gate * prof_ff_torque_nm(prof, g.phase) : 0.0f;
         if (cfg->ff_load_lever_m > 0.0f && ff > 0.0f) {
             const float load = isfinite(in->load_n) && in->load_n > 0.0f ? in->load_n : 0.0f;
-            ff = fminf(ff, cfg->ff_load_lever_m * load);
+            const float cap_nm = cfg->ff_load_lever_m * load;
+            ff = ff < cap_nm ? ff : cap_nm;
         }
         pd = pd_torque_nm(seg, chk.angle_rad, chk.velocity_rad_s);
         req = (safe_command){.torque_nm = ff + pd,

@@ -15,9 +15,11 @@
  *   6. safety output stage (clamp, rate limit, soft start, safe state)
  * Time is an input (t_us, monotonic); nothing here reads a clock.
  *
- * The profile is validated every cycle (prof_validate), so a profile that
- * is missing, invalid or corrupted in memory latches SAFE_F_PROFILE in the
- * cycle it is seen. An invalid config latches SAFE_F_CONFIG.
+ * A profile is validated in full in the first cycle that passes it (a boot,
+ * a swap: a new pointer), and then guarded (control/guard.h): a missing or
+ * invalid profile latches SAFE_F_PROFILE in that first cycle, one changed in
+ * memory within GUARD_SLICES cycles of the change. The config is checked
+ * every cycle: an invalid one latches SAFE_F_CONFIG at once.
  */
 #ifndef CONTROL_CONTROLLER_H
 #define CONTROL_CONTROLLER_H
@@ -26,6 +28,7 @@
 #include <stdint.h>
 
 #include "gait.h"
+#include "guard.h"
 #include "profile.h"
 #include "safety.h"
 
@@ -59,6 +62,7 @@ typedef struct {
 typedef struct {
     gait_state gait;
     safe_state safe;
+    prof_guard guard;
     uint32_t steps;
 } ctl_state;
 

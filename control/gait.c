@@ -6,14 +6,18 @@
 
 #include "timebase.h"
 
+static bool nonneg_finite(float x)
+{
+    return isfinite(x) && x >= 0.0f;
+}
+
 bool gait_params_valid(const gait_params *p)
 {
-    const float f[] = {p->load_on_n,    p->load_off_n,   p->debounce_s,   p->min_stride_s,
-                       p->period_min_s, p->period_max_s, p->outlier_frac, p->stop_factor};
-    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
-        if (!isfinite(f[i]) || f[i] < 0.0f)
-            return false;
-    return p->load_on_n > p->load_off_n && p->period_min_s > 0.0f &&
+    const bool all_nonneg = nonneg_finite(p->load_on_n) && nonneg_finite(p->load_off_n) &&
+                            nonneg_finite(p->debounce_s) && nonneg_finite(p->min_stride_s) &&
+                            nonneg_finite(p->period_min_s) && nonneg_finite(p->period_max_s) &&
+                            nonneg_finite(p->outlier_frac) && nonneg_finite(p->stop_factor);
+    return all_nonneg && p->load_on_n > p->load_off_n && p->period_min_s > 0.0f &&
            p->period_max_s > p->period_min_s && p->outlier_frac > 0.0f && p->stop_factor > 1.0f &&
            p->walk_strides >= 1 && p->walk_strides <= GAIT_HISTORY;
 }

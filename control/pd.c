@@ -30,10 +30,13 @@ const pd_segment *pd_lookup(const pd_schedule *s, float phase)
 {
     if (!isfinite(phase))
         return &s->seg[0];
-    float p = phase - floorf(phase);
+    const float p = phase >= 0.0f && phase < 1.0f ? phase : phase - floorf(phase);
+    /* n is trusted no further than the array: the guard sees a corrupted n
+     * within its bound, and until then no read leaves seg[]. */
+    const int n = s->n < 1 ? 1 : (s->n > PD_MAX_SEGMENTS ? PD_MAX_SEGMENTS : s->n);
     /* Before the first start the last segment is still in force (wrap). */
-    int idx = s->n - 1;
-    for (int i = 0; i < s->n; i++) {
+    int idx = n - 1;
+    for (int i = 0; i < n; i++) {
         if (p >= s->seg[i].phase_start)
             idx = i;
     }

@@ -8,6 +8,7 @@
  * u = (phase - start) mod 1, so that u is in [0, 1):
  *   peak * sin(pi/2 * u / rise)            0 <= u < rise
  *   peak * cos(pi/2 * (u - rise) / fall)   rise <= u < rise + fall
+ * (evaluated as rf_quarter_sine(u / rise) and rf_quarter_sine(1 - v / fall))
  *   0                                      otherwise
  * Taking u modulo 1 is how a pattern wraps: start 0.9, rise 0.2 rises over
  * phase 0.9..1 and continues over 0..0.1 of the next stride. A pattern whose
@@ -35,7 +36,17 @@ bool rf_pattern_valid(const rf_pattern *p);
  * A pattern that is not valid evaluates to 0. A non-finite phase gives 0. */
 float rf_value(const rf_pattern *p, float phase);
 
-/* Sum of RF_NUM_PATTERNS patterns at phase (same rules as rf_value). */
+/* Sum of RF_NUM_PATTERNS patterns at phase (any finite phase; a non-finite
+ * one gives 0). The patterns are not validated here (the controller
+ * validates a profile once, control/guard.h): each valid pattern adds what
+ * rf_value gives, and one that is not valid adds a value between 0 and its
+ * peak, never a division by zero. */
 float rf_sum(const rf_pattern pats[RF_NUM_PATTERNS], float phase);
+
+/* sin(pi/2 * x) for x in [0, 1] by a polynomial (x is clamped to [0, 1], NaN
+ * to 0): within 2.5e-7 of sin, 0 at 0 and 1 at 1
+ * (tests/control/test_risefall.c). Cheaper than sinf and cosf with their
+ * range reduction, which the controller ran for every active pattern. */
+float rf_quarter_sine(float x);
 
 #endif

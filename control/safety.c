@@ -27,6 +27,13 @@ static float clampf(float x, float lo, float hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
+/* The smaller of two finite values (every caller's are): fminf's NaN rules
+ * cost a library call and two classifications per use. */
+static float min_finite(float a, float b)
+{
+    return b < a ? b : a;
+}
+
 static bool pos_finite(float x)
 {
     return isfinite(x) && x > 0.0f;
@@ -223,7 +230,7 @@ static uint32_t check_reported(const safe_params *p, const safe_limits *l, const
     if (in->driver_error)
         c |= SAFE_F_DRIVER;
     const float permitted_nm =
-        limits_ok ? fminf(l->torque_max_nm, p->hw_torque_max_nm) : p->hw_torque_max_nm;
+        limits_ok ? min_finite(l->torque_max_nm, p->hw_torque_max_nm) : p->hw_torque_max_nm;
     if (in->torque_saturated && !(fabsf(in->torque_meas_nm) <= permitted_nm))
         c |= SAFE_F_DRIVER;
     if (in->comms_fault)
@@ -335,7 +342,7 @@ static void safe_state_command(const safe_params *p, const safe_checked *chk, sa
     const float kd = ok ? p->kd_safe_nm_s_per_rad : SAFE_FALLBACK_KD_NM_S_PER_RAD;
     float tau = 0.0f;
     if (ok && isfinite(chk->velocity_rad_s)) {
-        const float lim = fminf(p->safe_torque_max_nm, p->hw_torque_max_nm);
+        const float lim = min_finite(p->safe_torque_max_nm, p->hw_torque_max_nm);
         tau = clampf(-kd * chk->velocity_rad_s, -lim, lim);
     }
     set_command(out, tau, 0.0f, kd, 0.0f, 0.0f, 0.0f, true);
@@ -365,7 +372,7 @@ void safe_output(safe_state *s, const safe_params *p, const safe_limits *l, cons
         return;
     }
 
-    const float lim = fminf(l->torque_max_nm, p->hw_torque_max_nm);
+    const float lim = min_finite(l->torque_max_nm, p->hw_torque_max_nm);
     const float since_s = tb_us_to_s(s->t_prev_us - s->t_enable_us);
     const float ramp =
         (p->soft_start_s > 0.0f) ? clampf(since_s / p->soft_start_s, 0.0f, 1.0f) : 1.0f;

@@ -32,8 +32,11 @@
  * Latency (every bound is from the cycle whose inputs first show the cause
  * to the cycle whose output is the safe state):
  *  - a cause visible in one cycle's inputs (stale, non-finite, driver error
- *    or saturated torque beyond the limit, over-temperature, time, profile,
- *    config, comms): the same cycle;
+ *    or saturated torque beyond the limit, over-temperature, time, profile
+ *    limits, a missing or invalid profile passed to the controller, config,
+ *    comms): the same cycle;
+ *  - a valid profile changed in memory while in use: within GUARD_SLICES
+ *    cycles of the write (at most 13; control/guard.h);
  *  - an angle or velocity out of range or saturated: each bad sample is
  *    replaced by the last good value and counted over the last
  *    glitch_window_cycles (W) cycles; the fault latches in the cycle of the

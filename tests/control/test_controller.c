@@ -155,6 +155,70 @@ static void test_missing_or_bad_profile_is_a_fault(void **state)
     assert_true(out.faults & SAFE_F_PROFILE);
 }
 
+static void corrupt_peak_nan(prof_profile *p)
+{
+    p->patterns[0].peak = NAN;
+}
+static void corrupt_peak_huge(prof_profile *p)
+{
+    p->patterns[0].peak = 1e30f;
+}
+static void corrupt_rise_zero(prof_profile *p)
+{
+    p->patterns[0].rise = 0.0f;
+}
+static void corrupt_kp_nan(prof_profile *p)
+{
+    p->walk.seg[1].kp_nm_per_rad = NAN;
+}
+static void corrupt_kd_negative(prof_profile *p)
+{
+    p->walk.seg[0].kd_nm_s_per_rad = -50.0f;
+}
+static void corrupt_segments(prof_profile *p)
+{
+    p->walk.n = 200;
+}
+static void corrupt_limit(prof_profile *p)
+{
+    p->limits.torque_max_nm = 1e9f;
+}
+static void corrupt_mass(prof_profile *p)
+{
+    p->body_mass_kg = 1e6f;
+}
+
+/* A profile changed in memory while walking (the same pointer, so no new
+ * validation): SAFE_F_PROFILE within GUARD_SLICES cycles, and every torque
+ * on the way finite and within the limits (rig_step checks each). */
+static void test_profile_corrupted_in_place_is_a_fault_within_the_guard_bound(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *what;
+        void (*corrupt)(prof_profile *p);
+    } cases[] = {
+        {"peak nan", corrupt_peak_nan},       {"peak 1e30", corrupt_peak_huge},
+        {"rise 0", corrupt_rise_zero},        {"kp nan", corrupt_kp_nan},
+        {"kd negative", corrupt_kd_negative}, {"200 segments", corrupt_segments},
+        {"limit 1e9", corrupt_limit},         {"mass 1e6", corrupt_mass},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        rig r;
+        rig_init(&r);
+        prof_profile live = r.prof;
+        for (int k = 0; k < 3300; k++)
+            assert_false(rig_step(&r, &live).cmd.safe);
+        cases[i].corrupt(&live);
+        int cycles = 1;
+        while (!(rig_step(&r, &live).faults & SAFE_F_PROFILE) && cycles <= GUARD_SLICES)
+            cycles++;
+        if (cycles > GUARD_SLICES)
+            fail_msg("%s: no profile fault within %d cycles", cases[i].what, GUARD_SLICES);
+        assert_true(rig_step(&r, &live).cmd.safe);
+    }
+}
+
 static void cfg_gait_nan(ctl_config *c)
 {
     c->gait.load_on_n = NAN;
@@ -352,6 +416,7 @@ int main(void)
         cmocka_unit_test(test_standing_has_no_pattern_torque),
         cmocka_unit_test(test_heel_strike_reported_once_per_stride),
         cmocka_unit_test(test_missing_or_bad_profile_is_a_fault),
+        cmocka_unit_test(test_profile_corrupted_in_place_is_a_fault_within_the_guard_bound),
         cmocka_unit_test(test_bad_config_is_a_fault),
         cmocka_unit_test(test_nan_angle_safe_in_same_cycle),
         cmocka_unit_test(test_load_lever_caps_plantarflexion_pattern_torque),

@@ -131,6 +131,47 @@ static void test_sum_of_eleven(void **state)
     assert_near(rf_sum(one, 0.3f), 7.0, 1e-4);
 }
 
+/* The polynomial against libm on 2^20 + 1 points of [0, 1]: close, exact at
+ * the ends, clamped outside. */
+static void test_quarter_sine_is_close_to_sinf(void **state)
+{
+    (void)state;
+    const int n = 1 << 20;
+    double worst = 0.0;
+    for (int i = 0; i <= n; i++) {
+        const float x = (float)i / (float)n;
+        worst = fmax(worst, fabs((double)rf_quarter_sine(x) - sin(M_PI / 2.0 * (double)x)));
+    }
+    if (!(worst <= 2.5e-7))
+        fail_msg("%.3g from sin", worst);
+    assert_near(rf_quarter_sine(0.0f), 0.0, 0.0);
+    assert_near(rf_quarter_sine(1.0f), 1.0, 0.0);
+    assert_near(rf_quarter_sine(-3.0f), 0.0, 0.0);
+    assert_near(rf_quarter_sine(7.0f), 1.0, 0.0);
+    assert_near(rf_quarter_sine(NAN), 0.0, 0.0);
+}
+
+/* rf_sum does not validate: a pattern corrupted in memory (before the guard
+ * sees it) still adds a finite value between 0 and its peak. */
+static void test_sum_of_invalid_patterns_stays_within_the_peaks(void **state)
+{
+    (void)state;
+    const rf_pattern bad[] = {
+        {NAN, 0.1f, 0.1f, 9.0f},      {0.1f, INFINITY, 0.1f, 9.0f}, {0.1f, NAN, NAN, 9.0f},
+        {0.1f, -0.3f, 0.5f, 9.0f},    {0.1f, 0.1f, -0.3f, 9.0f},    {0.1f, 0.9f, 0.9f, 9.0f},
+        {5.0f, 0.2f, 0.2f, 9.0f},     {-7.5f, 0.3f, 0.2f, 9.0f},    {0.2f, 0.0f, 0.0f, 9.0f},
+        {1.0f, 1e-38f, 1e-38f, 9.0f}, {0.5f, 1e30f, 1e30f, 9.0f},
+    };
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        rf_pattern one[RF_NUM_PATTERNS] = {bad[k]};
+        for (int i = 0; i <= 1000; i++) {
+            const float v = rf_sum(one, (float)i / 1000.0f);
+            if (!(v >= 0.0f && v <= 9.0f))
+                fail_msg("pattern %zu at phase %.3f: %.9g", k, i / 1000.0, (double)v);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -140,6 +181,8 @@ int main(void)
         cmocka_unit_test(test_tiny_rise_and_fall_stay_bounded),
         cmocka_unit_test(test_invalid_patterns_are_zero),
         cmocka_unit_test(test_sum_of_eleven),
+        cmocka_unit_test(test_quarter_sine_is_close_to_sinf),
+        cmocka_unit_test(test_sum_of_invalid_patterns_stays_within_the_peaks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "control/guard.h"
 #include "control/safety.h"
 #include "firmware/fw.h"
 #include "firmware/host/profile_yaml.h"
@@ -190,9 +191,12 @@ static void test_same_seed_same_bytes(void **state)
 }
 
 static const fault_case cases[] = {
-    {"angle-nan@8", SAFE_F_NONFINITE, 3.0},        {"driver-error@8", SAFE_F_DRIVER, 3.0},
-    {"driver-overtemp@8", SAFE_F_OVERTEMP, 3.0},   {"profile-corrupt@8", SAFE_F_PROFILE, 3.0},
-    {"driver-silent@8", SAFE_F_STALE_DRIVER, 5.0}, {"busoff@8+0.05", SAFE_F_COMMS, 5.0},
+    {"angle-nan@8", SAFE_F_NONFINITE, 3.0},
+    {"driver-error@8", SAFE_F_DRIVER, 3.0},
+    {"driver-overtemp@8", SAFE_F_OVERTEMP, 3.0},
+    {"profile-corrupt@8", SAFE_F_PROFILE, GUARD_SLICES + 3.0},
+    {"driver-silent@8", SAFE_F_STALE_DRIVER, 5.0},
+    {"busoff@8+0.05", SAFE_F_COMMS, 5.0},
     {"load-stuck@8", SAFE_F_LOAD_STUCK, 2100.0},
 };
 

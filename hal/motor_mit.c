@@ -104,19 +104,19 @@ bool mit_ranges_override(mit_ranges *r, const char *spec, char *err, size_t n)
 
 uint32_t mit_float_to_uint(float x, float min, float max, int bits)
 {
-    const double span = (double)max - (double)min;
-    const double top = (double)((1u << bits) - 1u);
-    double v = (double)x;
-    v = v < (double)min ? (double)min : (v > (double)max ? (double)max : v);
-    /* (v - min) / span is exactly 1 at v == max, so max encodes as 2^n - 1. */
-    const double u = floor((v - (double)min) / span * top);
-    return u < 0 ? 0u : (u > top ? (uint32_t)top : (uint32_t)u);
+    const uint32_t top = (1u << bits) - 1u;
+    const float v = x > min ? (x < max ? x : max) : min; /* NaN to min */
+    /* (v - min) / (max - min) is exactly 1 at v == max, so max encodes as top. */
+    const float u = floorf((v - min) / (max - min) * (float)top);
+    return u > 0.0f ? (u < (float)top ? (uint32_t)u : top) : 0u;
 }
 
 float mit_uint_to_float(uint32_t u, float min, float max, int bits)
 {
-    const double span = (double)max - (double)min;
-    return (float)((double)u * span / (double)((1u << bits) - 1u) + (double)min);
+    const uint32_t top = (1u << bits) - 1u;
+    if (u >= top)
+        return max;
+    return min + (max - min) * ((float)u / (float)top);
 }
 
 static uint32_t field(float x, float lo, float hi, int bits, uint32_t bit, uint32_t *clamped)
@@ -208,8 +208,8 @@ void mit_encode_reply(const mit_ranges *r, const mit_reply *rep, uint8_t out[8])
     const uint32_t p = mit_float_to_uint(rep->p_rad, r->p_min_rad, r->p_max_rad, 16);
     const uint32_t v = mit_float_to_uint(rep->v_rad_s, r->v_min_rad_s, r->v_max_rad_s, 12);
     const uint32_t t = mit_float_to_uint(rep->t_nm, r->t_min_nm, r->t_max_nm, 12);
-    double temp = floor((double)rep->temp_c - (double)r->temp_offset_c + 0.5);
-    temp = temp < 0 ? 0 : (temp > 255 ? 255 : temp);
+    float temp = floorf(rep->temp_c - r->temp_offset_c + 0.5f);
+    temp = temp < 0.0f ? 0.0f : (temp > 255.0f ? 255.0f : temp);
     out[0] = rep->id;
     out[1] = (uint8_t)(p >> 8);
     out[2] = (uint8_t)p;

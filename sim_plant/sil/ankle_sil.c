@@ -109,8 +109,9 @@ static json_t *json_walker(const sil_options *o, const patient_result *p)
         p->strides_intact, "strides_residual", p->strides_residual);
 }
 
-/* PIL: the tick's instructions, mean, max and the histogram (bins of
- * SIL_PIL_HIST_INSTR instructions, the last one open). */
+/* PIL: the tick's instructions, mean, max (and which tick, and the longest
+ * of the others) and the histogram (bins of SIL_PIL_HIST_INSTR
+ * instructions, the last one open). */
 static json_t *json_pil(const sil_options *o, const sil_pil_result *p)
 {
     json_t *hist = json_array();
@@ -118,12 +119,14 @@ static json_t *json_pil(const sil_options *o, const sil_pil_result *p)
         json_array_append_new(hist, json_integer(p->hist[b]));
     const double per = SIL_PIL_INSTR_PER_COUNT;
     return json_pack(
-        "{s:{s:o, s:o, s:o, s:o, s:o, s:i, s:o, s:o}}", "pil", "image", json_out_str(o->pil_image),
-        "ticks", json_out_uint(p->ticks), "tick_instructions_mean",
+        "{s:{s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:i, s:o, s:o}}", "pil", "image",
+        json_out_str(o->pil_image), "ticks", json_out_uint(p->ticks), "tick_instructions_mean",
         json_out_fixed(p->ticks ? p->counts_sum / (double)p->ticks * per : 0, 1),
-        "tick_instructions_max", json_out_fixed(p->counts_max * per, 1), "link_errors",
-        json_out_uint(p->link_errors), "histogram_bin_instructions", SIL_PIL_HIST_INSTR,
-        "histogram", hist ? hist : json_null(), "boot", json_out_str(p->text));
+        "tick_instructions_max", json_out_fixed(p->counts_max * per, 1), "tick_of_max",
+        json_out_uint(p->max_tick), "tick_instructions_max_other",
+        json_out_fixed(p->counts_max_other * per, 1), "link_errors", json_out_uint(p->link_errors),
+        "histogram_bin_instructions", SIL_PIL_HIST_INSTR, "histogram", hist ? hist : json_null(),
+        "boot", json_out_str(p->text));
 }
 
 /* The results as one JSON object (NULL when out of memory). */

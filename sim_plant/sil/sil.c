@@ -228,10 +228,15 @@ static bool tick_image(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
                           .faults = rep.faults,
                           .fw_faults = rep.fw_faults};
     sil_pil_result *p = &r->pil;
-    p->ticks++;
     p->counts_sum += rep.tick_counts;
-    if (rep.tick_counts > p->counts_max)
+    if (rep.tick_counts > p->counts_max) {
+        p->counts_max_other = p->counts_max;
         p->counts_max = rep.tick_counts;
+        p->max_tick = p->ticks;
+    } else if (rep.tick_counts > p->counts_max_other) {
+        p->counts_max_other = rep.tick_counts;
+    }
+    p->ticks++;
     const double instr = rep.tick_counts * SIL_PIL_INSTR_PER_COUNT;
     const int bin = (int)(instr / SIL_PIL_HIST_INSTR);
     p->hist[bin < SIL_PIL_HIST_BINS ? bin : SIL_PIL_HIST_BINS - 1]++;

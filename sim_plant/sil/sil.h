@@ -94,6 +94,8 @@ typedef struct {
     bool on;
     uint64_t ticks;
     uint32_t counts_max;
+    uint64_t max_tick;         /* the tick (0-based) of counts_max */
+    uint32_t counts_max_other; /* the longest of every other tick */
     double counts_sum;
     uint32_t hist[SIL_PIL_HIST_BINS];
     uint32_t link_errors;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Instructions per ctl_step on Cortex-M4F code: the step loop is built with
-# arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2
-# and run under qemu-arm, one instruction per translation block, counting
+# Instructions per ctl_step on Cortex-M4F code: the step loop is built as
+# the STM32 image builds control/ (arm-none-eabi-gcc -mcpu=cortex-m4
+# -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2, newlib; `make cross` proves the
+# same sources freestanding) and run under qemu-arm, one instruction per translation block, counting
 # executed instructions for 3000 and 3200 steps (all of the last 200
 # walking); the difference / 200 is the instructions of one step. qemu-arm
 # user mode refuses -cpu cortex-m4 on this host, so the same binary runs on
@@ -13,7 +14,7 @@ cd "$(dirname "$0")/../.."
 out=build/m4
 mkdir -p $out
 flags=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2 -std=c11 -I.
-       -nostartfiles -ffreestanding)
+       -nostartfiles)
 count() {
     arm-none-eabi-gcc "${flags[@]}" -DSTEPS="$1" tests/bench/m4/start.c tests/bench/m4/step_loop.c \
         control/*.c firmware/device.c -o "$out/steps_$1" -lm -lc
@@ -24,7 +25,7 @@ a=$(count 3000)
 b=$(count 3200)
 per=$(( (b - a) / 200 ))
 awk -v n="$per" 'BEGIN {
-    printf "bench_m4: ctl_step %d instructions (Cortex-M4F code, walking, 11 patterns)\n", n
+    printf "bench_m4: ctl_step %d instructions (Cortex-M4F code, walking, 11 overlapping patterns; target < 1500)\n", n
     for (i = 0; i < 3; i++) {
         mhz = (i == 0) ? 168 : (i == 1) ? 120 : 80
         lo = n * 1.5 / mhz; hi = n * 2.0 / mhz

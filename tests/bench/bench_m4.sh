@@ -34,3 +34,5 @@ awk -v n="$per" 'BEGIN {
     }
 }'
 echo "bench_m4: command: make bench (tests/bench/bench_m4.sh)"
+# an instruction count is exact under qemu-arm, so the target is a hard limit
+[ "$per" -lt 1500 ] || { echo "bench_m4: FAIL: ctl_step $per instructions, target < 1500" >&2; exit 1; }

@@ -55,4 +55,8 @@ print("bench_m4_tick: budget: 1 ms at 168 MHz = 168000 cycles; the longest tick 
       "(CPI 1..2), %.1f..%.1f %% of the period" % (mx / 168, 2 * mx / 168, mx / 1680, 2 * mx / 1680))
 print("bench_m4_tick: late ticks %d, link errors %d; command: make bench (tests/bench/bench_m4_tick.sh)"
       % (j["deadline_misses"], p["link_errors"]))
+# instruction counts under -icount are exact: the target is a hard limit
+if p["tick_instructions_max_other"] >= 3000:
+    sys.exit("bench_m4_tick: FAIL: a tick of %.0f instructions after the profile's, target < 3000"
+             % p["tick_instructions_max_other"])
 PY

@@ -4,17 +4,18 @@
 # PIL image in QEMU's netduinoplus2, -icount shift=0, in lockstep with the
 # SIL over USART1) and keeps the walker walking; a silent drive reaches the
 # safe state within the bound of the host build on the same run.
-#   the same run twice, host firmware and PIL: POW, PIL_SECONDS (8) s, the
+#   the same run twice, host firmware and PIL: POW, PIL_SECONDS (30) s, the
 #   drive silent from PIL_SECONDS - 1 s
 #   PIL: every tick answered (PIL_SECONDS x 1000), 0 late ticks (an
 #   instruction count per tick beyond 168,000: the period at 168 MHz, CPI 1),
 #   no link errors; not fallen; walking speed within 5 % of the host's;
 #   the same latched faults; time to the safe state <= the host's
-# About 8..9 ms of wall time per tick on a loaded 2-core machine: 30 s took
-# 244..264 s (README, STM32F405). PIL_SECONDS=30 for the whole walk.
+# The link's bytes into the image pass QEMU's USART one at a time: 5..9 ms
+# of wall time per tick on this 2-core machine, loaded (the instructions of
+# a tick are not what limits it). PIL_SECONDS=8 for a quicker look.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-secs=${PIL_SECONDS:-8}
+secs=${PIL_SECONDS:-30}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 make --no-print-directory stm32f4 build/ankle-sil >"$tmp/build.log" 2>&1 ||

@@ -116,7 +116,10 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits)
     const uint32_t top = (1u << bits) - 1u;
     if (u >= top)
         return max;
-    return min + (max - min) * ((float)u / (float)top);
+    /* Weighted ends, not min + span * u / top: that cancels near zero (the
+     * middle code of +-12.5 rad came out 1.9e-7 off -12.5 / 65535), these
+     * products are exact for ranges of a few significant bits. */
+    return (min * (float)(top - u) + max * (float)u) / (float)top;
 }
 
 static uint32_t field(float x, float lo, float hi, int bits, uint32_t bit, uint32_t *clamped)

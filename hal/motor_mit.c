@@ -106,8 +106,9 @@ uint32_t mit_float_to_uint(float x, float min, float max, int bits)
 {
     const uint32_t top = (1u << bits) - 1u;
     const float v = x > min ? (x < max ? x : max) : min; /* NaN to min */
-    /* (v - min) / (max - min) is exactly 1 at v == max, so max encodes as top. */
-    const float u = floorf((v - min) / (max - min) * (float)top);
+    /* (v - min) / (max - min) is exactly 1 at v == max, so max encodes as
+     * top; for u >= 0 the conversion's truncation is the floor. */
+    const float u = (v - min) / (max - min) * (float)top;
     return u > 0.0f ? (u < (float)top ? (uint32_t)u : top) : 0u;
 }
 

@@ -4,12 +4,23 @@
 #include <math.h>
 #include <stddef.h>
 
-void ctl_init(ctl_state *s)
+void ctl_restart(ctl_state *s)
 {
     gait_init(&s->gait);
     safe_init(&s->safe);
-    guard_init(&s->guard);
     s->steps = 0;
+}
+
+void ctl_init(ctl_state *s)
+{
+    ctl_restart(s);
+    guard_init(&s->guard);
+}
+
+bool ctl_seal(ctl_state *s, const ctl_config *cfg, const prof_profile *prof)
+{
+    guard_init(&s->guard);
+    return guard_check(&s->guard, prof, cfg->safety.hw_torque_max_nm);
 }
 
 /* Limits that reject every angle, for a missing profile. */

@@ -79,8 +79,18 @@ typedef struct {
     uint32_t causes;    /* fault causes seen this cycle */
 } ctl_output;
 
-/* Fresh state: gait and supervisor initialised, torque path disabled. */
+/* Fresh state: gait and supervisor initialised, torque path disabled, no
+ * profile sealed. */
 void ctl_init(ctl_state *s);
+
+/* As ctl_init, but a profile sealed stays sealed (and guarded): for a
+ * restart of the control law with the same profile. */
+void ctl_restart(ctl_state *s);
+
+/* Validate and seal prof now, which the first ctl_step with it would
+ * otherwise do in its cycle (a boot's first cycle then costs no more than
+ * any other). False when prof is NULL or invalid. */
+bool ctl_seal(ctl_state *s, const ctl_config *cfg, const prof_profile *prof);
 
 /* Run one control cycle. Never fails: a problem latches a fault and the
  * output is the safe state. out->cmd.torque_nm is always finite and within

@@ -84,6 +84,7 @@ void fw_init(fw_state *fw, const fw_config *cfg, motor_driver *drv, can_port *ca
     fw->mode = FW_BOOT;
     ctl_init(&fw->ctl);
     fw->profiles[0] = *initial;
+    ctl_seal(&fw->ctl, &fw->cfg.ctl, &fw->profiles[0]); /* not in the first tick */
     fw->driver_age = AGE_MAX;
     fw->load_age = AGE_MAX;
 }
@@ -313,7 +314,7 @@ void fw_tick(fw_state *fw, uint64_t t_us)
     const bool running = fw->mode == FW_STANDBY || fw->mode == FW_ACTIVE || fw->mode == FW_FAULT;
     if (running) {
         if (before == FW_CALIBRATE)
-            ctl_init(&fw->ctl); /* the controller starts with the drive up */
+            ctl_restart(&fw->ctl); /* the controller starts with the drive up */
         const ctl_input in = {.t_us = t_us,
                               .angle_rad = fw->joint.angle_rad,
                               .velocity_rad_s = fw->joint.velocity_rad_s,

@@ -48,15 +48,15 @@ for b, c in enumerate(h):
 mx = p["tick_instructions_max"]
 print("bench_m4_tick: mean %.0f, p50 <= %d, p99 <= %d, p99.9 <= %d, max %.0f instructions"
       % (p["tick_instructions_mean"], pct[0.5], pct[0.99], pct[0.999], mx))
-print("bench_m4_tick: the longest is tick %d; every other tick <= %.0f instructions (targets: "
-      "ctl_step < 1500, the tick < 3000; a tick that takes a new profile validates it in full)"
+print("bench_m4_tick: the longest is tick %d; every other tick <= %.0f instructions (target: "
+      "every tick < 3000; fw_init seals the profile, a swap's tick would validate it in full)"
       % (p["tick_of_max"], p["tick_instructions_max_other"]))
 print("bench_m4_tick: budget: 1 ms at 168 MHz = 168000 cycles; the longest tick is %.1f..%.1f us "
       "(CPI 1..2), %.1f..%.1f %% of the period" % (mx / 168, 2 * mx / 168, mx / 1680, 2 * mx / 1680))
 print("bench_m4_tick: late ticks %d, link errors %d; command: make bench (tests/bench/bench_m4_tick.sh)"
       % (j["deadline_misses"], p["link_errors"]))
 # instruction counts under -icount are exact: the target is a hard limit
-if p["tick_instructions_max_other"] >= 3000:
-    sys.exit("bench_m4_tick: FAIL: a tick of %.0f instructions after the profile's, target < 3000"
-             % p["tick_instructions_max_other"])
+if mx >= 3000:
+    sys.exit("bench_m4_tick: FAIL: tick %d took %.0f instructions, target < 3000"
+             % (p["tick_of_max"], mx))
 PY

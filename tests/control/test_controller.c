@@ -219,6 +219,34 @@ static void test_profile_corrupted_in_place_is_a_fault_within_the_guard_bound(vo
     }
 }
 
+/* Sealed before the first cycle: the cycles use the seal (no new one), a
+ * restart keeps it, and an invalid profile sealed is a fault at once. */
+static void test_seal_ahead_and_restart_keep_the_guard(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    prof_profile live = r.prof;
+    assert_false(ctl_seal(&r.st, &r.cfg, NULL));
+    assert_true(ctl_seal(&r.st, &r.cfg, &live));
+    assert_ptr_equal(r.st.guard.prof, &live);
+    ctl_restart(&r.st);
+    assert_ptr_equal(r.st.guard.prof, &live);
+    for (int k = 0; k < 3300; k++)
+        assert_false(rig_step(&r, &live).cmd.safe);
+    live.walk.seg[2].kd_nm_s_per_rad = 1e9f; /* valid, but not what was sealed */
+    int cycles = 1;
+    while (!(rig_step(&r, &live).faults & SAFE_F_PROFILE) && cycles <= GUARD_SLICES)
+        cycles++;
+    assert_true(cycles <= GUARD_SLICES);
+
+    rig_init(&r);
+    prof_profile bad = r.prof;
+    bad.limits.torque_rate_nm_per_s = 0.0f;
+    assert_false(ctl_seal(&r.st, &r.cfg, &bad));
+    assert_true(rig_step(&r, &bad).faults & SAFE_F_PROFILE);
+}
+
 static void cfg_gait_nan(ctl_config *c)
 {
     c->gait.load_on_n = NAN;
@@ -417,6 +445,7 @@ int main(void)
         cmocka_unit_test(test_heel_strike_reported_once_per_stride),
         cmocka_unit_test(test_missing_or_bad_profile_is_a_fault),
         cmocka_unit_test(test_profile_corrupted_in_place_is_a_fault_within_the_guard_bound),
+        cmocka_unit_test(test_seal_ahead_and_restart_keep_the_guard),
         cmocka_unit_test(test_bad_config_is_a_fault),
         cmocka_unit_test(test_nan_angle_safe_in_same_cycle),
         cmocka_unit_test(test_load_lever_caps_plantarflexion_pattern_torque),

@@ -307,11 +307,11 @@ static int start_tick(runtime *rt, pthread_t *th, int *dma_fd)
     if (*dma_fd < 0)
         fprintf(stderr, "ankle-fw: note: %s (CPU idle states not held)\n", why);
     bool fifo = false;
-    int e = rt_thread_start(th, rt_loop_run, &rt->rt, true, &fifo);
+    int e = rt_thread_start(th, rt_loop_run, &rt->rt, true, rt->opt.cpu, &fifo);
     if (e != 0 && locked) {
         rt_unlock_memory(); /* the lock limit did not fit the thread: run unlocked */
         fprintf(stderr, "ankle-fw: warning: memory unlocked again (%s)\n", strerror(e));
-        e = rt_thread_start(th, rt_loop_run, &rt->rt, true, &fifo);
+        e = rt_thread_start(th, rt_loop_run, &rt->rt, true, rt->opt.cpu, &fifo);
     }
     if (e == 0 && !fifo)
         fprintf(stderr, "ankle-fw: warning: no SCHED_FIFO (no real-time rights); running with "
@@ -427,6 +427,11 @@ static int run(runtime *rt, const sigset_t *sigs)
     if (src != EXIT_OK)
         return src;
     install_handlers();
+    char why[160];
+    if (rt->opt.cpu >= 0 && rt_keep_off_cpu(rt->opt.cpu, why, sizeof why) != 0) {
+        fprintf(stderr, "ankle-fw: %s\n", why);
+        return EXIT_USAGE;
+    }
     int e = loader_start(&rt->loader, rt->opt.profile, rt->cfg.ctl.safety.hw_torque_max_nm,
                          &rt->mailbox, &rt->rt.finished);
     pthread_t tick_thread;

@@ -140,10 +140,14 @@ int fw_latency_command(const fw_options *o, const sigset_t *stop_signals)
     m.rate_hz = c.fw.rate_hz;
     m.duration_s = o->duration_s > 0 ? o->duration_s : LATENCY_DEFAULT_S;
     char why[160];
+    if (o->cpu >= 0 && rt_keep_off_cpu(o->cpu, why, sizeof why) != 0) {
+        fprintf(stderr, "ankle-fw: %s\n", why);
+        return 2;
+    }
     const bool locked = rt_lock_memory(why, sizeof why);
     const int dma_fd = rt_hold_cpu_dma_latency(why, sizeof why);
     pthread_t th;
-    if (rt_thread_start(&th, measure, &m, true, &m.fifo) != 0) {
+    if (rt_thread_start(&th, measure, &m, true, o->cpu, &m.fifo) != 0) {
         fprintf(stderr, "ankle-fw: cannot start the measuring thread\n");
         return 1;
     }

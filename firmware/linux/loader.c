@@ -80,7 +80,7 @@ int loader_start(profile_loader *ld, const char *path, float hw_torque_max_nm, p
     if (sem_init(&ld->requests, 0, 0) != 0)
         return errno;
     bool fifo;
-    return rt_thread_start(&ld->thread, loader_run, ld, false, &fifo);
+    return rt_thread_start(&ld->thread, loader_run, ld, false, -1, &fifo);
 }
 
 void loader_request(profile_loader *ld)

@@ -11,11 +11,12 @@
 
 static const char usage[] =
     "usage: ankle-fw [run] --profile FILE [--config FILE] [--can IFACE] [--activate]\n"
-    "                [--duration S] [--log FILE] [--telemetry FILE] [overrides]\n"
+    "                [--duration S] [--log FILE] [--telemetry FILE] [--cpu N] [overrides]\n"
     "       ankle-fw selfcheck [--config FILE] [--can IFACE] [--tare]\n"
     "       ankle-fw zero [--config FILE] [--can IFACE]\n"
     "       ankle-fw monitor [--config FILE] [--can IFACE] [--duration S]\n"
     "       ankle-fw latency [--config FILE] [--rate HZ] [--duration S] [--histogram FILE]\n"
+    "                [--cpu N]\n"
     "       ankle-fw config default | check FILE | sign FILE | show FILE\n"
     "  run: the firmware. --config FILE: the device configuration (YAML, signed;\n"
     "       firmware/linux/device.yaml is the default, installed as\n"
@@ -27,6 +28,8 @@ static const char usage[] =
     "  --duration S      stop after S seconds (otherwise at SIGINT/SIGTERM)\n"
     "  --log FILE        candump -L log of every frame sent and received\n"
     "  --telemetry FILE  CSV of every cycle (the columns of ankle-sil --out log.csv)\n"
+    "  --cpu N           the tick (latency: the measuring thread) alone on CPU N, every\n"
+    "                    other thread of ankle-fw on the other CPUs (isolcpus=N on a board)\n"
     "  overrides of the configuration for this run: --driver mit|cia402, --model NAME,\n"
     "  --id ID, --reply-id ID, --ranges v=22.5,t=18, --ratio R, --direction 1|-1,\n"
     "  --rate HZ (500..2000), --loadcell-id ID, --loadcell-scale N_PER_COUNT\n"
@@ -76,6 +79,8 @@ static const cli_opt options[] = {
      .why = "--reply-id needs an 11-bit CAN ID, got"},
     {"--loadcell-id", OPT(loadcell_id), .lo = 0, .hi = 0x7FF, .whole = true,
      .why = "--loadcell-id needs an 11-bit CAN ID, got"},
+    {"--cpu", OPT(cpu), .lo = 0, .hi = 1023, .whole = true,
+     .why = "--cpu needs a CPU number in [0, 1023], got"},
 };
 #define N_OPTIONS (sizeof options / sizeof options[0])
 
@@ -159,6 +164,7 @@ static int check_command_options(const fw_options *o)
         {"--telemetry", o->telemetry != NULL, CMD(FW_CMD_RUN)},
         {"--tare", o->tare, CMD(FW_CMD_SELFCHECK)},
         {"--histogram", o->histogram != NULL, CMD(FW_CMD_LATENCY)},
+        {"--cpu", o->cpu >= 0, CMD(FW_CMD_RUN) | CMD(FW_CMD_LATENCY)},
         {"--duration", o->duration_s > 0,
          CMD(FW_CMD_RUN) | CMD(FW_CMD_MONITOR) | CMD(FW_CMD_LATENCY)},
     };
@@ -192,7 +198,7 @@ static int check_combination(const fw_options *o)
 
 int fw_options_parse(int argc, char **argv, fw_options *o)
 {
-    *o = (fw_options){.cmd = FW_CMD_RUN, .can = FW_OPT_DEFAULT_CAN};
+    *o = (fw_options){.cmd = FW_CMD_RUN, .can = FW_OPT_DEFAULT_CAN, .cpu = -1};
     double *nan_fields[] = {&o->rate_hz, &o->ratio,    &o->direction,  &o->loadcell_scale,
                             &o->id,      &o->reply_id, &o->loadcell_id};
     for (size_t i = 0; i < sizeof nan_fields / sizeof nan_fields[0]; i++)

@@ -36,6 +36,7 @@ typedef struct {
     double duration_s;
     /* overrides of the device configuration; NaN: not given */
     double rate_hz, ratio, direction, loadcell_scale, id, reply_id, loadcell_id;
+    int cpu; /* --cpu: the tick's CPU, -1 when not given */
 } fw_options;
 
 #define FW_OPT_DEFAULT_CAN "can0"

@@ -1,4 +1,5 @@
 /* SPDX-License-Identifier: Apache-2.0 */
+#define _GNU_SOURCE /* CPU sets, pthread_setaffinity_np */
 #include "firmware/linux/rt_setup.h"
 
 #include <errno.h>
@@ -10,13 +11,19 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
-static int start_with(pthread_t *th, void *(*fn)(void *), void *arg, bool fifo)
+static int start_with(pthread_t *th, void *(*fn)(void *), void *arg, bool fifo, int cpu)
 {
     pthread_attr_t attr;
     int e = pthread_attr_init(&attr);
     if (e != 0)
         return e;
     e = pthread_attr_setstacksize(&attr, RT_THREAD_STACK_BYTES);
+    if (e == 0 && cpu >= 0) {
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(cpu, &one);
+        e = pthread_attr_setaffinity_np(&attr, sizeof one, &one);
+    }
     if (e == 0 && fifo) {
         const struct sched_param sp = {.sched_priority = RT_FIFO_PRIORITY};
         e = pthread_attr_setinheritsched(&attr, PTHREAD_EXPLICIT_SCHED);
@@ -31,14 +38,36 @@ static int start_with(pthread_t *th, void *(*fn)(void *), void *arg, bool fifo)
     return e;
 }
 
-int rt_thread_start(pthread_t *th, void *(*fn)(void *), void *arg, bool realtime, bool *got_fifo)
+int rt_thread_start(pthread_t *th, void *(*fn)(void *), void *arg, bool realtime, int cpu,
+                    bool *got_fifo)
 {
     *got_fifo = false;
-    if (realtime && start_with(th, fn, arg, true) == 0) {
+    if (realtime && start_with(th, fn, arg, true, cpu) == 0) {
         *got_fifo = true;
         return 0;
     }
-    return start_with(th, fn, arg, false);
+    return start_with(th, fn, arg, false, cpu);
+}
+
+int rt_keep_off_cpu(int rt_cpu, char *why, size_t n)
+{
+    cpu_set_t allowed;
+    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) {
+        snprintf(why, n, "sched_getaffinity: %s", strerror(errno));
+        return -1;
+    }
+    if (rt_cpu < 0 || rt_cpu >= CPU_SETSIZE || !CPU_ISSET(rt_cpu, &allowed)) {
+        snprintf(why, n, "--cpu %d: not a CPU this process may use (it may use %d)", rt_cpu,
+                 CPU_COUNT(&allowed));
+        return -1;
+    }
+    CPU_CLR(rt_cpu, &allowed);
+    if (CPU_COUNT(&allowed) > 0 &&
+        pthread_setaffinity_np(pthread_self(), sizeof allowed, &allowed) != 0) {
+        snprintf(why, n, "pthread_setaffinity_np: %s", strerror(errno));
+        return -1;
+    }
+    return 0;
 }
 
 bool rt_lock_memory(char *why, size_t n)

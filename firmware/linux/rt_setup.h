@@ -19,8 +19,17 @@
 
 /* Start fn on a thread with an explicit stack size; SCHED_FIFO at
  * RT_FIFO_PRIORITY when realtime is true and permitted, else normal
- * scheduling (*got_fifo says which). 0 or an errno. */
-int rt_thread_start(pthread_t *th, void *(*fn)(void *), void *arg, bool realtime, bool *got_fifo);
+ * scheduling (*got_fifo says which); on CPU cpu alone when cpu >= 0, else
+ * where the calling thread may run. 0 or an errno. */
+int rt_thread_start(pthread_t *th, void *(*fn)(void *), void *arg, bool realtime, int cpu,
+                    bool *got_fifo);
+
+/* Keep the calling thread, and every thread it starts later without a CPU
+ * of its own, off CPU rt_cpu: on the other CPUs it may use (none left: it
+ * stays where it is). The tick then has rt_cpu to itself, as cyclictest's
+ * measuring thread has with -a. 0, or -1 with the reason in why (rt_cpu is
+ * not one this process may use). */
+int rt_keep_off_cpu(int rt_cpu, char *why, size_t n);
 
 /* mlockall(MCL_CURRENT | MCL_FUTURE); false with the reason in why. */
 bool rt_lock_memory(char *why, size_t n);

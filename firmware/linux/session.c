@@ -176,7 +176,7 @@ void session_run_realtime(session *s, const sigset_t *stop_signals, void (*fn)(v
     thread_call c = {fn, arg, false};
     pthread_t th;
     bool fifo = false;
-    if (rt_thread_start(&th, call, &c, true, &fifo) != 0) {
+    if (rt_thread_start(&th, call, &c, true, -1, &fifo) != 0) {
         fn(arg);
     } else {
         wait_for(s, stop_signals, &c);

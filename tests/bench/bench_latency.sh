@@ -4,9 +4,11 @@
 # BENCH_LATENCY_SECONDS (default 30) per run, medians of BENCH_LATENCY_RUNS
 # (default 3):
 #   cyclictest -m -p 80 -i 1000 -a 0   (rt-tests: the reference users know)
-#   ankle-fw latency                   (the same measurement with the firmware's clock code)
-#   ankle-fw run                       (the firmware's own wake histogram, 1 kHz against
-#                                       ankle-mitemu --realtime pinned to the other core)
+#   ankle-fw latency --cpu 0           (the same measurement with the firmware's clock code)
+#   ankle-fw run --cpu 0               (the firmware's own wake histogram, 1 kHz against
+#                                       ankle-mitemu --realtime pinned to the other core;
+#                                       --cpu 0: the tick alone on CPU 0 as cyclictest's
+#                                       thread is, the firmware's other threads on CPU 1)
 # and, as the external view of that run, the drive emulator's own timing of
 # the commands' arrival (--arrival-grid-us 1000). Target: the firmware's p99.9
 # within 2x of cyclictest's in the same run. This machine is shared and not
@@ -33,7 +35,7 @@ for r in $(seq 1 "$runs"); do
     quantile_of_hist "$tmp/ct.$r.hist" 0.999 >>"$tmp/ct.p999"
     sed -n 's/^# Max Latencies: 0*\([0-9]\)/\1/p' "$tmp/ct.$r" >>"$tmp/ct.max"
 
-    taskset -c 0 build/ankle-fw latency --duration "$secs" >"$tmp/lat.$r" 2>&1 || true
+    build/ankle-fw latency --cpu 0 --duration "$secs" >"$tmp/lat.$r" 2>&1 || true
     field "$tmp/lat.$r" "p99" >>"$tmp/lat.p99"
     field "$tmp/lat.$r" "p99.9" >>"$tmp/lat.p999"
     field "$tmp/lat.$r" "max" >>"$tmp/lat.max"
@@ -43,7 +45,7 @@ for r in $(seq 1 "$runs"); do
         --duration $((secs + 3)) >"$tmp/emu.$r" 2>&1 &
     emu=$!
     sleep 0.3
-    taskset -c 0 build/ankle-fw --can "unix:$sock" --profile profiles/pow.yaml --activate \
+    build/ankle-fw --cpu 0 --can "unix:$sock" --profile profiles/pow.yaml --activate \
         --duration "$secs" >"$tmp/run.$r" 2>"$tmp/run.$r.err" || true
     wait $emu || true
     grep "wake latency" "$tmp/run.$r" >"$tmp/run.$r.wake"

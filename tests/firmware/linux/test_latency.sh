@@ -4,7 +4,8 @@
 # holds exactly the cycles it reports, in cyclictest -h's "us count" form),
 # its quantiles are ordered, and its verdict follows from its own numbers and
 # the configuration: with max_dt_periods 1 no latency is covered (exit 5);
-# with the default the verdict agrees with the printed maximum. No check
+# with the default the verdict agrees with the printed maximum; --cpu N puts
+# the measuring thread alone on N and the other threads off it. No check
 # depends on how fast this machine is.
 set -uo pipefail
 cd "$(dirname "$0")/../../.."
@@ -35,4 +36,28 @@ rc=$?
 [ $rc -eq 5 ] || fail "max_dt_periods 1 covered a latency: exit $rc: $(cat "$tmp/out")"
 grep -q "NOT covered" "$tmp/out" && grep -q "suggestion: max_dt_periods" "$tmp/out" || fail "no verdict: $(cat "$tmp/out")"
 build/ankle-fw latency --profile profiles/pow.yaml 2>/dev/null && fail "latency took --profile"
+
+# --cpu N: the measuring thread alone on N, the others on the rest (or on N
+# when it is the only CPU this process may use)
+allowed=$(taskset -pc $$ | sed 's/.*: //')
+last=$(tr ',' '\n' <<<"$allowed" | tail -n 1 | sed 's/.*-//')
+build/ankle-fw latency --cpu "$last" --duration 1.5 >"$tmp/out" 2>&1 &
+pid=$!
+sleep 0.7
+lists=$(cat /proc/$pid/task/*/status 2>/dev/null | sed -n 's/^Cpus_allowed_list:\t//p' | sort)
+wait $pid || fail "latency --cpu $last: $(cat "$tmp/out")"
+[ "$(grep -cx "$last" <<<"$lists")" -ge 1 ] || fail "no thread on CPU $last alone: $lists"
+rest=$(grep -vx "$last" <<<"$lists" | sort -u)
+if [ "$(nproc)" -gt 1 ]; then
+    [ -n "$rest" ] || fail "every thread on CPU $last: $lists"
+    while read -r l; do
+        python3 -c "import sys; s=set(); [s.update(range(int(a), int(b or a) + 1)) for a, _, b in (p.partition('-') for p in sys.argv[1].split(','))]; sys.exit($last in s)" "$l" ||
+            fail "a thread besides the measuring one may run on CPU $last: $l"
+    done <<<"$rest"
+else
+    [ -z "$rest" ] || fail "one CPU, yet threads elsewhere: $lists"
+fi
+build/ankle-fw latency --cpu 1023 --duration 0.1 >"$tmp/out" 2>&1
+[ $? -eq 2 ] && grep -q "not a CPU this process may use" "$tmp/out" || fail "--cpu 1023: $(cat "$tmp/out")"
+build/ankle-fw selfcheck --cpu 0 2>/dev/null && fail "selfcheck took --cpu"
 echo "test_latency: ok"

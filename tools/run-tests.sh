@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Run test binaries and test scripts; print one summary line that CI reads.
+# Run test binaries and test scripts, each with its wall time; print one
+# summary line that CI reads.
 # Usage: tools/run-tests.sh BIN... [-- SCRIPT...]
 set -u
 passed=0
@@ -8,15 +9,15 @@ failed=0
 failures=()
 run() {
     local name=$1; shift
-    local log
+    local log t0=$SECONDS
     log=$(mktemp)
     if "$@" >"$log" 2>&1; then
         passed=$((passed + 1))
-        echo "PASS $name"
+        echo "PASS $name ($((SECONDS - t0)) s)"
     else
         failed=$((failed + 1))
         failures+=("$name")
-        echo "FAIL $name"
+        echo "FAIL $name ($((SECONDS - t0)) s)"
         sed 's/^/    /' "$log"
     fi
     rm -f "$log"

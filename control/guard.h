@@ -22,8 +22,9 @@
  * and from then the guard stays failed until a new profile is sealed. Until
  * it is seen, the limits the output stage clamps to are still checked every
  * cycle (safe_check), no PD segment outside the array is read (pd_lookup),
- * and no pattern field can make the pattern sum non-finite unless a peak is
- * (rf_sum): the torque stays finite and within min(profile, hardware limit).
+ * each pattern adds between 0 and its peak (rf_sum), a non-finite request
+ * latches SAFE_F_NONFINITE and a negative gain SAFE_F_PROFILE (safe_output):
+ * the torque stays finite and within min(profile, hardware limit).
  */
 #ifndef CONTROL_GUARD_H
 #define CONTROL_GUARD_H

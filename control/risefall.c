@@ -35,8 +35,9 @@ bool rf_pattern_valid(const rf_pattern *p)
 }
 
 /* The shape at u = (phase - start) mod 1, for phase in [0, 1). A pattern
- * that is not valid gives a value between 0 and its peak (or 0): no field
- * divides by zero and the quarter sine's argument is clamped. */
+ * that is not valid gives a value between 0 and its peak (or 0): whatever
+ * a division gives (an infinity for a zero rise and a start out of range,
+ * NaN), the quarter sine's argument is clamped to [0, 1]. */
 static float shape(const rf_pattern *p, float phase01)
 {
     float u = phase01 - p->start;

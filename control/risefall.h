@@ -40,7 +40,8 @@ float rf_value(const rf_pattern *p, float phase);
  * one gives 0). The patterns are not validated here (the controller
  * validates a profile once, control/guard.h): each valid pattern adds what
  * rf_value gives, and one that is not valid adds a value between 0 and its
- * peak, never a division by zero. */
+ * peak (the sum of finite peaks can still overflow: the output stage
+ * latches SAFE_F_NONFINITE on a non-finite request). */
 float rf_sum(const rf_pattern pats[RF_NUM_PATTERNS], float phase);
 
 /* sin(pi/2 * x) for x in [0, 1] by a polynomial (x is clamped to [0, 1], NaN

@@ -107,7 +107,10 @@ prof_error fw_stage_profile(fw_state *fw, const prof_profile *p)
         fw->n.profile_rejects++;
         return e;
     }
-    fw->profiles[!fw->active] = *p;
+    prof_profile *slot = &fw->profiles[!fw->active];
+    if (fw->ctl.guard.prof == slot)
+        guard_init(&fw->ctl.guard); /* sealed before two swaps without a cycle: seal it anew */
+    *slot = *p;
     fw->staged = true;
     return PROF_OK;
 }

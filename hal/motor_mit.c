@@ -47,9 +47,11 @@ bool mit_model_from_name(const char *name, mit_model *m)
     return false;
 }
 
+/* Ends within +-MIT_RANGE_MAX: the single-precision codec's spans and
+ * products stay finite (3e38 made max - min infinite). */
 static bool range_ok(float lo, float hi)
 {
-    return isfinite(lo) && isfinite(hi) && hi > lo;
+    return isfinite(lo) && isfinite(hi) && hi > lo && lo >= -MIT_RANGE_MAX && hi <= MIT_RANGE_MAX;
 }
 
 bool mit_ranges_valid(const mit_ranges *r)
@@ -95,7 +97,8 @@ bool mit_ranges_override(mit_ranges *r, const char *spec, char *err, size_t n)
         p = *end ? end + 1 : end;
     }
     if (!mit_ranges_valid(&t)) {
-        snprintf(err, n, "ranges must be finite with max > min");
+        snprintf(err, n, "ranges must be finite, within +-%g, with max > min",
+                 (double)MIT_RANGE_MAX);
         return false;
     }
     *r = t;
@@ -117,6 +120,8 @@ float mit_uint_to_float(uint32_t u, float min, float max, int bits)
     const uint32_t top = (1u << bits) - 1u;
     if (u >= top)
         return max;
+    if (u == 0)
+        return min; /* the weighted form can land an ulp outside (p = 64.25) */
     /* Weighted ends, not min + span * u / top: that cancels near zero (the
      * middle code of +-12.5 rad came out 1.9e-7 off -12.5 / 65535), these
      * products are exact for ranges of a few significant bits. */

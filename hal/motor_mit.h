@@ -42,6 +42,7 @@ typedef enum {
 const mit_ranges *mit_model_ranges(mit_model m);
 const char *mit_model_name(mit_model m); /* "ak80-9", ... */
 bool mit_model_from_name(const char *name, mit_model *m);
+#define MIT_RANGE_MAX 1e6f /* |end| of any range: far beyond a drive's, finite in float */
 bool mit_ranges_valid(const mit_ranges *r);
 
 /* Override ranges for a firmware version: "v=22.5,t=18" sets p, v, t to

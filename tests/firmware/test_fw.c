@@ -684,6 +684,31 @@ static void test_foreign_frames_counted(void **state)
 
 /* A staged profile waits for a heel strike while ACTIVE, and is applied at
  * once outside ACTIVE. */
+/* Two reloads taken before the drive is up (no controller cycle between the
+ * swaps) bring the active slot back to the one sealed at boot, with new
+ * contents: it is sealed anew, not seen as corrupted. (The guard alone would
+ * have latched SAFE_F_PROFILE, and no reset clears that.) */
+static void test_two_swaps_without_a_cycle_reseal_the_slot(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    prof_profile b = fixture_profile(), c = fixture_profile();
+    b.walk.seg[0].kd_nm_s_per_rad = 0.6f;
+    c.walk.seg[0].kd_nm_s_per_rad = 0.7f;
+    assert_int_equal(fw_stage_profile(&r.fw, &b), PROF_OK);
+    step(&r);
+    assert_int_equal(r.fw.active, 1);
+    assert_int_equal(fw_stage_profile(&r.fw, &c), PROF_OK);
+    step(&r);
+    assert_int_equal(r.fw.active, 0);
+    bring_to_standby(&r);
+    steps(&r, 30);
+    assert_int_equal(r.fw.out.faults, 0);
+    assert_int_equal(r.fw.mode, FW_STANDBY);
+    assert_near(fw_active_profile(&r.fw)->walk.seg[0].kd_nm_s_per_rad, 0.7, 1e-6);
+}
+
 static void test_profile_swap_only_at_heel_strike_or_outside_active(void **state)
 {
     (void)state;
@@ -795,6 +820,7 @@ int main(void)
         cmocka_unit_test(test_comms_fault_reset_once_the_bus_is_quiet),
         cmocka_unit_test(test_foreign_frames_counted),
         cmocka_unit_test(test_profile_swap_only_at_heel_strike_or_outside_active),
+        cmocka_unit_test(test_two_swaps_without_a_cycle_reseal_the_slot),
         cmocka_unit_test(test_safe_state_command_bytes_mit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

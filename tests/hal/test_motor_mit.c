@@ -241,6 +241,22 @@ static void test_models_by_name(void **state)
     assert_null(mit_model_ranges(MIT_NUM_MODELS));
 }
 
+/* Code 0 and the top code decode as the range's ends exactly, for ranges
+ * whose weighted form lands an ulp outside (64.25) and for the largest. */
+static void test_ends_decode_exactly_for_any_range(void **state)
+{
+    (void)state;
+    const float ends[] = {64.25f, 12.5f, 0.3f, 777.7f, 123456.7f, MIT_RANGE_MAX};
+    for (size_t i = 0; i < sizeof ends / sizeof ends[0]; i++)
+        for (int bits = 12; bits <= 16; bits += 4) {
+            const uint32_t top = (1u << bits) - 1u;
+            assert_true(mit_uint_to_float(0, -ends[i], ends[i], bits) == -ends[i]);
+            assert_true(mit_uint_to_float(top, -ends[i], ends[i], bits) == ends[i]);
+            assert_true(isfinite(mit_uint_to_float(top / 2, -ends[i], ends[i], bits)));
+            assert_int_equal(mit_float_to_uint(0.0f, -ends[i], ends[i], bits), top / 2);
+        }
+}
+
 static void test_ranges_override_per_firmware_version(void **state)
 {
     (void)state;
@@ -257,7 +273,8 @@ static void test_ranges_override_per_firmware_version(void **state)
     assert_true(mit_encode_command(&r, &c, out, NULL));
     assert_int_equal(((unsigned)out[2] << 4) | (out[3] >> 4), 4095);
     const mit_ranges before = r;
-    const char *bad[] = {"v", "v=", "v=abc", "q=3", "v=0", "p=1,t=inf", "kp=-5"};
+    const char *bad[] = {"v",         "v=",    "v=abc",  "q=3",   "v=0",
+                         "p=1,t=inf", "kp=-5", "t=3e38", "p=1e34"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         if (mit_ranges_override(&r, bad[i], err, sizeof err))
             fail_msg("accepted '%s'", bad[i]);
@@ -482,6 +499,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_known_vector_all_zero_ak80_9),
         cmocka_unit_test(test_exact_min_and_max_every_field_every_model),
+        cmocka_unit_test(test_ends_decode_exactly_for_any_range),
         cmocka_unit_test(test_beyond_range_clamps_not_wraps),
         cmocka_unit_test(test_nonfinite_refused),
         cmocka_unit_test(test_round_trip_many_values),

@@ -268,7 +268,7 @@ PROFILES ?= profiles/pow.yaml profiles/pass.yaml
 compare: deps-run
 	@$(MAKE) --no-print-directory $(B)/ankle-sil $(B)/ankle-report
 	@set -e; mkdir -p $(B)/compare; runs=; for p in $(PROFILES); do n=$$(basename $$p .yaml); \
-	  $(B)/ankle-sil --profile $$p --duration 30 --out $(B)/compare/$$n >$(B)/compare/$$n.txt; \
+	  $(B)/ankle-sil --profile $$p --duration 30 --out $(B)/compare/$$n >$(B)/compare/$$n.txt || [ $$? -ge 3 ]; \
 	  sed -n '1,2p;/FELL/p' $(B)/compare/$$n.txt; runs="$$runs $(B)/compare/$$n"; done; \
 	$(B)/ankle-report $$runs -o $(B)/compare/report.svg --html $(B)/compare/report.html
 

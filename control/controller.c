@@ -61,7 +61,7 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
     safe_request(&s->safe, &si, &chk, in->enable, in->reset);
 
     safe_command req = {0};
-    float ff = 0.0f, pd = 0.0f;
+    float ff = 0.0f, pd = 0.0f, lever_cut = 0.0f;
     if (prof_ok) {
         const pd_segment *seg = g.walking ? pd_lookup(&prof->walk, g.phase) : &prof->stand;
         float gate = 1.0f;
@@ -73,7 +73,10 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
         if (cfg->ff_load_lever_m > 0.0f && ff > 0.0f) {
             const float load = isfinite(in->load_n) && in->load_n > 0.0f ? in->load_n : 0.0f;
             const float cap_nm = cfg->ff_load_lever_m * load;
-            ff = ff < cap_nm ? ff : cap_nm;
+            if (ff > cap_nm) {
+                lever_cut = ff - cap_nm;
+                ff = cap_nm;
+            }
         }
         pd = pd_torque_nm(seg, chk.angle_rad, chk.velocity_rad_s);
         req = (safe_command){.torque_nm = ff + pd,
@@ -91,6 +94,9 @@ void ctl_step(ctl_state *s, const ctl_config *cfg, const prof_profile *prof, con
     out->stance = g.stance;
     out->torque_ff_nm = ff;
     out->torque_pd_nm = pd;
+    out->clip_lever_nm = lever_cut;
+    out->clip_limit_nm = s->safe.clip_limit_nm;
+    out->clip_rate_nm = s->safe.clip_rate_nm;
     out->faults = s->safe.latched;
     out->causes = chk.causes;
     s->steps++;

@@ -75,8 +75,12 @@ typedef struct {
     bool stance;        /* heel strike to toe-off */
     float torque_ff_nm; /* pattern torque requested */
     float torque_pd_nm; /* PD torque requested */
-    uint32_t faults;    /* latched fault mask (safe_fault bits) */
-    uint32_t causes;    /* fault causes seen this cycle */
+    /* N*m taken off this cycle (>= 0): the pattern torque by the load lever
+     * (step 4), the total by the torque limit and by the rate limit (step 6,
+     * safe_state's clip_limit_nm and clip_rate_nm) */
+    float clip_lever_nm, clip_limit_nm, clip_rate_nm;
+    uint32_t faults; /* latched fault mask (safe_fault bits) */
+    uint32_t causes; /* fault causes seen this cycle */
 } ctl_output;
 
 /* Fresh state: gait and supervisor initialised, torque path disabled, no

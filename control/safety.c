@@ -82,6 +82,8 @@ void safe_init(safe_state *s)
     s->torque_prev_nm = 0.0f;
     s->glitches = 0;
     s->clamps = 0;
+    s->clip_limit_nm = 0.0f;
+    s->clip_rate_nm = 0.0f;
 }
 
 static void set_command(safe_command *c, float tau_nm, float kp, float kd, float theta_ref_rad,
@@ -353,6 +355,8 @@ static void go_safe(safe_state *s, const safe_params *p, const safe_checked *chk
 {
     latch_faults(s, cause);
     s->enabled = false;
+    s->clip_limit_nm = 0.0f;
+    s->clip_rate_nm = 0.0f;
     safe_state_command(p, chk, out);
     s->torque_prev_nm = out->torque_nm;
 }
@@ -371,12 +375,19 @@ void safe_output(safe_state *s, const safe_params *p, const safe_limits *l, cons
         go_safe(s, p, chk, SAFE_F_NONFINITE, out);
         return;
     }
+    if (!(req->kp_nm_per_rad >= 0.0f && req->kd_nm_s_per_rad >= 0.0f)) {
+        /* a gain the profile can never hold (corrupted before the guard saw
+         * it): a drive-side PD with it would push, not damp, past the limit */
+        go_safe(s, p, chk, SAFE_F_PROFILE, out);
+        return;
+    }
 
     const float lim = min_finite(l->torque_max_nm, p->hw_torque_max_nm);
     const float since_s = tb_us_to_s(s->t_prev_us - s->t_enable_us);
     const float ramp =
         (p->soft_start_s > 0.0f) ? clampf(since_s / p->soft_start_s, 0.0f, 1.0f) : 1.0f;
-    const float target = ramp * clampf(req->torque_nm, -lim, lim);
+    const float limited = clampf(req->torque_nm, -lim, lim);
+    const float target = ramp * limited;
     const float step = l->torque_rate_nm_per_s * chk->dt_s;
     const float tau =
         clampf(clampf(target, s->torque_prev_nm - step, s->torque_prev_nm + step), -lim, lim);
@@ -392,6 +403,8 @@ void safe_output(safe_state *s, const safe_params *p, const safe_limits *l, cons
     }
     if (tau != req->torque_nm)
         s->clamps++;
+    s->clip_limit_nm = fabsf(req->torque_nm - limited);
+    s->clip_rate_nm = fabsf(target - tau);
     s->torque_prev_nm = tau;
     set_command(out, tau, kp, kd, req->theta_ref_rad, req->omega_ref_rad_s, tau - pd_part, false);
 }

@@ -35,6 +35,8 @@
  *    or saturated torque beyond the limit, over-temperature, time, profile
  *    limits, a missing or invalid profile passed to the controller, config,
  *    comms): the same cycle;
+ *  - a request with a negative gain (SAFE_F_PROFILE; no valid profile has
+ *    one): the same cycle;
  *  - a valid profile changed in memory while in use: within GUARD_SLICES
  *    cycles of the write (at most 13; control/guard.h);
  *  - an angle or velocity out of range or saturated: each bad sample is
@@ -168,6 +170,11 @@ typedef struct {
     float torque_prev_nm;       /* last torque output, for the rate limit */
     uint32_t glitches;          /* tolerated angle/velocity excursions */
     uint32_t clamps;            /* cycles in which the request was clamped or rate limited */
+    /* What this cycle's output stage took off the request, N*m (>= 0; 0 in
+     * the safe state): beyond the torque limit, min(profile, hardware), and
+     * then held back by the rate limit. The soft start's ramp is not counted. */
+    float clip_limit_nm;
+    float clip_rate_nm;
 } safe_state;
 
 /* Inputs after the check: the values the control law may use. */

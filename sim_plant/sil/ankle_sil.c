@@ -9,6 +9,7 @@
 #include "firmware/fw.h"
 #include "sim_plant/sil/sil.h"
 #include "sim_plant/sil/sil_cli.h"
+#include "sim_plant/sil/sil_outcome.h"
 #include "firmware/host/cli_opt.h"
 #include "firmware/host/json_out.h"
 #include "firmware/host/output.h"
@@ -53,8 +54,10 @@ static const char usage[] =
     "                      (-icount shift=0), its CAN over USART1, in lockstep with the\n"
     "                      simulation (sim_plant/sil/sil_pil.h); MIT drive, 1000 Hz\n"
     "  --qemu PROGRAM      default qemu-system-arm\n"
-    "Exit status: 0 the run ended (walked, fell or faulted: the summary says which), 1 a\n"
-    "set-up error, a torque that was not finite or an output not written, 2 usage.\n";
+    "Exit status: 0 walked (no fault latched, no fall), 1 a set-up error, a torque that\n"
+    "was not finite or an output not written, 2 usage, 3 a fault latched (a fall after it\n"
+    "is the fault's), 4 the walker fell with no fault latched. --json names the outcome\n"
+    "and why (outcome, outcome_why) and what the controller clipped (clipped).\n";
 
 /* The controller's faults, then the firmware's own (bring-up). */
 static json_t *json_faults(uint32_t mask, uint32_t fw_mask)
@@ -129,6 +132,39 @@ static json_t *json_pil(const sil_options *o, const sil_pil_result *p)
         "boot", json_out_str(p->text));
 }
 
+static const char *const clip_names[SIL_CLIP_KINDS] = {[SIL_CLIP_LEVER] = "load_lever",
+                                                       [SIL_CLIP_RATE] = "rate_limit",
+                                                       [SIL_CLIP_LIMIT] = "torque_limit"};
+
+/* What the controller took off its requests, by cause: cycles, their share
+ * of the run, the most and the mean N*m taken (null with --pil). */
+static json_t *json_clipped(const sil_result *r)
+{
+    if (r->pil.on)
+        return json_null();
+    json_t *c = json_object();
+    for (int k = 0; c && k < SIL_CLIP_KINDS; k++) {
+        const sil_clip *s = &r->clip[k];
+        json_object_set_new(
+            c, clip_names[k],
+            json_pack("{s:o, s:o, s:o, s:o}", "cycles", json_out_uint(s->cycles), "fraction",
+                      json_out_fixed(r->ticks ? (double)s->cycles / (double)r->ticks : 0, 4),
+                      "max_nm", json_out_fixed(s->max_nm, 3), "mean_nm",
+                      json_out_fixed(s->cycles ? s->sum_nm / (double)s->cycles : 0, 3)));
+    }
+    return c;
+}
+
+/* The outcome, its sentence and the clipping. */
+static json_t *json_outcome(const sil_result *r)
+{
+    char why[300];
+    sil_outcome_why(r, why, sizeof why);
+    return json_pack("{s:o, s:o, s:o}", "outcome",
+                     json_out_str(sil_outcome_name(sil_outcome_of(r))), "outcome_why",
+                     json_out_str(why), "clipped", json_clipped(r));
+}
+
 /* The results as one JSON object (NULL when out of memory). */
 static json_t *run_json(const sil_options *o, const sil_result *r)
 {
@@ -157,6 +193,7 @@ static json_t *run_json(const sil_options *o, const sil_result *r)
                                     json_out_uint(r->profile_swaps), "profile_rejects",
                                     json_out_uint(r->profile_rejects), "final_state",
                                     json_out_str(r->final_mode)));
+    j = json_out_merge(j, json_outcome(r));
     if (r->walker)
         j = json_out_merge(j, json_walker(o, &r->pt));
     if (r->pil.on)
@@ -252,6 +289,23 @@ static void print_pil(const sil_options *o, const sil_pil_result *p)
            mean, pil_percentile(p, 0.99), max, max / 168.0, 2 * max / 168.0);
 }
 
+static void print_clipping(const sil_result *r)
+{
+    if (r->pil.on || r->ticks == 0)
+        return;
+    static const char *const what[SIL_CLIP_KINDS] = {[SIL_CLIP_LEVER] = "load lever",
+                                                     [SIL_CLIP_RATE] = "rate limit",
+                                                     [SIL_CLIP_LIMIT] = "torque limit"};
+    printf("  clipped:");
+    for (int k = 0; k < SIL_CLIP_KINDS; k++) {
+        const sil_clip *s = &r->clip[k];
+        printf("%s %s %llu cycles (%.1f %%, max %.1f N*m)", k ? "," : "", what[k],
+               (unsigned long long)s->cycles, 100.0 * (double)s->cycles / (double)r->ticks,
+               s->max_nm);
+    }
+    printf("\n");
+}
+
 static void print_summary(const sil_options *o, const sil_result *r)
 {
     printf("ankle-sil: %s on the %s plant, %.0f Hz, %.1f s simulated in %.2f s (%.0fx real time)\n",
@@ -275,6 +329,7 @@ static void print_summary(const sil_options *o, const sil_result *r)
         if (r->fw_faults & (1u << i))
             printf("%s ", fw_fault_name(1u << i));
     printf("; final state %s\n", r->final_mode);
+    print_clipping(r);
     print_pil(o, &r->pil);
     for (int i = 0; i < o->n_faults; i++)
         print_fault(&o->faults[i], r, i);
@@ -357,5 +412,7 @@ int main(int argc, char **argv)
     else
         print_summary(&a.so, &r);
     const int out_rc = output_close_stdout("ankle-sil");
-    return r.nonfinite_torque || out_rc != 0 || summary_rc != 0 ? 1 : 0;
+    if (r.nonfinite_torque || out_rc != 0 || summary_rc != 0)
+        return 1;
+    return sil_outcome_exit(sil_outcome_of(&r));
 }

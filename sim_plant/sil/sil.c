@@ -245,6 +245,21 @@ static bool tick_image(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
     return true;
 }
 
+/* What the controller took off its request this cycle, by cause. */
+static void count_clipping(const ctl_output *out, sil_result *r)
+{
+    const float taken[SIL_CLIP_KINDS] = {[SIL_CLIP_LEVER] = out->clip_lever_nm,
+                                         [SIL_CLIP_RATE] = out->clip_rate_nm,
+                                         [SIL_CLIP_LIMIT] = out->clip_limit_nm};
+    for (int k = 0; k < SIL_CLIP_KINDS; k++) {
+        if (!(taken[k] > 0.0f))
+            continue;
+        r->clip[k].cycles++;
+        r->clip[k].sum_nm += taken[k];
+        r->clip[k].max_nm = fmax(r->clip[k].max_nm, (double)taken[k]);
+    }
+}
+
 /* The firmware tick, timed in wall-clock time (PIL: in the image's instructions). */
 static bool tick_firmware(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
 {
@@ -261,7 +276,9 @@ static bool tick_firmware(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r
         fw_tick(&w->fw, t_us);
         if (wall_s() - tw > w->dt_s)
             r->deadline_misses++;
+        count_clipping(&w->fw.out, r);
     }
+    r->ticks++;
     const fw_record *rec = &w->fw.rec;
     w->st.seen_faults |= rec->faults;
     sil_faults_after_tick(w, (double)t_us * 1e-6, r);

@@ -102,6 +102,14 @@ typedef struct {
     char text[512]; /* what the image said at boot */
 } sil_pil_result;
 
+/* Torque taken off the request by one cause, over the run's cycles. */
+typedef enum { SIL_CLIP_LEVER, SIL_CLIP_RATE, SIL_CLIP_LIMIT, SIL_CLIP_KINDS } sil_clip_kind;
+typedef struct {
+    uint64_t cycles; /* cycles in which it took something */
+    double max_nm;   /* the most it took in one cycle */
+    double sum_nm;   /* over those cycles */
+} sil_clip;
+
 typedef struct {
     int strides;           /* measured (plant) strides */
     uint32_t heel_strikes; /* detected by the firmware */
@@ -129,6 +137,10 @@ typedef struct {
     double realtime_factor;
     double sim_s, wall_s;
     uint64_t glitches, profile_swaps, profile_rejects, frames_dropped;
+    /* The controller's clipping (ctl_output's clip_*_nm), host firmware
+     * only: the PIL image does not report it. */
+    sil_clip clip[SIL_CLIP_KINDS];
+    uint64_t ticks;          /* controller cycles run */
     double walking_fraction; /* of measured time */
     double profile_peak_nm;  /* the profile's peak (patterns + PD) on the able-bodied path */
     char final_mode[16];

@@ -329,9 +329,11 @@ static void test_load_lever_caps_plantarflexion_pattern_torque(void **state)
         const double cap = 0.05 * load;
         if (uncapped > 0.0) {
             assert_near(out.torque_ff_nm, fmin(uncapped, cap), 1e-3);
+            assert_near(out.clip_lever_nm, fmax(0.0, uncapped - cap), 1e-3); /* what it took */
             bound += uncapped > cap + 1e-3;
         } else {
             assert_near(out.torque_ff_nm, uncapped, 1e-4);
+            assert_near(out.clip_lever_nm, 0.0, 0.0);
             negative += uncapped < 0.0;
         }
         checked++;

@@ -149,6 +149,34 @@ static void test_clamp_to_limit(void **state)
     assert_int_equal(r.st.latched, 0);
 }
 
+/* What the output stage took off, by cause: the limit's excess, then what
+ * the rate held back; nothing in a steady state or in the safe state. */
+static void test_clip_amounts_say_why(void **state)
+{
+    (void)state;
+    rig r;
+    rig_init(&r);
+    rig_run_active(&r);
+    assert_near(r.st.clip_limit_nm, 0.0, 0.0);
+    assert_near(r.st.clip_rate_nm, 0.0, 0.0);
+    safe_command out = rig_cycle(&r, 150.0f, true, false); /* 60 -> 150: limit 110, rate 20 */
+    assert_near(out.torque_nm, 80.0, 1e-4);
+    assert_near(r.st.clip_limit_nm, 40.0, 1e-4);
+    assert_near(r.st.clip_rate_nm, 30.0, 1e-4);
+    for (int i = 0; i < 10; i++)
+        out = rig_cycle(&r, 150.0f, true, false);
+    assert_near(out.torque_nm, 110.0, 1e-4);
+    assert_near(r.st.clip_limit_nm, 40.0, 1e-4);
+    assert_near(r.st.clip_rate_nm, 0.0, 1e-4);
+    out = rig_cycle(&r, 100.0f, true, false);
+    assert_near(r.st.clip_limit_nm, 0.0, 0.0);
+    assert_near(r.st.clip_rate_nm, 0.0, 1e-4);
+    out = rig_cycle(&r, 100.0f, false, false); /* damping */
+    assert_true(out.safe);
+    assert_near(r.st.clip_limit_nm, 0.0, 0.0);
+    assert_near(r.st.clip_rate_nm, 0.0, 0.0);
+}
+
 /* How to cause each fault, and within how many cycles the output must be safe.
  * The cause is injected every period_cycles cycles (0 or 1: every cycle). */
 typedef struct {
@@ -531,6 +559,24 @@ static void test_torque_saturated_inside_the_limit_is_no_fault(void **state)
     }
 }
 
+/* A negative gain (no valid profile has one) is refused at once. */
+static void test_negative_gain_request_latches(void **state)
+{
+    (void)state;
+    for (int k = 0; k < 2; k++) {
+        rig r;
+        rig_init(&r);
+        rig_run_active(&r);
+        const safe_command req = {.torque_nm = 10.0f,
+                                  .kp_nm_per_rad = k == 0 ? -5.0f : 20.0f,
+                                  .kd_nm_s_per_rad = k == 1 ? -60.0f : 1.0f};
+        const safe_command out = rig_cycle_req(&r, &L, &req, true, false);
+        assert_true(out.safe);
+        assert_true(r.st.latched & SAFE_F_PROFILE);
+        assert_true(out.kd_nm_s_per_rad > 0.0f && out.kp_nm_per_rad == 0.0f);
+    }
+}
+
 static void test_nonfinite_request_latches(void **state)
 {
     (void)state;
@@ -847,6 +893,7 @@ int main(void)
         cmocka_unit_test(test_disabled_is_damping),
         cmocka_unit_test(test_soft_start_and_rate_limit),
         cmocka_unit_test(test_clamp_to_limit),
+        cmocka_unit_test(test_clip_amounts_say_why),
         cmocka_unit_test(test_each_fault_reaches_safe_state_within_bound),
         cmocka_unit_test(test_faults_latch_until_reset_when_clear),
         cmocka_unit_test(test_single_spike_tolerated),
@@ -856,6 +903,7 @@ int main(void)
         cmocka_unit_test(test_driver_stuck_needs_torque_and_fresh_replies),
         cmocka_unit_test(test_torque_saturated_inside_the_limit_is_no_fault),
         cmocka_unit_test(test_nonfinite_request_latches),
+        cmocka_unit_test(test_negative_gain_request_latches),
         cmocka_unit_test(test_invalid_params_still_finite_and_damped),
         cmocka_unit_test(test_random_inputs_never_escape_limits),
         cmocka_unit_test(test_params_out_of_range_refused),

@@ -90,7 +90,7 @@ texts "$tmp/kg.svg" | grep -q 'ankle power, generation + (W/kg)' || fail "per kg
 
 # ---- a fault: the time around it --------------------------------------------------------------
 build/ankle-sil --duration 9 --fault driver-silent@6 --fault profile-swap@3=profiles/mc.yaml \
-    --out "$tmp/silent" >/dev/null
+    --out "$tmp/silent" >/dev/null || [ $? -eq 3 ] || fail "the fault run's exit status"
 build/ankle-report "$tmp/silent" -o "$tmp/f.svg" >/dev/null || fail "fault run"
 line=$(texts "$tmp/f.svg" | grep '^pow: fault ')
 [ "$(texts "$tmp/f.svg" | grep -c '^pow: fault ')" = 1 ] || fail "not one fault panel: $(texts "$tmp/f.svg" | grep fault)"

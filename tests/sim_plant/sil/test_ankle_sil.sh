@@ -67,6 +67,14 @@ can-delay=51 CYCLES a whole number in [1, 50]
 driver-silent@1 beyond the run: T in [0, 1) s (--duration 1)
 SPECS
 
+# sil_expect WANT ARGS...: ankle-sil's output into $out; its exit status must be WANT
+sil_expect() {
+    local want=$1 rc=0
+    shift
+    out=$($sil "$@") || rc=$?
+    [ $rc -eq "$want" ] || fail "ankle-sil $*: exit $rc, expected $want: $out"
+}
+
 # a fault the run never reached is not applied, and never "tolerated"
 out=$($sil --plant bench --strides 1 --fault driver-silent@300)
 grep -q 'tolerated' <<<"$out" && fail "a fault never applied reported as tolerated: $out"
@@ -76,7 +84,7 @@ out=$($sil --plant bench --strides 1 --fault driver-silent@300 --json)
 grep -q '"applied": false' <<<"$out" || fail "JSON: applied false: $out"
 
 # one that was applied says when
-out=$($sil --plant bench --duration 3 --fault busoff@2.5+0.05 --json)
+sil_expect 3 --plant bench --duration 3 --fault busoff@2.5+0.05 --json
 grep -q '"fault": "busoff", "t_s": 2.5, "applied": true, "t_applied_s": 2.5, "already_safe": false, "ms": 1.0' <<<"$out" ||
     fail "JSON: busoff applied: $out"
 out=$($sil --plant bench --duration 3 --fault angle-spike@2 --json)
@@ -85,4 +93,24 @@ grep -q '"fault": "angle-spike", "t_s": 2.0, "applied": true, "t_applied_s": 2\.
 out=$($sil --plant bench --duration 3 --fault angle-spike@2)
 grep -q 'angle-spike at 2.000 s (applied at 2.0[0-9]* s): no safe state (tolerated)' <<<"$out" ||
     fail "summary: angle-spike applied and tolerated: $out"
+
+# the outcome for scripts: the exit status, the word and the reason, and the
+# clipping by cause (POW on the walker pushes off against the load lever)
+outcome() { python3 -c 'import json, sys; j = json.load(sys.stdin); print(j["outcome"] + "|" + j["outcome_why"])' <<<"$out"; }
+sil_expect 0 --duration 6 --json
+[[ "$(outcome)" == "walked|6.0 s without a fault or a fall" ]] || fail "walked: $(outcome)"
+python3 - "$out" <<'PY' || fail "clipped: $out"
+import json, sys
+c = json.loads(sys.argv[1])["clipped"]
+assert sorted(c) == ["load_lever", "rate_limit", "torque_limit"], c
+lever = c["load_lever"]
+assert lever["cycles"] > 0 and 0 < lever["fraction"] < 1 and 0 < lever["mean_nm"] <= lever["max_nm"], c
+PY
+sil_expect 3 --duration 6 --fault driver-silent@3 --json
+[[ "$(outcome)" == "fault|faults latched: stale_driver; final state FAULT"* ]] || fail "fault: $(outcome)"
+sil_expect 4 --duration 6 --walker-params sim_plant/walker/params/walker.yaml --json
+[[ "$(outcome)" =~ ^fell\|the\ walker\ fell\ at\ [0-9.]+\ s\ with\ no\ fault\ latched$ ]] || fail "fell: $(outcome)"
+sil_expect 4 --duration 6 --walker-params sim_plant/walker/params/walker.yaml
+grep -q "clipped: load lever [0-9]* cycles" <<<"$out" || fail "summary: no clipping line: $out"
+out=$($sil --duration 1 --pil /nonexistent.elf 2>&1) && fail "--pil without an image ran"
 echo "test_ankle_sil: ok"

@@ -33,8 +33,11 @@ expect_refusal "cannot read the image" --pil "$tmp/none.elf"
 expect_refusal "runs the MIT drive at 1000 Hz" --pil build/stm32f4/ankle-stm32-pil.elf --driver cia402
 fault_t=$(awk -v s="$secs" 'BEGIN { print s - 1 }')
 args=(--profile profiles/pow.yaml --duration "$secs" --fault "driver-silent@$fault_t" --json)
-build/ankle-sil "${args[@]}" >"$tmp/host.json"
-timeout 600 build/ankle-sil "${args[@]}" --pil build/stm32f4/ankle-stm32-pil.elf >"$tmp/pil.json"
+# exit 3: the silent drive's fault latched (0 would mean it did not)
+rc=0; build/ankle-sil "${args[@]}" >"$tmp/host.json" || rc=$?
+[ $rc -eq 3 ] || { echo "FAIL: the host run exited $rc, not 3" >&2; exit 1; }
+rc=0; timeout 600 build/ankle-sil "${args[@]}" --pil build/stm32f4/ankle-stm32-pil.elf >"$tmp/pil.json" || rc=$?
+[ $rc -eq 3 ] || { echo "FAIL: the PIL run exited $rc, not 3" >&2; exit 1; }
 python3 - "$tmp/host.json" "$tmp/pil.json" "$secs" <<'PY'
 import json
 import sys

@@ -29,7 +29,7 @@
 /* The API version: a new minor adds functions or result measures; a new
  * major changes or removes something. */
 #define ANKLE_API_VERSION_MAJOR 1
-#define ANKLE_API_VERSION_MINOR 0
+#define ANKLE_API_VERSION_MINOR 1
 
 /* (ANKLE_API_VERSION_MAJOR << 16) | ANKLE_API_VERSION_MINOR of the library. */
 uint32_t ankle_api_version(void);
@@ -177,5 +177,20 @@ uint32_t ankle_sil_result_faults(const ankle_sil_result *r);
 
 /* The firmware's final mode ("ACTIVE", "FAULT", ...). */
 const char *ankle_sil_result_final_state(const ankle_sil_result *r);
+
+/* How the run ended, as ankle-sil's --json "outcome" ("walked", "fault",
+ * "fell"; NULL for a NULL r), its exit status (0, 3, 4) into *exit_status
+ * and its "outcome_why" sentence into *why (owned by r); either pointer may
+ * be NULL. Since API 1.1. */
+const char *ankle_sil_result_outcome(const ankle_sil_result *r, int *exit_status, const char **why);
+
+/* What the controller took off its requests, by cause, as --json's
+ * "clipped": cause i (0-based: load_lever, rate_limit, torque_limit) into
+ * *name, with the cycles it took something in, their share of the run's
+ * cycles, the most and the mean N*m it took. ANKLE_E_ARG past the last, for
+ * a --pil run (the image does not report it) or a NULL pointer. Since 1.1. */
+ankle_status ankle_sil_result_clipped(const ankle_sil_result *r, size_t i, const char **name,
+                                      double *cycles, double *fraction, double *max_nm,
+                                      double *mean_nm);
 
 #endif

@@ -10,6 +10,7 @@
 #include "sim_plant/api/api_util.h"
 #include "sim_plant/sil/sil.h"
 #include "sim_plant/sil/sil_cli.h"
+#include "sim_plant/sil/sil_outcome.h"
 
 /* Option values are kept as pointers (sil_cli.h): their copies live here. */
 #define API_SIL_MAX_STRINGS 64
@@ -26,6 +27,7 @@ struct ankle_sil_result {
     int n_faults; /* the injected faults of the options, in order */
     sil_fault_kind fault_kind[SIL_MAX_FAULTS];
     double fault_t_s[SIL_MAX_FAULTS];
+    char outcome_why[300];
 };
 
 ankle_status ankle_sil_options_new(ankle_sil_options **out)
@@ -134,6 +136,7 @@ ankle_status ankle_sil_run(const ankle_sil_options *o, ankle_sil_result **out, c
         return ANKLE_E_SIL;
     }
     snprintf(r->final_state, sizeof r->final_state, "%s", r->r.final_mode);
+    sil_outcome_why(&r->r, r->outcome_why, sizeof r->outcome_why);
     r->n_faults = o->a.so.n_faults;
     for (int i = 0; i < r->n_faults; i++) {
         r->fault_kind[i] = o->a.so.faults[i].kind;
@@ -280,4 +283,32 @@ uint32_t ankle_sil_result_faults(const ankle_sil_result *r)
 const char *ankle_sil_result_final_state(const ankle_sil_result *r)
 {
     return r ? r->final_state : NULL;
+}
+
+const char *ankle_sil_result_outcome(const ankle_sil_result *r, int *exit_status, const char **why)
+{
+    if (!r)
+        return NULL;
+    const sil_outcome o = sil_outcome_of(&r->r);
+    if (exit_status)
+        *exit_status = sil_outcome_exit(o);
+    if (why)
+        *why = r->outcome_why;
+    return sil_outcome_name(o);
+}
+
+ankle_status ankle_sil_result_clipped(const ankle_sil_result *r, size_t i, const char **name,
+                                      double *cycles, double *fraction, double *max_nm,
+                                      double *mean_nm)
+{
+    if (!r || !name || !cycles || !fraction || !max_nm || !mean_nm || i >= SIL_CLIP_KINDS ||
+        r->r.pil.on)
+        return ANKLE_E_ARG;
+    const sil_clip *c = &r->r.clip[i];
+    *name = sil_clip_name((sil_clip_kind)i);
+    *cycles = (double)c->cycles;
+    *fraction = r->r.ticks ? (double)c->cycles / (double)r->r.ticks : 0.0;
+    *max_nm = c->max_nm;
+    *mean_nm = c->cycles ? c->sum_nm / (double)c->cycles : 0.0;
+    return ANKLE_OK;
 }

@@ -132,10 +132,6 @@ static json_t *json_pil(const sil_options *o, const sil_pil_result *p)
         "boot", json_out_str(p->text));
 }
 
-static const char *const clip_names[SIL_CLIP_KINDS] = {[SIL_CLIP_LEVER] = "load_lever",
-                                                       [SIL_CLIP_RATE] = "rate_limit",
-                                                       [SIL_CLIP_LIMIT] = "torque_limit"};
-
 /* What the controller took off its requests, by cause: cycles, their share
  * of the run, the most and the mean N*m taken (null with --pil). */
 static json_t *json_clipped(const sil_result *r)
@@ -146,7 +142,7 @@ static json_t *json_clipped(const sil_result *r)
     for (int k = 0; c && k < SIL_CLIP_KINDS; k++) {
         const sil_clip *s = &r->clip[k];
         json_object_set_new(
-            c, clip_names[k],
+            c, sil_clip_name((sil_clip_kind)k),
             json_pack("{s:o, s:o, s:o, s:o}", "cycles", json_out_uint(s->cycles), "fraction",
                       json_out_fixed(r->ticks ? (double)s->cycles / (double)r->ticks : 0, 4),
                       "max_nm", json_out_fixed(s->max_nm, 3), "mean_nm",

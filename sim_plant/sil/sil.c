@@ -245,6 +245,14 @@ static bool tick_image(sil_world *w, uint64_t k, uint64_t t_us, sil_result *r)
     return true;
 }
 
+const char *sil_clip_name(sil_clip_kind k)
+{
+    static const char *const names[SIL_CLIP_KINDS] = {[SIL_CLIP_LEVER] = "load_lever",
+                                                      [SIL_CLIP_RATE] = "rate_limit",
+                                                      [SIL_CLIP_LIMIT] = "torque_limit"};
+    return (unsigned)k < SIL_CLIP_KINDS ? names[k] : "unknown";
+}
+
 /* What the controller took off its request this cycle, by cause. */
 static void count_clipping(const ctl_output *out, sil_result *r)
 {

@@ -104,6 +104,9 @@ typedef struct {
 
 /* Torque taken off the request by one cause, over the run's cycles. */
 typedef enum { SIL_CLIP_LEVER, SIL_CLIP_RATE, SIL_CLIP_LIMIT, SIL_CLIP_KINDS } sil_clip_kind;
+/* "load_lever", "rate_limit", "torque_limit" (ankle-sil --json's). */
+const char *sil_clip_name(sil_clip_kind k);
+
 typedef struct {
     uint64_t cycles; /* cycles in which it took something */
     double max_nm;   /* the most it took in one cycle */

@@ -245,6 +245,17 @@ def test_sil_matches_ankle_sil(plant, profile, seconds, faults):
          None if e["ms"] is None else pytest.approx(e["ms"], abs=1e-3))
         for e in j["time_to_safe_ms"]]
     assert len(r.injected) == len(faults)
+    # how it ended and what was clipped: as ankle-sil says, exit status included
+    proc = ankle_sil(*args, "--json")
+    assert (r.outcome, r.outcome_why, r.exit_status) == (j["outcome"], j["outcome_why"],
+                                                         proc.returncode)
+    assert r.outcome == ("walked" if plant == "walker" else "fault")
+    assert sorted(r.clipped) == sorted(j["clipped"])
+    for cause, c in j["clipped"].items():
+        got = r.clipped[cause]
+        assert got["cycles"] == c["cycles"], cause
+        for k in ("fraction", "max_nm", "mean_nm"):
+            assert round(got[k], 3) == pytest.approx(c[k], abs=1e-3), (cause, k)
     assert r["strides"] >= 3 if plant == "walker" else True
     text = ankle_sil(*args).stdout  # a number both print
     peak = re.search(r"peak ankle torque ([-0-9.]+) N\*m", text).group(1)

@@ -90,9 +90,14 @@ ankle_status ankle_sil_result_fault(const ankle_sil_result *r, size_t i, const c
                                     double *time_to_safe_ms);
 uint32_t ankle_sil_result_faults(const ankle_sil_result *r);
 const char *ankle_sil_result_final_state(const ankle_sil_result *r);
+const char *ankle_sil_result_outcome(const ankle_sil_result *r, int *exit_status,
+                                     const char **why);
+ankle_status ankle_sil_result_clipped(const ankle_sil_result *r, size_t i, const char **name,
+                                      double *cycles, double *fraction, double *max_nm,
+                                      double *mean_nm);
 """
 
-API_VERSION = (1, 0)  # the API this module was written for (major, minor)
+API_VERSION = (1, 1)  # the API this module was written for (major, minor)
 _ERR_LEN = 1024
 _NUM_FAULT_BITS = 32
 
@@ -289,8 +294,11 @@ class InjectedFault:
 
 class SilResult:
     """A SIL run's summary: measures by ankle-sil --json's names (r[name],
-    r.measures), the latched controller faults, the final state, and the
-    injected faults with their times (r.injected)."""
+    r.measures), the latched controller faults, the final state, the
+    injected faults with their times (r.injected), how the run ended
+    (r.outcome "walked", "fault" or "fell", r.exit_status as ankle-sil's,
+    r.outcome_why) and what the controller clipped by cause (r.clipped, as
+    --json's "clipped"; None for a --pil run)."""
 
     def __init__(self, r):
         self._r = r
@@ -305,6 +313,21 @@ class SilResult:
         self.faults = _lib.ankle_sil_result_faults(r)
         self.final_state = _text(_lib.ankle_sil_result_final_state(r))
         self.injected = list(self._injected())
+        status = _ffi.new("int *")
+        why = _ffi.new("const char **")
+        self.outcome = _text(_lib.ankle_sil_result_outcome(r, status, why))
+        self.exit_status = status[0]
+        self.outcome_why = _text(why[0])
+        self.clipped = self._clipped()
+
+    def _clipped(self):
+        name = _ffi.new("const char **")
+        v = [_ffi.new("double *") for _ in range(4)]
+        out = {}
+        while _lib.ankle_sil_result_clipped(self._r, len(out), name, *v) == _lib.ANKLE_OK:
+            out[_text(name[0])] = {"cycles": int(v[0][0]), "fraction": v[1][0],
+                                   "max_nm": v[2][0], "mean_nm": v[3][0]}
+        return out or None
 
     def _injected(self):
         name = _ffi.new("const char **")

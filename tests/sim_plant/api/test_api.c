@@ -185,6 +185,21 @@ static void test_sil_options_copy_strings(void **state)
     assert_int_equal(ankle_sil_result_fault(r, 0, &name, &t_s, &applied_s, &safe, &ms),
                      ANKLE_E_ARG); /* no fault was injected */
     assert_null(name);
+    int status = -1;
+    const char *why = NULL;
+    assert_string_equal(ankle_sil_result_outcome(r, &status, &why), "walked");
+    assert_int_equal(status, 0);
+    assert_string_equal(why, "1.5 s without a fault (bench plant)");
+    assert_string_equal(ankle_sil_result_outcome(r, NULL, NULL), "walked");
+    assert_null(ankle_sil_result_outcome(NULL, &status, &why));
+    double c[4];
+    for (size_t i = 0; i < 3; i++)
+        assert_int_equal(ankle_sil_result_clipped(r, i, &name, &c[0], &c[1], &c[2], &c[3]),
+                         ANKLE_OK);
+    assert_string_equal(name, "torque_limit");
+    assert_int_equal(ankle_sil_result_clipped(r, 3, &name, &c[0], &c[1], &c[2], &c[3]),
+                     ANKLE_E_ARG);
+    assert_int_equal(ankle_sil_result_clipped(r, 0, NULL, &c[0], &c[1], &c[2], &c[3]), ANKLE_E_ARG);
     ankle_sil_result_free(r);
     ankle_sil_options_free(o);
 }

@@ -409,22 +409,18 @@ fuzz_walker_params_SEEDS := sim_plant/walker/params/*.yaml
 fuzz_candecode_SEEDS     := tests/fuzz/seeds/candump/*
 seeds_of = $($(1)_SEEDS) $(wildcard tests/fuzz/seeds/$(patsubst fuzz_%,%,$(1))/*)
 
-# Run every fuzzer for SECONDS, starting from its seeds and its saved corpus.
+# Run every fuzzer for SECONDS, starting from its seeds and its saved corpus,
+# two at a time (each fuzzer is one process; the machines here have two cores).
 fuzz-run: $(FUZZ_BINS)
-	@for f in $(FUZZERS); do \
-	  corpus=$(B)/fuzz/corpus/$$f; mkdir -p $$corpus; \
-	  eval "seeds=\"$$(make -s --no-print-directory print-seeds-$$f)\""; \
-	  cp $$seeds $$corpus/ 2>/dev/null || true; \
-	  echo "fuzz: $$f for $(SECONDS) s"; \
+	@$(MAKE) --no-print-directory -j2 $(addprefix fuzz-one-,$(FUZZERS)) SECONDS=$(SECONDS)
+fuzz-one-%: $(B)/fuzz/%
+	@f=$*; corpus=$(B)/fuzz/corpus/$$f; mkdir -p $$corpus; \
+	  cp $(call seeds_of,$*) $$corpus/ 2>/dev/null || true; \
 	  dict=; [ -f tests/fuzz/$$f.dict ] && dict=-dict=tests/fuzz/$$f.dict; \
 	  $(B)/fuzz/$$f -max_total_time=$(SECONDS) -max_len=70000 -print_final_stats=1 $$dict \
 	    -artifact_prefix=$(B)/fuzz/ $$corpus >$(B)/fuzz/$$f.log 2>&1 \
-	    || { tail -n 40 $(B)/fuzz/$$f.log; exit 1; }; \
-	  grep -E 'stat::number_of_executed_units|Done' $(B)/fuzz/$$f.log | tr '\n' ' '; echo; \
-	done
-print-seeds-%:
-	@echo $(call seeds_of,$*)
-
+	    || { echo "fuzz: $$f FAILED:"; tail -n 40 $(B)/fuzz/$$f.log; exit 1; }; \
+	  echo "fuzz: $$f for $(SECONDS) s: $$(grep -E 'stat::number_of_executed_units|Done' $(B)/fuzz/$$f.log | tr '\n' ' ')"
 fuzz:
 	@$(MAKE) --no-print-directory fuzz-run SECONDS=$(FUZZ_SECONDS)
 fuzz-smoke:

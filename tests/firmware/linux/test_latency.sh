@@ -41,11 +41,16 @@ build/ankle-fw latency --profile profiles/pow.yaml 2>/dev/null && fail "latency 
 # when it is the only CPU this process may use)
 allowed=$(taskset -pc $$ | sed 's/.*: //')
 last=$(tr ',' '\n' <<<"$allowed" | tail -n 1 | sed 's/.*-//')
-build/ankle-fw latency --cpu "$last" --duration 1.5 >"$tmp/out" 2>&1 &
+build/ankle-fw latency --cpu "$last" --duration 3 >"$tmp/out" 2>&1 &
 pid=$!
-sleep 0.7
-lists=$(cat /proc/$pid/task/*/status 2>/dev/null | sed -n 's/^Cpus_allowed_list:\t//p' | sort)
-wait $pid || fail "latency --cpu $last: $(cat "$tmp/out")"
+lists=
+for _ in $(seq 50); do # until the measuring thread runs (a loaded machine starts it late)
+    sleep 0.05
+    lists=$(cat /proc/$pid/task/*/status 2>/dev/null | sed -n 's/^Cpus_allowed_list:\t//p' | sort)
+    [ "$(wc -l <<<"$lists")" -ge 2 ] && break
+done
+rc=0; wait $pid || rc=$?
+[ $rc -eq 0 ] || [ $rc -eq 5 ] || fail "latency --cpu $last: exit $rc: $(cat "$tmp/out")" # 5: a verdict
 [ "$(grep -cx "$last" <<<"$lists")" -ge 1 ] || fail "no thread on CPU $last alone: $lists"
 rest=$(grep -vx "$last" <<<"$lists" | sort -u)
 if [ "$(nproc)" -gt 1 ]; then

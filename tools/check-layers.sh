@@ -26,7 +26,8 @@ declare -A allowed=(
     [sim_plant/bench]="sim_plant/walker sim_plant/analysis firmware/host firmware hal control"
     [sim_plant/sil]="sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
     [sim_plant/api]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
-    [tools]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control"
+    [sim_plant/tune]="sim_plant/optim sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
+    [tools]="sim_plant/tune sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control"
 )
 # PROGRAM: libraries (build/rel/lib/libNAME.a) it must never contain.
 declare -A forbidden_libs=(
@@ -38,40 +39,47 @@ hardware_forbidden_paths='(^|/)(sim_plant|tools)/'
 fail=0
 say() { echo "layers: $*" >&2; fail=1; }
 
-room_of() { # PATH (relative to root) -> room
-    local d
-    d=$(dirname "$1")
+# The room of PATH (relative to root) into the variable room: sim_plant/X and
+# firmware/X for files in those folders or below, else the top folder. Plain
+# parameter expansion: this runs for every include of the tree.
+room_of() {
+    local d=.
+    [[ $1 == */* ]] && d=${1%/*}
     case "$d" in
-    sim_plant/*/* | firmware/*/*) d=$(cut -d/ -f1-2 <<<"$d") ;;
-    sim_plant/* | firmware/*) ;;
-    *) d=${d%%/*} ;;
+    sim_plant/* | firmware/*)
+        local rest=${d#*/}
+        room=${d%%/*}/${rest%%/*}
+        ;;
+    *) room=${d%%/*} ;;
     esac
-    echo "$d"
 }
 
 edges=$(mktemp)
 trap 'rm -f "$edges"' EXIT
 cd "$root"
-while IFS= read -r f; do
-    from=$(room_of "$f")
-    if [ -z "${allowed[$from]+set}" ]; then
-        say "$f: folder $from has no layer rule (add it to tools/check-layers.sh and README.md)"
-        continue
+mapfile -t files < <(find control hal firmware sim_plant tools -name '*.[ch]' 2>/dev/null | sort)
+for f in "${files[@]}"; do
+    room_of "$f"
+    [ -n "${allowed[$room]+set}" ] ||
+        say "$f: folder $room has no layer rule (add it to tools/check-layers.sh and README.md)"
+done
+# Every include of the tree in one grep (a process per file is slow where forks are).
+while IFS=: read -r f line inc; do
+    room_of "$f"
+    from=$room
+    [ -n "${allowed[$from]+set}" ] || continue # said above
+    [[ $inc =~ \"([^\"]+)\" ]] && hdr=${BASH_REMATCH[1]}
+    case "$hdr" in
+    */*) room_of "$hdr" && to=$room ;;
+    *) to=$from ;; # a header beside the file
+    esac
+    [ "$to" = "$from" ] && continue
+    echo "$from $to" >>"$edges"
+    if [[ " ${allowed[$from]} " != *" $to "* ]]; then
+        say "$f:$line includes \"$hdr\": $from -> $to is not allowed" \
+            "(from $from: ${allowed[$from]:-nothing else})"
     fi
-    while IFS=: read -r line inc; do
-        hdr=$(sed -E 's/.*"([^"]+)".*/\1/' <<<"$inc")
-        case "$hdr" in
-        */*) to=$(room_of "$hdr") ;;
-        *) to=$from ;; # a header beside the file
-        esac
-        [ "$to" = "$from" ] && continue
-        echo "$from $to" >>"$edges"
-        if [[ " ${allowed[$from]} " != *" $to "* ]]; then
-            say "$f:$line includes \"$hdr\": $from -> $to is not allowed" \
-                "(from $from: ${allowed[$from]:-nothing else})"
-        fi
-    done < <(grep -nE '^\s*#\s*include\s*"' "$f" | cut -d: -f1,2- || true)
-done < <(find control hal firmware sim_plant tools -name '*.[ch]' 2>/dev/null | sort)
+done < <([ ${#files[@]} -eq 0 ] || grep -nHE '^\s*#\s*include\s*"' "${files[@]}" || true)
 
 # No cycle between folders (tsort reports one; the table above allows none).
 if sort -u "$edges" | tsort >/dev/null 2>"$edges.err"; then :; else

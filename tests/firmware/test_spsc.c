@@ -2,6 +2,7 @@
 /* The lock-free ring: order, full and empty, wrap-around, and a producer and
  * a consumer thread that never lose or reorder a record. */
 #include <pthread.h>
+#include <sched.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -68,10 +69,12 @@ static void *producer(void *arg)
 {
     shared *s = arg;
     for (uint32_t i = 0; i < N_RECORDS;) {
-        if (spsc_push(&s->ring, &i))
+        if (spsc_push(&s->ring, &i)) {
             i++;
-        else
+        } else {
             s->full++;
+            sched_yield(); /* on one core the consumer runs only when the producer gives way */
+        }
     }
     return NULL;
 }
@@ -90,6 +93,8 @@ static void test_two_threads_in_order(void **state)
             if (v != expect)
                 fail_msg("record %u arrived as %u", expect, v);
             expect++;
+        } else {
+            sched_yield();
         }
     }
     pthread_join(th, NULL);

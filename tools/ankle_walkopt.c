@@ -19,13 +19,10 @@
  * + w_wbam * WBAM range difference between the halves  DynBal
  */
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "firmware/host/cli_opt.h"
 #include "firmware/host/file_read.h"
@@ -33,6 +30,7 @@
 #include "sim_plant/sil/sil.h"
 #include "sim_plant/walker/walker_params.h"
 #include "sim_plant/optim/cmaes.h"
+#include "sim_plant/optim/pool.h"
 #include "firmware/host/output.h"
 
 static const char usage[] =
@@ -114,45 +112,41 @@ static double evaluate(const opts *o, const problem *pb, const double *z, sil_re
     return isfinite(cost) ? cost : NAN;
 }
 
-/* Evaluate a population with `jobs` forked workers; candidate i goes to worker i % jobs. */
+typedef struct {
+    const opts *o;
+    const problem *pb;
+    const double *pop;
+} population;
+
+/* One candidate's result; all zero bytes: its worker died. */
+typedef struct {
+    double cost;
+    int done;
+} outcome;
+
+static void evaluate_one(void *ctx, int i, void *out)
+{
+    const population *p = ctx;
+    outcome *res = out;
+    sil_result *r = malloc(sizeof *r);
+    res->cost = r ? evaluate(p->o, p->pb, p->pop + (size_t)i * (size_t)p->pb->n, r) : NAN;
+    res->done = 1;
+    free(r);
+}
+
+/* A population's costs in `jobs` forked workers (sim_plant/optim/pool.h); a
+ * candidate whose worker died costs NaN (the worst). */
 static int evaluate_all(const opts *o, const problem *pb, const double *pop, int lambda,
                         double *cost)
 {
-    int fds[MAX_JOBS][2];
-    pid_t pid[MAX_JOBS];
-    const int jobs = o->jobs < lambda ? o->jobs : lambda;
-    for (int j = 0; j < jobs; j++) {
-        if (pipe(fds[j]) != 0)
-            return -1;
-        pid[j] = fork();
-        if (pid[j] < 0)
-            return -1;
-        if (pid[j] == 0) {
-            close(fds[j][0]);
-            for (int i = j; i < lambda; i += jobs) {
-                sil_result r;
-                const double c = evaluate(o, pb, pop + (size_t)i * pb->n, &r);
-                if (write(fds[j][1], &c, sizeof c) != (ssize_t)sizeof c)
-                    _exit(1);
-            }
-            _exit(0);
-        }
-        close(fds[j][1]);
-    }
-    int rc = 0;
-    for (int j = 0; j < jobs; j++) {
-        for (int i = j; i < lambda; i += jobs) {
-            double c;
-            if (read(fds[j][0], &c, sizeof c) != (ssize_t)sizeof c) {
-                c = NAN;
-                rc = -1;
-            }
-            cost[i] = c;
-        }
-        close(fds[j][0]);
-        int st;
-        waitpid(pid[j], &st, 0);
-    }
+    const population p = {o, pb, pop};
+    outcome *res = calloc((size_t)lambda, sizeof *res);
+    if (!res)
+        return -1;
+    const int rc = pool_run(o->jobs, 0, 1, lambda, sizeof *res, evaluate_one, (void *)&p, res);
+    for (int i = 0; i < lambda; i++)
+        cost[i] = res[i].done ? res[i].cost : NAN;
+    free(res);
     return rc;
 }
 

@@ -460,6 +460,27 @@ static void finish(sil_world *w, uint64_t cycles, sil_result *r)
     }
 }
 
+/* o's profile (in memory, or its file) into *p; 0, or -1 with a message. */
+static int load_profile(const sil_options *o, float hw_max_nm, prof_profile *p, char *err, size_t n)
+{
+    if (o->profile) {
+        int where;
+        const prof_error e = prof_validate(o->profile, hw_max_nm, &where);
+        if (e != PROF_OK) {
+            snprintf(err, n, "the profile given in memory: %s (at %d)", prof_error_text(e), where);
+            return -1;
+        }
+        *p = *o->profile;
+        return 0;
+    }
+    prof_yaml_error ye;
+    if (prof_yaml_load_file(o->profile_path, hw_max_nm, p, &ye) != 0) {
+        prof_yaml_format_error(&ye, err, n);
+        return -1;
+    }
+    return 0;
+}
+
 /* The world for o with its profile loaded and its files open; NULL with a message. */
 static sil_world *world_new(const sil_options *o, char *err, size_t n)
 {
@@ -472,10 +493,7 @@ static sil_world *world_new(const sil_options *o, char *err, size_t n)
     w->walker = strcmp(o->plant, "walker") == 0;
     w->drive_ops = sil_drive_by_name(o->driver);
     fw_default_config(&w->cfg, (float)o->rate_hz);
-    prof_yaml_error ye;
-    if (prof_yaml_load_file(o->profile_path, w->cfg.ctl.safety.hw_torque_max_nm, &w->prof, &ye) !=
-        0) {
-        prof_yaml_format_error(&ye, err, n);
+    if (load_profile(o, w->cfg.ctl.safety.hw_torque_max_nm, &w->prof, err, n) != 0) {
         free(w);
         return NULL;
     }

@@ -57,7 +57,9 @@ typedef struct {
     const walker_params_set *walker_set; /* if set, used instead of walker_params (the optimiser) */
     const char *driver; /* "mit" (AK80-9 emulator) or "cia402" (CST drive emulator) */
     const char *profile_path;
-    int strides; /* measured strides after the warm-up; 0: use duration_s */
+    const prof_profile *profile; /* if set, used instead of profile_path (ankle-tune); it must
+                                    pass prof_validate against the firmware's torque limit */
+    int strides;                 /* measured strides after the warm-up; 0: use duration_s */
     double duration_s;
     double rate_hz;
     uint64_t seed;

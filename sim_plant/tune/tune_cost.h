@@ -1,0 +1,40 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * The cost of one SIL run under an objective (tune_objective.h gives the
+ * formula): first the run's measures, then their weighted sum. Pure
+ * functions of their arguments.
+ */
+#ifndef SIM_PLANT_TUNE_TUNE_COST_H
+#define SIM_PLANT_TUNE_TUNE_COST_H
+
+#include <stdbool.h>
+
+#include "sim_plant/tune/tune_objective.h"
+#include "sim_plant/sil/sil.h"
+
+typedef struct {
+    bool ran;               /* the SIL run ended with a result */
+    bool gait;              /* walked to the end with at least two measured strides */
+    double walked_fraction; /* of the walker's time */
+    double term[TUNE_TERMS];
+    double peak_torque_nm, net_work_j_per_stride, rate_clipped_fraction;
+    double walking_speed_m_s;
+} tune_measures;
+
+/* The measures of run r (ran: r holds a result) for an evaluation of duration_s. */
+void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double duration_s,
+                  tune_measures *m);
+
+/* The condition weights w_c = share_c * base cost / term_c at the base
+ * (0 where the base's term is not positive or the base did not walk). */
+void tune_condition_weights(const tune_objective *o, const tune_measures *base,
+                            double w[TUNE_MAX_CONDITIONS]);
+
+/* The cost (lower is better; NaN when the run did not end with a result).
+ * cond_w NULL: without the condition terms (the base cost). */
+double tune_cost(const tune_objective *o, const double *cond_w, const tune_measures *m);
+
+/* The sum of the bound penalties alone. */
+double tune_penalty(const tune_objective *o, const tune_measures *m);
+
+#endif

@@ -1,0 +1,60 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * What ankle-tune leaves in its folder while it runs: the best profile and
+ * walker set so far, each headed by its provenance, and the cost per
+ * generation (progress.csv, and progress.svg at the end). Every file is
+ * replaced atomically (firmware/host/file_replace.h): an interrupted run
+ * leaves the last whole generation's files.
+ */
+#ifndef SIM_PLANT_TUNE_TUNE_OUTPUTS_H
+#define SIM_PLANT_TUNE_TUNE_OUTPUTS_H
+
+#include <stddef.h>
+
+#include "control/profile.h"
+#include "sim_plant/tune/tune_cost.h"
+#include "sim_plant/tune/tune_objective.h"
+#include "sim_plant/walker/walker_params.h"
+
+/* Where a tuned profile comes from, and how it compares with its base. */
+typedef struct {
+    const char *objective, *profile, *walker; /* the paths as given */
+    const tune_objective *obj;                /* with the command line's overrides */
+    int lambda;                               /* candidates per seed and generation */
+    int generations_done;
+    double base_cost, best_cost;
+    const tune_measures *base, *best;
+    const double *cond_w; /* the condition weights (TUNE_MAX_CONDITIONS) */
+} tune_provenance;
+
+/* DIR/profile.yaml: p named after the objective, its provenance in the
+ * header, loaded back and compared field by field (a file the loader would
+ * read differently is an error). 0, or -1 with the reason in err. */
+int tune_save_profile(const char *dir, const prof_profile *p, const tune_provenance *pv,
+                      float hw_torque_max_nm, char *err, size_t n);
+/* DIR/walker.yaml. */
+int tune_save_walker(const char *dir, const walker_params_set *w, const tune_provenance *pv,
+                     char *err, size_t n);
+
+/* The cost per generation. */
+typedef struct {
+    int round, generation;
+    double best_so_far, gen_best, gen_median, elapsed_s;
+} tune_progress_row;
+
+typedef struct {
+    tune_progress_row *rows;
+    int n, cap;
+} tune_progress;
+
+/* 0, or -1 without memory. */
+int tune_progress_add(tune_progress *p, int round, int generation, double best_so_far,
+                      double gen_best, double gen_median, double elapsed_s);
+void tune_progress_free(tune_progress *p);
+/* DIR/progress.csv; DIR/progress.svg (best so far and each generation's
+ * best and median against the generation, rounds one after the other). */
+int tune_progress_save(const tune_progress *p, const char *dir, char *err, size_t n);
+int tune_progress_plot(const tune_progress *p, const char *title, const char *dir, char *err,
+                       size_t n);
+
+#endif

@@ -1,0 +1,45 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * ankle-tune's resumable state, DIR/state.tune, replaced atomically after
+ * every generation: where the protocol is (round, generations done in it,
+ * the cost the round started from), the best point so far, the progress
+ * rows and every seed's CMA-ES state (cmaes_save: doubles as hex floats, so
+ * a resumed run continues exactly). A fingerprint of the search space and
+ * the objective refuses a state written for other inputs; the number of
+ * generations and rounds and the tolerance may change (a run goes on for
+ * longer).
+ */
+#ifndef SIM_PLANT_TUNE_TUNE_STATE_H
+#define SIM_PLANT_TUNE_TUNE_STATE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "sim_plant/optim/cmaes.h"
+#include "sim_plant/tune/tune_outputs.h"
+#include "sim_plant/tune/tune_space.h"
+
+#define TUNE_STATE_MAX_BYTES (256u << 20)
+
+typedef struct {
+    uint32_t fingerprint;
+    int n, seeds, lambda;
+    int round, gen_done; /* generations done in this round */
+    double round_before; /* the best cost when the round began */
+    double best_cost;
+    double best_z[TUNE_MAX_DIM];
+} tune_state;
+
+/* What the state must match: the space's numbers and the objective. */
+uint32_t tune_fingerprint(const tune_space *s, const tune_objective *o);
+
+/* DIR/state.tune; 0, or -1 with the reason in err. */
+int tune_state_save(const char *dir, const tune_state *st, const tune_progress *p, cmaes *const *c,
+                    char *err, size_t n);
+/* Read DIR/state.tune into *st, *p (rows replaced) and c[0..seeds) (new
+ * optimisers); want gives the fingerprint, n, seeds and lambda it must
+ * have. 0, or -1 with the reason in err (nothing kept). */
+int tune_state_load(const char *dir, const tune_state *want, tune_state *st, tune_progress *p,
+                    cmaes **c, char *err, size_t n);
+
+#endif

@@ -1,0 +1,121 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The cost of a run: the weighted terms, the fall, the bounds, and the
+ * condition weights that make a term 20 % of the base cost. */
+#include <string.h>
+
+#include "sim_plant/tune/tune_cost.h"
+#include "tests/test_util.h"
+
+static tune_objective objective(void)
+{
+    tune_objective o;
+    tune_objective_default(&o);
+    o.speed_m_s = 1.3;
+    o.weight[TUNE_T_METABOLIC] = 1.0;
+    o.weight[TUNE_T_SPEED] = 100.0;
+    o.weight[TUNE_T_KINEMATICS] = 0.1;
+    return o;
+}
+
+/* A walker run of 20 s that walked the whole 18 s after calibration. */
+static sil_result walked(void)
+{
+    sil_result r;
+    memset(&r, 0, sizeof r);
+    r.walker = true;
+    r.sim_s = 20.0;
+    r.pt.sim_s = 18.0;
+    r.pt.strides_residual = 10;
+    r.pt.walking_speed_m_s = 1.25;
+    r.pt.metabolic_cost_j_per_kg_m = 4.0;
+    r.pt.kinematics_rmse_deg = 8.0;
+    r.pt.knee_load_peak_bw_intact = 4.0;
+    r.pt.knee_load_peak_bw_residual = 3.0;
+    r.pt.wbam_range_difference = -0.02;
+    r.peak_torque_nm = 120.0;
+    r.net_work_j_per_stride = 10.0;
+    r.ticks = 20000;
+    return r;
+}
+
+static void test_the_weighted_terms(void **state)
+{
+    (void)state;
+    const tune_objective o = objective();
+    const sil_result r = walked();
+    tune_measures m;
+    tune_measure(&o, &r, true, 20.0, &m);
+    assert_true(m.gait);
+    assert_near(m.walked_fraction, 1.0, 1e-12);
+    assert_near(m.term[TUNE_T_SPEED], 0.05, 1e-12);
+    assert_near(m.term[TUNE_T_WBAM], 0.02, 1e-12);
+    assert_near(tune_cost(&o, NULL, &m), 4.0 + 100 * 0.05 + 0.1 * 8.0, 1e-9);
+}
+
+static void test_a_fall_costs_more_than_any_walk(void **state)
+{
+    (void)state;
+    const tune_objective o = objective();
+    sil_result r = walked();
+    r.pt.fell = true;
+    r.pt.t_fell_s = 4.5;
+    r.pt.distance_m = 4.5 * 1.3;
+    tune_measures m;
+    tune_measure(&o, &r, true, 20.0, &m);
+    assert_false(m.gait);
+    assert_near(m.walked_fraction, 0.25, 1e-12);
+    assert_near(m.term[TUNE_T_SPEED], 0.0, 1e-12);
+    assert_near(tune_cost(&o, NULL, &m), 100 * 0.75 + 20.0, 1e-9);
+    tune_measure(&o, &r, false, 20.0, &m); /* no result */
+    assert_true(isnan(tune_cost(&o, NULL, &m)));
+}
+
+static void test_each_bound_adds_its_relative_excess(void **state)
+{
+    (void)state;
+    tune_objective o = objective();
+    const sil_result r = walked();
+    tune_measures m;
+    tune_measure(&o, &r, true, 20.0, &m);
+    assert_near(tune_penalty(&o, &m), 0.0, 0);
+    o.bounds.peak_torque_nm = 100.0; /* 20 % over */
+    assert_near(tune_penalty(&o, &m), 100 * 0.2, 1e-9);
+    o.bounds.peak_torque_nm = 0.0;
+    o.bounds.min_net_work_j_per_stride = 12.0;
+    o.bounds.max_net_work_j_per_stride = 16.0; /* 2 J below a 4 J band */
+    assert_near(tune_penalty(&o, &m), 100 * 0.5, 1e-9);
+    o.bounds.max_net_work_j_per_stride = 0.0; /* max <= min: no band */
+    assert_near(tune_penalty(&o, &m), 0.0, 0);
+}
+
+/* The study's scaling: at the base the condition term is share x the cost. */
+static void test_a_condition_term_is_its_share_of_the_base_cost(void **state)
+{
+    (void)state;
+    tune_objective o = objective();
+    o.condition[0] = (tune_condition){TUNE_T_KNEE_INTACT, 0.2};
+    o.n_conditions = 1;
+    const sil_result r = walked();
+    tune_measures base;
+    tune_measure(&o, &r, true, 20.0, &base);
+    double w[TUNE_MAX_CONDITIONS];
+    tune_condition_weights(&o, &base, w);
+    const double j = tune_cost(&o, NULL, &base);
+    assert_near(w[0] * base.term[TUNE_T_KNEE_INTACT], 0.2 * j, 1e-9);
+    assert_near(tune_cost(&o, w, &base), 1.2 * j, 1e-9);
+    assert_near(w[1], 0.0, 0);
+    base.gait = false; /* a base that fell gives no scale */
+    tune_condition_weights(&o, &base, w);
+    assert_near(w[0], 0.0, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_the_weighted_terms),
+        cmocka_unit_test(test_a_fall_costs_more_than_any_walk),
+        cmocka_unit_test(test_each_bound_adds_its_relative_excess),
+        cmocka_unit_test(test_a_condition_term_is_its_share_of_the_base_cost),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

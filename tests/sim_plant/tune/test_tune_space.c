@@ -1,0 +1,148 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The search space: the base at z = 0, valid profiles everywhere else, the
+ * moves an objective asks for and no others. */
+#include <stdio.h>
+#include <string.h>
+
+#include "firmware/fw.h"
+#include "firmware/host/profile_yaml.h"
+#include "sim_plant/tune/tune_space.h"
+#include "tests/test_util.h"
+
+typedef struct {
+    prof_profile pow, pass;
+    walker_params_set w;
+    float hw;
+    tune_objective o;
+} inputs;
+
+static inputs in;
+
+static int set_up(void **state)
+{
+    (void)state;
+    fw_config cfg;
+    fw_default_config(&cfg, 1000.0f);
+    in.hw = cfg.ctl.safety.hw_torque_max_nm;
+    prof_yaml_error e;
+    char err[600];
+    if (prof_yaml_load_file("profiles/pow.yaml", in.hw, &in.pow, &e) != 0 ||
+        prof_yaml_load_file("profiles/pass.yaml", in.hw, &in.pass, &e) != 0 ||
+        walker_params_load("sim_plant/walker/params/walker_pow.yaml", &in.w, err, sizeof err) != 0)
+        return -1;
+    tune_objective_default(&in.o);
+    return 0;
+}
+
+static tune_space s; /* large */
+
+static void test_zero_is_the_base_bit_for_bit(void **state)
+{
+    (void)state;
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
+    double x[WALKER_PARAMS_MAX_VECTOR];
+    const int m = walker_params_vector(&in.w, x, NULL);
+    assert_int_equal(s.n_profile, RF_NUM_PATTERNS * 4 + in.pow.walk.n * 3);
+    assert_int_equal(s.n, s.n_profile + m);
+    const double z[TUNE_MAX_DIM] = {0};
+    prof_profile p;
+    walker_params_set w;
+    assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    assert_memory_equal(&p, &in.pow, sizeof p);
+    double y[WALKER_PARAMS_MAX_VECTOR];
+    walker_params_vector(&w, y, NULL);
+    assert_memory_equal(x, y, sizeof(double) * (size_t)m);
+}
+
+/* Far points (z up to +-30 steps) still give a profile the firmware accepts. */
+static void test_every_point_is_made_valid(void **state)
+{
+    (void)state;
+    in.o.moves.walker = false;
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
+    test_rng r = {42};
+    for (int k = 0; k < 20000; k++) {
+        double z[TUNE_MAX_DIM];
+        for (int i = 0; i < s.n; i++)
+            z[i] = rng_uniform(&r, -30, 30);
+        prof_profile p;
+        walker_params_set w;
+        assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+        int where;
+        assert_int_equal(prof_validate(&p, in.hw, &where), PROF_OK);
+        for (int i = 0; i < RF_NUM_PATTERNS; i++)
+            assert_true(p.patterns[i].rise <= 0.5f && p.patterns[i].fall <= 0.5f);
+    }
+    in.o.moves.walker = true;
+}
+
+/* Only what the objective moves, moves. */
+static void test_only_the_chosen_numbers_move(void **state)
+{
+    (void)state;
+    in.o.moves = (tune_moves){.peaks = true};
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
+    assert_int_equal(s.n, RF_NUM_PATTERNS);
+    double z[TUNE_MAX_DIM];
+    for (int i = 0; i < s.n; i++)
+        z[i] = 1.0;
+    prof_profile p;
+    walker_params_set w;
+    assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    for (int i = 0; i < RF_NUM_PATTERNS; i++) {
+        assert_true(p.patterns[i].peak != in.pow.patterns[i].peak);
+        assert_true(p.patterns[i].start == in.pow.patterns[i].start);
+        assert_true(p.patterns[i].rise == in.pow.patterns[i].rise);
+    }
+    assert_memory_equal(&p.walk, &in.pow.walk, sizeof p.walk);
+    assert_memory_equal(&w, &in.w, sizeof w);
+    char name[40];
+    tune_space_name(&s, 2, name, sizeof name);
+    assert_string_equal(name, "pattern 3 peak");
+    in.o.moves = (tune_moves){.timing = true, .peaks = true, .pd = true, .walker = true};
+}
+
+/* A passive foot's spring stays one spring: only the walker moves, and with
+ * nothing else to move there is nothing to tune. */
+static void test_a_passive_profile_keeps_its_spring(void **state)
+{
+    (void)state;
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pass, &in.w, in.hw), 0);
+    assert_int_equal(s.n_profile, 0);
+    double z[TUNE_MAX_DIM];
+    for (int i = 0; i < s.n; i++)
+        z[i] = 0.5;
+    prof_profile p;
+    walker_params_set w;
+    assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    assert_memory_equal(&p, &in.pass, sizeof p);
+    in.o.moves.walker = false;
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pass, &in.w, in.hw), -1);
+    in.o.moves.walker = true;
+}
+
+/* A walker number pushed out of its range is refused, not run. */
+static void test_a_walker_out_of_range_is_refused(void **state)
+{
+    (void)state;
+    in.o.moves = (tune_moves){.walker = true};
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
+    double z[TUNE_MAX_DIM] = {0};
+    z[0] = 1e9;
+    prof_profile p;
+    walker_params_set w;
+    assert_int_equal(tune_space_point(&s, z, &p, &w), -1);
+    in.o.moves = (tune_moves){.timing = true, .peaks = true, .pd = true, .walker = true};
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_zero_is_the_base_bit_for_bit),
+        cmocka_unit_test(test_every_point_is_made_valid),
+        cmocka_unit_test(test_only_the_chosen_numbers_move),
+        cmocka_unit_test(test_a_passive_profile_keeps_its_spring),
+        cmocka_unit_test(test_a_walker_out_of_range_is_refused),
+    };
+    return cmocka_run_group_tests(tests, set_up, NULL);
+}

@@ -121,13 +121,23 @@ ankle-profile_MAIN   := tools/ankle_profile.c
 ankle-fit_MAIN       := tools/ankle_fit.c
 ankle-candecode_MAIN := tools/ankle_candecode.c
 ankle-report_MAIN    := tools/ankle_report.c
+# ankle-tune: a host program over Open MPI (tools/ankle_tune_dist.c); cross
+# builds leave it out (no Open MPI for the boards, and the boards do not tune).
+ifeq ($(ARCH),)
+PROGRAMS += ankle-tune
+endif
+ankle-tune_MAIN      := tools/ankle_tune.c
+ankle-tune_EXTRA     := tools/ankle_tune_dist.c tools/ankle_tune_report.c
+ankle-tune_LDLIBS     = $(shell mpicc --showme:link)
+# mpi.h as a system header: -Werror is for this project's code.
+$(B)/rel/tools/ankle_tune_dist.o: CPPFLAGS += $(patsubst -I%,-isystem %,$(shell mpicc --showme:compile))
 SIM_LIBS := sim fwhost firmware hal control
 prog_libs = $(or $($(1)_LIBS),$(SIM_LIBS))
 
 define program_rule
-$(B)/$(1): $(B)/rel/$(patsubst %.c,%.o,$($(1)_MAIN)) $(call libs,rel,$(call prog_libs,$(1)))
+$(B)/$(1): $(patsubst %.c,$(B)/rel/%.o,$($(1)_MAIN) $($(1)_EXTRA)) $(call libs,rel,$(call prog_libs,$(1)))
 	@echo "LD      $$@"
-	@$$(CC) $$(CFLAGS_rel) $$^ -o $$@ -Wl,-Map,$$@.map $$(EXT_LIBS)
+	@$$(CC) $$(CFLAGS_rel) $$^ -o $$@ -Wl,-Map,$$@.map $$(EXT_LIBS) $$($(1)_LDLIBS)
 endef
 $(foreach p,$(PROGRAMS),$(eval $(call program_rule,$(p))))
 TOOLS := $(addprefix $(B)/,$(PROGRAMS))

@@ -6,7 +6,8 @@
 # architecture is added to dpkg first (root only).
 set -euo pipefail
 
-run_pkgs=(gcc make libc6-dev libyaml-dev libjansson-dev)
+run_pkgs=(gcc make libc6-dev libyaml-dev libjansson-dev
+          libopenmpi-dev openmpi-bin) # ankle-tune across machines (mpirun)
 test_pkgs=("${run_pkgs[@]}" libcmocka-dev gcc-arm-none-eabi libnewlib-arm-none-eabi
            clang libclang-rt-14-dev clang-format cppcheck
            qemu-system-x86 busybox-static cpio gzip

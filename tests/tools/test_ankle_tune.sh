@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# ankle-tune: the same seed gives byte-identical profiles whatever the number
+# of worker processes and across the ranks of mpirun; a resumed run equals one
+# that did not stop; the tuned profile passes ankle-profile check, names its
+# provenance and costs less than its base; the report is drawn; bad input is
+# refused with where and why.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+tune=build/ankle-tune
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+base=(--profile profiles/pow.yaml --walker sim_plant/walker/params/walker_pow.yaml)
+small=(--seeds 2 --rounds 1 --population 6 --evaluation 10 --no-report)
+obj=profiles/objectives/mc.yaml
+
+$tune $obj "${base[@]}" "${small[@]}" --generations 2 --jobs 1 -o "$tmp/a" >"$tmp/a.log"
+$tune $obj "${base[@]}" "${small[@]}" --generations 2 --jobs 3 -o "$tmp/b" >"$tmp/b.log"
+cmp "$tmp/a/profile.yaml" "$tmp/b/profile.yaml" || fail "jobs 1 and 3 give different profiles"
+cmp "$tmp/a/walker.yaml" "$tmp/b/walker.yaml" || fail "jobs 1 and 3 give different walker sets"
+grep -q 'round 1/1 gen   2/2  best' "$tmp/a.log" || fail "no progress line: $(cat "$tmp/a.log")"
+
+# Open MPI: three ranks on this machine (shared memory only: no network is needed)
+[ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mpirun --oversubscribe --mca btl self,vader -np 3 \
+    $tune $obj "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/m" >"$tmp/m.log" 2>&1 ||
+    fail "mpirun: $(cat "$tmp/m.log")"
+grep -q '3 rank(s)' "$tmp/m.log" || fail "mpirun did not run three ranks: $(cat "$tmp/m.log")"
+cmp "$tmp/a/profile.yaml" "$tmp/m/profile.yaml" || fail "mpirun and the local run differ"
+cmp "$tmp/a/walker.yaml" "$tmp/m/walker.yaml" || fail "mpirun and the local run differ (walker)"
+
+# a resumed run equals the one that did not stop
+$tune $obj "${base[@]}" "${small[@]}" --generations 1 -o "$tmp/r" >/dev/null
+$tune $obj "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/r" --resume >/dev/null
+cmp "$tmp/a/profile.yaml" "$tmp/r/profile.yaml" || fail "the resumed run differs"
+# a state for other inputs is refused
+if $tune $obj "${base[@]}" "${small[@]}" --generations 3 --seed 5 -o "$tmp/r" --resume \
+    >/dev/null 2>"$tmp/err"; then
+    fail "resume with another seed: exit 0"
+fi
+grep -q 'state.tune: written for another' "$tmp/err" || fail "resume: $(cat "$tmp/err")"
+
+# the tuned profile: loads, is named after the objective, says where it came from, is better
+build/ankle-profile check "$tmp/a/profile.yaml" >/dev/null || fail "the tuned profile fails check"
+grep -q '^name: "MC"' "$tmp/a/profile.yaml" || fail "the profile is not named after the objective"
+grep -q '^# Reproduce: ankle-tune profiles/objectives/mc.yaml --profile profiles/pow.yaml' \
+    "$tmp/a/profile.yaml" || fail "no provenance: $(head -12 "$tmp/a/profile.yaml")"
+cost() { sed -n "s/^# $1: cost \([0-9.]*\),.*/\1/p" "$tmp/a/profile.yaml"; }
+awk -v b="$(cost Base)" -v t="$(cost Tuned)" 'BEGIN { exit !(t < b) }' ||
+    fail "tuned cost $(cost Tuned) is not below the base's $(cost Base)"
+cmp -s <(grep -v '^#' "$tmp/a/profile.yaml" | sed 1,4d) <(grep -v '^#' profiles/pow.yaml | sed 1,4d) &&
+    fail "the tuned profile is the base"
+[ "$(wc -l <"$tmp/a/progress.csv")" -eq 3 ] || fail "progress.csv: $(cat "$tmp/a/progress.csv")"
+
+# the report: the sibling programs draw it
+$tune $obj "${base[@]}" --seeds 1 --rounds 1 --population 3 --generations 1 --evaluation 8 \
+    --check 8 -o "$tmp/p" >"$tmp/p.log" || fail "report run: $(cat "$tmp/p.log")"
+for f in progress.svg torque.svg report.svg report.html before/log.csv after/log.csv; do
+    [ -s "$tmp/p/$f" ] || fail "no $f: $(cat "$tmp/p.log")"
+done
+grep -q '"outcome": "walked"' "$tmp/p/before.json" || fail "the base did not walk 8 s"
+grep -q '<svg' "$tmp/p/progress.svg" || fail "progress.svg is not an SVG"
+
+# bad input: where and why, exit 1; bad usage: exit 2
+printf 'format: 1\nname: X\nspeed_m_s: 1.3\nweights: {metabolic: 1, joy: 2}\n' >"$tmp/bad.yaml"
+st=0; $tune "$tmp/bad.yaml" "${base[@]}" -o "$tmp/x" 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] || fail "bad objective: exit $st"
+grep -q "bad.yaml:4:25: error: unknown key 'joy' in weights" "$tmp/err" || fail "bad objective: $(cat "$tmp/err")"
+st=0; $tune $obj --profile profiles/pow.yaml -o "$tmp/x" 2>/dev/null || st=$?
+[ $st -eq 2 ] || fail "no --walker: exit $st"
+st=0; $tune $obj "${base[@]}" -o "$tmp/x" --seeds 99 2>/dev/null || st=$?
+[ $st -eq 2 ] || fail "--seeds 99: exit $st"
+# a folder that cannot be made
+st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 1 -o /proc/none 2>"$tmp/err" >/dev/null || st=$?
+[ $st -eq 1 ] && grep -q 'cannot create /proc/none' "$tmp/err" || fail "-o /proc/none: exit $st $(cat "$tmp/err")"
+echo "test_ankle_tune: ok"

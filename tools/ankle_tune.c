@@ -1,0 +1,538 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/*
+ * ankle-tune: tune a torque profile (its patterns and PD law) together with
+ * the simulated patient's reflexes for an objective written in YAML
+ * (profiles/objectives/), by CMA-ES in the study's protocol: `seeds`
+ * optimisations side by side from the same start, the best of them the
+ * start of the next round, until a round improves the cost by less than
+ * `tolerance` or `rounds` are done. Every candidate is a whole SIL run
+ * (firmware, CAN loopback, drive emulator, walker).
+ *
+ * The candidates of a generation are evaluated in --jobs forked workers, or
+ * across the ranks of `mpirun -np N ankle-tune ...` (tools/ankle_tune_dist.h);
+ * the result depends only on the objective, the base and the seed, never
+ * on how the work was spread.
+ *
+ * In -o DIR: profile.yaml (the tuned profile, its provenance in the header),
+ * walker.yaml (the patient's parameters found with it), progress.csv (best
+ * and median cost per generation), both rewritten after every generation;
+ * at the end progress.svg, torque.svg (before and after, with the
+ * able-bodied band), before/ and after/ (30 s SIL runs, ankle-sil --out and
+ * --json) and report.svg / report.html (both runs in one picture,
+ * ankle-report), drawn by the sibling programs.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "firmware/fw.h"
+#include "firmware/host/cli_opt.h"
+#include "firmware/host/output.h"
+#include "firmware/host/profile_yaml.h"
+#include "sim_plant/optim/cmaes.h"
+#include "sim_plant/optim/pool.h"
+#include "sim_plant/tune/tune_cost.h"
+#include "sim_plant/tune/tune_outputs.h"
+#include "sim_plant/tune/tune_space.h"
+#include "sim_plant/tune/tune_state.h"
+#include "tools/ankle_tune_dist.h"
+#include "tools/ankle_tune_report.h"
+
+static const char usage[] =
+    "usage: ankle-tune OBJECTIVE.yaml --profile BASE.yaml --walker SET.yaml -o DIR\n"
+    "                  [--jobs N] [--seed N] [--seeds N] [--rounds N] [--generations N]\n"
+    "                  [--population N] [--evaluation S] [--check S] [--no-report] [--resume]\n"
+    "Tunes BASE's patterns and PD law with the walker's parameters for the objective\n"
+    "(profiles/objectives/README.md) and writes DIR/profile.yaml, DIR/walker.yaml and the\n"
+    "report. The numbered options override the objective's optimiser section; --jobs\n"
+    "(default 2) never changes the result. Under mpirun every rank evaluates a share.\n"
+    "--resume goes on from DIR/state.tune (written after every generation).\n"
+    "Exit status: 0 done, 1 a file could not be read or written (or a run failed),\n"
+    "2 usage.\n";
+
+typedef struct {
+    const char *objective, *profile, *walker, *out;
+    int jobs, seeds, rounds, generations, population;
+    uint64_t seed;
+    double evaluation_s, check_s;
+    bool no_report, resume;
+} opts;
+
+#define UNSET (-1)
+
+typedef struct {
+    double cost;
+    double z[TUNE_MAX_DIM];
+    tune_measures m;
+} tune_best;
+
+typedef struct {
+    opts o;
+    tune_dist dist;
+    tune_objective obj;
+    tune_space space;
+    double cond_w[TUNE_MAX_CONDITIONS];
+    tune_measures base_m;
+    double base_cost;
+    tune_best best;
+    int lambda; /* per seed */
+    cmaes *c[TUNE_MAX_SEEDS];
+    double *pop;         /* seeds x lambda rows of n */
+    tune_measures *meas; /* their measures */
+    double *cost, *sorted;
+    tune_progress prog;
+    struct timespec t0;
+} tuner;
+
+/* ---- one candidate -------------------------------------------------------------- */
+
+static void evaluate(void *ctx, int i, void *out)
+{
+    const tuner *t = ctx;
+    prof_profile p;
+    walker_params_set w;
+    const double *z = t->pop + (size_t)i * (size_t)t->space.n;
+    if (tune_space_point(&t->space, z, &p, &w) != 0)
+        return; /* out stays zero: not run */
+    sil_options so;
+    sil_default_options(&so);
+    so.plant = "walker";
+    so.walker_set = &w;
+    so.profile = &p;
+    so.duration_s = t->obj.evaluation_s;
+    sil_result *r = malloc(sizeof *r);
+    char err[600];
+    const bool ran = r && sil_run(&so, r, err, sizeof err) == 0;
+    if (r)
+        tune_measure(&t->obj, r, ran, so.duration_s, out);
+    free(r);
+}
+
+/* Candidates 0..n-1 of t->pop into t->meas: this rank's share in its jobs,
+ * then merged over the ranks. */
+static int evaluate_all(tuner *t, int n)
+{
+    const size_t bytes = sizeof(tune_measures) * (size_t)n;
+    if (tune_dist_bcast(&t->dist, t->pop, sizeof(double) * (size_t)n * (size_t)t->space.n) != 0)
+        return -1;
+    memset(t->meas, 0, bytes);
+    const int rc = pool_run(t->o.jobs, t->dist.rank, t->dist.size, n, sizeof(tune_measures),
+                            evaluate, t, t->meas);
+    if (rc != 0)
+        fprintf(stderr, "ankle-tune: a worker failed; its candidates count as worst\n");
+    return tune_dist_merge(&t->dist, t->meas, bytes);
+}
+
+/* ---- the protocol ----------------------------------------------------------------- */
+
+static int cmp(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return isnan(x) ? 1 : isnan(y) ? -1 : (x > y) - (x < y);
+}
+
+static double elapsed_s(const tuner *t)
+{
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    return (double)(t1.tv_sec - t->t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t->t0.tv_nsec);
+}
+
+/* The base point: its measures, the condition weights, the first best. */
+static int evaluate_base(tuner *t)
+{
+    memset(t->pop, 0, sizeof(double) * (size_t)t->space.n);
+    if (evaluate_all(t, 1) != 0)
+        return -1;
+    t->base_m = t->meas[0];
+    tune_condition_weights(&t->obj, &t->base_m, t->cond_w);
+    t->base_cost = tune_cost(&t->obj, t->cond_w, &t->base_m);
+    t->best.cost = isnan(t->base_cost) ? INFINITY : t->base_cost;
+    memset(t->best.z, 0, sizeof t->best.z);
+    t->best.m = t->base_m;
+    return 0;
+}
+
+/* A new optimiser per seed around the best so far. */
+static int start_round(tuner *t, int round)
+{
+    const tune_optimiser *p = &t->obj.opt;
+    for (int s = 0; s < p->seeds; s++) {
+        cmaes_free(t->c[s]);
+        const uint64_t seed = p->seed + (uint64_t)round * (uint64_t)p->seeds + (uint64_t)s;
+        t->c[s] = cmaes_new(t->space.n, t->best.z, p->sigma, p->population, seed);
+        if (!t->c[s])
+            return -1;
+    }
+    return 0;
+}
+
+/* One generation of every seed; 0, or -1 when the evaluation failed. */
+static int generation(tuner *t)
+{
+    const int seeds = t->obj.opt.seeds, n = seeds * t->lambda, dim = t->space.n;
+    if (t->dist.rank == 0)
+        for (int s = 0; s < seeds; s++)
+            cmaes_ask(t->c[s], t->pop + (size_t)s * (size_t)t->lambda * (size_t)dim);
+    if (evaluate_all(t, n) != 0)
+        return -1;
+    for (int i = 0; i < n; i++) {
+        t->cost[i] = tune_cost(&t->obj, t->cond_w, &t->meas[i]);
+        if (t->cost[i] < t->best.cost) {
+            t->best.cost = t->cost[i];
+            memcpy(t->best.z, t->pop + (size_t)i * (size_t)dim, sizeof(double) * (size_t)dim);
+            t->best.m = t->meas[i];
+        }
+    }
+    if (t->dist.rank == 0)
+        for (int s = 0; s < seeds; s++)
+            cmaes_tell(t->c[s], t->cost + (size_t)s * (size_t)t->lambda);
+    memcpy(t->sorted, t->cost, sizeof(double) * (size_t)n);
+    qsort(t->sorted, (size_t)n, sizeof(double), cmp);
+    return 0;
+}
+
+static void say_progress(const tuner *t, int round, int g)
+{
+    const tune_optimiser *p = &t->obj.opt;
+    const int n = p->seeds * t->lambda;
+    const double el = elapsed_s(t);
+    const int done = round * p->generations + g + 1, all = p->rounds * p->generations;
+    printf("round %d/%d gen %3d/%d  best %9.4f (base %.4f)  this gen best %9.4f median %9.4f"
+           "  %5.0f s, at most %.0f s left\n",
+           round + 1, p->rounds, g + 1, p->generations, t->best.cost, t->base_cost, t->sorted[0],
+           t->sorted[n / 2], el, el / done * (all - done));
+    fflush(stdout);
+}
+
+/* The best so far as files (rank 0). */
+static int save_best(const tuner *t)
+{
+    prof_profile p;
+    walker_params_set w;
+    if (tune_space_point(&t->space, t->best.z, &p, &w) != 0)
+        return -1;
+    const tune_provenance pv = {.objective = t->o.objective,
+                                .profile = t->o.profile,
+                                .walker = t->o.walker,
+                                .obj = &t->obj,
+                                .lambda = t->lambda,
+                                .generations_done = t->prog.n,
+                                .base_cost = t->base_cost,
+                                .best_cost = t->best.cost,
+                                .base = &t->base_m,
+                                .best = &t->best.m,
+                                .cond_w = t->cond_w};
+    char err[800];
+    if (tune_save_profile(t->o.out, &p, &pv, t->space.hw_torque_max_nm, err, sizeof err) != 0 ||
+        tune_save_walker(t->o.out, &w, &pv, err, sizeof err) != 0 ||
+        tune_progress_save(&t->prog, t->o.out, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+/* The protocol's place after generation g of round (rank 0). */
+static int save_state(const tuner *t, int round, int g, double round_before)
+{
+    static tune_state st; /* large */
+    st.fingerprint = tune_fingerprint(&t->space, &t->obj);
+    st.n = t->space.n;
+    st.seeds = t->obj.opt.seeds;
+    st.lambda = t->lambda;
+    st.round = round;
+    st.gen_done = g + 1;
+    st.round_before = round_before;
+    st.best_cost = t->best.cost;
+    memcpy(st.best_z, t->best.z, sizeof st.best_z);
+    char err[800];
+    if (tune_state_save(t->o.out, &st, &t->prog, t->c, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+/* After generation g of round: the record, the files, the progress line. */
+static int record(tuner *t, int round, int g, double round_before)
+{
+    const int n = t->obj.opt.seeds * t->lambda;
+    if (t->dist.rank != 0)
+        return 0;
+    if (tune_progress_add(&t->prog, round, g, t->best.cost, t->sorted[0], t->sorted[n / 2],
+                          elapsed_s(t)) != 0 ||
+        save_best(t) != 0 || save_state(t, round, g, round_before) != 0)
+        return -1;
+    say_progress(t, round, g);
+    return 0;
+}
+
+/* Where the protocol was (rank 0 reads DIR/state.tune, every rank gets it),
+ * and the best point's measures evaluated again: its cost must come back. */
+static int resume(tuner *t, tune_state *st)
+{
+    int ok = 1;
+    if (t->dist.rank == 0) {
+        static tune_state want;
+        want.fingerprint = tune_fingerprint(&t->space, &t->obj);
+        want.n = t->space.n, want.seeds = t->obj.opt.seeds, want.lambda = t->lambda;
+        char err[800];
+        if (tune_state_load(t->o.out, &want, st, &t->prog, t->c, err, sizeof err) != 0) {
+            fprintf(stderr, "ankle-tune: %s\n", err);
+            ok = 0;
+        }
+    }
+    if (tune_dist_bcast(&t->dist, &ok, sizeof ok) != 0 || !ok ||
+        tune_dist_bcast(&t->dist, st, sizeof *st) != 0)
+        return -1;
+    memcpy(t->pop, st->best_z, sizeof(double) * (size_t)t->space.n);
+    if (evaluate_all(t, 1) != 0)
+        return -1;
+    const double c = tune_cost(&t->obj, t->cond_w, &t->meas[0]);
+    if (!(c == st->best_cost) && !(isinf(st->best_cost) && isnan(c))) {
+        if (t->dist.rank == 0)
+            fprintf(stderr,
+                    "ankle-tune: cannot resume from %s/state.tune: its best point now "
+                    "costs %.6f, not %.6f (another build or another base?)\n",
+                    t->o.out, c, st->best_cost);
+        return -1;
+    }
+    t->best.cost = st->best_cost;
+    memcpy(t->best.z, st->best_z, sizeof t->best.z);
+    t->best.m = t->meas[0];
+    return 0;
+}
+
+/* The rounds until one improves by less than the tolerance; --resume goes
+ * on from the state file's place. */
+static int run_protocol(tuner *t)
+{
+    const tune_optimiser *p = &t->obj.opt;
+    static tune_state st; /* large */
+    st.round = 0, st.gen_done = 0;
+    if (t->o.resume && resume(t, &st) != 0)
+        return -1;
+    double before = t->o.resume ? st.round_before : t->best.cost;
+    for (int round = st.round; round < p->rounds; round++) {
+        const bool resumed = t->o.resume && round == st.round;
+        if (!resumed) {
+            before = t->best.cost;
+            if (start_round(t, round) != 0)
+                return -1;
+        }
+        for (int g = resumed ? st.gen_done : 0; g < p->generations; g++)
+            if (generation(t) != 0 || record(t, round, g, before) != 0)
+                return -1;
+        if (!(before - t->best.cost > p->tolerance * fabs(before)))
+            break; /* every rank takes the same decision: the costs are merged */
+    }
+    return 0;
+}
+
+/* ---- set-up ------------------------------------------------------------------------ */
+
+static int load_inputs(tuner *t)
+{
+    const opts *o = &t->o;
+    sy_error ye;
+    char err[800];
+    if (tune_objective_load(o->objective, &t->obj, &ye) != 0) {
+        sy_format_error(&ye, err, sizeof err);
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return -1;
+    }
+    fw_config cfg;
+    fw_default_config(&cfg, 1000.0f);
+    prof_profile base;
+    walker_params_set w;
+    if (prof_yaml_load_file(o->profile, cfg.ctl.safety.hw_torque_max_nm, &base, &ye) != 0) {
+        prof_yaml_format_error(&ye, err, sizeof err);
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return -1;
+    }
+    if (walker_params_load(o->walker, &w, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return -1;
+    }
+    if (tune_space_init(&t->space, &t->obj, &base, &w, cfg.ctl.safety.hw_torque_max_nm) != 0) {
+        fprintf(stderr,
+                "ankle-tune: %s: nothing to tune: %s is passive and the walker does not "
+                "move (tune: walker: true)\n",
+                o->objective, o->profile);
+        return -1;
+    }
+    return 0;
+}
+
+/* The command line's numbers over the objective's optimiser section. */
+static void apply_overrides(tuner *t)
+{
+    const opts *o = &t->o;
+    tune_optimiser *p = &t->obj.opt;
+    if (o->seeds != UNSET)
+        p->seeds = o->seeds;
+    if (o->rounds != UNSET)
+        p->rounds = o->rounds;
+    if (o->generations != UNSET)
+        p->generations = o->generations;
+    if (o->population != UNSET)
+        p->population = o->population;
+    if (o->seed != (uint64_t)UNSET)
+        p->seed = o->seed;
+    if (o->evaluation_s > 0)
+        t->obj.evaluation_s = o->evaluation_s;
+}
+
+static int allocate(tuner *t)
+{
+    cmaes *probe = cmaes_new(t->space.n, t->best.z, 1.0, t->obj.opt.population, 0);
+    if (!probe)
+        return -1;
+    t->lambda = cmaes_lambda(probe);
+    cmaes_free(probe);
+    const size_t n = (size_t)t->obj.opt.seeds * (size_t)t->lambda;
+    t->pop = calloc(n * (size_t)t->space.n, sizeof(double));
+    t->meas = calloc(n, sizeof(tune_measures));
+    t->cost = calloc(n, sizeof(double));
+    t->sorted = calloc(n, sizeof(double));
+    return t->pop && t->meas && t->cost && t->sorted ? 0 : -1;
+}
+
+static int make_out_dir(const char *dir)
+{
+    if (mkdir(dir, 0777) == 0)
+        return 0;
+    struct stat st;
+    if (stat(dir, &st) == 0 && S_ISDIR(st.st_mode))
+        return 0;
+    fprintf(stderr, "ankle-tune: cannot create %s\n", dir);
+    return -1;
+}
+
+static int set_up(tuner *t)
+{
+    if (load_inputs(t) != 0)
+        return -1;
+    apply_overrides(t);
+    if (allocate(t) != 0) {
+        fprintf(stderr, "ankle-tune: out of memory\n");
+        return -1;
+    }
+    return t->dist.rank == 0 ? make_out_dir(t->o.out) : 0;
+}
+
+/* ---- the command line -------------------------------------------------------------- */
+
+#define OPT(f) CLI_FIELD(opts, f)
+static const cli_opt options[] = {
+    {"--help", .kind = CLI_HELP},
+    {"--profile", OPT(profile)},
+    {"--walker", OPT(walker)},
+    {"-o", OPT(out)},
+    {"--jobs", OPT(jobs), .lo = 1, .hi = 256, .whole = true},
+    {"--seed", OPT(seed), .lo = 0, .hi = 1e9, .whole = true},
+    {"--seeds", OPT(seeds), .lo = 1, .hi = TUNE_MAX_SEEDS, .whole = true},
+    {"--rounds", OPT(rounds), .lo = 1, .hi = 100, .whole = true},
+    {"--generations", OPT(generations), .lo = 1, .hi = 100000, .whole = true},
+    {"--population", OPT(population), .lo = 2, .hi = 1000, .whole = true},
+    {"--evaluation", OPT(evaluation_s), .lo = 1, .hi = 600},
+    {"--check", OPT(check_s), .lo = 1, .hi = 600},
+    {"--no-report", OPT(no_report)},
+    {"--resume", OPT(resume)},
+};
+#define N_OPTIONS (sizeof options / sizeof options[0])
+
+static int parse_options(int argc, char **argv, opts *o)
+{
+    const int asked = cli_help_version(argc, argv, "ankle-tune", usage);
+    if (asked >= 0)
+        return asked;
+    if (argc < 2 || argv[1][0] == '-') {
+        fputs(usage, stderr);
+        return 2;
+    }
+    o->objective = argv[1];
+    int at = 0;
+    switch (cli_parse(options, N_OPTIONS, argc - 1, argv + 1, o, &at)) {
+    case CLI_WANTS_HELP:
+        fputs(usage, stdout);
+        return output_close_stdout("ankle-tune") == 0 ? 0 : 1;
+    case CLI_REFUSED:
+        fprintf(stderr,
+                "ankle-tune: unknown option or a bad or missing value: '%s' "
+                "(ankle-tune --help)\n",
+                argv[at + 1]);
+        return 2;
+    case CLI_PARSED:
+        break;
+    }
+    if (!o->profile || !o->walker || !o->out) {
+        fputs(usage, stderr);
+        return 2;
+    }
+    return -1;
+}
+
+static void clean_up(tuner *t)
+{
+    for (int s = 0; s < TUNE_MAX_SEEDS; s++)
+        cmaes_free(t->c[s]);
+    free(t->pop);
+    free(t->meas);
+    free(t->cost);
+    free(t->sorted);
+    tune_progress_free(&t->prog);
+}
+
+static int tune(tuner *t)
+{
+    if (set_up(t) != 0 || evaluate_base(t) != 0)
+        return 1;
+    if (t->dist.rank == 0)
+        printf("ankle-tune: %s: %d numbers (%d of the profile), %d seeds x %d candidates, %d "
+               "rank(s) x %d job(s), %g s per candidate; base cost %.4f\n",
+               t->obj.name, t->space.n, t->space.n_profile, t->obj.opt.seeds, t->lambda,
+               t->dist.size, t->o.jobs, t->obj.evaluation_s, t->base_cost);
+    if (run_protocol(t) != 0)
+        return 1;
+    if (t->dist.rank != 0 || t->o.no_report)
+        return 0;
+    char err[800];
+    if (tune_progress_plot(&t->prog, t->obj.name, t->o.out, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return 1;
+    }
+    return tune_report(t->o.out, t->o.profile, t->o.walker, t->o.check_s) == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    static tuner t; /* large: the best point and the space */
+    t.o = (opts){.jobs = 2,
+                 .seeds = UNSET,
+                 .rounds = UNSET,
+                 .generations = UNSET,
+                 .population = UNSET,
+                 .seed = (uint64_t)UNSET,
+                 .check_s = 30};
+    if (tune_dist_start(&argc, &argv, &t.dist) != 0)
+        return 1;
+    if (t.dist.mpi)
+        t.o.jobs = 1;
+    int rc = parse_options(argc, argv, &t.o);
+    if (rc < 0) {
+        clock_gettime(CLOCK_MONOTONIC, &t.t0);
+        rc = tune(&t);
+    }
+    clean_up(&t);
+    if (rc == 0 && t.dist.rank == 0 && output_close_stdout("ankle-tune") != 0)
+        rc = 1;
+    if (rc != 0)
+        tune_dist_abort(&t.dist, rc);
+    tune_dist_stop(&t.dist);
+    return rc;
+}

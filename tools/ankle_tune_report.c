@@ -1,0 +1,96 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* ankle-tune's report by its sibling programs (tools/ankle_tune_report.h). */
+#include "tools/ankle_tune_report.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+#define PATH_LEN 1024
+#define SIL_FELL 4 /* ankle-sil's exit status when the walker fell */
+
+/* The folder of this program (from /proc/self/exe). */
+static int own_dir(char *out, size_t n)
+{
+    const ssize_t k = readlink("/proc/self/exe", out, n - 1);
+    if (k <= 0)
+        return -1;
+    out[k] = '\0';
+    char *slash = strrchr(out, '/');
+    if (!slash)
+        return -1;
+    *slash = '\0';
+    return 0;
+}
+
+/* Run argv (argv[0] a sibling's name), stdout to out_file when given; its exit status or -1. */
+static int run(char **argv, const char *out_file)
+{
+    char prog[PATH_LEN], dir[PATH_LEN];
+    if (own_dir(dir, sizeof dir) != 0 ||
+        snprintf(prog, sizeof prog, "%s/%s", dir, argv[0]) >= (int)sizeof prog)
+        return -1;
+    printf("ankle-tune: %s", argv[0]);
+    for (int i = 1; argv[i]; i++)
+        printf(" %s", argv[i]);
+    printf("%s%s\n", out_file ? " > " : "", out_file ? out_file : "");
+    fflush(stdout);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    if (out_file)
+        posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out_file, O_WRONLY | O_CREAT | O_TRUNC,
+                                         0666);
+    pid_t pid;
+    const int e = posix_spawn(&pid, prog, &fa, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    int st;
+    if (e != 0 || waitpid(pid, &st, 0) < 0 || !WIFEXITED(st)) {
+        fprintf(stderr, "ankle-tune: %s did not run to its end\n", prog);
+        return -1;
+    }
+    return WEXITSTATUS(st);
+}
+
+static int sil_run_of(const char *dir, const char *name, const char *profile, const char *walker,
+                      const char *duration)
+{
+    char out[PATH_LEN], json[PATH_LEN];
+    snprintf(out, sizeof out, "%s/%s", dir, name);
+    snprintf(json, sizeof json, "%s/%s.json", dir, name);
+    char *argv[] = {"ankle-sil", "--plant",       "walker",     "--walker-params", (char *)walker,
+                    "--profile", (char *)profile, "--duration", (char *)duration,  "--out",
+                    out,         "--json",        NULL};
+    const int rc = run(argv, json);
+    if (rc == SIL_FELL)
+        printf("ankle-tune: the %s run fell within %s s (%s)\n", name, duration, json);
+    return rc == 0 || rc == SIL_FELL ? 0 : -1;
+}
+
+int tune_report(const char *dir, const char *base_profile, const char *base_walker, double check_s)
+{
+    char tuned[PATH_LEN], walker[PATH_LEN], torque[PATH_LEN], svg[PATH_LEN], html[PATH_LEN];
+    char before[PATH_LEN], after[PATH_LEN], duration[32];
+    snprintf(tuned, sizeof tuned, "%s/profile.yaml", dir);
+    snprintf(walker, sizeof walker, "%s/walker.yaml", dir);
+    snprintf(torque, sizeof torque, "%s/torque.svg", dir);
+    snprintf(svg, sizeof svg, "%s/report.svg", dir);
+    snprintf(html, sizeof html, "%s/report.html", dir);
+    snprintf(before, sizeof before, "%s/before", dir);
+    snprintf(after, sizeof after, "%s/after", dir);
+    snprintf(duration, sizeof duration, "%g", check_s);
+    char *check[] = {"ankle-profile", "check", tuned, NULL};
+    char *plot[] = {"ankle-profile", "plot", (char *)base_profile, tuned, "-o", torque, NULL};
+    char *report[] = {"ankle-report", before, after, "--label", "base", "--label",
+                      "tuned",        "-o",   svg,   "--html",  html,   NULL};
+    int bad = run(check, NULL) != 0;
+    bad |= run(plot, NULL) != 0;
+    bad |= sil_run_of(dir, "before", base_profile, base_walker, duration) != 0;
+    bad |= sil_run_of(dir, "after", tuned, walker, duration) != 0;
+    bad |= run(report, NULL) != 0;
+    return bad ? -1 : 0;
+}

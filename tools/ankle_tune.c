@@ -78,7 +78,9 @@ typedef struct {
     tune_measures base_m;
     double base_cost;
     tune_best best;
-    int lambda; /* per seed */
+    tune_best seed_best[TUNE_MAX_SEEDS]; /* each seed's best in this round */
+    int round;                           /* the round running */
+    int lambda;                          /* per seed */
     cmaes *c[TUNE_MAX_SEEDS];
     double *pop;         /* seeds x lambda rows of n */
     tune_measures *meas; /* their measures */
@@ -166,8 +168,20 @@ static int start_round(tuner *t, int round)
         t->c[s] = cmaes_new(t->space.n, t->best.z, p->sigma, p->population, seed);
         if (!t->c[s])
             return -1;
+        t->seed_best[s].cost = INFINITY;
+        memset(&t->seed_best[s].m, 0, sizeof t->seed_best[s].m);
     }
     return 0;
+}
+
+static void keep_if_better(tune_best *b, double cost, const double *z, int dim,
+                           const tune_measures *m)
+{
+    if (cost < b->cost) {
+        b->cost = cost;
+        memcpy(b->z, z, sizeof(double) * (size_t)dim);
+        b->m = *m;
+    }
 }
 
 /* One generation of every seed; 0, or -1 when the evaluation failed. */
@@ -181,11 +195,9 @@ static int generation(tuner *t)
         return -1;
     for (int i = 0; i < n; i++) {
         t->cost[i] = tune_cost(&t->obj, t->cond_w, &t->meas[i]);
-        if (t->cost[i] < t->best.cost) {
-            t->best.cost = t->cost[i];
-            memcpy(t->best.z, t->pop + (size_t)i * (size_t)dim, sizeof(double) * (size_t)dim);
-            t->best.m = t->meas[i];
-        }
+        keep_if_better(&t->best, t->cost[i], t->pop + (size_t)i * (size_t)dim, dim, &t->meas[i]);
+        keep_if_better(&t->seed_best[i / t->lambda], t->cost[i], t->pop + (size_t)i * (size_t)dim,
+                       dim, &t->meas[i]);
     }
     if (t->dist.rank == 0)
         for (int s = 0; s < seeds; s++)
@@ -206,6 +218,21 @@ static void say_progress(const tuner *t, int round, int g)
            round + 1, p->rounds, g + 1, p->generations, t->best.cost, t->base_cost, t->sorted[0],
            t->sorted[n / 2], el, el / done * (all - done));
     fflush(stdout);
+}
+
+/* DIR/seeds.csv: the round's best of each seed. */
+static int save_seeds(const tuner *t, char *err, size_t n)
+{
+    const tune_optimiser *p = &t->obj.opt;
+    uint64_t values[TUNE_MAX_SEEDS];
+    double costs[TUNE_MAX_SEEDS];
+    tune_measures m[TUNE_MAX_SEEDS];
+    for (int s = 0; s < p->seeds; s++) {
+        values[s] = p->seed + (uint64_t)t->round * (uint64_t)p->seeds + (uint64_t)s;
+        costs[s] = t->seed_best[s].cost;
+        m[s] = t->seed_best[s].m;
+    }
+    return tune_seeds_save(t->o.out, t->round, p->seeds, values, costs, m, err, n);
 }
 
 /* The best so far as files (rank 0). */
@@ -229,7 +256,8 @@ static int save_best(const tuner *t)
     char err[800];
     if (tune_save_profile(t->o.out, &p, &pv, t->space.hw_torque_max_nm, err, sizeof err) != 0 ||
         tune_save_walker(t->o.out, &w, &pv, err, sizeof err) != 0 ||
-        tune_progress_save(&t->prog, t->o.out, err, sizeof err) != 0) {
+        tune_progress_save(&t->prog, t->o.out, err, sizeof err) != 0 ||
+        save_seeds(t, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;
     }
@@ -249,6 +277,10 @@ static int save_state(const tuner *t, int round, int g, double round_before)
     st.round_before = round_before;
     st.best_cost = t->best.cost;
     memcpy(st.best_z, t->best.z, sizeof st.best_z);
+    for (int s = 0; s < st.seeds; s++) {
+        st.seed_cost[s] = t->seed_best[s].cost;
+        memcpy(st.seed_z[s], t->seed_best[s].z, sizeof st.seed_z[s]);
+    }
     char err[800];
     if (tune_state_save(t->o.out, &st, &t->prog, t->c, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-tune: %s\n", err);
@@ -271,6 +303,12 @@ static int record(tuner *t, int round, int g, double round_before)
     return 0;
 }
 
+/* The cost a kept point had (infinite: none was kept; it evaluates to anything). */
+static bool same_cost(double now, double kept)
+{
+    return now == kept || isinf(kept) || (isnan(now) && isnan(kept));
+}
+
 /* Where the protocol was (rank 0 reads DIR/state.tune, every rank gets it),
  * and the best point's measures evaluated again: its cost must come back. */
 static int resume(tuner *t, tune_state *st)
@@ -289,21 +327,28 @@ static int resume(tuner *t, tune_state *st)
     if (tune_dist_bcast(&t->dist, &ok, sizeof ok) != 0 || !ok ||
         tune_dist_bcast(&t->dist, st, sizeof *st) != 0)
         return -1;
-    memcpy(t->pop, st->best_z, sizeof(double) * (size_t)t->space.n);
-    if (evaluate_all(t, 1) != 0)
+    const int seeds = t->obj.opt.seeds, dim = t->space.n;
+    memcpy(t->pop, st->best_z, sizeof(double) * (size_t)dim);
+    for (int s = 0; s < seeds; s++)
+        memcpy(t->pop + (size_t)(s + 1) * (size_t)dim, st->seed_z[s], sizeof(double) * (size_t)dim);
+    if (evaluate_all(t, 1 + seeds) != 0)
         return -1;
-    const double c = tune_cost(&t->obj, t->cond_w, &t->meas[0]);
-    if (!(c == st->best_cost) && !(isinf(st->best_cost) && isnan(c))) {
-        if (t->dist.rank == 0)
-            fprintf(stderr,
-                    "ankle-tune: cannot resume from %s/state.tune: its best point now "
-                    "costs %.6f, not %.6f (another build or another base?)\n",
-                    t->o.out, c, st->best_cost);
-        return -1;
+    t->best = (tune_best){.cost = INFINITY};
+    keep_if_better(&t->best, st->best_cost, st->best_z, dim, &t->meas[0]);
+    for (int s = 0; s < seeds; s++) {
+        t->seed_best[s] = (tune_best){.cost = INFINITY};
+        keep_if_better(&t->seed_best[s], st->seed_cost[s], st->seed_z[s], dim, &t->meas[s + 1]);
     }
-    t->best.cost = st->best_cost;
-    memcpy(t->best.z, st->best_z, sizeof t->best.z);
-    t->best.m = t->meas[0];
+    for (int k = 0; k <= seeds; k++)
+        if (!same_cost(tune_cost(&t->obj, t->cond_w, &t->meas[k]),
+                       k ? st->seed_cost[k - 1] : st->best_cost)) {
+            if (t->dist.rank == 0)
+                fprintf(stderr,
+                        "ankle-tune: cannot resume from %s/state.tune: a point it kept "
+                        "no longer costs what it did (another build or another base?)\n",
+                        t->o.out);
+            return -1;
+        }
     return 0;
 }
 
@@ -319,6 +364,7 @@ static int run_protocol(tuner *t)
     double before = t->o.resume ? st.round_before : t->best.cost;
     for (int round = st.round; round < p->rounds; round++) {
         const bool resumed = t->o.resume && round == st.round;
+        t->round = round;
         if (!resumed) {
             before = t->best.cost;
             if (start_round(t, round) != 0)
@@ -327,8 +373,12 @@ static int run_protocol(tuner *t)
         for (int g = resumed ? st.gen_done : 0; g < p->generations; g++)
             if (generation(t) != 0 || record(t, round, g, before) != 0)
                 return -1;
-        if (!(before - t->best.cost > p->tolerance * fabs(before)))
+        if (!(before - t->best.cost > p->tolerance * fabs(before))) {
+            if (t->dist.rank == 0 && round + 1 < p->rounds)
+                printf("ankle-tune: round %d improved the cost by less than %g %%: done\n",
+                       round + 1, 100.0 * p->tolerance);
             break; /* every rank takes the same decision: the costs are merged */
+        }
     }
     return 0;
 }

@@ -143,6 +143,29 @@ int tune_save_walker(const char *dir, const walker_params_set *w, const tune_pro
                : walker_params_save(path, w, header, err, n);
 }
 
+int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
+                    const double *costs, const tune_measures *m, char *err, size_t n)
+{
+    char path[PATH_MAX_];
+    file_replace r;
+    if (join(path, sizeof path, dir, "seeds.csv", err, n) != 0 ||
+        file_replace_begin(&r, path, err, n) != 0)
+        return -1;
+    fprintf(r.f, "round,seed,cost,walked,metabolic_j_per_kg_m,knee_intact_bw,knee_residual_bw,"
+                 "wbam_difference,kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,"
+                 "net_work_j_per_stride\n");
+    for (int k = 0; k < seeds; k++) {
+        const tune_measures *q = &m[k];
+        fprintf(r.f, "%d,%llu,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f\n", round + 1,
+                (unsigned long long)seed_values[k], costs[k], q->gait ? 1 : 0,
+                q->term[TUNE_T_METABOLIC], q->term[TUNE_T_KNEE_INTACT],
+                q->term[TUNE_T_KNEE_RESIDUAL], q->term[TUNE_T_WBAM], q->term[TUNE_T_KINEMATICS],
+                q->term[TUNE_T_GRF], q->walking_speed_m_s, q->peak_torque_nm,
+                q->net_work_j_per_stride);
+    }
+    return file_replace_commit(&r, err, n);
+}
+
 int tune_progress_add(tune_progress *p, int round, int generation, double best_so_far,
                       double gen_best, double gen_median, double elapsed_s)
 {

@@ -36,6 +36,12 @@ int tune_save_profile(const char *dir, const prof_profile *p, const tune_provena
 int tune_save_walker(const char *dir, const walker_params_set *w, const tune_provenance *pv,
                      char *err, size_t n);
 
+/* DIR/seeds.csv: each seed's best point of the round (round is 0-based;
+ * seed_values the seeds it ran with; costs and m, `seeds` of each), the
+ * spread the statistics are taken over. */
+int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
+                    const double *costs, const tune_measures *m, char *err, size_t n);
+
 /* The cost per generation. */
 typedef struct {
     int round, generation;

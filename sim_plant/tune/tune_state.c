@@ -55,6 +55,9 @@ static void write_state(FILE *f, const tune_state *st, const tune_progress *p, c
     put_doubles(f, "round_before", &st->round_before, 1);
     put_doubles(f, "best_cost", &st->best_cost, 1);
     put_doubles(f, "best_z", st->best_z, st->n);
+    put_doubles(f, "seed_cost", st->seed_cost, st->seeds);
+    for (int k = 0; k < st->seeds; k++)
+        put_doubles(f, "seed_z", st->seed_z[k], st->n);
     for (int i = 0; i < p->n; i++) {
         const tune_progress_row *r = &p->rows[i];
         const double v[] = {r->best_so_far, r->gen_best, r->gen_median, r->elapsed_s};
@@ -117,7 +120,13 @@ static const char *read_state(FILE *f, const tune_state *want, tune_state *st, t
         return "a counter out of range";
     if (get_doubles(f, "round_before", &st->round_before, 1) ||
         get_doubles(f, "best_cost", &st->best_cost, 1) ||
-        get_doubles(f, "best_z", st->best_z, st->n) || read_rows(f, rows, p))
+        get_doubles(f, "best_z", st->best_z, st->n) ||
+        get_doubles(f, "seed_cost", st->seed_cost, st->seeds))
+        return "cut short or damaged";
+    for (int k = 0; k < st->seeds; k++)
+        if (get_doubles(f, "seed_z", st->seed_z[k], st->n))
+            return "cut short or damaged";
+    if (read_rows(f, rows, p))
         return "cut short or damaged";
     for (int s = 0; s < st->seeds; s++) {
         if (fscanf(f, " ") != 0 || !(c[s] = cmaes_load(f)) || cmaes_dim(c[s]) != st->n ||

@@ -2,7 +2,8 @@
 /*
  * ankle-tune's resumable state, DIR/state.tune, replaced atomically after
  * every generation: where the protocol is (round, generations done in it,
- * the cost the round started from), the best point so far, the progress
+ * the cost the round started from), the best point so far and each seed's
+ * best in the round, the progress
  * rows and every seed's CMA-ES state (cmaes_save: doubles as hex floats, so
  * a resumed run continues exactly). A fingerprint of the search space and
  * the objective refuses a state written for other inputs; the number of
@@ -28,6 +29,8 @@ typedef struct {
     double round_before; /* the best cost when the round began */
     double best_cost;
     double best_z[TUNE_MAX_DIM];
+    double seed_cost[TUNE_MAX_SEEDS]; /* each seed's best in this round */
+    double seed_z[TUNE_MAX_SEEDS][TUNE_MAX_DIM];
 } tune_state;
 
 /* What the state must match: the space's numbers and the objective. */

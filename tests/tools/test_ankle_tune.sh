@@ -29,11 +29,14 @@ mpirun --oversubscribe --mca btl self,vader -np 3 \
 grep -q '3 rank(s)' "$tmp/m.log" || fail "mpirun did not run three ranks: $(cat "$tmp/m.log")"
 cmp "$tmp/a/profile.yaml" "$tmp/m/profile.yaml" || fail "mpirun and the local run differ"
 cmp "$tmp/a/walker.yaml" "$tmp/m/walker.yaml" || fail "mpirun and the local run differ (walker)"
+cmp "$tmp/a/seeds.csv" "$tmp/m/seeds.csv" || fail "mpirun and the local run differ (seeds.csv)"
+[ "$(wc -l <"$tmp/a/seeds.csv")" -eq 3 ] || fail "seeds.csv: not one row per seed: $(cat "$tmp/a/seeds.csv")"
 
 # a resumed run equals the one that did not stop
 $tune $obj "${base[@]}" "${small[@]}" --generations 1 -o "$tmp/r" >/dev/null
 $tune $obj "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/r" --resume >/dev/null
 cmp "$tmp/a/profile.yaml" "$tmp/r/profile.yaml" || fail "the resumed run differs"
+cmp "$tmp/a/seeds.csv" "$tmp/r/seeds.csv" || fail "the resumed run's seeds differ"
 # a state for other inputs is refused
 if $tune $obj "${base[@]}" "${small[@]}" --generations 3 --seed 5 -o "$tmp/r" --resume \
     >/dev/null 2>"$tmp/err"; then

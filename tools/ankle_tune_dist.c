@@ -10,8 +10,8 @@
 int tune_dist_start(int *argc, char ***argv, tune_dist *d)
 {
     *d = (tune_dist){.rank = 0, .size = 1, .mpi = 0};
-    if (!getenv("OMPI_COMM_WORLD_SIZE"))
-        return 0;
+    if (!getenv("OMPI_COMM_WORLD_SIZE") && !getenv("PMIX_RANK"))
+        return 0; /* not started by mpirun (or srun --mpi=pmix): one process, no MPI */
     if (MPI_Init(argc, argv) != MPI_SUCCESS) {
         fprintf(stderr, "ankle-tune: MPI_Init failed\n");
         return -1;

@@ -2,8 +2,9 @@
 /*
  * ankle-tune's ranks: the processes of an `mpirun -np N ankle-tune ...` run
  * (Open MPI), or this one process alone. Started under mpirun (Open MPI puts
- * OMPI_COMM_WORLD_SIZE in the environment) it calls MPI_Init; started
- * alone it never touches MPI, so a local run needs no MPI runtime.
+ * OMPI_COMM_WORLD_SIZE in the environment) or by a PMIx launcher such as
+ * `srun --mpi=pmix` (PMIX_RANK) it calls MPI_Init; started alone it never
+ * touches MPI, so a local run needs no MPI runtime.
  * Every rank runs the same program: rank 0 owns the optimiser and the
  * files, broadcasts each population, every rank evaluates its share and the
  * results are merged. No home-made network protocol: only MPI_Bcast and

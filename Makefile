@@ -10,6 +10,7 @@
 #   make fuzz       run the fuzzers for FUZZ_SECONDS each
 #   make format     rewrite sources with clang-format
 #   make compare    PROFILES side by side on the simulated patient (build/compare/report.html)
+#   make tune-study the seven conditions tuned with ankle-tune, POW first (TUNE_OUT, slow)
 #   make install    the device's programs, profiles, configuration and systemd units,
 #                   and libankle with the Python module ankle_ctl (PREFIX, default
 #                   /usr/local; DESTDIR; PYTHON_API=no leaves the last two out)
@@ -241,7 +242,7 @@ stm32f4 mcu:
 	@$(MAKE) --no-print-directory $(addprefix $(MCU_B)/,$(addsuffix .elf,$(MCU_IMAGES)))
 
 # ---- goals -----------------------------------------------------------------------
-.PHONY: stm32f4 mcu all sil compare test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
+.PHONY: tune-study stm32f4 mcu all sil compare test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS) $(B)/$(SO_NAME)
@@ -298,6 +299,12 @@ lint:
 
 check: deps-test
 	@$(MAKE) --no-print-directory format-check lint layers cross fuzz-smoke run-tests
+
+# The study's seven conditions with ankle-tune (tools/tune-study.sh): about
+# 5 minutes each on two cores. TUNE_ARGS go to every ankle-tune run.
+TUNE_OUT ?= $(B)/tune-study
+tune-study: all
+	@tools/tune-study.sh $(TUNE_OUT) $(TUNE_ARGS)
 
 bench: $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
 	@tools/deps.sh bench

@@ -232,7 +232,8 @@ static int save_seeds(const tuner *t, char *err, size_t n)
         costs[s] = t->seed_best[s].cost;
         m[s] = t->seed_best[s].m;
     }
-    return tune_seeds_save(t->o.out, t->round, p->seeds, values, costs, m, err, n);
+    return tune_seeds_save(t->o.out, t->round, p->seeds, values, costs, m, t->best.cost, &t->best.m,
+                           err, n);
 }
 
 /* The best so far as files (rank 0). */

@@ -143,8 +143,17 @@ int tune_save_walker(const char *dir, const walker_params_set *w, const tune_pro
                : walker_params_save(path, w, header, err, n);
 }
 
+static void seed_row(FILE *f, int round, const char *seed, double cost, const tune_measures *q)
+{
+    fprintf(f, "%d,%s,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f\n", round + 1, seed,
+            cost, q->gait ? 1 : 0, q->term[TUNE_T_METABOLIC], q->term[TUNE_T_KNEE_INTACT],
+            q->term[TUNE_T_KNEE_RESIDUAL], q->term[TUNE_T_WBAM], q->term[TUNE_T_KINEMATICS],
+            q->term[TUNE_T_GRF], q->walking_speed_m_s, q->peak_torque_nm, q->net_work_j_per_stride);
+}
+
 int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
-                    const double *costs, const tune_measures *m, char *err, size_t n)
+                    const double *costs, const tune_measures *m, double best_cost,
+                    const tune_measures *best, char *err, size_t n)
 {
     char path[PATH_MAX_];
     file_replace r;
@@ -155,14 +164,11 @@ int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_
                  "wbam_difference,kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,"
                  "net_work_j_per_stride\n");
     for (int k = 0; k < seeds; k++) {
-        const tune_measures *q = &m[k];
-        fprintf(r.f, "%d,%llu,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f\n", round + 1,
-                (unsigned long long)seed_values[k], costs[k], q->gait ? 1 : 0,
-                q->term[TUNE_T_METABOLIC], q->term[TUNE_T_KNEE_INTACT],
-                q->term[TUNE_T_KNEE_RESIDUAL], q->term[TUNE_T_WBAM], q->term[TUNE_T_KINEMATICS],
-                q->term[TUNE_T_GRF], q->walking_speed_m_s, q->peak_torque_nm,
-                q->net_work_j_per_stride);
+        char seed[24];
+        snprintf(seed, sizeof seed, "%llu", (unsigned long long)seed_values[k]);
+        seed_row(r.f, round, seed, costs[k], &m[k]);
     }
+    seed_row(r.f, round, "best", best_cost, best);
     return file_replace_commit(&r, err, n);
 }
 

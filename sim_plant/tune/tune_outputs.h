@@ -38,9 +38,11 @@ int tune_save_walker(const char *dir, const walker_params_set *w, const tune_pro
 
 /* DIR/seeds.csv: each seed's best point of the round (round is 0-based;
  * seed_values the seeds it ran with; costs and m, `seeds` of each), the
- * spread the statistics are taken over. */
+ * spread the statistics are taken over, then a row "best": the best point
+ * of the whole run (best_cost, best). */
 int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
-                    const double *costs, const tune_measures *m, char *err, size_t n);
+                    const double *costs, const tune_measures *m, double best_cost,
+                    const tune_measures *best, char *err, size_t n);
 
 /* The cost per generation. */
 typedef struct {

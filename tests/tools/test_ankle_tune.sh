@@ -30,7 +30,8 @@ grep -q '3 rank(s)' "$tmp/m.log" || fail "mpirun did not run three ranks: $(cat 
 cmp "$tmp/a/profile.yaml" "$tmp/m/profile.yaml" || fail "mpirun and the local run differ"
 cmp "$tmp/a/walker.yaml" "$tmp/m/walker.yaml" || fail "mpirun and the local run differ (walker)"
 cmp "$tmp/a/seeds.csv" "$tmp/m/seeds.csv" || fail "mpirun and the local run differ (seeds.csv)"
-[ "$(wc -l <"$tmp/a/seeds.csv")" -eq 3 ] || fail "seeds.csv: not one row per seed: $(cat "$tmp/a/seeds.csv")"
+[ "$(grep -c '^1,[0-9]*,' "$tmp/a/seeds.csv")" -eq 2 ] && [ "$(grep -c '^1,best,' "$tmp/a/seeds.csv")" -eq 1 ] ||
+    fail "seeds.csv: not one row per seed and the best: $(cat "$tmp/a/seeds.csv")"
 
 # a resumed run equals the one that did not stop
 $tune $obj "${base[@]}" "${small[@]}" --generations 1 -o "$tmp/r" >/dev/null

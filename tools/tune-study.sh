@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# The study's seven conditions tuned in its order: POW from the shipped POW
+# profile and walker set, PASS from the shipped PASS pair, and each variant
+# (MC, IJL, RJL, IRJL, DynBal) from the tuned POW, as the study seeded its
+# variants from the best POW solution. Then a table of every condition's
+# tuned measures with the spread over its seeds (OUT/summary.md).
+# Usage: tools/tune-study.sh OUT [ankle-tune options...]   (make tune-study)
+set -euo pipefail
+out=${1:?usage: tools/tune-study.sh OUT [ankle-tune options]}
+shift
+cd "$(dirname "$0")/.."
+tune=build/ankle-tune
+params=sim_plant/walker/params
+mkdir -p "$out"
+times="$out/times.txt"
+: >"$times"
+one() { # CONDITION PROFILE WALKER
+    local t0=$SECONDS
+    echo "== $1" >&2
+    $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
+        >"$out/$1.log"
+    echo "$1 $((SECONDS - t0))" >>"$times"
+    tail -n 1 "$out/$1.log" >&2
+}
+extra=("$@")
+one pow profiles/pow.yaml "$params/walker_pow.yaml"
+one pass profiles/pass.yaml "$params/walker_pass.yaml"
+for c in mc ijl rjl irjl dynbal; do
+    one "$c" "$out/pow/profile.yaml" "$out/pow/walker.yaml"
+done
+
+# the table: the tuned point (seeds.csv's "best" row) and the range of the
+# seeds' own bests in the last round; the outcome of the 30 s check run of
+# the tuned pair (after.json)
+col() { # FILE NAME -> the column's index (1-based)
+    head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1
+}
+range() { # SEEDS_CSV COLUMN -> "min..max"
+    local k
+    k=$(col "$1" "$2")
+    awk -F, -v k="$k" 'NR > 1 && $2 != "best" && $4 == 1 { v = $k + 0; if (n++ == 0 || v < lo) lo = v; if (n == 1 || v > hi) hi = v }
+        END { if (n) printf "%.3f..%.3f", lo, hi; else printf "no seed walked" }' "$1"
+}
+best() { # SEEDS_CSV COLUMN -> the best row's value
+    awk -F, -v k="$(col "$1" "$2")" '$2 == "best" { printf "%.3f", $k }' "$1"
+}
+json() { # FILE KEY -> value
+    python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print(v if not isinstance(v,float) else f"{v:.3f}")' "$1" "$2"
+}
+{
+    echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | wall s |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+    for c in pass pow mc ijl rjl irjl dynbal; do
+        s="$out/$c/seeds.csv"
+        printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" \
+            "$(best "$s" metabolic_j_per_kg_m)" "$(range "$s" metabolic_j_per_kg_m)" \
+            "$(best "$s" knee_intact_bw)" "$(range "$s" knee_intact_bw)" \
+            "$(best "$s" knee_residual_bw)" "$(range "$s" knee_residual_bw)" \
+            "$(best "$s" wbam_difference)" "$(range "$s" wbam_difference)" \
+            "$(best "$s" peak_torque_nm)" "$(json "$out/$c/after.json" outcome)" \
+            "$(awk -v c="$c" '$1 == c { print $2 }' "$times")"
+    done
+} >"$out/summary.md"
+cat "$out/summary.md"

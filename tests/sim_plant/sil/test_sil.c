@@ -155,6 +155,37 @@ static char *slurp(const char *path, size_t *len)
     return buf;
 }
 
+/* A profile given in memory runs like its file, and one that fails
+ * prof_validate is refused before the run with the rule it breaks. */
+static void test_a_profile_in_memory(void **state)
+{
+    (void)state;
+    fw_config cfg;
+    fw_default_config(&cfg, 1000.0f);
+    prof_profile p;
+    prof_yaml_error ye;
+    assert_int_equal(
+        prof_yaml_load_file("profiles/pow.yaml", cfg.ctl.safety.hw_torque_max_nm, &p, &ye), 0);
+    sil_options o;
+    sil_default_options(&o);
+    o.duration_s = 4;
+    o.profile_path = "profiles/pow.yaml";
+    const sil_result from_file = run(&o);
+    o.profile = &p;
+    o.profile_path = "no such file";
+    const sil_result in_memory = run(&o);
+    assert_int_equal(in_memory.ticks, from_file.ticks);
+    assert_true(in_memory.peak_torque_nm == from_file.peak_torque_nm);
+    assert_true(in_memory.net_work_j_per_stride == from_file.net_work_j_per_stride);
+    p.patterns[3].rise = 0.8f;
+    p.patterns[3].fall = 0.4f; /* rise + fall > 1 */
+    sil_result r;
+    char err[600];
+    assert_int_equal(sil_run(&o, &r, err, sizeof err), -1);
+    assert_non_null(strstr(err, "the profile given in memory"));
+    assert_non_null(strstr(err, "(at 3)"));
+}
+
 static void test_same_seed_same_bytes(void **state)
 {
     (void)state;
@@ -470,6 +501,7 @@ int main(void)
         cmocka_unit_test(test_speed_changes_30_percent),
         cmocka_unit_test(test_stop_goes_to_standing),
         cmocka_unit_test(test_same_seed_same_bytes),
+        cmocka_unit_test(test_a_profile_in_memory),
         cmocka_unit_test(test_faults_reach_the_safe_state_in_time),
         cmocka_unit_test(test_tolerated_faults),
         cmocka_unit_test(test_silent_bus_ends_in_bringup_fault),

@@ -123,8 +123,11 @@ static int evaluate_all(tuner *t, int n)
     memset(t->meas, 0, bytes);
     const int rc = pool_run(t->o.jobs, t->dist.rank, t->dist.size, n, sizeof(tune_measures),
                             evaluate, t, t->meas);
-    if (rc != 0)
-        fprintf(stderr, "ankle-tune: a worker failed; its candidates count as worst\n");
+    if (rc != 0) {
+        /* its candidates would count as worst, and the result would depend on --jobs */
+        fprintf(stderr, "ankle-tune: a worker process could not start or died: stopping\n");
+        return -1;
+    }
     return tune_dist_merge(&t->dist, t->meas, bytes);
 }
 
@@ -133,7 +136,7 @@ static int evaluate_all(tuner *t, int n)
 static int cmp(const void *a, const void *b)
 {
     const double x = *(const double *)a, y = *(const double *)b;
-    return isnan(x) ? 1 : isnan(y) ? -1 : (x > y) - (x < y);
+    return isnan(x) ? !isnan(y) : isnan(y) ? -1 : (x > y) - (x < y);
 }
 
 static double elapsed_s(const tuner *t)
@@ -275,6 +278,7 @@ static int save_state(const tuner *t, int round, int g, double round_before)
     st.lambda = t->lambda;
     st.round = round;
     st.gen_done = g + 1;
+    st.generations = t->obj.opt.generations;
     st.round_before = round_before;
     st.best_cost = t->best.cost;
     memcpy(st.best_z, t->best.z, sizeof st.best_z);
@@ -304,10 +308,11 @@ static int record(tuner *t, int round, int g, double round_before)
     return 0;
 }
 
-/* The cost a kept point had (infinite: none was kept; it evaluates to anything). */
+/* The cost a kept point had (+inf: none was kept, or the base itself did
+ * not run; the loader refuses NaN and -inf). */
 static bool same_cost(double now, double kept)
 {
-    return now == kept || isinf(kept) || (isnan(now) && isnan(kept));
+    return now == kept || kept == INFINITY;
 }
 
 /* Where the protocol was (rank 0 reads DIR/state.tune, every rank gets it),
@@ -319,6 +324,7 @@ static int resume(tuner *t, tune_state *st)
         static tune_state want;
         want.fingerprint = tune_fingerprint(&t->space, &t->obj);
         want.n = t->space.n, want.seeds = t->obj.opt.seeds, want.lambda = t->lambda;
+        want.generations = t->obj.opt.generations;
         char err[800];
         if (tune_state_load(t->o.out, &want, st, &t->prog, t->c, err, sizeof err) != 0) {
             fprintf(stderr, "ankle-tune: %s\n", err);
@@ -528,6 +534,20 @@ static int parse_options(int argc, char **argv, opts *o)
     return -1;
 }
 
+/* Under MPI each rank evaluates its share in its own process (a fork after
+ * MPI_Init is not safe with every transport): more ranks, not --jobs. */
+static int one_job_per_rank(opts *o, int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "--jobs") == 0 && o->jobs > 1) {
+            fprintf(stderr, "ankle-tune: --jobs under mpirun: each rank runs its share in "
+                            "process; give mpirun more ranks instead\n");
+            return 2;
+        }
+    o->jobs = 1;
+    return -1;
+}
+
 static void clean_up(tuner *t)
 {
     for (int s = 0; s < TUNE_MAX_SEEDS; s++)
@@ -572,9 +592,9 @@ int main(int argc, char **argv)
                  .check_s = 30};
     if (tune_dist_start(&argc, &argv, &t.dist) != 0)
         return 1;
-    if (t.dist.mpi)
-        t.o.jobs = 1;
     int rc = parse_options(argc, argv, &t.o);
+    if (rc < 0 && t.dist.mpi)
+        rc = one_job_per_rank(&t.o, argc, argv);
     if (rc < 0) {
         clock_gettime(CLOCK_MONOTONIC, &t.t0);
         rc = tune(&t);

@@ -498,7 +498,8 @@ int sy_integer(sy_doc *L, const sy_node *n, const char *key, long lo, long hi, l
         return SY_FAIL(L, n, "%s must be a whole number (decimal or 0x hexadecimal), found %s", key,
                        n->kind == SY_SCALAR ? n->text : kind_name(n->kind));
     errno = 0;
-    const long v = strtol(n->text, NULL, 0);
+    const bool hex = n->text[0] == '0' && (n->text[1] == 'x' || n->text[1] == 'X');
+    const long v = strtol(n->text, NULL, hex ? 16 : 10); /* "010" is ten, never octal */
     if (errno == ERANGE || v < lo || v > hi)
         return SY_FAIL(L, n, "%s must be in [%ld, %ld], found %s", key, lo, hi, n->text);
     *out = v;

@@ -5,7 +5,10 @@
 #include <math.h>
 #include <string.h>
 
-#define NO_GAIT_COST 20.0 /* no measured effort: worse than any walker */
+/* No measured gait (a fall, or fewer than two strides): above any walking
+ * candidate, whose cost stays far below (its terms are a few tens, its
+ * penalties bounded by the run's own measures). */
+#define NO_GAIT_COST 1000.0
 
 static double walked_fraction(const sil_result *r, double duration_s)
 {
@@ -41,10 +44,15 @@ void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double
         r->ticks ? (double)r->clip[SIL_CLIP_RATE].cycles / (double)r->ticks : 0.0;
 }
 
-/* How far v is above hi, relative to |hi| (0 inside). */
-static double excess_over(double v, double hi)
+/* How far v is beyond a bound, relative to the bound (at least 1 unit): 0 inside. */
+static double above(double v, double hi)
 {
-    return v > hi ? (v - hi) / fmax(fabs(hi), 1e-6) : 0.0;
+    return v > hi ? (v - hi) / fmax(fabs(hi), 1.0) : 0.0;
+}
+
+static double below(double v, double lo)
+{
+    return v < lo ? (lo - v) / fmax(fabs(lo), 1.0) : 0.0;
 }
 
 double tune_penalty(const tune_objective *o, const tune_measures *m)
@@ -52,16 +60,13 @@ double tune_penalty(const tune_objective *o, const tune_measures *m)
     const tune_bounds *b = &o->bounds;
     double e = 0.0;
     if (b->peak_torque_nm > 0.0)
-        e += excess_over(m->peak_torque_nm, b->peak_torque_nm);
+        e += above(m->peak_torque_nm, b->peak_torque_nm);
     if (b->rate_clipped_fraction > 0.0)
-        e += excess_over(m->rate_clipped_fraction, b->rate_clipped_fraction);
-    if (b->max_net_work_j_per_stride > b->min_net_work_j_per_stride) {
-        const double span = b->max_net_work_j_per_stride - b->min_net_work_j_per_stride;
-        const double w = m->net_work_j_per_stride;
-        e += w > b->max_net_work_j_per_stride   ? (w - b->max_net_work_j_per_stride) / span
-             : w < b->min_net_work_j_per_stride ? (b->min_net_work_j_per_stride - w) / span
-                                                : 0.0;
-    }
+        e += m->rate_clipped_fraction > b->rate_clipped_fraction
+                 ? (m->rate_clipped_fraction - b->rate_clipped_fraction) / b->rate_clipped_fraction
+                 : 0.0;
+    e += above(m->net_work_j_per_stride, b->max_net_work_j_per_stride); /* +inf: none */
+    e += below(m->net_work_j_per_stride, b->min_net_work_j_per_stride); /* -inf: none */
     return b->penalty * e;
 }
 
@@ -73,7 +78,8 @@ double tune_cost(const tune_objective *o, const double *cond_w, const tune_measu
     if (!m->gait)
         return cost + NO_GAIT_COST + o->weight[TUNE_T_SPEED] * m->term[TUNE_T_SPEED];
     for (int t = 0; t < TUNE_TERMS; t++)
-        cost += o->weight[t] * m->term[t];
+        if (o->weight[t] != 0.0) /* a term not asked for cannot spoil the cost */
+            cost += o->weight[t] * m->term[t];
     for (int c = 0; cond_w && c < o->n_conditions; c++)
         cost += cond_w[c] * m->term[o->condition[c].term];
     return isfinite(cost) ? cost : NAN;

@@ -2,6 +2,7 @@
 /* The objective file's schema over a strict YAML document. */
 #include "sim_plant/tune/tune_objective.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +28,8 @@ void tune_objective_default(tune_objective *o)
     o->steps = (tune_steps){
         .timing_pct = 1.0, .peak_fraction = 0.1, .pd_fraction = 0.1, .walker_fraction = 0.03};
     o->bounds.penalty = 100.0;
+    o->bounds.max_net_work_j_per_stride = INFINITY;
+    o->bounds.min_net_work_j_per_stride = -INFINITY;
     o->opt = (tune_optimiser){.seed = 1,
                               .seeds = 3,
                               .generations = 30,
@@ -159,7 +162,12 @@ static int read_bounds(sy_doc *d, const sy_node *map, tune_objective *o)
         {"rate_clipped_fraction", 0, 1, OFS(bounds.rate_clipped_fraction)},
         {"penalty", 0, 1e6, OFS(bounds.penalty)},
     };
-    return read_map(d, map, "bounds", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), o);
+    if (read_map(d, map, "bounds", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), o))
+        return -1;
+    if (o->bounds.min_net_work_j_per_stride > o->bounds.max_net_work_j_per_stride)
+        return SY_FAIL(d, map,
+                       "bounds: min_net_work_j_per_stride is above max_net_work_j_per_stride");
+    return 0;
 }
 
 /* An integer key of the optimiser mapping, if present. */
@@ -213,6 +221,8 @@ static int read_head(sy_doc *d, const sy_node *root, tune_objective *o)
         sy_string(d, sy_node_at(d, ni), "name", TUNE_NAME_LEN - 1, true, o->name) ||
         sy_require(d, root, "speed_m_s", "the objective", &si))
         return -1;
+    if (!o->name[0])
+        return SY_FAIL(d, sy_node_at(d, ni), "name: empty (the tuned profile is named after it)");
     const int di = sy_lookup(d, root, "description");
     if (di >= 0 &&
         sy_string(d, sy_node_at(d, di), "description", TUNE_DESC_LEN - 1, false, o->description))
@@ -264,6 +274,8 @@ int tune_objective_load_buffer(const char *name, const char *buf, size_t len, tu
     sy_doc *d = sy_doc_new(err, TUNE_OBJECTIVE_MAX_BYTES);
     tune_objective *tmp = malloc(sizeof *tmp);
     int rc = d && tmp ? 0 : -1;
+    if (!tmp)
+        snprintf(err->msg, sizeof err->msg, "out of memory");
     if (rc == 0) {
         tune_objective_default(tmp);
         rc = sy_parse_tree(d, buf, len, "an objective mapping");

@@ -5,13 +5,15 @@
  *
  * The cost of one candidate (a profile and a walker parameter set, run in the
  * SIL for evaluation_s) is
- *   fall * (1 - walked fraction)                 + 20 when no gait was measured
- * + sum over terms t of weight[t] * term t        (the study's Eq. 1 terms that
+ * with a measured gait (walked to the end, at least two strides)
+ *   sum over terms t of weight[t] * term t        (the study's Eq. 1 terms that
  *                                                  the walker measures)
  * + sum over the condition terms c of w_c * term c, with w_c chosen once, at
  *   the base point, as share_c * (base cost) / (term c at the base): the
  *   study's "20 % of POW's cost"
- * + penalty * (relative excess over each bound).
+ * + penalty * (relative excess over each bound);
+ * without one: 1000 + fall * (1 - walked fraction) + weight[speed] * speed
+ * error + the penalties, above any walking candidate.
  *
  * The loader is strict like the profile loader (firmware/host/strict_yaml.h):
  * unknown, duplicate or missing keys, numbers out of range and wrong types
@@ -72,8 +74,8 @@ typedef struct {
 /* Limits on the run, each a penalty above it (0: no bound). */
 typedef struct {
     double peak_torque_nm;            /* the delivered peak, mean over strides */
-    double max_net_work_j_per_stride; /* the ankle's net work */
-    double min_net_work_j_per_stride; /* used when max > min */
+    double max_net_work_j_per_stride; /* the ankle's net work; +inf: no bound */
+    double min_net_work_j_per_stride; /* -inf: no bound */
     double rate_clipped_fraction;     /* of the cycles the rate limit clipped */
     double penalty;                   /* cost per unit of relative excess */
 } tune_bounds;

@@ -42,6 +42,21 @@ static void put_measures(text *t, const char *what, double cost, const tune_meas
         m->peak_torque_nm);
 }
 
+/* A path as a shell word: as it is when it is plain, else in single quotes. */
+static void put_word(text *t, const char *w)
+{
+    const bool plain = w[0] && strspn(w, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                         "0123456789_./+-=:,") == strlen(w);
+    if (plain) {
+        put(t, "%s", w);
+        return;
+    }
+    put(t, "'");
+    for (; *w; w++)
+        put(t, *w == '\'' ? "'\\''" : "%c", *w);
+    put(t, "'");
+}
+
 /* The provenance as lines without a comment mark. */
 static void provenance(text *t, const tune_provenance *pv)
 {
@@ -50,9 +65,14 @@ static void provenance(text *t, const tune_provenance *pv)
         pv->obj->name, pv->objective);
     put(t, "Base profile %s, walker set %s; %d generations run.\n", pv->profile, pv->walker,
         pv->generations_done);
-    put(t, "Reproduce: ankle-tune %s --profile %s --walker %s -o DIR --seed %llu --seeds %d\n",
-        pv->objective, pv->profile, pv->walker, (unsigned long long)o->seed, o->seeds);
-    put(t, "  --rounds %d --generations %d --population %d --evaluation %g\n", o->rounds,
+    put(t, "Reproduce: ankle-tune ");
+    put_word(t, pv->objective);
+    put(t, " --profile ");
+    put_word(t, pv->profile);
+    put(t, " --walker ");
+    put_word(t, pv->walker);
+    put(t, " -o DIR --seed %llu --seeds %d\n", (unsigned long long)o->seed, o->seeds);
+    put(t, "  --rounds %d --generations %d --population %d --evaluation %.17g\n", o->rounds,
         o->generations, pv->lambda, pv->obj->evaluation_s);
     put(t, "  (any --jobs, any number of MPI ranks: the same result)\n");
     for (int c = 0; c < pv->obj->n_conditions; c++)
@@ -72,18 +92,46 @@ static int join(char *out, size_t n, const char *dir, const char *file, char *er
     return 0;
 }
 
-static int write_profile(const char *path, const prof_profile *p, const char *header, char *err,
-                         size_t n)
+/* p as the loader reads it, in memory (malloc'd text in *buf), and loaded
+ * back: the same struct bit for bit. 0, or -1 with the reason in err. */
+static int render_checked(const char *path, const prof_profile *p, const char *header,
+                          float hw_torque_max_nm, char **buf, size_t *len, char *err, size_t n)
 {
-    file_replace r;
-    if (file_replace_begin(&r, path, err, n) != 0)
-        return -1;
-    if (prof_yaml_write(r.f, header, p) != 0) {
-        file_replace_abort(&r);
-        snprintf(err, n, "cannot write %s: write error", path);
+    *buf = NULL;
+    FILE *f = open_memstream(buf, len);
+    const bool written = f && prof_yaml_write(f, header, p) == 0;
+    if (!f || fclose(f) != 0 || !written) {
+        snprintf(err, n, "%s: cannot render the profile", path);
         return -1;
     }
-    return file_replace_commit(&r, err, n);
+    prof_profile back;
+    prof_yaml_error ye;
+    if (prof_yaml_load_buffer(path, *buf, *len, hw_torque_max_nm, &back, &ye) != 0) {
+        prof_yaml_format_error(&ye, err, n);
+        return -1;
+    }
+    if (memcmp(&back, p, sizeof back) != 0) {
+        snprintf(err, n, "%s: would read back differently from what was written", path);
+        return -1;
+    }
+    return 0;
+}
+
+/* The checked text to path, replacing it atomically: a profile the loader
+ * would refuse never replaces the last good one. */
+static int write_profile(const char *path, const prof_profile *p, const char *header,
+                         float hw_torque_max_nm, char *err, size_t n)
+{
+    char *buf;
+    size_t len;
+    file_replace r;
+    int rc = render_checked(path, p, header, hw_torque_max_nm, &buf, &len, err, n);
+    if (rc == 0 && (rc = file_replace_begin(&r, path, err, n)) == 0) {
+        fwrite(buf, 1, len, r.f);
+        rc = file_replace_commit(&r, err, n);
+    }
+    free(buf);
+    return rc;
 }
 
 /* The profile's header: the licence line, then the provenance as comments. */
@@ -115,19 +163,7 @@ int tune_save_profile(const char *dir, const prof_profile *p, const tune_provena
     snprintf(q.description, sizeof q.description, "%s tuned by ankle-tune for %s", p->name,
              pv->obj->name);
     profile_header(header, sizeof header, pv);
-    if (write_profile(path, &q, header, err, n) != 0)
-        return -1;
-    prof_profile back;
-    prof_yaml_error ye;
-    if (prof_yaml_load_file(path, hw_torque_max_nm, &back, &ye) != 0) {
-        prof_yaml_format_error(&ye, err, n);
-        return -1;
-    }
-    if (memcmp(&back, &q, sizeof q) != 0) {
-        snprintf(err, n, "%s: reads back differently from what was written", path);
-        return -1;
-    }
-    return 0;
+    return write_profile(path, &q, header, hw_torque_max_nm, err, n);
 }
 
 int tune_save_walker(const char *dir, const walker_params_set *w, const tune_provenance *pv,

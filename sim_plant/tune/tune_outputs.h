@@ -28,8 +28,9 @@ typedef struct {
 } tune_provenance;
 
 /* DIR/profile.yaml: p named after the objective, its provenance in the
- * header, loaded back and compared field by field (a file the loader would
- * read differently is an error). 0, or -1 with the reason in err. */
+ * header, rendered and loaded back in memory first: a text the loader would
+ * refuse or read differently is an error and never replaces the file.
+ * 0, or -1 with the reason in err. */
 int tune_save_profile(const char *dir, const prof_profile *p, const tune_provenance *pv,
                       float hw_torque_max_nm, char *err, size_t n);
 /* DIR/walker.yaml. */

@@ -8,8 +8,18 @@
 
 #define KP_MAX_NM_PER_RAD   5000.0 /* the profile loader's ranges */
 #define KD_MAX_NM_S_PER_RAD 100.0
-#define SPAN_MAX            0.5 /* a rise or a fall, of the stride */
-#define DEG                 (M_PI / 180.0)
+#define PEAK_FILE_MAX       1000.0f /* |peak| in the file's units */
+
+/* The largest |peak| (pattern units) that both prof_validate (in float) and
+ * the YAML loader (in double) take under the profile's torque limit. */
+static float peak_limit(const prof_profile *p)
+{
+    const float scale = prof_torque_scale(p), t = p->limits.torque_max_nm;
+    float lim = fminf(t / scale, PEAK_FILE_MAX);
+    while (lim > 0.0f && (lim * scale > t || (double)lim * (double)scale > (double)t))
+        lim = nextafterf(lim, 0.0f);
+    return lim;
+}
 
 static void add(tune_space *s, tune_x_kind kind, int index, double x0, double step)
 {
@@ -22,8 +32,7 @@ static void add(tune_space *s, tune_x_kind kind, int index, double x0, double st
 
 static void add_patterns(tune_space *s, const tune_objective *o)
 {
-    const double scale = prof_torque_scale(&s->profile);
-    const double limit = s->profile.limits.torque_max_nm / scale; /* in pattern units */
+    const double limit = peak_limit(&s->profile);
     for (int k = 0; k < RF_NUM_PATTERNS; k++) {
         const rf_pattern *p = &s->profile.patterns[k];
         const double dt = o->steps.timing_pct / 100.0;
@@ -77,8 +86,9 @@ static float clampf(double v, double lo, double hi)
     return (float)(v < lo ? lo : v > hi ? hi : v);
 }
 
-/* One pattern coordinate's value x, made valid for its kind. */
-static void set_pattern_number(tune_x_kind kind, double x, double limit, rf_pattern *r)
+/* One pattern coordinate's value x (the rise and fall each in [0, 1]; their
+ * sum is made valid once the whole pattern is set). */
+static void set_pattern_number(tune_x_kind kind, double x, float limit, rf_pattern *r)
 {
     switch (kind) {
     case TUNE_X_START: {
@@ -87,10 +97,10 @@ static void set_pattern_number(tune_x_kind kind, double x, double limit, rf_patt
         break;
     }
     case TUNE_X_RISE:
-        r->rise = clampf(x, 0.0, SPAN_MAX);
+        r->rise = clampf(x, 0.0, 1.0);
         break;
     case TUNE_X_FALL:
-        r->fall = clampf(x, 0.0, SPAN_MAX);
+        r->fall = clampf(x, 0.0, 1.0);
         break;
     default:
         r->peak = clampf(x, -limit, limit);
@@ -98,8 +108,22 @@ static void set_pattern_number(tune_x_kind kind, double x, double limit, rf_patt
     }
 }
 
-/* One PD coordinate's value x, made valid for its kind. */
-static void set_pd_number(tune_x_kind kind, double x, const safe_limits *lim, pd_segment *g)
+/* A rise and fall longer than the stride, shortened in proportion (a valid
+ * pair, the base's among them, stays as it is). */
+static void fit_in_stride(rf_pattern *r)
+{
+    if (r->rise + r->fall <= 1.0f && (double)r->rise + (double)r->fall <= 1.0)
+        return;
+    r->rise = r->rise / (r->rise + r->fall);
+    r->fall = 1.0f - r->rise;
+    while (r->rise + r->fall > 1.0f || (double)r->rise + (double)r->fall > 1.0)
+        r->fall = nextafterf(r->fall, 0.0f);
+}
+
+/* One PD coordinate's value x; theta_ref within the angle limits, or as far
+ * out as the base's own. */
+static void set_pd_number(tune_x_kind kind, double x, const safe_limits *lim, float base,
+                          pd_segment *g)
 {
     switch (kind) {
     case TUNE_X_KP:
@@ -109,7 +133,8 @@ static void set_pd_number(tune_x_kind kind, double x, const safe_limits *lim, pd
         g->kd_nm_s_per_rad = clampf(x, 0.0, KD_MAX_NM_S_PER_RAD);
         break;
     default:
-        g->theta_ref_rad = clampf(x, lim->angle_min_rad, lim->angle_max_rad);
+        g->theta_ref_rad =
+            clampf(x, fminf(lim->angle_min_rad, base), fmaxf(lim->angle_max_rad, base));
         break;
     }
 }
@@ -119,10 +144,9 @@ static void set_profile_number(const tune_space *s, int i, double x, prof_profil
     const tune_x_kind kind = s->what[i].kind;
     const int k = s->what[i].index;
     if (kind <= TUNE_X_PEAK)
-        set_pattern_number(kind, x, p->limits.torque_max_nm / prof_torque_scale(p),
-                           &p->patterns[k]);
+        set_pattern_number(kind, x, peak_limit(p), &p->patterns[k]);
     else
-        set_pd_number(kind, x, &p->limits, &p->walk.seg[k]);
+        set_pd_number(kind, x, &p->limits, s->profile.walk.seg[k].theta_ref_rad, &p->walk.seg[k]);
 }
 
 int tune_space_point(const tune_space *s, const double *z, prof_profile *p, walker_params_set *w)
@@ -131,6 +155,8 @@ int tune_space_point(const tune_space *s, const double *z, prof_profile *p, walk
     *w = s->walker;
     for (int i = 0; i < s->n_profile; i++)
         set_profile_number(s, i, s->x0[i] + s->step[i] * z[i], p);
+    for (int k = 0; k < RF_NUM_PATTERNS; k++)
+        fit_in_stride(&p->patterns[k]);
     if (s->n > s->n_profile) {
         double x[WALKER_PARAMS_MAX_VECTOR];
         for (int i = s->n_profile; i < s->n; i++)

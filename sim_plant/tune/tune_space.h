@@ -6,9 +6,12 @@
  * The optimiser works in normalised coordinates z: number i is
  * x0[i] + step[i] * z[i], with x0 the base point and step the objective's
  * scale for its kind (tune_steps), so z = 0 is the base. A point is made a
- * valid profile before it is run: starts are taken modulo the stride, rises
- * and falls clamped to [0, 0.5] of the stride (rise + fall <= 1), peaks to
- * the profile's torque limit, gains to >= 0; a point that still fails
+ * valid profile before it is run: starts are taken modulo the stride, a
+ * rise and fall longer than the stride shortened in proportion, peaks
+ * clamped to the largest value under the profile's torque limit that the
+ * firmware and the YAML loader both take, kp and kd to the loader's ranges,
+ * theta_ref to the angle limits (or the base's own value beyond them); a
+ * valid base is left as it is at z = 0. A point that still fails
  * prof_validate (or whose walker set fails walker_params_check) is refused.
  * A passive base profile keeps its patterns (all zero) and its one spring:
  * only the walker moves for it.

@@ -9,34 +9,49 @@
 
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
+#include "firmware/host/profile_yaml.h"
 #include "firmware/profile_bin.h"
 
-#define STATE_VERSION 1
+#define STATE_VERSION 2
 #define PATH_LEN      1024
+#define MAX_ROUNDS    100 /* the objective's ranges */
+#define MAX_GENS      100000
+#define TRAILER       "crc32 "
+#define TRAILER_LEN   15 /* "crc32 xxxxxxxx\n" */
+
+/* What a resumed run must share with the one that wrote the state, as text. */
+static void fingerprint_text(FILE *f, const tune_space *s, const tune_objective *o)
+{
+    const tune_optimiser *p = &o->opt;
+    fprintf(f, "%d %d %a %a %a %a %d %d %a %llu\n", s->n, s->n_profile, o->speed_m_s,
+            o->evaluation_s, o->fall, (double)s->hw_torque_max_nm, p->seeds, p->population,
+            p->sigma, (unsigned long long)p->seed);
+    for (int t = 0; t < TUNE_TERMS; t++)
+        fprintf(f, "%a ", o->weight[t]);
+    for (int c = 0; c < o->n_conditions; c++)
+        fprintf(f, "%d %a ", (int)o->condition[c].term, o->condition[c].share);
+    const tune_moves *m = &o->moves;
+    const tune_steps *st = &o->steps;
+    const tune_bounds *b = &o->bounds;
+    fprintf(f, "\n%d%d%d%d %a %a %a %a\n", m->timing, m->peaks, m->pd, m->walker, st->timing_pct,
+            st->peak_fraction, st->pd_fraction, st->walker_fraction);
+    fprintf(f, "%a %a %a %a %a\n", b->peak_torque_nm, b->max_net_work_j_per_stride,
+            b->min_net_work_j_per_stride, b->rate_clipped_fraction, b->penalty);
+    prof_yaml_write(f, NULL, &s->profile);
+    walker_params_write(f, &s->walker, NULL);
+}
 
 uint32_t tune_fingerprint(const tune_space *s, const tune_objective *o)
 {
-    const tune_optimiser *p = &o->opt;
-    /* not generations, rounds and tolerance: a resumed run may go on for longer */
-    const double head[] = {s->n,     s->n_profile,   o->speed_m_s,    o->evaluation_s,
-                           o->fall,  p->seeds,       o->n_conditions, p->population,
-                           p->sigma, (double)p->seed};
-    const size_t n =
-        sizeof head / sizeof head[0] + 2 * (size_t)s->n + TUNE_TERMS + 2 * TUNE_MAX_CONDITIONS;
-    double *v = calloc(n, sizeof *v);
-    if (!v)
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f)
         return 0;
-    size_t k = 0;
-    memcpy(v, head, sizeof head);
-    k += sizeof head / sizeof head[0];
-    for (int i = 0; i < s->n; i++)
-        v[k++] = s->x0[i], v[k++] = s->step[i];
-    for (int t = 0; t < TUNE_TERMS; t++)
-        v[k++] = o->weight[t];
-    for (int c = 0; c < o->n_conditions; c++)
-        v[k++] = o->condition[c].term, v[k++] = o->condition[c].share;
-    const uint32_t crc = prof_crc32((const uint8_t *)v, sizeof *v * n);
-    free(v);
+    fingerprint_text(f, s, o);
+    const bool ok = fclose(f) == 0;
+    const uint32_t crc = ok ? prof_crc32((const uint8_t *)buf, len) : 0;
+    free(buf);
     return crc;
 }
 
@@ -50,8 +65,9 @@ static void put_doubles(FILE *f, const char *name, const double *v, int n)
 
 static void write_state(FILE *f, const tune_state *st, const tune_progress *p, cmaes *const *c)
 {
-    fprintf(f, "ankle-tune-state %d %08x %d %d %d %d %d %d\n", STATE_VERSION,
-            (unsigned)st->fingerprint, st->n, st->seeds, st->lambda, st->round, st->gen_done, p->n);
+    fprintf(f, "ankle-tune-state %d %08x %d %d %d %d %d %d %d\n", STATE_VERSION,
+            (unsigned)st->fingerprint, st->n, st->seeds, st->lambda, st->round, st->gen_done,
+            st->generations, p->n);
     put_doubles(f, "round_before", &st->round_before, 1);
     put_doubles(f, "best_cost", &st->best_cost, 1);
     put_doubles(f, "best_z", st->best_z, st->n);
@@ -72,23 +88,47 @@ int tune_state_save(const char *dir, const tune_state *st, const tune_progress *
                     char *err, size_t n)
 {
     char path[PATH_LEN];
-    snprintf(path, sizeof path, "%s/state.tune", dir);
-    file_replace r;
-    if (file_replace_begin(&r, path, err, n) != 0)
+    if (snprintf(path, sizeof path, "%s/state.tune", dir) >= (int)sizeof path) {
+        snprintf(err, n, "%s/state.tune: path too long", dir);
         return -1;
-    write_state(r.f, st, p, c);
-    return file_replace_commit(&r, err, n);
+    }
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&buf, &len);
+    if (!m) {
+        snprintf(err, n, "%s: out of memory", path);
+        return -1;
+    }
+    write_state(m, st, p, c);
+    int rc = fclose(m) == 0 ? 0 : -1;
+    file_replace r;
+    if (rc == 0 && (rc = file_replace_begin(&r, path, err, n)) == 0) {
+        fwrite(buf, 1, len, r.f);
+        fprintf(r.f, TRAILER "%08x\n", (unsigned)prof_crc32((const uint8_t *)buf, len));
+        rc = file_replace_commit(&r, err, n);
+    } else if (rc != 0) {
+        snprintf(err, n, "%s: out of memory", path);
+    }
+    free(buf);
+    return rc;
 }
 
-static int get_doubles(FILE *f, const char *name, double *v, int n)
+/* n numbers after the word name (none for ""); finite ones only when asked. */
+static int get_doubles(FILE *f, const char *name, double *v, int n, bool finite)
 {
     char word[32];
     if (name[0] && (fscanf(f, " %31s", word) != 1 || strcmp(word, name) != 0))
         return -1;
     for (int i = 0; i < n; i++)
-        if (fscanf(f, " %la", &v[i]) != 1)
+        if (fscanf(f, " %la", &v[i]) != 1 || (finite && !isfinite(v[i])))
             return -1;
     return 0;
+}
+
+/* A kept cost: a number, or +inf for "nothing kept". */
+static bool cost_ok(double c)
+{
+    return !isnan(c) && c != -INFINITY;
 }
 
 static int read_rows(FILE *f, int rows, tune_progress *p)
@@ -96,60 +136,106 @@ static int read_rows(FILE *f, int rows, tune_progress *p)
     for (int i = 0; i < rows; i++) {
         int round, gen;
         double v[4];
-        if (fscanf(f, " row %d %d", &round, &gen) != 2 || get_doubles(f, "", v, 4) != 0 ||
+        if (fscanf(f, " row %9d %9d", &round, &gen) != 2 || round < 0 || round >= MAX_ROUNDS ||
+            gen < 0 || gen >= MAX_GENS || get_doubles(f, "", v, 4, false) != 0 ||
             tune_progress_add(p, round, gen, v[0], v[1], v[2], v[3]) != 0)
             return -1;
     }
     return 0;
 }
 
-/* The head and what follows, checked against want. */
-static const char *read_state(FILE *f, const tune_state *want, tune_state *st, tune_progress *p,
-                              cmaes **c)
+/* The head (counts width-limited: no overflow) against want. */
+static const char *read_head(FILE *f, const tune_state *want, tune_state *st, int *rows)
 {
-    int version, rows;
+    int version;
     unsigned fp;
-    if (fscanf(f, "ankle-tune-state %d %x %d %d %d %d %d %d", &version, &fp, &st->n, &st->seeds,
-               &st->lambda, &st->round, &st->gen_done, &rows) != 8 ||
+    if (fscanf(f, "ankle-tune-state %9d %8x %9d %9d %9d %9d %9d %9d %9d", &version, &fp, &st->n,
+               &st->seeds, &st->lambda, &st->round, &st->gen_done, &st->generations, rows) != 9 ||
         version != STATE_VERSION)
         return "not an ankle-tune state of this version";
     if (fp != want->fingerprint || st->n != want->n || st->seeds != want->seeds ||
         st->lambda != want->lambda)
         return "written for another objective, base profile, walker set or optimiser setting";
-    if (st->round < 0 || st->gen_done < 0 || rows < 0 || rows > 100 * 100000)
-        return "a counter out of range";
-    if (get_doubles(f, "round_before", &st->round_before, 1) ||
-        get_doubles(f, "best_cost", &st->best_cost, 1) ||
-        get_doubles(f, "best_z", st->best_z, st->n) ||
-        get_doubles(f, "seed_cost", st->seed_cost, st->seeds))
+    if (st->round < 0 || st->round >= MAX_ROUNDS || st->gen_done < 0 || st->gen_done > MAX_GENS ||
+        st->generations < 1 || st->generations > MAX_GENS || *rows < 0 ||
+        *rows > MAX_ROUNDS * MAX_GENS)
+        return "a count out of range";
+    if (st->round > 0 && st->generations != want->generations)
+        return "its finished rounds ran another number of generations (--generations)";
+    return NULL;
+}
+
+static const char *read_points(FILE *f, tune_state *st)
+{
+    if (get_doubles(f, "round_before", &st->round_before, 1, false) ||
+        get_doubles(f, "best_cost", &st->best_cost, 1, false) ||
+        get_doubles(f, "best_z", st->best_z, st->n, true) ||
+        get_doubles(f, "seed_cost", st->seed_cost, st->seeds, false))
         return "cut short or damaged";
+    if (!cost_ok(st->round_before) || !cost_ok(st->best_cost))
+        return "a cost that is not a number";
     for (int k = 0; k < st->seeds; k++)
-        if (get_doubles(f, "seed_z", st->seed_z[k], st->n))
+        if (!cost_ok(st->seed_cost[k]) || get_doubles(f, "seed_z", st->seed_z[k], st->n, true))
             return "cut short or damaged";
-    if (read_rows(f, rows, p))
-        return "cut short or damaged";
-    for (int s = 0; s < st->seeds; s++) {
+    return NULL;
+}
+
+static const char *read_state(FILE *f, const tune_state *want, tune_state *st, tune_progress *p,
+                              cmaes **c)
+{
+    int rows;
+    const char *bad = read_head(f, want, st, &rows);
+    if (!bad)
+        bad = read_points(f, st);
+    if (!bad && read_rows(f, rows, p))
+        bad = "cut short or damaged";
+    for (int s = 0; !bad && s < st->seeds; s++)
         if (fscanf(f, " ") != 0 || !(c[s] = cmaes_load(f)) || cmaes_dim(c[s]) != st->n ||
             cmaes_lambda(c[s]) != st->lambda)
-            return "an optimiser state that does not read";
-    }
-    return NULL;
+            bad = "an optimiser state that does not read";
+    char extra;
+    if (!bad && fscanf(f, " %c", &extra) == 1)
+        bad = "more after its end";
+    return bad;
+}
+
+/* The content before a valid "crc32 xxxxxxxx\n" last line: its length, or
+ * -1 when the line is missing or does not match. */
+static long checked_length(const char *buf, size_t len)
+{
+    if (len < TRAILER_LEN || buf[len - 1] != '\n' ||
+        (len > TRAILER_LEN && buf[len - TRAILER_LEN - 1] != '\n'))
+        return -1;
+    const char *t = buf + len - TRAILER_LEN;
+    unsigned want;
+    char end;
+    if (strncmp(t, TRAILER, strlen(TRAILER)) != 0 ||
+        sscanf(t + strlen(TRAILER), "%8x%c", &want, &end) != 2 || end != '\n')
+        return -1;
+    const size_t body = len - TRAILER_LEN;
+    return prof_crc32((const uint8_t *)buf, body) == want ? (long)body : -1;
 }
 
 int tune_state_load(const char *dir, const tune_state *want, tune_state *st, tune_progress *p,
                     cmaes **c, char *err, size_t n)
 {
     char path[PATH_LEN], why[256];
-    snprintf(path, sizeof path, "%s/state.tune", dir);
+    if (snprintf(path, sizeof path, "%s/state.tune", dir) >= (int)sizeof path) {
+        snprintf(err, n, "%s/state.tune: path too long", dir);
+        return -1;
+    }
     char *buf;
     size_t len;
     if (file_read_regular(path, TUNE_STATE_MAX_BYTES, &buf, &len, why, sizeof why) != 0) {
         snprintf(err, n, "cannot resume from %s: %s", path, why);
         return -1;
     }
-    FILE *f = len > 0 ? fmemopen(buf, len, "r") : NULL;
+    const long body = checked_length(buf, len);
+    FILE *f = body > 0 ? fmemopen(buf, (size_t)body, "r") : NULL;
     tune_progress rows = {0};
-    const char *bad = f ? read_state(f, want, st, &rows, c) : "empty";
+    const char *bad = body <= 0 ? "cut short or changed (its last line, the CRC-32, does not match)"
+                      : f       ? read_state(f, want, st, &rows, c)
+                                : "out of memory";
     if (f)
         fclose(f);
     free(buf);

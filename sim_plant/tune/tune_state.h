@@ -5,10 +5,14 @@
  * the cost the round started from), the best point so far and each seed's
  * best in the round, the progress
  * rows and every seed's CMA-ES state (cmaes_save: doubles as hex floats, so
- * a resumed run continues exactly). A fingerprint of the search space and
- * the objective refuses a state written for other inputs; the number of
- * generations and rounds and the tolerance may change (a run goes on for
- * longer).
+ * a resumed run continues exactly). A fingerprint of the search space,
+ * the objective, the base profile and walker set (their canonical text) and
+ * the hardware torque limit refuses a state written for other inputs; the
+ * number of rounds and the tolerance may change, and the generations per
+ * round while the first round runs (a run goes on for longer). The file
+ * ends with the CRC-32 of everything before its last line: a state cut
+ * short or changed is refused, and so is any count out of range or a cost
+ * or point that is not a number.
  */
 #ifndef SIM_PLANT_TUNE_TUNE_STATE_H
 #define SIM_PLANT_TUNE_TUNE_STATE_H
@@ -26,6 +30,7 @@ typedef struct {
     uint32_t fingerprint;
     int n, seeds, lambda;
     int round, gen_done; /* generations done in this round */
+    int generations;     /* per round, when the state was written */
     double round_before; /* the best cost when the round began */
     double best_cost;
     double best_z[TUNE_MAX_DIM];
@@ -40,8 +45,8 @@ uint32_t tune_fingerprint(const tune_space *s, const tune_objective *o);
 int tune_state_save(const char *dir, const tune_state *st, const tune_progress *p, cmaes *const *c,
                     char *err, size_t n);
 /* Read DIR/state.tune into *st, *p (rows replaced) and c[0..seeds) (new
- * optimisers); want gives the fingerprint, n, seeds and lambda it must
- * have. 0, or -1 with the reason in err (nothing kept). */
+ * optimisers); want gives the fingerprint, n, seeds, lambda and
+ * generations it must have. 0, or -1 with the reason in err (nothing kept). */
 int tune_state_load(const char *dir, const tune_state *want, tune_state *st, tune_progress *p,
                     cmaes **c, char *err, size_t n);
 

@@ -33,11 +33,26 @@ cmp "$tmp/a/seeds.csv" "$tmp/m/seeds.csv" || fail "mpirun and the local run diff
 [ "$(grep -c '^1,[0-9]*,' "$tmp/a/seeds.csv")" -eq 2 ] && [ "$(grep -c '^1,best,' "$tmp/a/seeds.csv")" -eq 1 ] ||
     fail "seeds.csv: not one row per seed and the best: $(cat "$tmp/a/seeds.csv")"
 
+st=0; mpirun --oversubscribe --mca btl self,vader -np 2 \
+    $tune $obj "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/j" >/dev/null 2>"$tmp/err" || st=$?
+[ $st -ne 0 ] && grep -q -- '--jobs under mpirun' "$tmp/err" || fail "--jobs under mpirun: exit $st $(cat "$tmp/err")"
+
 # a resumed run equals the one that did not stop
 $tune $obj "${base[@]}" "${small[@]}" --generations 1 -o "$tmp/r" >/dev/null
 $tune $obj "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/r" --resume >/dev/null
 cmp "$tmp/a/profile.yaml" "$tmp/r/profile.yaml" || fail "the resumed run differs"
 cmp "$tmp/a/seeds.csv" "$tmp/r/seeds.csv" || fail "the resumed run's seeds differ"
+# across a round boundary: the second round starts from where the first left
+$tune $obj "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/u" >"$tmp/u.log"
+grep -q 'round 2/2 gen   1/1' "$tmp/u.log" || fail "the two-round run stopped after one: $(cat "$tmp/u.log")"
+$tune $obj "${base[@]}" "${small[@]}" --generations 1 -o "$tmp/v" >/dev/null
+$tune $obj "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/v" --resume >/dev/null
+cmp "$tmp/u/profile.yaml" "$tmp/v/profile.yaml" || fail "resumed at a round boundary, it differs"
+# a damaged state is refused
+printf ' ' >>"$tmp/v/state.tune"
+st=0; $tune $obj "${base[@]}" "${small[@]}" --rounds 3 --generations 1 -o "$tmp/v" --resume \
+    >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q 'state.tune: cut short or changed' "$tmp/err" || fail "damaged state: exit $st $(cat "$tmp/err")"
 # a state for other inputs is refused
 if $tune $obj "${base[@]}" "${small[@]}" --generations 3 --seed 5 -o "$tmp/r" --resume \
     >/dev/null 2>"$tmp/err"; then

@@ -44,7 +44,7 @@ static void test_any_number_of_jobs_gives_the_same_results(void **state)
     }
 }
 
-static void test_a_share_leaves_the_others_zero(void **state)
+static void test_a_share_leaves_the_others_untouched(void **state)
 {
     (void)state;
     double x[N];
@@ -84,7 +84,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_any_number_of_jobs_gives_the_same_results),
-        cmocka_unit_test(test_a_share_leaves_the_others_zero),
+        cmocka_unit_test(test_a_share_leaves_the_others_untouched),
         cmocka_unit_test(test_a_dead_worker_leaves_zeros),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

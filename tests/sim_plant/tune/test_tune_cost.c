@@ -65,7 +65,7 @@ static void test_a_fall_costs_more_than_any_walk(void **state)
     assert_false(m.gait);
     assert_near(m.walked_fraction, 0.25, 1e-12);
     assert_near(m.term[TUNE_T_SPEED], 0.0, 1e-12);
-    assert_near(tune_cost(&o, NULL, &m), 100 * 0.75 + 20.0, 1e-9);
+    assert_near(tune_cost(&o, NULL, &m), 100 * 0.75 + 1000.0, 1e-9);
     tune_measure(&o, &r, false, 20.0, &m); /* no result */
     assert_true(isnan(tune_cost(&o, NULL, &m)));
 }
@@ -82,10 +82,47 @@ static void test_each_bound_adds_its_relative_excess(void **state)
     assert_near(tune_penalty(&o, &m), 100 * 0.2, 1e-9);
     o.bounds.peak_torque_nm = 0.0;
     o.bounds.min_net_work_j_per_stride = 12.0;
-    o.bounds.max_net_work_j_per_stride = 16.0; /* 2 J below a 4 J band */
-    assert_near(tune_penalty(&o, &m), 100 * 0.5, 1e-9);
-    o.bounds.max_net_work_j_per_stride = 0.0; /* max <= min: no band */
+    o.bounds.max_net_work_j_per_stride = 16.0; /* 2 J below 12 J */
+    assert_near(tune_penalty(&o, &m), 100 * 2.0 / 12.0, 1e-9);
+    o.bounds.min_net_work_j_per_stride = -INFINITY;
+    o.bounds.max_net_work_j_per_stride = 8.0; /* one-sided: 2 J above 8 J */
+    assert_near(tune_penalty(&o, &m), 100 * 2.0 / 8.0, 1e-9);
+    o.bounds.max_net_work_j_per_stride = INFINITY;
+    o.bounds.rate_clipped_fraction = 0.01; /* none clipped */
     assert_near(tune_penalty(&o, &m), 0.0, 0);
+}
+
+/* Falling at 95 % of the run with perfect measures still costs more than
+ * walking slowly and expensively to the end. */
+static void test_a_late_fall_costs_more_than_a_poor_walk(void **state)
+{
+    (void)state;
+    const tune_objective o = objective();
+    sil_result poor = walked(), late = walked();
+    poor.pt.metabolic_cost_j_per_kg_m = 12.0;
+    poor.pt.walking_speed_m_s = 0.6;
+    poor.pt.kinematics_rmse_deg = 40.0;
+    late.pt.fell = true;
+    late.pt.t_fell_s = 0.95 * 18.0;
+    late.pt.distance_m = 1.3 * late.pt.t_fell_s;
+    late.pt.metabolic_cost_j_per_kg_m = 1.0;
+    late.pt.kinematics_rmse_deg = 0.0;
+    tune_measures mp, ml;
+    tune_measure(&o, &poor, true, 20.0, &mp);
+    tune_measure(&o, &late, true, 20.0, &ml);
+    assert_true(tune_cost(&o, NULL, &ml) > tune_cost(&o, NULL, &mp));
+}
+
+/* A term with weight 0 cannot spoil the cost, even when it is not finite. */
+static void test_an_unweighted_term_is_left_out(void **state)
+{
+    (void)state;
+    const tune_objective o = objective();
+    sil_result r = walked();
+    r.pt.grf_rmse_bw = NAN; /* weight 0 */
+    tune_measures m;
+    tune_measure(&o, &r, true, 20.0, &m);
+    assert_true(isfinite(tune_cost(&o, NULL, &m)));
 }
 
 /* The study's scaling: at the base the condition term is share x the cost. */
@@ -115,6 +152,8 @@ int main(void)
         cmocka_unit_test(test_the_weighted_terms),
         cmocka_unit_test(test_a_fall_costs_more_than_any_walk),
         cmocka_unit_test(test_each_bound_adds_its_relative_excess),
+        cmocka_unit_test(test_a_late_fall_costs_more_than_a_poor_walk),
+        cmocka_unit_test(test_an_unweighted_term_is_left_out),
         cmocka_unit_test(test_a_condition_term_is_its_share_of_the_base_cost),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -89,6 +89,8 @@ static const struct {
 } bad[] = {
     {"format: 1", "format: 2", 1, 9, "not supported"},
     {"name: MC\n", "", 1, 1, "name"},
+    {"name: MC\n", "name: \"\"\n", 2, 7, "empty"},
+    {"seeds: 3", "seeds: 020", 15, 29, "found 020"}, /* twenty, never octal sixteen */
     {"speed_m_s: 1.3", "speed_m_s: 9", 4, 12, "outside"},
     {"speed_m_s: 1.3", "speed_m_s: fast", 4, 12, "speed_m_s"},
     {"evaluation_s: 12", "evaluation_s: 0.5", 5, 15, "outside"},
@@ -102,6 +104,7 @@ static const struct {
      "tune: {timing: false, peaks: false, pd: false, walker: false}", 9, 7, "nothing would move"},
     {"timing_pct: 2", "timing_pct: 50", 10, 21, "outside"},
     {"penalty: 50", "penalty: -50", 14, 19, "outside"},
+    {"min_net_work_j_per_stride: -5", "min_net_work_j_per_stride: 25", 12, 9, "is above"},
     {"seeds: 3", "seeds: 30", 15, 29, "seeds"},
     {"population: 12", "population: 1", 15, 61, "too small"},
     {"generations: 40", "generations: 4.5", 15, 45, "generations"},

@@ -2,6 +2,7 @@
 /* The search space: the base at z = 0, valid profiles everywhere else, the
  * moves an objective asks for and no others. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "firmware/fw.h"
@@ -54,26 +55,76 @@ static void test_zero_is_the_base_bit_for_bit(void **state)
     assert_memory_equal(x, y, sizeof(double) * (size_t)m);
 }
 
-/* Far points (z up to +-30 steps) still give a profile the firmware accepts. */
+/* p written as YAML and loaded back: the same struct, bit for bit. */
+static void assert_round_trips(const prof_profile *p)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    assert_int_equal(prof_yaml_write(f, NULL, p), 0);
+    assert_int_equal(fclose(f), 0);
+    prof_profile back;
+    prof_yaml_error e;
+    if (prof_yaml_load_buffer("point.yaml", buf, len, in.hw, &back, &e) != 0) {
+        char m[600];
+        prof_yaml_format_error(&e, m, sizeof m);
+        fail_msg("%s", m);
+    }
+    assert_memory_equal(&back, p, sizeof back);
+    free(buf);
+}
+
+/* Far points (z up to +-30 steps), for bases of many masses and torque
+ * limits, still give a profile the firmware accepts and the YAML loader
+ * reads back as it was: a peak clamped at the limit included. */
 static void test_every_point_is_made_valid(void **state)
 {
     (void)state;
-    in.o.moves.walker = false;
-    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
     test_rng r = {42};
-    for (int k = 0; k < 20000; k++) {
-        double z[TUNE_MAX_DIM];
-        for (int i = 0; i < s.n; i++)
-            z[i] = rng_uniform(&r, -30, 30);
-        prof_profile p;
-        walker_params_set w;
-        assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    for (int base = 0; base < 40; base++) {
+        prof_profile b = in.pow;
+        b.body_mass_kg = (float)rng_uniform(&r, 40, 150);
+        b.limits.torque_max_nm = (float)rng_uniform(&r, 50, in.hw);
         int where;
-        assert_int_equal(prof_validate(&p, in.hw, &where), PROF_OK);
-        for (int i = 0; i < RF_NUM_PATTERNS; i++)
-            assert_true(p.patterns[i].rise <= 0.5f && p.patterns[i].fall <= 0.5f);
+        for (int i = 0; i < RF_NUM_PATTERNS; i++) /* the base itself within the new limit */
+            b.patterns[i].peak *= 0.3f;
+        assert_int_equal(prof_validate(&b, in.hw, &where), PROF_OK);
+        assert_int_equal(tune_space_init(&s, &in.o, &b, &in.w, in.hw), 0);
+        for (int k = 0; k < 100; k++) {
+            double z[TUNE_MAX_DIM];
+            for (int i = 0; i < s.n; i++)
+                z[i] = rng_uniform(&r, -30, 30);
+            prof_profile p;
+            walker_params_set w;
+            if (tune_space_point(&s, z, &p, &w) != 0) {
+                char err[300]; /* only the walker may be out of its ranges */
+                assert_int_equal(prof_validate(&p, in.hw, &where), PROF_OK);
+                assert_int_equal(walker_params_check(&w, err, sizeof err), -1);
+                continue;
+            }
+            assert_int_equal(prof_validate(&p, in.hw, &where), PROF_OK);
+            assert_round_trips(&p);
+        }
     }
-    in.o.moves.walker = true;
+}
+
+/* A base whose rise and fall are long, or whose theta_ref is beyond the
+ * angle limits, is still the base at z = 0. */
+static void test_an_unusual_base_stays_itself(void **state)
+{
+    (void)state;
+    prof_profile b = in.pow;
+    b.patterns[2].rise = 0.7f;
+    b.patterns[2].fall = 0.3f;
+    b.walk.seg[1].theta_ref_rad = b.limits.angle_max_rad + 0.1f;
+    int where;
+    assert_int_equal(prof_validate(&b, in.hw, &where), PROF_OK);
+    assert_int_equal(tune_space_init(&s, &in.o, &b, &in.w, in.hw), 0);
+    const double z[TUNE_MAX_DIM] = {0};
+    prof_profile p;
+    walker_params_set w;
+    assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    assert_memory_equal(&p, &b, sizeof p);
 }
 
 /* Only what the objective moves, moves. */
@@ -140,6 +191,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_zero_is_the_base_bit_for_bit),
         cmocka_unit_test(test_every_point_is_made_valid),
+        cmocka_unit_test(test_an_unusual_base_stays_itself),
         cmocka_unit_test(test_only_the_chosen_numbers_move),
         cmocka_unit_test(test_a_passive_profile_keeps_its_spring),
         cmocka_unit_test(test_a_walker_out_of_range_is_refused),

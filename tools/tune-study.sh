@@ -61,5 +61,22 @@ json() { # FILE KEY -> value
             "$(best "$s" peak_torque_nm)" "$(json "$out/$c/after.json" outcome)" \
             "$(awk -v c="$c" '$1 == c { print $2 }' "$times")"
     done
+    echo
+    echo "Each variant's own term against POW's: lower beyond the spread when every"
+    echo "seed's best of the variant is below every seed's best of POW."
+    echo
+    echo "| condition | term | tuned | seeds | POW | POW's seeds | lower beyond the spread |"
+    echo "|---|---|---|---|---|---|---|"
+    for ct in mc:metabolic_j_per_kg_m ijl:knee_intact_bw rjl:knee_residual_bw \
+        irjl:knee_intact_bw irjl:knee_residual_bw dynbal:wbam_difference; do
+        c=${ct%%:*} t=${ct#*:}
+        v="$out/$c/seeds.csv" p="$out/pow/seeds.csv"
+        beyond=$(awk -F, -v k="$(col "$v" "$t")" -v file="$v" '
+            FNR == 1 { f++ } f == 1 && FNR > 1 && $2 != "best" { if (!n1++ || $k > hi) hi = $k }
+            f == 2 && FNR > 1 && $2 != "best" { if (!n2++ || $k < lo) lo = $k }
+            END { print (n1 && n2 && hi < lo) ? "yes" : "no" }' "$v" "$p")
+        printf '| %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" "$t" "$(best "$v" "$t")" \
+            "$(range "$v" "$t")" "$(best "$p" "$t")" "$(range "$p" "$t")" "$beyond"
+    done
 } >"$out/summary.md"
 cat "$out/summary.md"

@@ -159,9 +159,10 @@ int tune_save_profile(const char *dir, const prof_profile *p, const tune_provena
     prof_profile q = *p;
     memset(q.name, 0, sizeof q.name);
     memset(q.description, 0, sizeof q.description);
-    snprintf(q.name, sizeof q.name, "%s", pv->obj->name);
-    snprintf(q.description, sizeof q.description, "%s tuned by ankle-tune for %s", p->name,
-             pv->obj->name);
+    /* "MC tuned": told apart from its base in every plot and table */
+    snprintf(q.name, sizeof q.name, "%.*s tuned", (int)sizeof q.name - 7, pv->obj->name);
+    snprintf(q.description, sizeof q.description, "tuned by ankle-tune for %s from \"%s\"",
+             pv->obj->name, p->name);
     profile_header(header, sizeof header, pv);
     return write_profile(path, &q, header, hw_torque_max_nm, err, n);
 }

@@ -27,7 +27,7 @@ typedef struct {
     const double *cond_w; /* the condition weights (TUNE_MAX_CONDITIONS) */
 } tune_provenance;
 
-/* DIR/profile.yaml: p named after the objective, its provenance in the
+/* DIR/profile.yaml: p named after the objective ("MC tuned"), its provenance in the
  * header, rendered and loaded back in memory first: a text the loader would
  * refuse or read differently is an error and never replaces the file.
  * 0, or -1 with the reason in err. */

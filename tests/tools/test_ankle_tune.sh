@@ -62,7 +62,9 @@ grep -q 'state.tune: written for another' "$tmp/err" || fail "resume: $(cat "$tm
 
 # the tuned profile: loads, is named after the objective, says where it came from, is better
 build/ankle-profile check "$tmp/a/profile.yaml" >/dev/null || fail "the tuned profile fails check"
-grep -q '^name: "MC"' "$tmp/a/profile.yaml" || fail "the profile is not named after the objective"
+grep -q '^name: "MC tuned"' "$tmp/a/profile.yaml" || fail "the profile is not named after the objective"
+grep -q '^description: "tuned by ankle-tune for MC from \\"POW\\""' "$tmp/a/profile.yaml" ||
+    fail "the description does not name the base: $(grep description "$tmp/a/profile.yaml")"
 grep -q '^# Reproduce: ankle-tune profiles/objectives/mc.yaml --profile profiles/pow.yaml' \
     "$tmp/a/profile.yaml" || fail "no provenance: $(head -12 "$tmp/a/profile.yaml")"
 cost() { sed -n "s/^# $1: cost \([0-9.]*\),.*/\1/p" "$tmp/a/profile.yaml"; }

@@ -59,7 +59,7 @@ static int run(char **argv, const char *out_file)
 static int sil_run_of(const char *dir, const char *name, const char *profile, const char *walker,
                       const char *duration)
 {
-    char out[PATH_LEN], json[PATH_LEN];
+    char out[PATH_LEN], json[PATH_LEN]; /* tune_report checked the length of dir */
     snprintf(out, sizeof out, "%s/%s", dir, name);
     snprintf(json, sizeof json, "%s/%s.json", dir, name);
     char *argv[] = {"ankle-sil", "--plant",       "walker",     "--walker-params", (char *)walker,
@@ -75,6 +75,10 @@ int tune_report(const char *dir, const char *base_profile, const char *base_walk
 {
     char tuned[PATH_LEN], walker[PATH_LEN], torque[PATH_LEN], svg[PATH_LEN], html[PATH_LEN];
     char before[PATH_LEN], after[PATH_LEN], duration[32];
+    if (strlen(dir) > PATH_LEN - 32) { /* room for the longest file name below */
+        fprintf(stderr, "ankle-tune: %s: path too long for the report\n", dir);
+        return -1;
+    }
     snprintf(tuned, sizeof tuned, "%s/profile.yaml", dir);
     snprintf(walker, sizeof walker, "%s/walker.yaml", dir);
     snprintf(torque, sizeof torque, "%s/torque.svg", dir);

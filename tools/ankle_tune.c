@@ -592,16 +592,16 @@ int main(int argc, char **argv)
                  .check_s = 30};
     if (tune_dist_start(&argc, &argv, &t.dist) != 0)
         return 1;
-    int rc = parse_options(argc, argv, &t.o);
+    int rc = parse_options(argc, argv, &t.o); /* help and version close stdout themselves */
     if (rc < 0 && t.dist.mpi)
         rc = one_job_per_rank(&t.o, argc, argv);
     if (rc < 0) {
         clock_gettime(CLOCK_MONOTONIC, &t.t0);
         rc = tune(&t);
+        if (rc == 0 && t.dist.rank == 0 && output_close_stdout("ankle-tune") != 0)
+            rc = 1;
     }
     clean_up(&t);
-    if (rc == 0 && t.dist.rank == 0 && output_close_stdout("ankle-tune") != 0)
-        rc = 1;
     if (rc != 0)
         tune_dist_abort(&t.dist, rc);
     tune_dist_stop(&t.dist);

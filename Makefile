@@ -423,6 +423,7 @@ $(B)/fuzz/%: $(B)/fuzz/obj/tests/fuzz/%.o $(B)/fuzz/lib/libfuzz.a
 # Seeds: tests/fuzz/seeds/<name without fuzz_>/, and for the file parsers the shipped files.
 fuzz_profile_yaml_SEEDS  := profiles/*.yaml
 fuzz_walker_params_SEEDS := sim_plant/walker/params/*.yaml
+fuzz_tune_objective_SEEDS := profiles/objectives/*.yaml
 fuzz_candecode_SEEDS     := tests/fuzz/seeds/candump/*
 seeds_of = $($(1)_SEEDS) $(wildcard tests/fuzz/seeds/$(patsubst fuzz_%,%,$(1))/*)
 

@@ -508,8 +508,14 @@ static int parse_options(int argc, char **argv, opts *o)
     const int asked = cli_help_version(argc, argv, "ankle-tune", usage);
     if (asked >= 0)
         return asked;
-    if (argc < 2 || argv[1][0] == '-') {
+    if (argc < 2) {
         fputs(usage, stderr);
+        return 2;
+    }
+    if (argv[1][0] == '-') {
+        fprintf(stderr,
+                "ankle-tune: the objective file comes first, found '%s' (ankle-tune --help)\n",
+                argv[1]);
         return 2;
     }
     o->objective = argv[1];

@@ -129,9 +129,14 @@ PROGRAMS += ankle-tune
 endif
 ankle-tune_MAIN      := tools/ankle_tune.c
 ankle-tune_EXTRA     := tools/ankle_tune_dist.c tools/ankle_tune_report.c
-ankle-tune_LDLIBS     = $(shell mpicc --showme:link)
-# mpi.h as a system header: -Werror is for this project's code.
-$(B)/rel/tools/ankle_tune_dist.o: CPPFLAGS += $(patsubst -I%,-isystem %,$(shell mpicc --showme:compile))
+ankle-tune_LDLIBS     = $$(mpicc --showme:link)
+# mpi.h as a system header (-Werror is for this project's code); mpicc is
+# asked only when this file is built, so a machine without Open MPI yet
+# (before tools/deps.sh) parses the Makefile quietly.
+$(B)/rel/tools/ankle_tune_dist.o: tools/ankle_tune_dist.c
+	@mkdir -p $(dir $@)
+	@echo "CC      $<"
+	@$(CC) $(CPPFLAGS) $$(mpicc --showme:compile | sed 's/-I/-isystem /g') $(CFLAGS_rel) -c $< -o $@
 SIM_LIBS := sim fwhost firmware hal control
 prog_libs = $(or $($(1)_LIBS),$(SIM_LIBS))
 

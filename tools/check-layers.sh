@@ -20,14 +20,15 @@ declare -A allowed=(
     [firmware/linux]="firmware/host firmware hal control"
     [firmware/stm32f4]="firmware hal control"
     [sim_plant/analysis]="firmware/host firmware hal control"
-    [sim_plant/optim]=""
-    [sim_plant/drives]="firmware/host hal control"
-    [sim_plant/walker]="sim_plant/analysis firmware/host firmware hal control"
-    [sim_plant/bench]="sim_plant/walker sim_plant/analysis firmware/host firmware hal control"
-    [sim_plant/sil]="sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
-    [sim_plant/api]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
-    [sim_plant/tune]="sim_plant/optim sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control"
-    [tools]="sim_plant/tune sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control"
+    [sim_plant/rng]=""
+    [sim_plant/optim]="sim_plant/rng"
+    [sim_plant/drives]="firmware/host hal control sim_plant/rng"
+    [sim_plant/walker]="sim_plant/analysis firmware/host firmware hal control sim_plant/rng"
+    [sim_plant/bench]="sim_plant/walker sim_plant/analysis firmware/host firmware hal control sim_plant/rng"
+    [sim_plant/sil]="sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control sim_plant/rng"
+    [sim_plant/api]="sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control sim_plant/rng"
+    [sim_plant/tune]="sim_plant/optim sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis firmware/host firmware hal control sim_plant/rng"
+    [tools]="sim_plant/tune sim_plant/sil sim_plant/drives sim_plant/walker sim_plant/bench sim_plant/analysis sim_plant/optim firmware/host firmware hal control sim_plant/rng"
 )
 # PROGRAM: libraries (build/rel/lib/libNAME.a) it must never contain.
 declare -A forbidden_libs=(

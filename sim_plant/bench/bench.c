@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "sim_plant/analysis/refdata.h"
+#include "sim_plant/rng/rng.h"
 
 #define G       9.80665
 #define DEG     (M_PI / 180.0)
@@ -66,14 +67,6 @@ static void rot(double phi, double x, double y, double *rx, double *ry)
 {
     *rx = cos(phi) * x - sin(phi) * y;
     *ry = sin(phi) * x + cos(phi) * y;
-}
-
-static double rng_sym(uint64_t *s)
-{
-    *s ^= *s >> 12;
-    *s ^= *s << 25;
-    *s ^= *s >> 27;
-    return (double)((*s * 2685821657736338717ull) >> 11) / 4503599627370496.0 - 1.0;
 }
 
 void bench_init(bench_state *s, const bench_params *p, uint64_t seed)
@@ -221,7 +214,7 @@ void bench_step(bench_state *s, const bench_params *p, double dt, double tau_pf,
     s->grf_x = fcx;
     s->grf_y = fcy;
     /* the pylon is along the shank: compression is the contact force along it */
-    s->load_n = fcx * cos(ps_now) + fcy * sin(ps_now) + p->load_noise_n * rng_sym(&s->rng);
+    s->load_n = fcx * cos(ps_now) + fcy * sin(ps_now) + p->load_noise_n * rng_symmetric(&s->rng);
 }
 
 double bench_energy(const bench_state *s, const bench_params *p)

@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "sim_plant/rng/rng.h"
+
 void actuator_default_params(actuator_params *p, float t_max_nm)
 {
     *p = (actuator_params){.t_max_nm = t_max_nm,
@@ -30,11 +32,7 @@ void actuator_init(actuator_state *s, const actuator_params *p)
 
 float actuator_torque_estimate(actuator_state *s, const actuator_params *p)
 {
-    s->rng ^= s->rng >> 12;
-    s->rng ^= s->rng << 25;
-    s->rng ^= s->rng >> 27;
-    const double u = (double)((s->rng * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
-    return s->tau_nm + p->torque_noise_nm * (float)(2.0 * u - 1.0);
+    return s->tau_nm + p->torque_noise_nm * (float)rng_symmetric(&s->rng);
 }
 
 bool actuator_overtemp(const actuator_state *s, const actuator_params *p)

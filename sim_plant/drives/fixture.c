@@ -12,6 +12,7 @@
 
 #include "hal/can_unix.h"
 #include "hal/loadcell.h"
+#include "sim_plant/rng/rng.h"
 
 #define MAX_STEP_S           0.005f
 #define MAX_ANSWERS          8
@@ -148,11 +149,7 @@ static void step(fixture *f, uint64_t tn)
 
 static double load_noise_n(fixture *f)
 {
-    f->rng ^= f->rng >> 12;
-    f->rng ^= f->rng << 25;
-    f->rng ^= f->rng >> 27;
-    const double u = (double)((f->rng * 2685821657736338717ull) >> 11) * (1.0 / 9007199254740992.0);
-    return LOAD_NOISE_N * (2.0 * u - 1.0);
+    return LOAD_NOISE_N * rng_symmetric(&f->rng);
 }
 
 static void send_load(fixture *f, uint64_t tn)
@@ -293,7 +290,7 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     loadcell_default(&f.lc);
     f.angle_rad = o->angle_deg * M_PI / 180.0;
     f.t0 = f.last = f.next_load = now_us();
-    f.rng = 0x9E3779B97F4A7C15ull;
+    f.rng = rng_seed(0);
     if (o->arrival_grid_us > 0)
         f.arrivals = malloc(FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals);
     serve(&f);

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sim_plant/rng/rng.h"
+
 struct cmaes {
     int n, lambda, mu, gen;
     double sigma, mueff, cc, cs, c1, cmu, damps, chi_n;
@@ -18,20 +20,6 @@ struct cmaes {
     uint64_t rng;
     int eigen_gen;
 };
-
-static double uniform(uint64_t *s)
-{
-    *s ^= *s >> 12;
-    *s ^= *s << 25;
-    *s ^= *s >> 27;
-    return ((double)((*s * 2685821657736338717ull) >> 11) + 0.5) / 9007199254740992.0;
-}
-
-static double gauss(uint64_t *s)
-{
-    const double u = uniform(s), v = uniform(s);
-    return sqrt(-2.0 * log(u)) * cos(2.0 * M_PI * v);
-}
 
 static void setup(cmaes *c)
 {
@@ -100,7 +88,7 @@ cmaes *cmaes_new(int n, const double *x0, double sigma0, int lambda, uint64_t se
         c->B[i * n + i] = 1;
         c->D[i] = 1;
     }
-    c->rng = seed ? seed : 0x9E3779B97F4A7C15ull;
+    c->rng = rng_seed(seed);
     return c;
 }
 
@@ -204,7 +192,7 @@ void cmaes_ask(cmaes *c, double *pop)
         double *y = &c->z[k * n];
         double *g = &c->pop[k * n];
         for (int j = 0; j < n; j++)
-            g[j] = gauss(&c->rng) * c->D[j];
+            g[j] = rng_gauss(&c->rng) * c->D[j];
         for (int i = 0; i < n; i++) {
             double v = 0;
             for (int j = 0; j < n; j++)

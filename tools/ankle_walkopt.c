@@ -18,9 +18,12 @@
  * + w_knee_residual * residual knee peak (BW)          RJL, IRJL
  * + w_wbam * WBAM range difference between the halves  DynBal
  * With --push-off-scales, each candidate walks once per scale with the
- * profile's push-off patterns scaled (sim_plant/analysis/push_off.h), and
- * its cost is the mean: a set that falls when push-off changes is no
- * patient to tune a profile against.
+ * profile's push-off patterns scaled (sim_plant/analysis/push_off.h); with
+ * --init-speeds, once per starting speed (each scale at each speed); with
+ * --sensor-noise, every walk has noisy sensors (sim_plant/walker/patient.h),
+ * each with its own noise stream. Its cost is the mean: a set that falls
+ * when push-off, speed or its senses change is no patient to tune a profile
+ * against.
  */
 #include <math.h>
 #include <stdio.h>
@@ -46,17 +49,27 @@ static const char usage[] =
     "                     [--std-factor F] [--kin-weight W] [--grf-weight W] [--state FILE]\n"
     "                     [--resume]\n"
     "                     [--w-effort W] [--w-knee-intact W] [--w-knee-residual W] [--w-wbam W]\n"
-    "                     [--push-off-scales F,F,...] [--split-legs]\n"
+    "                     [--push-off-scales F,F,...] [--init-speeds V,V,...]\n"
+    "                     [--sensor-noise LEVEL] [--split-legs]\n"
     "Optimises the walker's parameters (starting from --init) for the profile, writes the\n"
     "best set to -o FILE after every generation, and the optimiser state to --state\n"
     "(default OUT.cmaes); --resume continues from that state. --push-off-scales: each\n"
     "candidate walks once per factor (0.5..1.5, at most 8) with the profile's push-off\n"
-    "patterns scaled, and costs the mean. --split-legs: every reflex both legs share\n"
-    "becomes one per leg first, so the intact and the residual leg are tuned apart.\n"
+    "patterns scaled, and costs the mean. --init-speeds: the same with the walker's\n"
+    "starting speed (0.5..2 m/s, at most 8; each scale at each speed). --sensor-noise:\n"
+    "every walk with noisy sensors (ankle-sil --sensor-noise), each walk its own stream.\n"
+    "--split-legs: every reflex both legs share becomes one per leg first, so the\n"
+    "intact and the residual leg are tuned apart.\n"
     "Exit status: 0 done, 1 a file could not be read or written, 2 usage.\n";
 
 #define MAX_JOBS   64 /* worker processes at once */
-#define MAX_SCALES 8
+#define MAX_SCALES 8  /* and starting speeds */
+
+/* A list option's values: at most MAX_SCALES in [lo, hi]. */
+typedef struct {
+    double v[MAX_SCALES];
+    int n; /* 0: not given */
+} value_list;
 
 typedef struct {
     const char *profile, *init, *out, *state;
@@ -64,8 +77,9 @@ typedef struct {
     int jobs, generations, pop;
     double duration_s, v_lo, v_hi, std_factor, kin_weight, grf_weight;
     double w_effort_extra, w_knee_intact, w_knee_residual, w_wbam;
-    double push_off_scale[MAX_SCALES];
-    int n_scales; /* 0: the profile as it is */
+    value_list scales; /* push-off; none: the profile as it is */
+    value_list speeds; /* starting speeds, m/s; none: the model's */
+    double sensor_noise;
     bool resume, split_legs;
 } opts;
 
@@ -94,7 +108,13 @@ static void candidate(const problem *pb, const double *z, walker_params_set *w)
     walker_params_from_vector(w, x);
 }
 
-static double evaluate_at(const opts *o, const walker_params_set *w, double push_off_scale,
+/* One walk: push-off scale, starting speed (0: the model's), noise stream. */
+typedef struct {
+    double push_off_scale, init_speed_m_s;
+    uint64_t noise_seed;
+} walk_case;
+
+static double evaluate_at(const opts *o, const walker_params_set *w, const walk_case *k,
                           sil_result *r)
 {
     sil_options so;
@@ -103,7 +123,10 @@ static double evaluate_at(const opts *o, const walker_params_set *w, double push
     so.walker_set = w;
     so.profile_path = o->profile;
     so.duration_s = o->duration_s;
-    so.push_off_scale = push_off_scale;
+    so.push_off_scale = k->push_off_scale;
+    so.init_speed_m_s = k->init_speed_m_s;
+    so.sensor_noise = o->sensor_noise;
+    so.seed = k->noise_seed;
     char err[600];
     if (sil_run(&so, r, err, sizeof err) != 0)
         return NAN;
@@ -130,12 +153,16 @@ static double evaluate(const opts *o, const problem *pb, const double *z, sil_re
 {
     walker_params_set w;
     candidate(pb, z, &w);
-    if (o->n_scales == 0)
-        return evaluate_at(o, &w, 1.0, r);
+    const int ns = o->scales.n ? o->scales.n : 1, nv = o->speeds.n ? o->speeds.n : 1;
     double sum = 0.0;
-    for (int k = 0; k < o->n_scales; k++)
-        sum += evaluate_at(o, &w, o->push_off_scale[k], r); /* a NaN stays NaN */
-    return sum / o->n_scales;
+    for (int i = 0; i < ns; i++)
+        for (int j = 0; j < nv; j++) {
+            const walk_case k = {.push_off_scale = o->scales.n ? o->scales.v[i] : 1.0,
+                                 .init_speed_m_s = o->speeds.n ? o->speeds.v[j] : 0.0,
+                                 .noise_seed = (uint64_t)(1 + i * nv + j)};
+            sum += evaluate_at(o, &w, &k, r); /* a NaN stays NaN */
+        }
+    return sum / (ns * nv);
 }
 
 typedef struct {
@@ -231,28 +258,45 @@ static bool parse_speed(void *opts_, const char *value)
     return true;
 }
 
-/* F,F,...: at most MAX_SCALES factors in [0.5, 1.5]. */
-static bool parse_scales(void *opts_, const char *value)
+/* V,V,...: 1..MAX_SCALES numbers in [lo, hi] into l; false (l emptied) if not. */
+static bool parse_list(const char *value, double lo, double hi, value_list *l)
 {
-    opts *o = opts_;
-    o->n_scales = 0;
+    l->n = 0;
     for (const char *at = value;;) {
         char *end;
         const double f = strtod(at, &end);
-        if (end == at || !(f >= 0.5 && f <= 1.5) || o->n_scales == MAX_SCALES)
+        if (end == at || !(f >= lo && f <= hi) || l->n == MAX_SCALES)
             break;
-        o->push_off_scale[o->n_scales++] = f;
+        l->v[l->n++] = f;
         if (*end == '\0')
             return true;
         if (*end != ',')
             break;
         at = end + 1;
     }
+    l->n = 0;
+    return false;
+}
+
+static bool parse_scales(void *opts_, const char *value)
+{
+    if (parse_list(value, 0.5, 1.5, &((opts *)opts_)->scales))
+        return true;
     fprintf(stderr,
             "ankle-walkopt: --push-off-scales %s: needs 1..%d factors in [0.5, 1.5], "
             "comma-separated (0.8,0.9,1,1.1,1.2)\n",
             value, MAX_SCALES);
-    o->n_scales = 0;
+    return false;
+}
+
+static bool parse_speeds(void *opts_, const char *value)
+{
+    if (parse_list(value, 0.5, 2.0, &((opts *)opts_)->speeds))
+        return true;
+    fprintf(stderr,
+            "ankle-walkopt: --init-speeds %s: needs 1..%d speeds in [0.5, 2] m/s, "
+            "comma-separated (1.1,1.5)\n",
+            value, MAX_SCALES);
     return false;
 }
 
@@ -292,6 +336,8 @@ static const cli_opt options[] = {
     {"--w-wbam", OPT(w_wbam), .lo = 0, .hi = 10000},
     {"--speed", .kind = CLI_PARSE, .parse = parse_speed}, /* LO:HI, LO < HI */
     {"--push-off-scales", .kind = CLI_PARSE, .parse = parse_scales},
+    {"--init-speeds", .kind = CLI_PARSE, .parse = parse_speeds},
+    {"--sensor-noise", OPT(sensor_noise), .lo = 0, .hi = 10},
 };
 
 /* The arguments into o: -1 to go on, else the exit status (help, a refused argument). */
@@ -366,7 +412,7 @@ static cmaes *start_optimiser(const opts *o, const problem *pb)
  * foot) would make every candidate fail. 0, or -1 after saying why. */
 static int check_scales(const opts *o)
 {
-    if (o->n_scales == 0)
+    if (o->scales.n == 0)
         return 0;
     prof_profile p;
     prof_yaml_error ye;
@@ -376,10 +422,10 @@ static int check_scales(const opts *o)
         fprintf(stderr, "ankle-walkopt: %s\n", msg);
         return -1;
     }
-    for (int i = 0; i < o->n_scales; i++) {
+    for (int i = 0; i < o->scales.n; i++) {
         prof_profile scaled = p;
         int where;
-        if (push_off_scale(&scaled, o->push_off_scale[i]) == 0) {
+        if (push_off_scale(&scaled, o->scales.v[i]) == 0) {
             fprintf(stderr,
                     "ankle-walkopt: --push-off-scales: %s has no push-off pattern (a peak at "
                     "%.0f..%.0f %% of the cycle) to scale\n",
@@ -389,7 +435,7 @@ static int check_scales(const opts *o)
         const prof_error e = prof_validate(&scaled, DEVICE_HW_TORQUE_MAX_NM, &where);
         if (e != PROF_OK) { /* every candidate would fail at this scale */
             fprintf(stderr, "ankle-walkopt: --push-off-scales: %s scaled by %g: %s (at %d)\n",
-                    o->profile, o->push_off_scale[i], prof_error_text(e), where);
+                    o->profile, o->scales.v[i], prof_error_text(e), where);
             return -1;
         }
     }
@@ -424,6 +470,14 @@ static void generation(walkopt *w)
     qsort(w->sorted, (size_t)w->lambda, sizeof(double), cmp);
 }
 
+/* " --option v,v,..." for a given list, else "". */
+static void list_text(const char *option, const value_list *l, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    for (int k = 0, at = 0; k < l->n && (size_t)at < n; k++)
+        at += snprintf(buf + at, n - (size_t)at, "%s%g", k ? "," : option, l->v[k]);
+}
+
 /* The best set so far to --out, headed by how to reproduce it, then the optimiser state. */
 static int save_result(const walkopt *w)
 {
@@ -431,21 +485,23 @@ static int save_result(const walkopt *w)
     double best;
     walker_params_set set;
     candidate(&w->pb, cmaes_best(w->c, &best), &set);
-    char scales[MAX_SCALES * 12 + 32] = "", header[1100], err[600];
-    for (int k = 0, at = 0; k < o->n_scales; k++)
-        at += snprintf(scales + at, sizeof scales - (size_t)at, "%s%g",
-                       k ? "," : " --push-off-scales ", o->push_off_scale[k]);
+    char scales[MAX_SCALES * 12 + 32] = "", speeds[MAX_SCALES * 12 + 32] = "", noise[40] = "";
+    char header[1200], err[600];
+    list_text(" --push-off-scales ", &o->scales, scales, sizeof scales);
+    list_text(" --init-speeds ", &o->speeds, speeds, sizeof speeds);
+    if (o->sensor_noise > 0.0)
+        snprintf(noise, sizeof noise, " --sensor-noise %g", o->sensor_noise);
     snprintf(header, sizeof header,
              "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
              "Reproduce: build/ankle-walkopt --init %s -o %s --profile %s --seed %llu\n"
              "  --generations %d --pop %d --duration %g --speed %g:%g --std-factor %g\n"
              "  --kin-weight %g --grf-weight %g --w-effort %g --w-knee-intact %g "
              "--w-knee-residual %g\n"
-             "  --w-wbam %g%s%s (any --jobs)",
+             "  --w-wbam %g%s%s%s%s (any --jobs)",
              cmaes_generation(w->c), best, o->init, o->out, o->profile, (unsigned long long)o->seed,
              o->generations, w->lambda, o->duration_s, o->v_lo, o->v_hi, o->std_factor,
              o->kin_weight, o->grf_weight, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual,
-             o->w_wbam, scales, o->split_legs ? " --split-legs" : "");
+             o->w_wbam, scales, speeds, noise, o->split_legs ? " --split-legs" : "");
     if (walker_params_save(o->out, &set, header, err, sizeof err) != 0 ||
         save_state(w->c, o->state, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-walkopt: %s\n", err);

@@ -137,9 +137,9 @@ void ankle_sil_options_free(ankle_sil_options *o);
 
 /* Set one option by its ankle-sil name without the dashes, the value as on
  * the command line, with ankle-sil's checks and messages:
- *   plant, walker-params, driver, profile, out, strides, duration, rate,
- *   seed, stride-time, stop-at, speed-change (repeatable), fault
- *   (repeatable). */
+ *   plant, walker-params, driver, profile, push-off-scale, sensor-noise,
+ *   init-speed, out, strides, duration, rate, seed, stride-time, stop-at,
+ *   speed-change (repeatable), fault (repeatable), pil, qemu. */
 ankle_status ankle_sil_options_set(ankle_sil_options *o, const char *name, const char *value,
                                    char *err, size_t err_len);
 

@@ -74,8 +74,9 @@ ankle_status ankle_sil_options_set(ankle_sil_options *o, const char *name, const
     const cli_opt *t = run_option(name, opt, sizeof opt);
     if (!t) {
         api_error(err, err_len,
-                  "unknown option '%s' (plant, walker-params, driver, profile, out, strides, "
-                  "duration, rate, seed, stride-time, stop-at, speed-change, fault)",
+                  "unknown option '%s' (plant, walker-params, driver, profile, push-off-scale, "
+                  "sensor-noise, init-speed, out, strides, duration, rate, seed, stride-time, "
+                  "stop-at, speed-change, fault, pil, qemu)",
                   name);
         return ANKLE_E_ARG;
     }

@@ -18,6 +18,7 @@
 static const char usage[] =
     "usage: ankle-sil [--plant walker|bench] [--walker-params FILE] [--driver mit|cia402]\n"
     "                 [--profile FILE] [--push-off-scale F]\n"
+    "                 [--sensor-noise LEVEL] [--init-speed M_S]\n"
     "                 [--strides N | --duration S] [--rate HZ]\n"
     "                 [--seed N] [--fault SPEC]... [--out DIR] [--json]\n"
     "                 [--stride-time S] [--speed-change T=S]... [--stop-at T]\n"
@@ -36,6 +37,11 @@ static const char usage[] =
     "  --push-off-scale F  the push-off patterns' peaks (peak at 40..65 % of the cycle)\n"
     "                      times F in [0.5, 1.5] (a perturbed profile; it must still pass\n"
     "                      the device's checks)\n"
+    "  --sensor-noise L    the walker's sensors (loads, foot positions, muscle force,\n"
+    "                      length and velocity, trunk, knees) with Gaussian noise of\n"
+    "                      L x about 1 %% of each one's range (0..10; default 0), from\n"
+    "                      --seed's stream\n"
+    "  --init-speed V      the walker starts at V m/s (0.5..2; default 1.0)\n"
     "  --strides N         measure N strides after 3 warm-up strides\n"
     "  --duration S        simulated seconds (default 20)\n"
     "  --stride-time S     the bench's stride time (default 1.1 s)\n"
@@ -95,30 +101,39 @@ static json_t *json_fault_times(const sil_options *o, const sil_result *r)
 
 static json_t *json_walker(const sil_options *o, const patient_result *p)
 {
-    return json_pack(
-        "{s:o, s:b, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, "
-        "s:o, s:o, s:o, s:o, s:i, s:i}",
-        "walker_params", json_out_str(o->walker_set ? "(optimiser candidate)" : o->walker_params),
-        "fell", p->fell, "metabolic_model", json_out_str(p->metabolic_model), "t_fell_s",
-        p->fell ? json_out_fixed(p->t_fell_s, 3) : json_null(), "walking_speed_m_s",
-        json_out_fixed(p->walking_speed_m_s, 4), "metabolic_cost_j_per_kg_m",
-        json_out_fixed(p->metabolic_cost_j_per_kg_m, 4), "metabolic_cost_net_j_per_kg_m",
-        json_out_fixed(p->metabolic_cost_net_j_per_kg_m, 4), "metabolic_cost_uchida2016_j_per_kg_m",
-        json_out_fixed(p->metabolic_cost_uchida2016_j_per_kg_m, 4),
-        "metabolic_cost_uchida2016_net_j_per_kg_m",
-        json_out_fixed(p->metabolic_cost_uchida2016_net_j_per_kg_m, 4), "knee_load_peak_bw_intact",
-        json_out_fixed(p->knee_load_peak_bw_intact, 4), "knee_load_peak_bw_residual",
-        json_out_fixed(p->knee_load_peak_bw_residual, 4), "wbam_range_first_half",
-        json_out_fixed(p->wbam_range_first_half, 5), "wbam_range_second_half",
-        json_out_fixed(p->wbam_range_second_half, 5), "wbam_range_difference",
-        json_out_fixed(p->wbam_range_difference, 5), "kinematics_rmse_deg",
-        json_out_fixed(p->kinematics_rmse_deg, 3), "grf_rmse_bw", json_out_fixed(p->grf_rmse_bw, 4),
-        "tracking_error", json_out_fixed(p->tracking.sd_normalised_error, 4),
-        "pelvis_tilt_mean_abs_deg", json_out_fixed(p->pelvis_tilt_mean_abs_deg, 3),
-        "step_length_asymmetry", json_out_fixed(p->step_length_asymmetry, 4),
-        "stride_time_intact_s", json_out_fixed(p->stride_time_intact_s, 4),
-        "stride_time_residual_s", json_out_fixed(p->stride_time_residual_s, 4), "strides_intact",
-        p->strides_intact, "strides_residual", p->strides_residual);
+    json_t *j =
+        json_pack("{s:o, s:o}", "sensor_noise", json_out_sig(o->sensor_noise, 6), "init_speed_m_s",
+                  o->init_speed_m_s > 0.0 ? json_out_sig(o->init_speed_m_s, 6)
+                                          : json_out_sig(WALKER_INIT_SPEED_M_S, 6));
+    return json_out_merge(
+        j,
+        json_pack(
+            "{s:o, s:b, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, "
+            "s:o, s:o, s:o, s:o, s:i, s:i}",
+            "walker_params",
+            json_out_str(o->walker_set ? "(optimiser candidate)" : o->walker_params), "fell",
+            p->fell, "metabolic_model", json_out_str(p->metabolic_model), "t_fell_s",
+            p->fell ? json_out_fixed(p->t_fell_s, 3) : json_null(), "walking_speed_m_s",
+            json_out_fixed(p->walking_speed_m_s, 4), "metabolic_cost_j_per_kg_m",
+            json_out_fixed(p->metabolic_cost_j_per_kg_m, 4), "metabolic_cost_net_j_per_kg_m",
+            json_out_fixed(p->metabolic_cost_net_j_per_kg_m, 4),
+            "metabolic_cost_uchida2016_j_per_kg_m",
+            json_out_fixed(p->metabolic_cost_uchida2016_j_per_kg_m, 4),
+            "metabolic_cost_uchida2016_net_j_per_kg_m",
+            json_out_fixed(p->metabolic_cost_uchida2016_net_j_per_kg_m, 4),
+            "knee_load_peak_bw_intact", json_out_fixed(p->knee_load_peak_bw_intact, 4),
+            "knee_load_peak_bw_residual", json_out_fixed(p->knee_load_peak_bw_residual, 4),
+            "wbam_range_first_half", json_out_fixed(p->wbam_range_first_half, 5),
+            "wbam_range_second_half", json_out_fixed(p->wbam_range_second_half, 5),
+            "wbam_range_difference", json_out_fixed(p->wbam_range_difference, 5),
+            "kinematics_rmse_deg", json_out_fixed(p->kinematics_rmse_deg, 3), "grf_rmse_bw",
+            json_out_fixed(p->grf_rmse_bw, 4), "tracking_error",
+            json_out_fixed(p->tracking.sd_normalised_error, 4), "pelvis_tilt_mean_abs_deg",
+            json_out_fixed(p->pelvis_tilt_mean_abs_deg, 3), "step_length_asymmetry",
+            json_out_fixed(p->step_length_asymmetry, 4), "stride_time_intact_s",
+            json_out_fixed(p->stride_time_intact_s, 4), "stride_time_residual_s",
+            json_out_fixed(p->stride_time_residual_s, 4), "strides_intact", p->strides_intact,
+            "strides_residual", p->strides_residual));
 }
 
 /* PIL: the tick's instructions, mean, max (and which tick, and the longest

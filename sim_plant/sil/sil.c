@@ -145,6 +145,10 @@ static void set_up_plant(sil_world *w, const walker_params_set *ws)
     view_bench(&w->bs, &w->pv);
     if (w->walker) {
         patient_params_from(&w->pp, ws, w->dt_s);
+        w->pp.sensor_noise = w->o->sensor_noise;
+        w->pp.noise_seed = w->o->seed;
+        if (w->o->init_speed_m_s > 0.0)
+            w->pp.init_speed_m_s = w->o->init_speed_m_s;
         w->pp.wk.mb.armature[WALKER_ANKLE_R] = w->inertia_kgm2;
         patient_init(&w->ps, &w->pp);
         view_walker(&w->ps, &w->pp, &w->pv, true);

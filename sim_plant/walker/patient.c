@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "sim_plant/analysis/refdata.h"
+#include "sim_plant/rng/rng.h"
 #include "sim_plant/walker/metabolics.h"
 
 #define DEG (180.0 / M_PI)
@@ -23,6 +24,43 @@ void patient_params_from(patient_params *p, const walker_params_set *w, double d
     p->leg_length_m = 0.883; /* thigh 0.396 + shank 0.43 + ankle to sole 0.057 */
     p->height_m = 1.80;      /* H0918 stands about 1.8 m tall */
     p->a0 = 0.05;
+    p->init_speed_m_s = WALKER_INIT_SPEED_M_S;
+}
+
+/* About 1 % of each reading's range in walking: ground load 0..1.2 BW,
+ * foot position +-0.5 leg lengths, F/Fmax 0..1, l_ce/lopt 0.5..1.3,
+ * v_ce/lopt +-5 /s, trunk tilt +-0.3 rad and its rate +-3 rad/s, knee
+ * 0..1.2 rad. */
+const patient_noise_sd patient_noise_level1 = {.load_bw = 0.012,
+                                               .foot_pos_leg = 0.01,
+                                               .force_fmax = 0.01,
+                                               .length_lopt = 0.008,
+                                               .velocity_lopt_s = 0.1,
+                                               .tilt_rad = 0.006,
+                                               .tilt_rate_rad_s = 0.06,
+                                               .knee_rad = 0.012};
+
+static double noise(patient_state *s, double level, double sd)
+{
+    return level * sd * rng_gauss(&s->noise_rng);
+}
+
+static void add_noise(patient_state *s, const patient_params *p, reflex_sensors *in)
+{
+    const double k = p->sensor_noise;
+    const patient_noise_sd *sd = &patient_noise_level1;
+    for (int leg = 0; leg < 2; leg++) {
+        in->load_bw[leg] += noise(s, k, sd->load_bw);
+        in->foot_pos[leg] += noise(s, k, sd->foot_pos_leg);
+        in->knee_rad[leg] += noise(s, k, sd->knee_rad);
+    }
+    for (int m = 0; m < p->wk.n_muscles; m++) {
+        in->force_norm[m] += noise(s, k, sd->force_fmax);
+        in->length_norm[m] += noise(s, k, sd->length_lopt);
+        in->velocity_norm[m] += noise(s, k, sd->velocity_lopt_s);
+    }
+    in->tilt_rad += noise(s, k, sd->tilt_rad);
+    in->tilt_rate_rad_s += noise(s, k, sd->tilt_rate_rad_s);
 }
 
 static void sensors(const patient_state *s, const patient_params *p, reflex_sensors *in)
@@ -52,11 +90,20 @@ static void sensors(const patient_state *s, const patient_params *p, reflex_sens
     in->tilt_rate_rad_s = s->w.qd[WALKER_TILT];
 }
 
+void patient_sense(patient_state *s, const patient_params *p, reflex_sensors *in)
+{
+    sensors(s, p, in);
+    if (p->sensor_noise > 0.0)
+        add_noise(s, p, in);
+}
+
 void patient_init(patient_state *s, const patient_params *p)
 {
     memset(s, 0, sizeof *s);
     walker_init(&s->w, &p->wk, p->init_offsets_rad, p->a0);
+    s->w.qd[WALKER_X] += p->init_speed_m_s - WALKER_INIT_SPEED_M_S;
     s->x_start_m = s->w.q[WALKER_X];
+    s->noise_rng = rng_seed(p->noise_seed);
     reflex_sensors in;
     sensors(s, p, &in);
     /* H0914's initial state: the right leg in stance, the left in swing */
@@ -96,7 +143,7 @@ double patient_wbam(const patient_state *s, const patient_params *p)
 void patient_control(patient_state *s, const patient_params *p)
 {
     reflex_sensors in;
-    sensors(s, p, &in);
+    patient_sense(s, p, &in);
     reflex_step(&s->rx, &p->rx, &in, s->u);
 }
 

@@ -9,7 +9,11 @@
  * leg load = ground force magnitude / body weight; foot position = foot COM
  * minus pelvis COM, sagittal, in leg lengths; muscle F/Fmax, l_ce/lopt,
  * v_ce/lopt; pelvis tilt and rate; knee angles; each leg's gait phase
- * (time since its heel strike over its last stride).
+ * (time since its heel strike over its last stride). With sensor_noise > 0
+ * each reading but the phase gets additive Gaussian noise, drawn afresh
+ * every control step from the state's own stream (seeded by noise_seed, so
+ * a run is repeatable): sensor_noise times the SD of patient_noise_sd's
+ * table, a level of 1 being about 1 % of each channel's range in walking.
  *
  * Measures (patient_result) are taken from patient_measure_from on: walking speed
  * (pelvis travel / time), metabolic cost per kg and metre by Wang et al. 2012
@@ -28,6 +32,7 @@
 #define SIM_PLANT_PATIENT_H
 
 #include <stdbool.h>
+#include <stdint.h>
 
 #include "sim_plant/walker/reflex.h"
 #include "sim_plant/walker/walker.h"
@@ -45,7 +50,17 @@ typedef struct {
     double height_m;                        /* for the angular momentum normalisation */
     double a0;                              /* initial activation */
     double slow_twitch[WALKER_MAX_MUSCLES]; /* each muscle's slow-twitch fraction (Uchida 2016) */
+    double sensor_noise;                    /* 0: exact sensors; else the level (see above) */
+    uint64_t noise_seed;
+    double init_speed_m_s; /* the pelvis COM's forward speed at the start (WALKER_INIT_SPEED_M_S) */
 } patient_params;
+
+/* The noise SDs at level 1 (patient_params.sensor_noise), one per kind of reading. */
+typedef struct {
+    double load_bw, foot_pos_leg, force_fmax, length_lopt, velocity_lopt_s;
+    double tilt_rad, tilt_rate_rad_s, knee_rad;
+} patient_noise_sd;
+extern const patient_noise_sd patient_noise_level1;
 
 /* Per leg, one gait cycle binned by phase (heel strike to heel strike). */
 typedef struct {
@@ -88,6 +103,7 @@ typedef struct {
     double tilt_abs_sum_rad;
     long tilt_n;
     patient_cycle_bins bins[2];
+    uint64_t noise_rng;
 } patient_state;
 
 typedef struct {
@@ -112,12 +128,17 @@ typedef struct {
     double distance_m; /* pelvis travel from the start */
 } patient_result;
 
-/* Walker defaults plus the parameter set; dt_ctl_s is the control step. */
+/* Walker defaults plus the parameter set; dt_ctl_s is the control step.
+ * Exact sensors, the model's initial speed. */
 void patient_params_from(patient_params *p, const walker_params_set *w, double dt_ctl_s);
 
 void patient_init(patient_state *s, const patient_params *p);
 
-/* Sensors -> reflexes -> excitations (once per control step). */
+/* What the reflexes read now: the sensors above, with their noise (which
+ * advances the state's noise stream). */
+void patient_sense(patient_state *s, const patient_params *p, reflex_sensors *in);
+
+/* patient_sense -> reflexes -> excitations (once per control step). */
 void patient_control(patient_state *s, const patient_params *p);
 
 /* Advance the plant by h_s with the prosthesis torque (N*m, plantarflexion +). */

@@ -303,7 +303,8 @@ void walker_init(walker_state *s, const walker_model *p, const double *offsets, 
     s->q[WALKER_X] = cos(tilt) * hx - sin(tilt) * hy;
     s->q[WALKER_Y] = 0.931164 + sin(tilt) * hx + cos(tilt) * hy;
     /* the pelvis-COM velocity (1, 0.0546) plus the tilt rate's share at the hip */
-    s->qd[WALKER_X] = 1.0 - s->qd[WALKER_TILT] * (sin(tilt) * hx + cos(tilt) * hy);
+    s->qd[WALKER_X] =
+        WALKER_INIT_SPEED_M_S - s->qd[WALKER_TILT] * (sin(tilt) * hx + cos(tilt) * hy);
     s->qd[WALKER_Y] = 0.0545873 + s->qd[WALKER_TILT] * (cos(tilt) * hx - sin(tilt) * hy);
     s->q[WALKER_Y] -= lowest_sphere(p, s->q);
     for (int m = 0; m < p->n_muscles; m++)

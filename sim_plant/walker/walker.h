@@ -108,6 +108,8 @@ const char *walker_muscle_set_name(walker_muscle_set set);
 double walker_mtu_length(const walker_model *p, int m, const double *q);
 void walker_muscle_force(const walker_model *p, int m, const double *q, double f_n, double *Q);
 
+#define WALKER_INIT_SPEED_M_S 1.0 /* the pelvis COM's forward speed in walker_init */
+
 /* SCONE's H0914 InitStateGait10 pose and velocities (right leg in stance,
  * left in swing), plus offsets (rad) on [tilt, hip_r, knee_r, ankle_r,
  * hip_l, knee_l, ankle_l] (NULL: none), lowered until the lowest contact

@@ -90,4 +90,25 @@ if $opt --init sim_plant/walker/params/walker_pow.yaml --profile "$tmp/hot.yaml"
     --push-off-scales 1,1.2 2>"$tmp/err"; then fail "a scale past the profile's limit accepted"; fi
 grep -q "hot.yaml scaled by 1.2: pattern peak above the profile's torque limit" "$tmp/err" || fail "hot: $(cat "$tmp/err")"
 [ ! -e "$tmp/h.yaml" ] || fail "hot: a result was written"
+# --init-speeds and --sensor-noise: every candidate walks once per starting
+# speed (and per scale), each walk with its own noise stream; both change the
+# cost, and the header says how to repeat the run
+$opt "${walking[@]}" --generations 2 --jobs 2 --init-speeds 1.1,1.5 -o "$tmp/v.yaml" >/dev/null
+grep -q '^# .*--init-speeds 1.1,1.5 (any --jobs)' "$tmp/v.yaml" || fail "speeds not in the header: $(head -6 "$tmp/v.yaml")"
+[ "$(cost "$tmp/v.yaml")" != "$(cost "$tmp/u.yaml")" ] || fail "starting speeds have no effect on the cost"
+$opt "${walking[@]}" --generations 2 --jobs 1 --push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 --sensor-noise 1 -o "$tmp/n1.yaml" >/dev/null
+$opt "${walking[@]}" --generations 2 --jobs 3 --push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 --sensor-noise 1 -o "$tmp/n3.yaml" >/dev/null
+grep -q '^# .*--push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 --sensor-noise 1 (any --jobs)' "$tmp/n1.yaml" ||
+    fail "noise not in the header: $(head -6 "$tmp/n1.yaml")"
+cmp -s <(grep -v '^#' "$tmp/n1.yaml") <(grep -v '^#' "$tmp/n3.yaml") || fail "with noise, jobs 1 and 3 differ"
+$opt "${walking[@]}" --generations 2 --jobs 2 --push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 -o "$tmp/n0.yaml" >/dev/null
+[ "$(cost "$tmp/n1.yaml")" != "$(cost "$tmp/n0.yaml")" ] || fail "sensor noise has no effect on the cost"
+for bad in 0.4 2.1 1.1,,1.5 1.3, x 1,1,1,1,1,1,1,1,1; do
+    if $opt "${common[@]}" -o "$tmp/x.yaml" --init-speeds "$bad" 2>"$tmp/err"; then fail "--init-speeds $bad accepted"; fi
+    grep -q "^ankle-walkopt: --init-speeds $bad: needs 1..8 speeds in \[0.5, 2\] m/s" "$tmp/err" ||
+        fail "--init-speeds $bad: $(cat "$tmp/err")"
+done
+for bad in -1 11 nan; do
+    if $opt "${common[@]}" -o "$tmp/x.yaml" --sensor-noise "$bad" 2>/dev/null; then fail "--sensor-noise $bad accepted"; fi
+done
 echo "test_walkopt: ok"

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "sim_plant/api/ankle_api.h"
+#include "sim_plant/sil/sil_cli.h"
 #include "tests/test_util.h"
 
 #define ERR_LEN 700
@@ -204,6 +205,32 @@ static void test_sil_options_copy_strings(void **state)
     ankle_sil_options_free(o);
 }
 
+/* The refusal of an unknown name lists every option the run takes, so a
+ * new ankle-sil option cannot go missing from it. */
+static void test_unknown_option_lists_every_run_option(void **state)
+{
+    (void)state;
+    ankle_sil_options *o = NULL;
+    char err[ERR_LEN] = "";
+    assert_int_equal(ankle_sil_options_new(&o), ANKLE_OK);
+    assert_int_equal(ankle_sil_options_set(o, "frob", "1", err, sizeof err), ANKLE_E_ARG);
+    const char *missing = NULL;
+    for (size_t i = 0; i < sil_cli_n_options && !missing; i++) {
+        const char *name = sil_cli_options[i].name;
+        if (sil_cli_options[i].kind == CLI_HELP || strcmp(name, "--json") == 0)
+            continue;
+        char inner[64], first[64], last[64]; /* a whole item of the list */
+        snprintf(inner, sizeof inner, " %s,", name + 2);
+        snprintf(first, sizeof first, "(%s,", name + 2);
+        snprintf(last, sizeof last, " %s)", name + 2);
+        if (!strstr(err, inner) && !strstr(err, first) && !strstr(err, last))
+            missing = name + 2;
+    }
+    ankle_sil_options_free(o);
+    if (missing)
+        fail_msg("'%s' is not in \"%s\"", missing, err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -213,6 +240,7 @@ int main(void)
         cmocka_unit_test(test_controller_rate_range),
         cmocka_unit_test(test_bad_time_latches_a_time_fault),
         cmocka_unit_test(test_sil_options_copy_strings),
+        cmocka_unit_test(test_unknown_option_lists_every_run_option),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -41,6 +41,7 @@
 #include "sim_plant/walker/walker_params.h"
 #include "sim_plant/optim/cmaes.h"
 #include "sim_plant/optim/pool.h"
+#include "sim_plant/rng/rng.h"
 #include "firmware/host/output.h"
 
 static const char usage[] =
@@ -57,17 +58,18 @@ static const char usage[] =
     "candidate walks once per factor (0.5..1.5, at most 8) with the profile's push-off\n"
     "patterns scaled, and costs the mean. --init-speeds: the same with the walker's\n"
     "starting speed (0.5..2 m/s, at most 8; each scale at each speed). --sensor-noise:\n"
-    "every walk with noisy sensors (ankle-sil --sensor-noise), each walk its own stream.\n"
+    "every walk with noisy sensors (ankle-sil --sensor-noise), each scale and speed of a\n"
+    "generation its own stream (from --seed), new in every generation.\n"
     "--split-legs: every reflex both legs share becomes one per leg first, so the\n"
     "intact and the residual leg are tuned apart.\n"
     "Exit status: 0 done, 1 a file could not be read or written, 2 usage.\n";
 
-#define MAX_JOBS   64 /* worker processes at once */
-#define MAX_SCALES 8  /* and starting speeds */
+#define MAX_JOBS        64 /* worker processes at once */
+#define MAX_LIST_VALUES 8  /* and starting speeds */
 
-/* A list option's values: at most MAX_SCALES in [lo, hi]. */
+/* A list option's values: at most MAX_LIST_VALUES in [lo, hi]. */
 typedef struct {
-    double v[MAX_SCALES];
+    double v[MAX_LIST_VALUES];
     int n; /* 0: not given */
 } value_list;
 
@@ -149,7 +151,12 @@ static double evaluate_at(const opts *o, const walker_params_set *w, const walk_
     return isfinite(cost) ? cost : NAN;
 }
 
-static double evaluate(const opts *o, const problem *pb, const double *z, sil_result *r)
+/* Each case of a generation walks its own noise stream, the same for every
+ * candidate of the generation (they are ranked on equal terms) and new in
+ * the next (no set is fitted to one stream); noise_base is the generation's
+ * (next_noise_base). */
+static double evaluate(const opts *o, const problem *pb, const double *z, uint64_t noise_base,
+                       sil_result *r)
 {
     walker_params_set w;
     candidate(pb, z, &w);
@@ -159,7 +166,7 @@ static double evaluate(const opts *o, const problem *pb, const double *z, sil_re
         for (int j = 0; j < nv; j++) {
             const walk_case k = {.push_off_scale = o->scales.n ? o->scales.v[i] : 1.0,
                                  .init_speed_m_s = o->speeds.n ? o->speeds.v[j] : 0.0,
-                                 .noise_seed = (uint64_t)(1 + i * nv + j)};
+                                 .noise_seed = rng_stream_seed(noise_base, (uint64_t)(i * nv + j))};
             sum += evaluate_at(o, &w, &k, r); /* a NaN stays NaN */
         }
     return sum / (ns * nv);
@@ -169,6 +176,7 @@ typedef struct {
     const opts *o;
     const problem *pb;
     const double *pop;
+    uint64_t noise_base;
 } population;
 
 /* One candidate's result; all zero bytes: its worker died. */
@@ -182,7 +190,8 @@ static void evaluate_one(void *ctx, int i, void *out)
     const population *p = ctx;
     outcome *res = out;
     sil_result *r = malloc(sizeof *r);
-    res->cost = r ? evaluate(p->o, p->pb, p->pop + (size_t)i * (size_t)p->pb->n, r) : NAN;
+    res->cost =
+        r ? evaluate(p->o, p->pb, p->pop + (size_t)i * (size_t)p->pb->n, p->noise_base, r) : NAN;
     res->done = 1;
     free(r);
 }
@@ -190,9 +199,9 @@ static void evaluate_one(void *ctx, int i, void *out)
 /* A population's costs in `jobs` forked workers (sim_plant/optim/pool.h); a
  * candidate whose worker died costs NaN (the worst). */
 static int evaluate_all(const opts *o, const problem *pb, const double *pop, int lambda,
-                        double *cost)
+                        uint64_t noise_base, double *cost)
 {
-    const population p = {o, pb, pop};
+    const population p = {o, pb, pop, noise_base};
     outcome *res = calloc((size_t)lambda, sizeof *res);
     if (!res)
         return -1;
@@ -258,14 +267,14 @@ static bool parse_speed(void *opts_, const char *value)
     return true;
 }
 
-/* V,V,...: 1..MAX_SCALES numbers in [lo, hi] into l; false (l emptied) if not. */
+/* V,V,...: 1..MAX_LIST_VALUES numbers in [lo, hi] into l; false (l emptied) if not. */
 static bool parse_list(const char *value, double lo, double hi, value_list *l)
 {
     l->n = 0;
     for (const char *at = value;;) {
         char *end;
         const double f = strtod(at, &end);
-        if (end == at || !(f >= lo && f <= hi) || l->n == MAX_SCALES)
+        if (end == at || !(f >= lo && f <= hi) || l->n == MAX_LIST_VALUES)
             break;
         l->v[l->n++] = f;
         if (*end == '\0')
@@ -285,7 +294,7 @@ static bool parse_scales(void *opts_, const char *value)
     fprintf(stderr,
             "ankle-walkopt: --push-off-scales %s: needs 1..%d factors in [0.5, 1.5], "
             "comma-separated (0.8,0.9,1,1.1,1.2)\n",
-            value, MAX_SCALES);
+            value, MAX_LIST_VALUES);
     return false;
 }
 
@@ -296,7 +305,7 @@ static bool parse_speeds(void *opts_, const char *value)
     fprintf(stderr,
             "ankle-walkopt: --init-speeds %s: needs 1..%d speeds in [0.5, 2] m/s, "
             "comma-separated (1.1,1.5)\n",
-            value, MAX_SCALES);
+            value, MAX_LIST_VALUES);
     return false;
 }
 
@@ -337,7 +346,8 @@ static const cli_opt options[] = {
     {"--speed", .kind = CLI_PARSE, .parse = parse_speed}, /* LO:HI, LO < HI */
     {"--push-off-scales", .kind = CLI_PARSE, .parse = parse_scales},
     {"--init-speeds", .kind = CLI_PARSE, .parse = parse_speeds},
-    {"--sensor-noise", OPT(sensor_noise), .lo = 0, .hi = 10},
+    {"--sensor-noise", OPT(sensor_noise), .lo = 0, .hi = 10,
+     .why = "--sensor-noise needs a level in [0, 10], got"},
 };
 
 /* The arguments into o: -1 to go on, else the exit status (help, a refused argument). */
@@ -353,7 +363,9 @@ static int parse_options(int argc, char **argv, opts *o)
         return output_close_stdout("ankle-walkopt") == 0 ? 0 : 1;
     case CLI_REFUSED: {
         const cli_opt *t = cli_find(options, sizeof options / sizeof options[0], argv[at]);
-        if (!(t && t->kind == CLI_PARSE && at + 1 < argc)) /* else the parser has said why */
+        if (t && t->why && at + 1 < argc)
+            fprintf(stderr, "ankle-walkopt: %s '%s'\n", t->why, argv[at + 1]);
+        else if (!(t && t->kind == CLI_PARSE && at + 1 < argc)) /* else the parser has said why */
             fprintf(
                 stderr,
                 "ankle-walkopt: unknown option or a missing value: '%s' (ankle-walkopt --help)\n",
@@ -462,8 +474,10 @@ static int set_up(walkopt *w)
 
 static void generation(walkopt *w)
 {
+    /* the generation about to run: the same on a resumed run */
+    const uint64_t noise_base = rng_stream_seed(w->o.seed, (uint64_t)cmaes_generation(w->c));
     cmaes_ask(w->c, w->pop);
-    if (evaluate_all(&w->o, &w->pb, w->pop, w->lambda, w->cost) != 0)
+    if (evaluate_all(&w->o, &w->pb, w->pop, w->lambda, noise_base, w->cost) != 0)
         fprintf(stderr, "ankle-walkopt: a worker failed; its candidates count as worst\n");
     cmaes_tell(w->c, w->cost);
     memcpy(w->sorted, w->cost, sizeof(double) * (size_t)w->lambda);
@@ -485,7 +499,8 @@ static int save_result(const walkopt *w)
     double best;
     walker_params_set set;
     candidate(&w->pb, cmaes_best(w->c, &best), &set);
-    char scales[MAX_SCALES * 12 + 32] = "", speeds[MAX_SCALES * 12 + 32] = "", noise[40] = "";
+    char scales[MAX_LIST_VALUES * 12 + 32] = "", speeds[MAX_LIST_VALUES * 12 + 32] = "",
+                                       noise[40] = "";
     char header[1200], err[600];
     list_text(" --push-off-scales ", &o->scales, scales, sizeof scales);
     list_text(" --init-speeds ", &o->speeds, speeds, sizeof speeds);

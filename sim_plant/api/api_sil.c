@@ -63,6 +63,21 @@ static const cli_opt *run_option(const char *name, char *opt, size_t n)
     return t;
 }
 
+/* "plant, walker-params, ...": every run option's name, from ankle-sil's table. */
+static void run_option_names(char *buf, size_t n)
+{
+    size_t at = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < sil_cli_n_options && at < n; i++) {
+        const cli_opt *t = &sil_cli_options[i];
+        char opt[64];
+        if (strncmp(t->name, "--", 2) != 0 || run_option(t->name + 2, opt, sizeof opt) != t)
+            continue;
+        const int k = snprintf(buf + at, n - at, "%s%s", at ? ", " : "", t->name + 2);
+        at += k > 0 ? (size_t)k : 0;
+    }
+}
+
 ankle_status ankle_sil_options_set(ankle_sil_options *o, const char *name, const char *value,
                                    char *err, size_t err_len)
 {
@@ -73,11 +88,9 @@ ankle_status ankle_sil_options_set(ankle_sil_options *o, const char *name, const
     char opt[64];
     const cli_opt *t = run_option(name, opt, sizeof opt);
     if (!t) {
-        api_error(err, err_len,
-                  "unknown option '%s' (plant, walker-params, driver, profile, push-off-scale, "
-                  "sensor-noise, init-speed, out, strides, duration, rate, seed, stride-time, "
-                  "stop-at, speed-change, fault, pil, qemu)",
-                  name);
+        char names[512];
+        run_option_names(names, sizeof names);
+        api_error(err, err_len, "unknown option '%s' (%s)", name, names);
         return ANKLE_E_ARG;
     }
     if (o->n_strings == API_SIL_MAX_STRINGS) {

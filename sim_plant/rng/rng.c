@@ -11,6 +11,14 @@ uint64_t rng_seed(uint64_t seed)
     return seed ? seed : 0x9E3779B97F4A7C15ull;
 }
 
+uint64_t rng_stream_seed(uint64_t seed, uint64_t stream)
+{
+    uint64_t z = seed + (stream + 1) * 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
 uint64_t rng_bits53(uint64_t *s)
 {
     *s ^= *s >> 12;

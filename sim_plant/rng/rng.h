@@ -14,6 +14,10 @@
 
 /* A usable state from any seed (0 is mapped to a fixed non-zero one). */
 uint64_t rng_seed(uint64_t seed);
+/* The seed of stream `stream` of `seed`: SplitMix64 (Steele et al. 2014) of
+ * the two, so that one run seed gives unrelated streams (CAN faults, sensor
+ * noise, one per optimiser case) and nearby seeds give unrelated ones. */
+uint64_t rng_stream_seed(uint64_t seed, uint64_t stream);
 /* The next 53 random bits (0 .. 2^53 - 1). */
 uint64_t rng_bits53(uint64_t *s);
 /* Uniform in (0, 1): never 0 or 1, so log() and 1/x are safe. */

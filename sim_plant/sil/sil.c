@@ -11,7 +11,12 @@
 #include "firmware/host/profile_yaml.h"
 #include "sim_plant/analysis/profile_metrics.h"
 #include "sim_plant/analysis/push_off.h"
+#include "sim_plant/rng/rng.h"
 #include "sim_plant/sil/sil_world.h"
+
+/* The walker's sensor noise: this stream of --seed (rng_stream_seed), not
+ * the CAN loopback's own generator, which --seed starts directly. */
+#define SIL_STREAM_SENSOR_NOISE 1
 
 #define BENCH_SUBSTEPS    4
 #define WALKER_MAX_STEP_S 0.0005 /* the walker sub-step, at most */
@@ -90,6 +95,10 @@ static int check_options(const sil_options *o, char *err, size_t n)
         snprintf(err, n, "plant '%s' is not available (bench or walker)", o->plant);
         return -1;
     }
+    if (!walker && (o->sensor_noise > 0.0 || o->init_speed_m_s > 0.0))
+        return fail(err, n,
+                    "--sensor-noise and --init-speed are the walker's: use --plant walker (the "
+                    "bench's hip robot follows the able-bodied path)");
     if (walker && (o->n_speeds > 0 || o->stop_at_s >= 0))
         return fail(err, n,
                     "--speed-change and --stop-at drive the bench's hip robot: use --plant "
@@ -146,7 +155,7 @@ static void set_up_plant(sil_world *w, const walker_params_set *ws)
     if (w->walker) {
         patient_params_from(&w->pp, ws, w->dt_s);
         w->pp.sensor_noise = w->o->sensor_noise;
-        w->pp.noise_seed = w->o->seed;
+        w->pp.noise_seed = rng_stream_seed(w->o->seed, SIL_STREAM_SENSOR_NOISE);
         if (w->o->init_speed_m_s > 0.0)
             w->pp.init_speed_m_s = w->o->init_speed_m_s;
         w->pp.wk.mb.armature[WALKER_ANKLE_R] = w->inertia_kgm2;

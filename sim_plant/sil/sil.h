@@ -61,9 +61,10 @@ typedef struct {
                                     pass prof_validate against the firmware's torque limit */
     double push_off_scale;       /* the profile's push-off patterns' peaks times this (1: as loaded;
                                     sim_plant/analysis/push_off.h); the result must still validate */
-    double sensor_noise; /* the walker's sensor noise level (patient.h; 0: exact), seeded by seed */
-    double init_speed_m_s; /* the walker's forward speed at the start (0: the model's) */
-    int strides;           /* measured strides after the warm-up; 0: use duration_s */
+    double sensor_noise;         /* the walker's sensor noise level (patient.h; 0: exact), from a
+                                    stream of seed (rng_stream_seed) */
+    double init_speed_m_s;       /* the walker's starting speed (patient_params; 0: the model's) */
+    int strides;                 /* measured strides after the warm-up; 0: use duration_s */
     double duration_s;
     double rate_hz;
     uint64_t seed;

@@ -47,20 +47,21 @@ static double noise(patient_state *s, double level, double sd)
 
 static void add_noise(patient_state *s, const patient_params *p, reflex_sensors *in)
 {
-    const double k = p->sensor_noise;
+    const double level = p->sensor_noise;
     const patient_noise_sd *sd = &patient_noise_level1;
     for (int leg = 0; leg < 2; leg++) {
-        in->load_bw[leg] += noise(s, k, sd->load_bw);
-        in->foot_pos[leg] += noise(s, k, sd->foot_pos_leg);
-        in->knee_rad[leg] += noise(s, k, sd->knee_rad);
+        /* a load is a force's magnitude: never below 0 */
+        in->load_bw[leg] = fmax(0.0, in->load_bw[leg] + noise(s, level, sd->load_bw));
+        in->foot_pos[leg] += noise(s, level, sd->foot_pos_leg);
+        in->knee_rad[leg] += noise(s, level, sd->knee_rad);
     }
     for (int m = 0; m < p->wk.n_muscles; m++) {
-        in->force_norm[m] += noise(s, k, sd->force_fmax);
-        in->length_norm[m] += noise(s, k, sd->length_lopt);
-        in->velocity_norm[m] += noise(s, k, sd->velocity_lopt_s);
+        in->force_norm[m] += noise(s, level, sd->force_fmax);
+        in->length_norm[m] += noise(s, level, sd->length_lopt);
+        in->velocity_norm[m] += noise(s, level, sd->velocity_lopt_s);
     }
-    in->tilt_rad += noise(s, k, sd->tilt_rad);
-    in->tilt_rate_rad_s += noise(s, k, sd->tilt_rate_rad_s);
+    in->tilt_rad += noise(s, level, sd->tilt_rad);
+    in->tilt_rate_rad_s += noise(s, level, sd->tilt_rate_rad_s);
 }
 
 static void sensors(const patient_state *s, const patient_params *p, reflex_sensors *in)
@@ -90,6 +91,13 @@ static void sensors(const patient_state *s, const patient_params *p, reflex_sens
     in->tilt_rate_rad_s = s->w.qd[WALKER_TILT];
 }
 
+/* The same gait, every velocity times k: the stance foot stays planted. */
+static void start_faster(walker_state *w, double k)
+{
+    for (int j = 0; j < WALKER_DOF; j++)
+        w->qd[j] *= k;
+}
+
 void patient_sense(patient_state *s, const patient_params *p, reflex_sensors *in)
 {
     sensors(s, p, in);
@@ -101,7 +109,7 @@ void patient_init(patient_state *s, const patient_params *p)
 {
     memset(s, 0, sizeof *s);
     walker_init(&s->w, &p->wk, p->init_offsets_rad, p->a0);
-    s->w.qd[WALKER_X] += p->init_speed_m_s - WALKER_INIT_SPEED_M_S;
+    start_faster(&s->w, p->init_speed_m_s / WALKER_INIT_SPEED_M_S);
     s->x_start_m = s->w.q[WALKER_X];
     s->noise_rng = rng_seed(p->noise_seed);
     reflex_sensors in;

@@ -10,7 +10,8 @@
  * minus pelvis COM, sagittal, in leg lengths; muscle F/Fmax, l_ce/lopt,
  * v_ce/lopt; pelvis tilt and rate; knee angles; each leg's gait phase
  * (time since its heel strike over its last stride). With sensor_noise > 0
- * each reading but the phase gets additive Gaussian noise, drawn afresh
+ * each reading but the phase gets additive Gaussian noise (a load stays
+ * at or above 0), drawn afresh
  * every control step from the state's own stream (seeded by noise_seed, so
  * a run is repeatable): sensor_noise times the SD of patient_noise_sd's
  * table, a level of 1 being about 1 % of each channel's range in walking.
@@ -52,7 +53,9 @@ typedef struct {
     double slow_twitch[WALKER_MAX_MUSCLES]; /* each muscle's slow-twitch fraction (Uchida 2016) */
     double sensor_noise;                    /* 0: exact sensors; else the level (see above) */
     uint64_t noise_seed;
-    double init_speed_m_s; /* the pelvis COM's forward speed at the start (WALKER_INIT_SPEED_M_S) */
+    double init_speed_m_s; /* the pelvis COM's forward speed at the start: walker_init's
+                              velocities times init_speed_m_s / WALKER_INIT_SPEED_M_S (the same
+                              gait, faster; patient_params_from: WALKER_INIT_SPEED_M_S) */
 } patient_params;
 
 /* The noise SDs at level 1 (patient_params.sensor_noise), one per kind of reading. */

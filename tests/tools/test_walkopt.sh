@@ -103,12 +103,20 @@ grep -q '^# .*--push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 --sensor-noise 1 (
 cmp -s <(grep -v '^#' "$tmp/n1.yaml") <(grep -v '^#' "$tmp/n3.yaml") || fail "with noise, jobs 1 and 3 differ"
 $opt "${walking[@]}" --generations 2 --jobs 2 --push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 -o "$tmp/n0.yaml" >/dev/null
 [ "$(cost "$tmp/n1.yaml")" != "$(cost "$tmp/n0.yaml")" ] || fail "sensor noise has no effect on the cost"
+$opt "${walking[@]}" --generations 2 --jobs 2 --push-off-scales 0.8,1.2 --init-speeds 1.1 -o "$tmp/n2.yaml" >/dev/null
+[ "$(cost "$tmp/n2.yaml")" != "$(cost "$tmp/n0.yaml")" ] || fail "the second starting speed is not walked"
+# the noise streams follow the generation: a resumed noisy run is the run that did not stop
+$opt "${walking[@]}" --generations 1 --jobs 2 --push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 --sensor-noise 1 -o "$tmp/n4.yaml" >/dev/null
+$opt "${walking[@]}" --generations 2 --jobs 2 --push-off-scales 0.8,1.2 --init-speeds 1.1,1.5 --sensor-noise 1 -o "$tmp/n4.yaml" --resume >/dev/null
+cmp -s <(grep -v '^#' "$tmp/n1.yaml") <(grep -v '^#' "$tmp/n4.yaml") || fail "a resumed noisy run differs"
 for bad in 0.4 2.1 1.1,,1.5 1.3, x 1,1,1,1,1,1,1,1,1; do
     if $opt "${common[@]}" -o "$tmp/x.yaml" --init-speeds "$bad" 2>"$tmp/err"; then fail "--init-speeds $bad accepted"; fi
     grep -q "^ankle-walkopt: --init-speeds $bad: needs 1..8 speeds in \[0.5, 2\] m/s" "$tmp/err" ||
         fail "--init-speeds $bad: $(cat "$tmp/err")"
 done
 for bad in -1 11 nan; do
-    if $opt "${common[@]}" -o "$tmp/x.yaml" --sensor-noise "$bad" 2>/dev/null; then fail "--sensor-noise $bad accepted"; fi
+    if $opt "${common[@]}" -o "$tmp/x.yaml" --sensor-noise "$bad" 2>"$tmp/err"; then fail "--sensor-noise $bad accepted"; fi
+    grep -q "^ankle-walkopt: --sensor-noise needs a level in \[0, 10\], got '$bad'$" "$tmp/err" ||
+        fail "--sensor-noise $bad: $(cat "$tmp/err")"
 done
 echo "test_walkopt: ok"

@@ -286,12 +286,25 @@ def test_sil_result_lists_its_measures():
     ({"rate": "fast"}, ["--rate", "fast"]),
     ({"faults": ["angle-nan@99"], "duration": 5}, ["--fault", "angle-nan@99", "--duration", "5"]),
     ({"faults": ["bogus"]}, ["--fault", "bogus"]),
+    ({"sensor_noise": 11}, ["--sensor-noise", "11"]),
+    ({"init_speed": 0.1}, ["--init-speed", "0.1"]),
 ])
 def test_sil_option_refused_as_ankle_sil_refuses_it(options, cli):
     with pytest.raises(ankle_ctl.AnkleError) as e:
         ankle_ctl.run_sil(**options)
     err = ankle_sil(*cli).stderr.splitlines()[0]
     assert err == "ankle-sil: " + str(e.value)
+
+
+def test_sil_noise_and_starting_speed_as_ankle_sil():
+    """The walker's perturbations reach the run and match ankle-sil's."""
+    r = ankle_ctl.run_sil(plant="walker", duration=4, sensor_noise=1, init_speed=1.1, seed=3)
+    cli = json.loads(ankle_sil("--plant", "walker", "--duration", "4", "--sensor-noise", "1",
+                               "--init-speed", "1.1", "--seed", "3", "--json").stdout)
+    exact = ankle_ctl.run_sil(plant="walker", duration=4)
+    key = "metabolic_cost_j_per_kg_m"
+    assert r[key] == pytest.approx(cli[key], abs=1e-4)
+    assert r[key] != pytest.approx(exact[key], abs=1e-4)
 
 
 def test_sil_unknown_option_and_missing_profile(tmp_path):

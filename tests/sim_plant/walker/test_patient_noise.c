@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "sim_plant/rng/rng.h"
 #include "sim_plant/walker/patient.h"
 #include "tests/test_util.h"
 
@@ -21,43 +22,110 @@ static void params(patient_params *p, double noise, uint64_t seed)
     p->noise_seed = seed;
 }
 
-/* The SD of reading - exact over n readings of one frozen state. */
-static void reading_sd(double noise, double *load_sd, double *tilt_sd, double *force_sd)
+/* Every reading of reflex_sensors with the SD its noise should have at level 1 (0: none). */
+typedef struct {
+    const char *name;
+    double (*get)(const reflex_sensors *, int);
+    int n; /* how many: legs or muscles */
+    double sd;
+} channel;
+
+static double load(const reflex_sensors *r, int i)
+{
+    return r->load_bw[i];
+}
+static double foot(const reflex_sensors *r, int i)
+{
+    return r->foot_pos[i];
+}
+static double knee(const reflex_sensors *r, int i)
+{
+    return r->knee_rad[i];
+}
+static double force(const reflex_sensors *r, int i)
+{
+    return r->force_norm[i];
+}
+static double length(const reflex_sensors *r, int i)
+{
+    return r->length_norm[i];
+}
+static double velocity(const reflex_sensors *r, int i)
+{
+    return r->velocity_norm[i];
+}
+static double tilt(const reflex_sensors *r, int i)
+{
+    return (void)i, r->tilt_rad;
+}
+static double tilt_rate(const reflex_sensors *r, int i)
+{
+    return (void)i, r->tilt_rate_rad_s;
+}
+static double phase(const reflex_sensors *r, int i)
+{
+    return r->phase[i];
+}
+
+/* The SD of each reading's error over n readings of one frozen state
+ * (sd[c][i], channel c, leg or muscle i) at the level. */
+static void reading_sd(double level, const channel *ch, int n_ch, double sd[][WALKER_MAX_MUSCLES])
 {
     static patient_params p, exact;
     static patient_state s, e;
-    params(&p, noise, 3);
+    params(&p, level, 3);
     params(&exact, 0.0, 3);
-    patient_init(&s, &p);
     patient_init(&e, &exact);
+    for (int k = 0; k < 100; k++) { /* 0.1 s: the right foot takes the load */
+        patient_control(&e, &exact);
+        patient_substep(&e, &exact, 0.0, DT_CTL_S);
+    }
     reflex_sensors ref, in;
     patient_sense(&e, &exact, &ref);
-    double l2 = 0, t2 = 0, f2 = 0;
-    const int n = 20000;
-    for (int i = 0; i < n; i++) {
+    assert_true(ref.load_bw[0] > 0.3); /* so no noisy reading sits at its floor of 0 */
+    s = e;                             /* the same state, the noisy stream */
+    s.noise_rng = rng_seed(p.noise_seed);
+    memset(sd, 0, sizeof(double) * WALKER_MAX_MUSCLES * (size_t)n_ch);
+    const int n = 4000;
+    for (int k = 0; k < n; k++) {
         patient_sense(&s, &p, &in);
-        l2 += pow(in.load_bw[0] - ref.load_bw[0], 2);
-        t2 += pow(in.tilt_rad - ref.tilt_rad, 2);
-        f2 += pow(in.force_norm[3] - ref.force_norm[3], 2);
-        assert_true(in.phase[0] == ref.phase[0]); /* the phase is a clock: no noise */
+        for (int c = 0; c < n_ch; c++)
+            for (int i = 0; i < ch[c].n; i++)
+                sd[c][i] += pow(ch[c].get(&in, i) - ch[c].get(&ref, i), 2) / n;
     }
-    *load_sd = sqrt(l2 / n), *tilt_sd = sqrt(t2 / n), *force_sd = sqrt(f2 / n);
+    for (int c = 0; c < n_ch; c++)
+        for (int i = 0; i < ch[c].n; i++)
+            sd[c][i] = sqrt(sd[c][i]);
 }
 
 static void test_noise_has_the_stated_size(void **state)
 {
     (void)state;
-    const patient_noise_sd *sd = &patient_noise_level1;
-    for (double level = 0.5; level <= 2.0; level *= 2) {
-        double l, t, f;
-        reading_sd(level, &l, &t, &f);
-        assert_near(l, level * sd->load_bw, 0.03 * level * sd->load_bw);
-        assert_near(t, level * sd->tilt_rad, 0.03 * level * sd->tilt_rad);
-        assert_near(f, level * sd->force_fmax, 0.03 * level * sd->force_fmax);
+    const patient_noise_sd *l1 = &patient_noise_level1;
+    static patient_params p;
+    params(&p, 0.0, 3);
+    const int nm = p.wk.n_muscles;
+    const channel ch[] = {
+        {"load_bw", load, 1, l1->load_bw}, /* the stance leg's: the swing leg's sits at 0 */
+        {"foot_pos", foot, 2, l1->foot_pos_leg},
+        {"knee_rad", knee, 2, l1->knee_rad},
+        {"force_norm", force, nm, l1->force_fmax},
+        {"length_norm", length, nm, l1->length_lopt},
+        {"velocity_norm", velocity, nm, l1->velocity_lopt_s},
+        {"tilt_rad", tilt, 1, l1->tilt_rad},
+        {"tilt_rate", tilt_rate, 1, l1->tilt_rate_rad_s},
+        {"phase", phase, 2, 0.0}, /* a clock: no noise */
+    };
+    const int n_ch = (int)(sizeof ch / sizeof ch[0]);
+    double sd[sizeof ch / sizeof ch[0]][WALKER_MAX_MUSCLES];
+    for (double level = 0.0; level <= 2.0; level += 1.0) {
+        reading_sd(level, ch, n_ch, sd);
+        for (int c = 0; c < n_ch; c++)
+            for (int i = 0; i < ch[c].n; i++)
+                if (!(fabs(sd[c][i] - level * ch[c].sd) <= 0.06 * level * ch[c].sd))
+                    fail_msg("level %g: %s[%d] has noise SD %g, not %g", level, ch[c].name, i,
+                             sd[c][i], level * ch[c].sd);
     }
-    double l, t, f;
-    reading_sd(0.0, &l, &t, &f);
-    assert_true(l == 0.0 && t == 0.0 && f == 0.0);
 }
 
 /* The walker's pose after 0.5 s of its own control and no prosthesis torque. */
@@ -90,8 +158,8 @@ static void test_noise_repeats_for_a_seed(void **state)
     assert_memory_equal(exact, off, sizeof exact); /* no noise: the seed does nothing */
 }
 
-/* The forward velocity of every body's COM at the start. */
-static void start_velocities(double speed_m_s, double *vx)
+/* Every body's COM velocity at the start. */
+static void start_velocities(double speed_m_s, double *vx, double *vy)
 {
     static patient_params p;
     static patient_state s;
@@ -101,18 +169,23 @@ static void start_velocities(double speed_m_s, double *vx)
     mbody_kin k;
     mbody_kinematics(&p.wk.mb, s.w.q, s.w.qd, &k);
     memcpy(vx, k.vx, sizeof k.vx);
+    memcpy(vy, k.vy, sizeof k.vy);
 }
 
 static void test_starting_speed(void **state)
 {
     (void)state;
-    double v0[MBODY_MAX_BODIES], v[MBODY_MAX_BODIES];
-    start_velocities(WALKER_INIT_SPEED_M_S, v0);
+    double vx0[MBODY_MAX_BODIES], vy0[MBODY_MAX_BODIES], vx[MBODY_MAX_BODIES], vy[MBODY_MAX_BODIES];
+    start_velocities(WALKER_INIT_SPEED_M_S, vx0, vy0);
     for (double speed = 0.8; speed <= 1.6; speed += 0.4) {
-        start_velocities(speed, v);
-        /* the whole body moves speed - 1 m/s faster: the same gait, carried along */
-        for (int b = 0; b < WALKER_B_FOOT_L + 1; b++)
-            assert_near(v[b] - v0[b], speed - WALKER_INIT_SPEED_M_S, 1e-12);
+        start_velocities(speed, vx, vy);
+        /* the same gait, faster: every body's velocity scaled, so the stance
+         * foot moves no more than it did (and the pelvis at speed) */
+        const double k = speed / WALKER_INIT_SPEED_M_S;
+        for (int b = 0; b <= WALKER_B_FOOT_L; b++) {
+            assert_near(vx[b], k * vx0[b], 1e-12);
+            assert_near(vy[b], k * vy0[b], 1e-12);
+        }
     }
 }
 

@@ -364,8 +364,9 @@ def _option_text(value):
 def run_sil(faults=(), speed_changes=(), **options):
     """Run the SIL as ankle-sil does with the same options: keyword names are
     ankle-sil's without the dashes, '_' for '-' (plant, walker_params,
-    driver, profile, out, strides, duration, rate, seed, stride_time,
-    stop_at); faults and speed_changes are lists of ankle-sil's --fault and
+    driver, profile, out, push_off_scale, sensor_noise, init_speed, strides,
+    duration, rate, seed, stride_time, stop_at, pil, qemu; an unknown name
+    is refused with the list); faults and speed_changes are lists of ankle-sil's --fault and
     --speed-change values. Relative paths, and ankle-sil's default walker
     parameters, are from the working directory. Raises ArgumentError for an
     option refused, SilError for a run that could not run."""

@@ -184,6 +184,11 @@ static void test_the_shipped_objectives(void **state)
         {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true},
         {"profiles/objectives/pow_continued.yaml", 0, 0, true},
     };
+    tune_objective pow;
+    sy_error pe;
+    assert_int_equal(tune_objective_load("profiles/objectives/pow.yaml", &pow, &pe), 0);
+    /* Eq. 1: tracking dominates, metabolic cost at weight 1 (profiles/objectives/README.md) */
+    assert_true(pow.weight[TUNE_T_TRACKING] >= 10.0 && pow.weight[TUNE_T_METABOLIC] == 1.0);
     for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
         tune_objective o;
         sy_error e;
@@ -192,6 +197,9 @@ static void test_the_shipped_objectives(void **state)
             sy_format_error(&e, m, sizeof m);
             fail_msg("%s", m);
         }
+        /* one objective for every condition: only the condition terms differ */
+        assert_memory_equal(o.weight, pow.weight, sizeof o.weight);
+        assert_true(o.fall == pow.fall);
         assert_int_equal(o.n_conditions, shipped[i].n);
         double share = 0;
         for (int c = 0; c < o.n_conditions; c++)

@@ -489,7 +489,7 @@ static void list_text(const char *option, const value_list *l, char *buf, size_t
 {
     buf[0] = '\0';
     for (int k = 0, at = 0; k < l->n && (size_t)at < n; k++)
-        at += snprintf(buf + at, n - (size_t)at, "%s%g", k ? "," : option, l->v[k]);
+        at += snprintf(buf + at, n - (size_t)at, "%s%.15g", k ? "," : option, l->v[k]);
 }
 
 /* The best set so far to --out, headed by how to reproduce it, then the optimiser state. */
@@ -499,13 +499,13 @@ static int save_result(const walkopt *w)
     double best;
     walker_params_set set;
     candidate(&w->pb, cmaes_best(w->c, &best), &set);
-    char scales[MAX_LIST_VALUES * 12 + 32] = "", speeds[MAX_LIST_VALUES * 12 + 32] = "",
+    char scales[MAX_LIST_VALUES * 24 + 32] = "", speeds[MAX_LIST_VALUES * 24 + 32] = "",
                                        noise[40] = "";
-    char header[1200], err[600];
+    char header[1600], err[600];
     list_text(" --push-off-scales ", &o->scales, scales, sizeof scales);
     list_text(" --init-speeds ", &o->speeds, speeds, sizeof speeds);
     if (o->sensor_noise > 0.0)
-        snprintf(noise, sizeof noise, " --sensor-noise %g", o->sensor_noise);
+        snprintf(noise, sizeof noise, " --sensor-noise %.15g", o->sensor_noise);
     snprintf(header, sizeof header,
              "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
              "Reproduce: build/ankle-walkopt --init %s -o %s --profile %s --seed %llu\n"

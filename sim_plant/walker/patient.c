@@ -91,8 +91,8 @@ static void sensors(const patient_state *s, const patient_params *p, reflex_sens
     in->tilt_rate_rad_s = s->w.qd[WALKER_TILT];
 }
 
-/* The same gait, every velocity times k: the stance foot stays planted. */
-static void start_faster(walker_state *w, double k)
+/* The same gait, every velocity times k (faster or slower): the stance foot stays planted. */
+static void scale_start_velocity(walker_state *w, double k)
 {
     for (int j = 0; j < WALKER_DOF; j++)
         w->qd[j] *= k;
@@ -109,7 +109,7 @@ void patient_init(patient_state *s, const patient_params *p)
 {
     memset(s, 0, sizeof *s);
     walker_init(&s->w, &p->wk, p->init_offsets_rad, p->a0);
-    start_faster(&s->w, p->init_speed_m_s / WALKER_INIT_SPEED_M_S);
+    scale_start_velocity(&s->w, p->init_speed_m_s / WALKER_INIT_SPEED_M_S);
     s->x_start_m = s->w.q[WALKER_X];
     s->noise_rng = rng_seed(p->noise_seed);
     reflex_sensors in;

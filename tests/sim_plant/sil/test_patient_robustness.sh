@@ -93,5 +93,11 @@ if $sil --plant walker --profile "$hot/hot.yaml" --push-off-scale 1.2 --duration
 fi
 grep -q "the profile with its push-off scaled by 1.2: pattern peak above the profile's torque limit" /tmp/po_err.$$ ||
     fail "scaled past the limit: $(cat /tmp/po_err.$$)"
+# the bench's hip robot has no senses to perturb and walks at its own speed: refused, with why
+for opt in "--sensor-noise 1" "--init-speed 1.2"; do
+    # shellcheck disable=SC2086
+    if $sil --plant bench --duration 1 $opt >/dev/null 2>/tmp/po_err.$$; then fail "bench $opt accepted"; fi
+    grep -q "are the walker's: use --plant walker" /tmp/po_err.$$ || fail "bench $opt: $(cat /tmp/po_err.$$)"
+done
 rm -rf "$hot" /tmp/po_err.$$
 echo "test_patient_robustness: ok"

@@ -98,7 +98,7 @@ static void walker_csv_header(FILE *f, const walker_model *wk)
 {
     fprintf(f, "t_s,x_m,y_m,tilt_deg,hip_r_deg,knee_r_deg,ankle_r_deg,hip_l_deg,"
                "knee_l_deg,ankle_l_deg,grf_x_r_n,grf_y_r_n,grf_x_l_n,grf_y_l_n,"
-               "state_r,state_l,knee_load_r_n,knee_load_l_n");
+               "state_r,state_l,knee_load_r_n,knee_load_l_n,wbam_kgm2_s");
     for (int m = 0; m < wk->n_muscles; m++)
         fprintf(f, ",u_%s_%s", wk->muscle[m].name, wk->muscle[m].leg ? "l" : "r");
     fprintf(f, "\n");
@@ -151,7 +151,7 @@ static void log_can(sil_world *w)
         }
 }
 
-static void log_walker(FILE *f, const patient_state *ps, int n_muscles)
+static void log_walker(FILE *f, const patient_state *ps, const patient_params *pp)
 {
     const walker_state *ws = &ps->w;
     fprintf(f, "%.4f,%.4f,%.4f", ws->t_s, ws->q[WALKER_X], ws->q[WALKER_Y]);
@@ -161,7 +161,8 @@ static void log_walker(FILE *f, const patient_state *ps, int n_muscles)
             ws->grf[1][1], reflex_gait_state_name(patient_gait_state(ps, 0)),
             reflex_gait_state_name(patient_gait_state(ps, 1)), ws->knee_load_n[0],
             ws->knee_load_n[1]);
-    for (int m = 0; m < n_muscles; m++)
+    fprintf(f, ",%.4f", patient_wbam(ps, pp));
+    for (int m = 0; m < pp->wk.n_muscles; m++)
         fprintf(f, ",%.3f", ps->u[m]);
     fprintf(f, "\n");
 }
@@ -170,7 +171,7 @@ void sil_log_cycle(sil_world *w, double t_s, double tau_del_nm, bool frozen)
 {
     log_can(w);
     if (w->of.walker && !frozen)
-        log_walker(w->of.walker, &w->ps, w->pp.wk.n_muscles);
+        log_walker(w->of.walker, &w->ps, &w->pp);
     if (!w->of.log)
         return;
     (void)t_s;

@@ -191,6 +191,7 @@ static void test_out_dir_has_the_walker_report(void **state)
     long lines;
     snprintf(path, sizeof path, "%s/walker.csv", dir);
     assert_int_equal(count_in_file(path, "u_ta_l", &lines), 1); /* the header names the muscles */
+    assert_int_equal(count_in_file(path, "knee_load_l_n,wbam_kgm2_s,u_", &lines), 1);
     const long walked_ms = lround(r.pt.sim_s * 1000.0);
     assert_true(lines >= walked_ms && lines <= walked_ms + 2);
     snprintf(path, sizeof path, "%s/walker.svg", dir);

@@ -227,6 +227,19 @@ static const measure measures[] = {
     WALKER("stride_time_residual_s", stride_time_residual_s, M_DOUBLE),
     WALKER("strides_intact", strides_intact, M_INT),
     WALKER("strides_residual", strides_residual, M_INT),
+#define TRACKED(leg, leg_name, i, name)                                                            \
+    WALKER("tracking_rmse_" leg_name "_" name, tracking.channel_rmse[leg][i], M_DOUBLE)
+    TRACKED(0, "residual", 0, "hip_deg"),
+    TRACKED(0, "residual", 1, "knee_deg"),
+    TRACKED(0, "residual", 2, "ankle_deg"),
+    TRACKED(0, "residual", 3, "vgrf_bw"),
+    TRACKED(0, "residual", 4, "apgrf_bw"),
+    TRACKED(1, "intact", 0, "hip_deg"),
+    TRACKED(1, "intact", 1, "knee_deg"),
+    TRACKED(1, "intact", 2, "ankle_deg"),
+    TRACKED(1, "intact", 3, "vgrf_bw"),
+    TRACKED(1, "intact", 4, "apgrf_bw"),
+#undef TRACKED
 };
 #define N_MEASURES (sizeof measures / sizeof measures[0])
 

@@ -100,12 +100,30 @@ static json_t *json_fault_times(const sil_options *o, const sil_result *r)
     return a;
 }
 
+/* Each leg's RMSE per tracked channel against Bovi 2011. */
+static json_t *json_tracking_rmse(const patient_tracking *t)
+{
+    static const char *const leg_name[2] = {"residual", "intact"};
+    json_t *j = json_object();
+    for (int leg = 0; j && leg < 2; leg++) {
+        json_t *l = json_object();
+        for (int i = 0; l && i < PATIENT_TRACKED; i++)
+            if (json_object_set_new(l, patient_tracked_name[i],
+                                    json_out_fixed(t->channel_rmse[leg][i], i < 3 ? 3 : 4)) != 0)
+                l = json_out_merge(l, NULL);
+        if (!l || json_object_set_new(j, leg_name[leg], l) != 0)
+            return json_out_merge(j, NULL);
+    }
+    return j;
+}
+
 static json_t *json_walker(const sil_options *o, const patient_result *p)
 {
     json_t *j =
         json_pack("{s:o, s:o}", "sensor_noise", json_out_sig(o->sensor_noise, 6), "init_speed_m_s",
                   o->init_speed_m_s > 0.0 ? json_out_sig(o->init_speed_m_s, 6)
                                           : json_out_sig(WALKER_INIT_SPEED_M_S, 6));
+    j = json_out_merge(j, json_pack("{s:o}", "tracking_rmse", json_tracking_rmse(&p->tracking)));
     return json_out_merge(
         j,
         json_pack(

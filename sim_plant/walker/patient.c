@@ -297,6 +297,9 @@ static double mean_stride(const patient_state *s, int leg, double t_from, int *n
 #define TRACKING_SD_FLOOR_DEG 2.0
 #define TRACKING_SD_FLOOR_BW  0.05
 
+const char *const patient_tracked_name[PATIENT_TRACKED] = {"hip_deg", "knee_deg", "ankle_deg",
+                                                           "vgrf_bw", "apgrf_bw"};
+
 void patient_tracking_of(const patient_cycle_bins bins[2], patient_tracking *t)
 {
     static const size_t mean[PATIENT_TRACKED] = {
@@ -311,22 +314,29 @@ void patient_tracking_of(const patient_cycle_bins bins[2], patient_tracking *t)
                                                      TRACKING_SD_FLOOR_BW};
     double se_k = 0, se_g = 0, z2 = 0;
     int n_k = 0, n_g = 0;
-    for (int leg = 0; leg < 2; leg++)
+    for (int leg = 0; leg < 2; leg++) {
+        double se[PATIENT_TRACKED] = {0};
+        int n_leg = 0;
         for (int b = 0; b < PATIENT_BINS; b++) {
             if (!bins[leg].count[b])
                 continue;
             const double ph = (b + 0.5) / PATIENT_BINS;
+            n_leg++;
             for (int i = 0; i < PATIENT_TRACKED; i++) {
                 const double e =
                     bins[leg].sum[i][b] / bins[leg].count[b] - ref_interp(mean[i], ph) - offset[i];
                 const double z = e / fmax(ref_interp(sd[i], ph), floor_sd[i]);
                 z2 += z * z;
+                se[i] += e * e;
                 if (i < 3)
                     se_k += e * e, n_k++;
                 else
                     se_g += e * e, n_g++;
             }
         }
+        for (int i = 0; i < PATIENT_TRACKED; i++)
+            t->channel_rmse[leg][i] = n_leg ? sqrt(se[i] / n_leg) : 0;
+    }
     const int n = n_k + n_g;
     t->kinematics_rmse_deg = n_k ? sqrt(se_k / n_k) : 0;
     t->grf_rmse_bw = n_g ? sqrt(se_g / n_g) : 0;

@@ -84,7 +84,13 @@ typedef struct {
      * 2 deg and 0.05 BW (forces have no SD in swing); 1 = one SD off everywhere */
     double sd_normalised_error;
     int samples; /* bins x channels that had data */
+    /* per leg (0 residual, 1 intact) and channel, in patient_tracked_name's
+     * order and units: where the RMSEs above come from */
+    double channel_rmse[2][PATIENT_TRACKED];
 } patient_tracking;
+
+/* "hip_deg", "knee_deg", "ankle_deg", "vgrf_bw", "apgrf_bw" */
+extern const char *const patient_tracked_name[PATIENT_TRACKED];
 
 typedef struct {
     walker_state w;

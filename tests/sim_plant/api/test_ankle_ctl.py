@@ -266,6 +266,9 @@ def test_sil_matches_ankle_sil(plant, profile, seconds, faults):
                      "metabolic_cost_uchida2016_net_j_per_kg_m", "metabolic_cost_net_j_per_kg_m",
                      "tracking_error", "pelvis_tilt_mean_abs_deg"):
             assert r[name] == pytest.approx(j[name], abs=1e-4), name
+        for leg, channels in j["tracking_rmse"].items():  # flattened: tracking_rmse_<leg>_<channel>
+            for channel, v in channels.items():
+                assert r["tracking_rmse_%s_%s" % (leg, channel)] == pytest.approx(v, abs=1e-3)
         assert r["fell"] == 0.0 and math.isnan(r["t_fell_s"])
     else:
         assert "nonfinite" in r.fault_names and r.final_state == "FAULT"

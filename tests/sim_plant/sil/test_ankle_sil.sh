@@ -106,6 +106,17 @@ assert sorted(c) == ["load_lever", "rate_limit", "torque_limit"], c
 lever = c["load_lever"]
 assert lever["cycles"] > 0 and 0 < lever["fraction"] < 1 and 0 < lever["mean_nm"] <= lever["max_nm"], c
 PY
+# each leg's tracking per channel, the RMSE over the legs made of them
+python3 - "$out" <<'PY' || fail "tracking_rmse: $out"
+import json, math, sys
+w = json.loads(sys.argv[1])
+t = w["tracking_rmse"]
+angles, forces = ["hip_deg", "knee_deg", "ankle_deg"], ["vgrf_bw", "apgrf_bw"]
+assert sorted(t) == ["intact", "residual"] and all(sorted(t[l]) == sorted(angles + forces) for l in t), t
+rms = lambda keys: math.sqrt(sum(t[l][k] ** 2 for l in t for k in keys) / (2 * len(keys)))
+assert abs(rms(angles) - w["kinematics_rmse_deg"]) < 0.01 * w["kinematics_rmse_deg"], (rms(angles), w)
+assert abs(rms(forces) - w["grf_rmse_bw"]) < 0.01 * w["grf_rmse_bw"], (rms(forces), w)
+PY
 sil_expect 3 --duration 6 --fault driver-silent@3 --json
 [[ "$(outcome)" == "fault|faults latched: stale_driver; final state FAULT"* ]] || fail "fault: $(outcome)"
 sil_expect 4 --duration 6 --walker-params sim_plant/walker/params/walker.yaml --json

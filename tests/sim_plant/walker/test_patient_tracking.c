@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* The patient's tracking measures against Bovi 2011 (patient_tracking_of). */
+#include <math.h>
 #include <string.h>
 
 #include "sim_plant/analysis/refdata.h"
@@ -101,6 +102,34 @@ static void test_force_error_is_divided_by_the_floored_sd(void **state)
     assert_true(t.sd_normalised_error <= 4.0 * 2 / PATIENT_TRACKED + 1e-9); /* no SD below 0.05 */
 }
 
+static double knee_off_by_6_deg(int i, int b)
+{
+    (void)b;
+    return i == KNEE ? 6.0 : 0.0;
+}
+
+/* Each leg's channels: an error where it is, nothing elsewhere, and the
+ * RMSEs over the legs made of them. */
+static void test_each_channel_of_each_leg_is_reported(void **state)
+{
+    (void)state;
+    patient_cycle_bins bins[2];
+    fill(bins, 2, knee_off_by_6_deg);
+    for (int b = 0; b < PATIENT_BINS; b++)
+        bins[0].sum[VGRF][b] += 2 * 0.2; /* the residual leg's vertical force 0.2 BW high */
+    patient_tracking t;
+    patient_tracking_of(bins, &t);
+    for (int leg = 0; leg < 2; leg++)
+        for (int i = 0; i < PATIENT_TRACKED; i++) {
+            const double want = i == KNEE ? 6.0 : i == VGRF && leg == 0 ? 0.2 : 0.0;
+            assert_near(t.channel_rmse[leg][i], want, 1e-6);
+        }
+    assert_near(t.kinematics_rmse_deg, sqrt(2 * 36.0 / 6), 1e-6);
+    assert_near(t.grf_rmse_bw, sqrt(0.04 / 4), 1e-9);
+    assert_string_equal(patient_tracked_name[KNEE], "knee_deg");
+    assert_string_equal(patient_tracked_name[APGRF], "apgrf_bw");
+}
+
 /* Bins without samples (a stride that never reached them) count for nothing. */
 static void test_empty_bins_are_left_out(void **state)
 {
@@ -129,6 +158,7 @@ int main(void)
         cmocka_unit_test(test_one_sd_off_scores_one_per_channel),
         cmocka_unit_test(test_force_error_is_divided_by_the_floored_sd),
         cmocka_unit_test(test_empty_bins_are_left_out),
+        cmocka_unit_test(test_each_channel_of_each_leg_is_reported),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -247,7 +247,7 @@ stm32f4 mcu:
 	@$(MAKE) --no-print-directory $(addprefix $(MCU_B)/,$(addsuffix .elf,$(MCU_IMAGES)))
 
 # ---- goals -----------------------------------------------------------------------
-.PHONY: tune-study stm32f4 mcu all sil compare test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
+.PHONY: check-build tune-study stm32f4 mcu all sil compare test test-socketcan check cross layers bench mutate fuzz fuzz-run fuzz-smoke install deb deb-host-programs \
         format format-check lint deps-run deps-test clean run-tests profiles
 all: deps-run
 	@$(MAKE) --no-print-directory $(TOOLS) $(B)/$(SO_NAME)
@@ -302,7 +302,14 @@ lint:
 	  --std=c11 --inline-suppr -I. --suppress=missingIncludeSystem --suppress=ctuuninitvar \
 	  $(filter %.c,$(SOURCES)) && echo "cppcheck: ok"
 
+# `make check` builds everything its steps run first, on every core (JOBS,
+# default all; make's jobserver), then runs the steps in order; the tests
+# run TEST_JOBS at a time (tools/run-tests.sh).
+JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+CHECK_BUILD = $(TEST_BINS) $(TOOLS) $(B)/$(SO_NAME) $(VM_BINS) $(TEST_HELPERS) \
+               $(addprefix $(MCU_B)/,$(addsuffix .elf,$(MCU_IMAGES))) $(addprefix $(B)/fuzz/,$(FUZZERS))
 check: deps-test
+	@$(MAKE) --no-print-directory -j$(JOBS) check-build
 	@$(MAKE) --no-print-directory format-check lint layers cross fuzz-smoke run-tests
 
 # The study's seven conditions with ankle-tune (tools/tune-study.sh): about
@@ -448,5 +455,7 @@ fuzz:
 	@$(MAKE) --no-print-directory fuzz-run SECONDS=$(FUZZ_SECONDS)
 fuzz-smoke:
 	@$(MAKE) --no-print-directory fuzz-run SECONDS=$(FUZZ_SMOKE_SECONDS)
+
+check-build: $(CHECK_BUILD) # here, below every variable it names
 
 -include $(shell find $(B) -name '*.d' 2>/dev/null)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
+# run-tests: one-lane
 # ankle-report: two SIL runs side by side (their --out folders), a SIL run
 # with a fault, and a trial's telemetry from ankle-fw against the drive
 # emulator; what it draws is checked against what the runs say of

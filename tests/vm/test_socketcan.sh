@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
+# run-tests: one-lane
 # The SocketCAN backend on a real kernel CAN stack (vcan0, and two emulated
 # SJA1000 controllers can0 and can1 at 1 Mbit/s, in a QEMU VM whose clock
 # follows its instruction count, so the verdicts do not depend on the

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
+# run-tests: one-lane
 # The VM harness must fail when a test inside the VM fails (here: a test run
 # against an interface that does not exist) and name the failure.
 set -uo pipefail

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
+# run-tests: one-lane
 # The arm64 build of ankle-fw and ankle-mitemu (make ARCH=arm64, Debian's
 # cross compiler and multiarch libyaml) run under qemu-aarch64 against each
 # other over the unix: link: the arm64 firmware reaches ACTIVE and stops with

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
+# run-tests: one-lane
 # make install and make deb on this machine (the package on a system that
 # boots systemd: tests/vm/test_package.sh):
 #   1. tools/deb-version.sh: releases, commits after one, no tag, dirty trees;

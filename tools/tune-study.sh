@@ -8,6 +8,11 @@
 # (profiles/objectives/pow_continued.yaml). Then a table of every condition's
 # tuned measures with the spread over its seeds, and each variant's own term
 # against the control's seeds (OUT/summary.md).
+# A condition already done in OUT (its line in OUT/times.txt, written when
+# its ankle-tune finished, and its profile.yaml) is kept, so a study that was
+# stopped goes on where it stopped; when POW runs again, every condition that
+# starts from it runs again too. Delete OUT/C to run condition C again (with
+# other options, say).
 # Usage: tools/tune-study.sh OUT [ankle-tune options...]   (make tune-study)
 set -euo pipefail
 out=${1:?usage: tools/tune-study.sh OUT [ankle-tune options]}
@@ -17,9 +22,16 @@ tune=build/ankle-tune
 params=sim_plant/walker/params
 mkdir -p "$out"
 times="$out/times.txt"
-: >"$times"
+touch "$times"
+pow_ran=0
 one() { # CONDITION PROFILE WALKER
     local t0=$SECONDS
+    if [ -s "$out/$1/profile.yaml" ] && grep -q "^$1 " "$times" && { [ $pow_ran -eq 0 ] || [ "$1" = pass ]; }; then
+        echo "== $1: kept from an earlier run ($out/$1)" >&2
+        return
+    fi
+    if [ "$1" = pow ]; then pow_ran=1; fi
+    sed -i "/^$1 /d" "$times"
     echo "== $1" >&2
     $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
         >"$out/$1.log"

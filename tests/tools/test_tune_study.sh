@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# tools/tune-study.sh (make tune-study) with a search of one generation: the
+# eight conditions in the study's order, the variants from the tuned POW,
+# the summary's tables; a second run keeps every finished condition; a
+# condition removed runs again alone; POW run again takes every condition
+# that starts from it along (PASS stays).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+out=$tmp/s
+conditions="pow pass pow_continued mc ijl rjl irjl dynbal"
+study() { tools/tune-study.sh "$out" --generations 1 --seeds 1 --rounds 1 --population 2 \
+    --evaluation 1 --check 1 --no-report --jobs 1 >"$tmp/out" 2>"$tmp/err" || fail "tune-study: $(tail -n 5 "$tmp/err")"; }
+ran() { grep '^== ' "$tmp/err" | grep -v 'kept from an earlier run' | sed 's/^== //' | tr '\n' ' '; }
+kept() { grep -c 'kept from an earlier run' "$tmp/err" || true; }
+
+study
+[ "$(ran)" = "$conditions " ] || fail "first run ran: $(ran)"
+[ "$(cut -d' ' -f1 "$out/times.txt" | tr '\n' ' ')" = "$conditions " ] || fail "times: $(cat "$out/times.txt")"
+rows=$(awk '/^\| condition \| metabolic/ { t = 1; next } t && /^$/ { exit } t && /^\| [A-Z]/ { n++ } END { print n + 0 }' "$out/summary.md")
+[ "$rows" = 8 ] || fail "the conditions' table has $rows rows: $(cat "$out/summary.md")"
+grep -q '^| IRJL | knee_residual_bw |' "$out/summary.md" || fail "no IRJL row in the variants' table"
+for c in pow_continued mc ijl rjl irjl dynbal; do # each variant's base is the tuned POW pair
+    grep -qF "# Base profile $out/pow/profile.yaml, walker set $out/pow/walker.yaml;" "$out/$c/profile.yaml" ||
+        fail "$c does not start from the tuned POW: $(sed -n 3p "$out/$c/profile.yaml")"
+done
+grep -qF "# Base profile profiles/pass.yaml," "$out/pass/profile.yaml" || fail "PASS's base: $(sed -n 3p "$out/pass/profile.yaml")"
+cp "$out/summary.md" "$tmp/summary1.md"
+
+study
+[ -z "$(ran)" ] && [ "$(kept)" = 8 ] || fail "second run ran '$(ran)', kept $(kept)"
+cmp -s "$out/summary.md" "$tmp/summary1.md" || fail "the summary changed with nothing run"
+
+rm -rf "$out/mc"
+study
+[ "$(ran)" = "mc " ] && [ "$(kept)" = 7 ] || fail "mc removed: ran '$(ran)', kept $(kept)"
+[ "$(grep -c '' "$out/times.txt")" = 8 ] || fail "times after mc again: $(cat "$out/times.txt")"
+
+rm -rf "$out/pow"
+study
+[ "$(ran)" = "pow pow_continued mc ijl rjl irjl dynbal " ] && [ "$(kept)" = 1 ] ||
+    fail "pow removed: ran '$(ran)', kept $(kept)"
+echo "test_tune_study: ok"

@@ -10,4 +10,4 @@ weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1}
 condition: [{term: knee_residual, share: 0.2}]
 tune: {timing: true, peaks: true, pd: true, walker: true}
 bounds: {peak_torque_nm: 127, rate_clipped_fraction: 0.05, penalty: 100}
-optimiser: {seed: 401, seeds: 3, generations: 20, rounds: 2, tolerance: 0.005, sigma: 0.1}
+optimiser: {seed: 401, seeds: 3, generations: 40, rounds: 2, tolerance: 0.005, sigma: 0.1}

@@ -8,11 +8,12 @@
 # (profiles/objectives/pow_continued.yaml). Then a table of every condition's
 # tuned measures with the spread over its seeds, and each variant's own term
 # against the control's seeds (OUT/summary.md).
-# A condition already done in OUT (its line in OUT/times.txt, written when
-# its ankle-tune finished, and its profile.yaml) is kept, so a study that was
-# stopped goes on where it stopped; when POW runs again, every condition that
-# starts from it runs again too. Delete OUT/C to run condition C again (with
-# other options, say).
+# A condition already done in OUT is kept, so a study that was stopped goes
+# on where it stopped: done means its line in OUT/times.txt (written when its
+# ankle-tune finished) and OUT/C/inputs (the options and the SHA-256 of its
+# objective, base profile and walker set) the same as this run's. So other
+# options, an edited objective or a POW tuned again (the variants' base) run
+# the condition again; a rebuilt ankle-tune does not (delete OUT/C for that).
 # Usage: tools/tune-study.sh OUT [ankle-tune options...]   (make tune-study)
 set -euo pipefail
 out=${1:?usage: tools/tune-study.sh OUT [ankle-tune options]}
@@ -23,18 +24,25 @@ params=sim_plant/walker/params
 mkdir -p "$out"
 times="$out/times.txt"
 touch "$times"
-pow_ran=0
+inputs() { # CONDITION PROFILE WALKER -> what its result depends on
+    printf 'options:'
+    printf ' %q' "${extra[@]}"
+    printf '\n'
+    sha256sum "profiles/objectives/$1.yaml" "$2" "$3"
+}
 one() { # CONDITION PROFILE WALKER
-    local t0=$SECONDS
-    if [ -s "$out/$1/profile.yaml" ] && grep -q "^$1 " "$times" && { [ $pow_ran -eq 0 ] || [ "$1" = pass ]; }; then
+    local t0=$SECONDS now
+    now=$(inputs "$@")
+    if grep -q "^$1 " "$times" && [ "$(cat "$out/$1/inputs" 2>/dev/null)" = "$now" ]; then
         echo "== $1: kept from an earlier run ($out/$1)" >&2
         return
     fi
-    if [ "$1" = pow ]; then pow_ran=1; fi
     sed -i "/^$1 /d" "$times"
+    rm -f "$out/$1/inputs"
     echo "== $1" >&2
     $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
         >"$out/$1.log"
+    printf '%s\n' "$now" >"$out/$1/inputs"
     echo "$1 $((SECONDS - t0))" >>"$times"
     tail -n 1 "$out/$1.log" >&2
 }
@@ -48,22 +56,20 @@ done
 # the table: the tuned point (seeds.csv's "best" row) and the range of the
 # seeds' own bests in the last round; the outcome of the 30 s check run of
 # the tuned pair (after.json)
-col() { # FILE NAME -> the column's index (1-based)
-    head -n 1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1
-}
+# (each awk finds its column by the header's name: `k` below)
+HEADER='FNR == 1 { k = 0; for (i = 1; i <= NF; i++) if ($i == name) k = i; if (!k) exit 1; next }'
 range() { # SEEDS_CSV COLUMN -> "min..max"
-    local k
-    k=$(col "$1" "$2")
-    awk -F, -v k="$k" 'NR > 1 && $2 != "best" && $4 == 1 { v = $k + 0; if (n++ == 0 || v < lo) lo = v; if (n == 1 || v > hi) hi = v }
+    awk -F, -v name="$2" "$HEADER"'
+        $2 != "best" && $4 == 1 { v = $k + 0; if (n++ == 0 || v < lo) lo = v; if (n == 1 || v > hi) hi = v }
         END { if (n) printf "%.3f..%.3f", lo, hi; else printf "no seed walked" }' "$1"
 }
 best() { # SEEDS_CSV COLUMN -> the best row's value
-    awk -F, -v k="$(col "$1" "$2")" '$2 == "best" { printf "%.3f", $k }' "$1"
+    awk -F, -v name="$2" "$HEADER"' $2 == "best" { printf "%.3f", $k }' "$1"
 }
 below_all() { # VARIANT_CSV CONTROL_CSV COLUMN -> yes when every seed of the first is below every seed of the second
-    awk -F, -v k="$(col "$1" "$3")" '
-        FNR == 1 { f++ } f == 1 && FNR > 1 && $2 != "best" && $4 == 1 { if (!n1++ || $k > hi) hi = $k }
-        f == 2 && FNR > 1 && $2 != "best" && $4 == 1 { if (!n2++ || $k < lo) lo = $k }
+    awk -F, -v name="$3" "$HEADER"'
+        FNR == 2 { f++ } f == 1 && $2 != "best" && $4 == 1 { if (!n1++ || $k > hi) hi = $k }
+        f == 2 && $2 != "best" && $4 == 1 { if (!n2++ || $k < lo) lo = $k }
         END { print (n1 && n2 && hi < lo) ? "yes" : "no" }' "$1" "$2"
 }
 json() { # FILE KEY -> value

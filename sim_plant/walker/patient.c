@@ -335,7 +335,7 @@ void patient_tracking_of(const patient_cycle_bins bins[2], patient_tracking *t)
             }
         }
         for (int i = 0; i < PATIENT_TRACKED; i++)
-            t->channel_rmse[leg][i] = n_leg ? sqrt(se[i] / n_leg) : 0;
+            t->channel_rmse[leg][i] = n_leg ? sqrt(se[i] / n_leg) : NAN;
     }
     const int n = n_k + n_g;
     t->kinematics_rmse_deg = n_k ? sqrt(se_k / n_k) : 0;

@@ -85,7 +85,8 @@ typedef struct {
     double sd_normalised_error;
     int samples; /* bins x channels that had data */
     /* per leg (0 residual, 1 intact) and channel, in patient_tracked_name's
-     * order and units: where the RMSEs above come from */
+     * order and units: where the RMSEs above come from; NaN for a leg with
+     * no bin sampled (--json: null) */
     double channel_rmse[2][PATIENT_TRACKED];
 } patient_tracking;
 

@@ -3,8 +3,9 @@
 # tools/tune-study.sh (make tune-study) with a search of one generation: the
 # eight conditions in the study's order, the variants from the tuned POW,
 # the summary's tables; a second run keeps every finished condition; a
-# condition removed runs again alone; POW run again takes every condition
-# that starts from it along (PASS stays).
+# condition that did not finish runs again alone; a changed tuned POW takes
+# every condition that starts from it along (PASS stays); other options run
+# everything again.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 tmp=$(mktemp -d)
@@ -12,7 +13,8 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 out=$tmp/s
 conditions="pow pass pow_continued mc ijl rjl irjl dynbal"
-study() { tools/tune-study.sh "$out" --generations 1 --seeds 1 --rounds 1 --population 2 \
+study_args=(--population 2)
+study() { tools/tune-study.sh "$out" --generations 1 --seeds 1 --rounds 1 "${study_args[@]}" \
     --evaluation 1 --check 1 --no-report --jobs 1 >"$tmp/out" 2>"$tmp/err" || fail "tune-study: $(tail -n 5 "$tmp/err")"; }
 ran() { grep '^== ' "$tmp/err" | grep -v 'kept from an earlier run' | sed 's/^== //' | tr '\n' ' '; }
 kept() { grep -c 'kept from an earlier run' "$tmp/err" || true; }
@@ -34,13 +36,18 @@ study
 [ -z "$(ran)" ] && [ "$(kept)" = 8 ] || fail "second run ran '$(ran)', kept $(kept)"
 cmp -s "$out/summary.md" "$tmp/summary1.md" || fail "the summary changed with nothing run"
 
-rm -rf "$out/mc"
+sed -i '/^ijl /d' "$out/times.txt" # as if the run had stopped during IJL
 study
-[ "$(ran)" = "mc " ] && [ "$(kept)" = 7 ] || fail "mc removed: ran '$(ran)', kept $(kept)"
-[ "$(grep -c '' "$out/times.txt")" = 8 ] || fail "times after mc again: $(cat "$out/times.txt")"
+[ "$(ran)" = "ijl " ] && [ "$(kept)" = 7 ] || fail "ijl unfinished: ran '$(ran)', kept $(kept)"
+[ "$(grep -c '' "$out/times.txt")" = 8 ] || fail "times after ijl again: $(cat "$out/times.txt")"
 
-rm -rf "$out/pow"
+sed -i '2a # tuned again' "$out/pow/profile.yaml" # the variants' base changed
+build/ankle-profile sign "$out/pow/profile.yaml" >/dev/null || fail "ankle-profile sign"
 study
-[ "$(ran)" = "pow pow_continued mc ijl rjl irjl dynbal " ] && [ "$(kept)" = 1 ] ||
-    fail "pow removed: ran '$(ran)', kept $(kept)"
+[ "$(ran)" = "pow_continued mc ijl rjl irjl dynbal " ] && [ "$(kept)" = 2 ] ||
+    fail "POW changed: ran '$(ran)', kept $(kept)"
+
+study_args=(--population 3)
+study
+[ "$(ran)" = "$conditions " ] || fail "other options: ran '$(ran)'"
 echo "test_tune_study: ok"

@@ -5,6 +5,7 @@
  * refused with their place. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -173,6 +174,54 @@ static int count_in_file(const char *path, const char *needle, long *lines)
     return n;
 }
 
+static int field_index(const char *header, const char *name, int *n_fields)
+{
+    int i = 0, found = -1;
+    const size_t len = strlen(name);
+    for (const char *p = header;; i++) {
+        const char *end = p + strcspn(p, ",\n");
+        if ((size_t)(end - p) == len && strncmp(p, name, len) == 0)
+            found = i;
+        if (*end != ',')
+            break;
+        p = end + 1;
+    }
+    *n_fields = i + 1;
+    return found;
+}
+
+/* Every row of walker.csv has the header's fields; the angular momentum
+ * column is finite and swings with the gait (a person's spans several
+ * kg*m^2/s in a stride), never the constant a dead column would be. */
+static void check_walker_rows(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    static char line[8192];
+    assert_non_null(fgets(line, sizeof line, f));
+    int n_fields;
+    const int k = field_index(line, "wbam_kgm2_s", &n_fields);
+    assert_true(k > 0);
+    double lo = INFINITY, hi = -INFINITY;
+    long rows = 0;
+    while (fgets(line, sizeof line, f)) {
+        int n = 1;
+        for (const char *c = line; *c; c++)
+            n += *c == ',';
+        assert_int_equal(n, n_fields);
+        const char *p = line;
+        for (int i = 0; i < k; i++)
+            p = strchr(p, ',') + 1;
+        const double L = strtod(p, NULL);
+        assert_true(isfinite(L) && fabs(L) < 50.0);
+        if (++rows > 1000) /* after the first second */
+            lo = fmin(lo, L), hi = fmax(hi, L);
+    }
+    fclose(f);
+    if (!(hi - lo > 2.0))
+        fail_msg("wbam_kgm2_s spans %g..%g", lo, hi);
+}
+
 static void test_out_dir_has_the_walker_report(void **state)
 {
     (void)state;
@@ -192,6 +241,7 @@ static void test_out_dir_has_the_walker_report(void **state)
     snprintf(path, sizeof path, "%s/walker.csv", dir);
     assert_int_equal(count_in_file(path, "u_ta_l", &lines), 1); /* the header names the muscles */
     assert_int_equal(count_in_file(path, "knee_load_l_n,wbam_kgm2_s,u_", &lines), 1);
+    check_walker_rows(path);
     const long walked_ms = lround(r.pt.sim_s * 1000.0);
     assert_true(lines >= walked_ms && lines <= walked_ms + 2);
     snprintf(path, sizeof path, "%s/walker.svg", dir);

@@ -145,6 +145,18 @@ static void test_empty_bins_are_left_out(void **state)
     patient_tracking_of(bins, &t);
     assert_int_equal(t.samples, (2 * PATIENT_BINS - PATIENT_BINS / 2) * PATIENT_TRACKED);
     assert_near(t.sd_normalised_error, 3.0 / PATIENT_TRACKED, 1e-6);
+    /* the intact leg's channels over its sampled bins only: the knee is one
+     * SD off in each, so its RMSE is the RMS of the SD over those bins */
+    double sd2 = 0;
+    for (int b = PATIENT_BINS / 2; b < PATIENT_BINS; b++)
+        sd2 += ref_interp(sd_field[KNEE], phase(b)) * ref_interp(sd_field[KNEE], phase(b));
+    assert_near(t.channel_rmse[1][KNEE], sqrt(sd2 / (PATIENT_BINS - PATIENT_BINS / 2)), 1e-6);
+    assert_near(t.channel_rmse[1][VGRF], 0.0, 1e-9);
+    for (int b = 0; b < PATIENT_BINS; b++)
+        bins[1].count[b] = 0;
+    patient_tracking_of(bins, &t); /* a leg with no data: no RMSE, the other leg's stays */
+    for (int i = 0; i < PATIENT_TRACKED; i++)
+        assert_true(isnan(t.channel_rmse[1][i]) && isfinite(t.channel_rmse[0][i]));
     memset(bins, 0, 2 * sizeof bins[0]);
     patient_tracking_of(bins, &t);
     assert_int_equal(t.samples, 0);

@@ -314,7 +314,7 @@ check: deps-test
 	@$(MAKE) --no-print-directory format-check lint layers cross fuzz-smoke run-tests
 
 # The study's seven conditions with ankle-tune (tools/tune-study.sh): about
-# 5 minutes each on two cores. TUNE_ARGS go to every ankle-tune run.
+# 3 to 13 minutes each on two cores (41 in all). TUNE_ARGS go to every ankle-tune run.
 TUNE_OUT ?= $(B)/tune-study
 tune-study: all
 	@tools/tune-study.sh $(TUNE_OUT) $(TUNE_ARGS)

@@ -71,7 +71,8 @@ stop_drive() {
 newest() { ls -t "$logs"/"$1"-vcan0-* 2>/dev/null | head -n 1; } # telemetry | frames
 start_fw() { # a manual start: a fresh start-limit count
     systemctl reset-failed "$fw" 2>/dev/null
-    systemctl start "$fw" || fail "systemctl start $fw failed: $(prop "$fw" Result)"
+    systemctl start "$fw" || fail "systemctl start $fw failed: $(prop "$fw" Result); its last messages: $(
+        journalctl --no-pager -q -o cat -u "$fw" -n 12 | tr '\n' '|')"
     is_state "$fw" active || fail "not active after the start: $(prop "$fw" ActiveState)"
     remember_run
     wait_for 20 in_fw_log "CALIBRATE -> STANDBY" || fail "never reached STANDBY"

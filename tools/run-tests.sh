@@ -9,14 +9,12 @@
 # something with the others so marked (the VM tooling and its image cache,
 # make's outputs in build/, build-arm64/, build/compare): those run one after
 # another, in their order here, in one lane; every other test runs beside
-# them. One marked `# run-tests: alone` runs after all the others, with
-# nothing beside it. A test's result never depends on which lane ran it.
+# them. A test's result never depends on which lane ran it.
 # Usage: tools/run-tests.sh BIN... [-- SCRIPT...]
 set -u
 jobs=${TEST_JOBS:-$(nproc 2>/dev/null || echo 1)}
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "run-tests: TEST_JOBS must be a positive integer, got '$jobs'" >&2; exit 2; }
 ONE_LANE_MARK='^# run-tests: one-lane$'
-ALONE_MARK='^# run-tests: alone$'
 
 names=() cmds=() one_lane=()
 scripts=0
@@ -25,14 +23,7 @@ for arg in "$@"; do
     names+=("$arg")
     if [ $scripts -eq 1 ]; then
         cmds+=("bash")
-        marks=$(head -n 30 "$arg" 2>/dev/null)
-        if grep -q "$ALONE_MARK" <<<"$marks"; then
-            one_lane+=(2)
-        elif grep -q "$ONE_LANE_MARK" <<<"$marks"; then
-            one_lane+=(1)
-        else
-            one_lane+=(0)
-        fi
+        if head -n 30 "$arg" 2>/dev/null | grep -q "$ONE_LANE_MARK"; then one_lane+=(1); else one_lane+=(0); fi
     else
         cmds+=("")
         one_lane+=(0)
@@ -69,7 +60,7 @@ next_free() {
     local i
     exec 9>>"$work/queue.lock" && flock 9 || return 1
     if [ -e "$work/queue" ]; then i=$(cat "$work/queue") || return 1; else i=0; fi
-    while [ "$i" -lt ${#names[@]} ] && [ "${one_lane[i]}" -ne 0 ]; do i=$((i + 1)); done
+    while [ "$i" -lt ${#names[@]} ] && [ "${one_lane[i]}" -eq 1 ]; do i=$((i + 1)); done
     echo $((i + 1)) >"$work/queue" || return 1
     exec 9>&-
     [ "$i" -lt ${#names[@]} ] && echo "$i"
@@ -77,7 +68,7 @@ next_free() {
 
 worker() { # FIRST_LANE: 1 runs the one-lane tests first
     if [ "$1" -eq 1 ]; then
-        for i in "${!names[@]}"; do [ "${one_lane[i]}" -ne 1 ] || run_one "$i"; done
+        for i in "${!names[@]}"; do [ "${one_lane[i]}" -eq 0 ] || run_one "$i"; done
     fi
     local i
     while i=$(next_free); do run_one "$i"; done
@@ -86,13 +77,11 @@ worker() { # FIRST_LANE: 1 runs the one-lane tests first
 echo "run-tests: ${#names[@]} tests, $jobs at a time"
 # the workers run in the background, so a signal reaches stop() at once
 if [ "$jobs" -eq 1 ]; then
-    for i in "${!names[@]}"; do [ "${one_lane[i]}" -eq 2 ] || run_one "$i"; done &
+    for i in "${!names[@]}"; do run_one "$i"; done &
 else
     worker 1 &
     for ((w = 1; w < jobs; w++)); do worker 0 & done
 fi
-wait
-for i in "${!names[@]}"; do [ "${one_lane[i]}" -ne 2 ] || run_one "$i"; done &
 wait
 
 passed=0 failed=0 failures=()

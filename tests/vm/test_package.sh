@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# run-tests: alone
-# (alone, after every other test: one parallel run in six failed its last start beside the others)
+# run-tests: one-lane
 # The Debian package (make deb) installed, started, stopped and purged on a
 # Debian 12 VM that boots systemd (tools/vm/systemd-vm.sh; the checks are
 # tests/vm/pkg_in_vm.sh), and then the same from `make install`. The first run builds the VM's root image (a few

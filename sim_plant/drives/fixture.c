@@ -8,6 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "hal/can_unix.h"
@@ -250,11 +252,23 @@ static can_port *open_port(const fixture_options *o, const fixture_drive *d, cha
     return can_socketcan_open(o->can, d->rx_ids, (size_t)d->n_rx_ids, err, n);
 }
 
+/* Resident code and data: a page of the program read from disk on its first
+ * use would hold the drive's reply back behind the disk (milliseconds in a
+ * VM whose clock runs on while it waits). Later allocations are not locked,
+ * so a small lock limit cannot make them fail. */
 static void go_realtime(const char *prog)
 {
     const struct sched_param sp = {.sched_priority = FIXTURE_FIFO_PRIORITY};
     if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
         fprintf(stderr, "%s: warning: no SCHED_FIFO: %s\n", prog, strerror(errno));
+    if (mlockall(MCL_CURRENT) != 0)
+        fprintf(stderr, "%s: warning: memory not locked: %s\n", prog, strerror(errno));
+}
+
+static long disk_faults(void)
+{
+    struct rusage ru;
+    return getrusage(RUSAGE_SELF, &ru) == 0 ? ru.ru_majflt : 0;
 }
 
 static void catch_stop_signals(void)
@@ -293,7 +307,9 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     f.rng = rng_seed(0);
     if (o->arrival_grid_us > 0)
         f.arrivals = malloc(FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals);
+    const long disk_faults_before = disk_faults();
     serve(&f);
+    st->disk_faults = (unsigned long)(disk_faults() - disk_faults_before);
     can_close(f.port);
     if (f.arrivals) {
         time_arrivals(&f, o->arrival_grid_us);

@@ -60,8 +60,9 @@ typedef struct {
     "  --can        a CAN interface (vcan0, can1) or unix:PATH (the other end of\n"                \
     "               ankle-fw --can unix:PATH)\n"                                                   \
     "  --duration   stop after S seconds (otherwise 2 s after the last frame received)\n"          \
-    "  --realtime   SCHED_FIFO priority 70 (below ankle-fw's 80), as a drive's own\n"              \
-    "               controller would answer: tests on a busy machine\n"                            \
+    "  --realtime   SCHED_FIFO priority 70 (below ankle-fw's 80) and the program's\n"              \
+    "               memory locked, as a drive's own controller would answer:\n"                    \
+    "               tests on a busy machine\n"                                                     \
     "  --joint      stiff: a foot held in a jig (default); free: a foot in the air\n"              \
     "  --reversed   the encoder counts against the torque (a polarity fault)\n"                    \
     "  --angle DEG  the joint's angle at the start (default 0)\n"                                  \
@@ -109,7 +110,8 @@ typedef struct {
 
 typedef struct {
     unsigned long frames_in, frames_out, send_failures, load_frames;
-    unsigned long arrivals; /* answered frames timed (--arrival-grid-us) */
+    unsigned long arrivals;    /* answered frames timed (--arrival-grid-us) */
+    unsigned long disk_faults; /* page faults that read from disk while serving */
     double arrival_p50_us, arrival_p99_us, arrival_p999_us, arrival_max_us;
 } fixture_stats;
 

@@ -237,8 +237,11 @@ ankle-report "$tel" --label trial -o trial.svg --html trial.html >report.out 2>&
 rows=$(($(wc -l <"$tel") - 2))
 grep -q "trial: ankle-fw, .*, $rows rows," trial.svg || fail "the report does not hold the $rows rows of $tel"
 misses=$(fw_log | sed -n 's/.*deadline misses \([0-9]*\),.*/\1/p')
-pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses; ankle-report read its $rows telemetry rows"
 wait_for 20 sh -c "! systemctl -q is-active $drive" || fail "the drive emulator still hears frames"
+# the emulator stands in for a drive's own controller: no reply of its waited on the disk
+faults=$(journalctl --no-pager -q -o cat -u "$drive" | sed -n 's/.*, \([0-9]*\) page faults from disk$/\1/p' | tail -n 1)
+[ "$faults" = 0 ] || fail "the drive emulator read pages from disk while it served: '$faults'"
+pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses; ankle-report read its $rows telemetry rows; the drive emulator read no page from disk"
 
 # ---- no drive: the self-check refuses, no loop ------------------------------------------------
 step no-drive

@@ -84,6 +84,7 @@ typedef struct {
     cmaes *c[TUNE_MAX_SEEDS];
     double *pop;         /* seeds x lambda rows of n */
     tune_measures *meas; /* their measures */
+    tune_measures *runs; /* each candidate's runs, one per case (candidate-major) */
     double *cost, *sorted;
     tune_progress prog;
     struct timespec t0;
@@ -91,12 +92,14 @@ typedef struct {
 
 /* ---- one candidate -------------------------------------------------------------- */
 
+/* Run i: candidate i / cases in case i % cases. */
 static void evaluate(void *ctx, int i, void *out)
 {
     const tuner *t = ctx;
+    const tune_case *k = &t->obj.cases[i % t->obj.n_cases];
     prof_profile p;
     walker_params_set w;
-    const double *z = t->pop + (size_t)i * (size_t)t->space.n;
+    const double *z = t->pop + (size_t)(i / t->obj.n_cases) * (size_t)t->space.n;
     if (tune_space_point(&t->space, z, &p, &w) != 0)
         return; /* out stays zero: not run */
     sil_options so;
@@ -105,6 +108,8 @@ static void evaluate(void *ctx, int i, void *out)
     so.walker_set = &w;
     so.profile = &p;
     so.duration_s = t->obj.evaluation_s;
+    so.init_speed_m_s = k->init_speed_m_s;
+    so.push_off_scale = k->push_off_scale;
     sil_result *r = malloc(sizeof *r);
     char err[600];
     const bool ran = r && sil_run(&so, r, err, sizeof err) == 0;
@@ -113,22 +118,27 @@ static void evaluate(void *ctx, int i, void *out)
     free(r);
 }
 
-/* Candidates 0..n-1 of t->pop into t->meas: this rank's share in its jobs,
- * then merged over the ranks. */
+/* Candidates 0..n-1 of t->pop into t->meas: each in every case, this rank's
+ * share of the runs in its jobs, merged over the ranks, then combined. */
 static int evaluate_all(tuner *t, int n)
 {
-    const size_t bytes = sizeof(tune_measures) * (size_t)n;
+    const int cases = t->obj.n_cases, runs = n * cases;
+    const size_t bytes = sizeof(tune_measures) * (size_t)runs;
     if (tune_dist_bcast(&t->dist, t->pop, sizeof(double) * (size_t)n * (size_t)t->space.n) != 0)
         return -1;
-    memset(t->meas, 0, bytes);
-    const int rc = pool_run(t->o.jobs, t->dist.rank, t->dist.size, n, sizeof(tune_measures),
-                            evaluate, t, t->meas);
+    memset(t->runs, 0, bytes);
+    const int rc = pool_run(t->o.jobs, t->dist.rank, t->dist.size, runs, sizeof(tune_measures),
+                            evaluate, t, t->runs);
     if (rc != 0) {
         /* its candidates would count as worst, and the result would depend on --jobs */
         fprintf(stderr, "ankle-tune: a worker process could not start or died: stopping\n");
         return -1;
     }
-    return tune_dist_merge(&t->dist, t->meas, bytes);
+    if (tune_dist_merge(&t->dist, t->runs, bytes) != 0)
+        return -1;
+    for (int i = 0; i < n; i++)
+        tune_measures_combine(t->runs + (size_t)i * (size_t)cases, cases, &t->meas[i]);
+    return 0;
 }
 
 /* ---- the protocol ----------------------------------------------------------------- */
@@ -454,9 +464,10 @@ static int allocate(tuner *t)
     const size_t n = (size_t)t->obj.opt.seeds * (size_t)t->lambda;
     t->pop = calloc(n * (size_t)t->space.n, sizeof(double));
     t->meas = calloc(n, sizeof(tune_measures));
+    t->runs = calloc(n * (size_t)t->obj.n_cases, sizeof(tune_measures));
     t->cost = calloc(n, sizeof(double));
     t->sorted = calloc(n, sizeof(double));
-    return t->pop && t->meas && t->cost && t->sorted ? 0 : -1;
+    return t->pop && t->meas && t->runs && t->cost && t->sorted ? 0 : -1;
 }
 
 static int make_out_dir(const char *dir)
@@ -560,6 +571,7 @@ static void clean_up(tuner *t)
         cmaes_free(t->c[s]);
     free(t->pop);
     free(t->meas);
+    free(t->runs);
     free(t->cost);
     free(t->sorted);
     tune_progress_free(&t->prog);
@@ -571,9 +583,9 @@ static int tune(tuner *t)
         return 1;
     if (t->dist.rank == 0)
         printf("ankle-tune: %s: %d numbers (%d of the profile), %d seeds x %d candidates, %d "
-               "rank(s) x %d job(s), %g s per candidate; base cost %.4f\n",
+               "rank(s) x %d job(s), %g s per candidate in each of %d case(s); base cost %.4f\n",
                t->obj.name, t->space.n, t->space.n_profile, t->obj.opt.seeds, t->lambda,
-               t->dist.size, t->o.jobs, t->obj.evaluation_s, t->base_cost);
+               t->dist.size, t->o.jobs, t->obj.evaluation_s, t->obj.n_cases, t->base_cost);
     if (run_protocol(t) != 0)
         return 1;
     if (t->dist.rank != 0 || t->o.no_report)

@@ -49,6 +49,36 @@ void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double
         r->ticks ? (double)r->clip[SIL_CLIP_RATE].cycles / (double)r->ticks : 0.0;
 }
 
+void tune_measures_combine(const tune_measures *each, int n, tune_measures *out)
+{
+    *out = each[0];
+    for (int k = 1; k < n; k++) {
+        const tune_measures *m = &each[k];
+        out->ran &= m->ran;
+        out->gait &= m->gait;
+        out->walked_fraction += m->walked_fraction;
+        for (int t = 0; t < TUNE_TERMS; t++)
+            out->term[t] += m->term[t];
+        out->peak_torque_nm = fmax(out->peak_torque_nm, m->peak_torque_nm);
+        out->rate_clipped_fraction = fmax(out->rate_clipped_fraction, m->rate_clipped_fraction);
+        out->net_work_j_per_stride += m->net_work_j_per_stride;
+        out->walking_speed_m_s += m->walking_speed_m_s;
+        out->metabolic_net_j_per_kg_m += m->metabolic_net_j_per_kg_m;
+        out->wbam_first_half += m->wbam_first_half;
+        out->wbam_second_half += m->wbam_second_half;
+    }
+    if (n <= 1)
+        return;
+    out->walked_fraction /= n;
+    for (int t = 0; t < TUNE_TERMS; t++)
+        out->term[t] /= n;
+    out->net_work_j_per_stride /= n;
+    out->walking_speed_m_s /= n;
+    out->metabolic_net_j_per_kg_m /= n;
+    out->wbam_first_half /= n;
+    out->wbam_second_half /= n;
+}
+
 /* How far v is beyond a bound, relative to the bound (at least 1 unit): 0 inside. */
 static double above(double v, double hi)
 {

@@ -28,6 +28,12 @@ typedef struct {
 void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double duration_s,
                   tune_measures *m);
 
+/* One candidate's measures from its n runs (the objective's cases, each[0..n-1]):
+ * it ran and walked only if every run did; the peak torque and the clipped
+ * fraction are the largest (the bounds hold in every case); every other
+ * number is the mean. n = 1 copies each[0]. */
+void tune_measures_combine(const tune_measures *each, int n, tune_measures *out);
+
 /* The condition weights w_c = share_c * base cost / term_c at the base
  * (0 where the base's term is not positive or the base did not walk). */
 void tune_condition_weights(const tune_objective *o, const tune_measures *base,

@@ -38,9 +38,11 @@ void tune_objective_default(tune_objective *o)
                               .sigma = 1.0,
                               .rounds = 3,
                               .tolerance = 0.005};
+    o->cases[0] = (tune_case){.init_speed_m_s = 0.0, .push_off_scale = 1.0};
+    o->n_cases = 1;
 }
 
-/* A double member: key, inclusive range, offset in tune_objective. */
+/* A double member: key, inclusive range, offset in its structure. */
 typedef struct {
     const char *key;
     double lo, hi;
@@ -49,8 +51,8 @@ typedef struct {
 
 #define OFS(m) offsetof(tune_objective, m)
 
-/* The optional number fields of a mapping that are present. */
-static int read_numbers(sy_doc *d, const sy_node *map, const num_field *f, int n, tune_objective *o)
+/* The optional number fields of a mapping that are present, into the structure at o. */
+static int read_numbers(sy_doc *d, const sy_node *map, const num_field *f, int n, void *o)
 {
     for (int i = 0; i < n; i++) {
         const int vi = sy_lookup(d, map, f[i].key);
@@ -233,6 +235,30 @@ static int read_head(sy_doc *d, const sy_node *root, tune_objective *o)
     return read_numbers(d, root, f, N_OF(f), o);
 }
 
+static int read_case(sy_doc *d, const sy_node *map, tune_case *c)
+{
+    static const char *const keys[] = {"init_speed_m_s", "push_off_scale"};
+    static const num_field f[] = {
+        {"init_speed_m_s", 0.0, 3.0, offsetof(tune_case, init_speed_m_s)},
+        {"push_off_scale", 0.5, 1.5, offsetof(tune_case, push_off_scale)},
+    };
+    *c = (tune_case){.init_speed_m_s = 0.0, .push_off_scale = 1.0};
+    return read_map(d, map, "a case", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), c);
+}
+
+static int read_cases(sy_doc *d, const sy_node *seq, tune_objective *o)
+{
+    if (sy_expect_kind(d, seq, SY_SEQ, "cases"))
+        return -1;
+    if (seq->count < 1 || seq->count > TUNE_MAX_CASES)
+        return SY_FAIL(d, seq, "cases: %d, 1 to %d", seq->count, TUNE_MAX_CASES);
+    for (int i = 0; i < seq->count; i++)
+        if (read_case(d, sy_node_at(d, sy_seq_item(d, seq, i)), &o->cases[i]))
+            return -1;
+    o->n_cases = seq->count;
+    return 0;
+}
+
 typedef int (*section_reader)(sy_doc *, const sy_node *, tune_objective *);
 
 static int read_moves_of(sy_doc *d, const sy_node *map, tune_objective *o)
@@ -244,13 +270,14 @@ static int read_objective(sy_doc *d, tune_objective *o)
 {
     static const char *const top[] = {"format",       "name",    "description", "speed_m_s",
                                       "evaluation_s", "weights", "condition",   "tune",
-                                      "steps",        "bounds",  "optimiser"};
+                                      "steps",        "bounds",  "optimiser",   "cases"};
     static const struct {
         const char *key;
         section_reader read;
     } sections[] = {{"weights", read_weights}, {"condition", read_conditions},
                     {"tune", read_moves_of},   {"steps", read_steps},
-                    {"bounds", read_bounds},   {"optimiser", read_optimiser}};
+                    {"bounds", read_bounds},   {"optimiser", read_optimiser},
+                    {"cases", read_cases}};
     const sy_node *root = sy_root(d);
     int wi;
     if (sy_expect_kind(d, root, SY_MAP, "an objective mapping") ||

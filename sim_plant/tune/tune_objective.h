@@ -12,6 +12,7 @@
  *   the base point, as share_c * (base cost) / (term c at the base): the
  *   study's "20 % of POW's cost"
  * + penalty * (relative excess over each bound);
+ * (each term over the objective's cases together: tune_measures_combine)
  * without one: 1000 + fall * (1 - walked fraction) + weight[speed] * speed
  * error + the penalties, above any walking candidate.
  *
@@ -35,6 +36,7 @@
 #define TUNE_DESC_LEN            160
 #define TUNE_MAX_CONDITIONS      4
 #define TUNE_MAX_SEEDS           16
+#define TUNE_MAX_CASES           4
 
 /* The measured terms, in the file's names (tune_term_name). */
 typedef enum {
@@ -92,6 +94,14 @@ typedef struct {
     double tolerance; /* relative: a round that improves less ends the protocol */
 } tune_optimiser;
 
+/* A condition every candidate walks in (the objective's `cases`); a
+ * candidate's measures are those of all its cases together
+ * (tune_measures_combine): a point that walks well in one only is no optimum. */
+typedef struct {
+    double init_speed_m_s; /* the walker's starting speed; 0: the model's */
+    double push_off_scale; /* the profile's push-off peaks times this (1: as tuned) */
+} tune_case;
+
 typedef struct {
     char name[TUNE_NAME_LEN];
     char description[TUNE_DESC_LEN];
@@ -105,6 +115,8 @@ typedef struct {
     tune_steps steps;
     tune_bounds bounds;
     tune_optimiser opt;
+    tune_case cases[TUNE_MAX_CASES];
+    int n_cases; /* 1.. (default: one, the model's start at the profile as tuned) */
 } tune_objective;
 
 /* The defaults of every optional key (profiles/objectives/README.md). */

@@ -37,6 +37,11 @@ static void fingerprint_text(FILE *f, const tune_space *s, const tune_objective 
             st->peak_fraction, st->pd_fraction, st->walker_fraction);
     fprintf(f, "%a %a %a %a %a\n", b->peak_torque_nm, b->max_net_work_j_per_stride,
             b->min_net_work_j_per_stride, b->rate_clipped_fraction, b->penalty);
+    /* (the one default case adds nothing: states written before cases existed resume) */
+    const tune_case *k = o->cases;
+    if (o->n_cases != 1 || k->init_speed_m_s != 0.0 || k->push_off_scale != 1.0)
+        for (int c = 0; c < o->n_cases; c++)
+            fprintf(f, "case %a %a\n", k[c].init_speed_m_s, k[c].push_off_scale);
     prof_yaml_write(f, NULL, &s->profile);
     walker_params_write(f, &s->walker, NULL);
 }

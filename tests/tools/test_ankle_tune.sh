@@ -33,6 +33,27 @@ cmp "$tmp/a/seeds.csv" "$tmp/m/seeds.csv" || fail "mpirun and the local run diff
 [ "$(grep -c '^1,[0-9]*,' "$tmp/a/seeds.csv")" -eq 2 ] && [ "$(grep -c '^1,best,' "$tmp/a/seeds.csv")" -eq 1 ] ||
     fail "seeds.csv: not one row per seed and the best: $(cat "$tmp/a/seeds.csv")"
 
+# cases: every candidate walks in each, and its cost is theirs together; the
+# runs spread over the jobs and the ranks and the result stays the same
+base_cost() { sed -n 's/.*; base cost \([0-9.]*\)$/\1/p' "$1"; }
+{ cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"
+{ cat $obj; echo 'cases: [{}]'; } >"$tmp/one_case.yaml"
+$tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/c" >"$tmp/c.log"
+grep -q '20 s per candidate in each of 2 case(s)\|10 s per candidate in each of 2 case(s)' "$tmp/c.log" ||
+    fail "two cases: $(head -n 1 "$tmp/c.log")"
+mpirun --oversubscribe --mca btl self,vader -np 3 \
+    $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/cm" >"$tmp/cm.log" 2>&1 ||
+    fail "mpirun with cases: $(cat "$tmp/cm.log")"
+cmp "$tmp/c/profile.yaml" "$tmp/cm/profile.yaml" || fail "with cases, mpirun and the local run differ"
+cmp "$tmp/c/seeds.csv" "$tmp/cm/seeds.csv" || fail "with cases, mpirun and the local run differ (seeds.csv)"
+[ "$(base_cost "$tmp/c.log")" != "$(base_cost "$tmp/a.log")" ] ||
+    fail "the second case did not change the base cost: $(base_cost "$tmp/c.log")"
+$tune "$tmp/one_case.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 1 -o "$tmp/o" >/dev/null
+cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "cases: [{}] is not the default"
+st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 3 -o "$tmp/c" --resume >/dev/null 2>"$tmp/err" || st=$?
+[ $st -ne 0 ] && grep -q 'state.tune: written for another' "$tmp/err" ||
+    fail "a state written with cases resumed without them: exit $st $(cat "$tmp/err")"
+
 st=0; mpirun --oversubscribe --mca btl self,vader -np 2 \
     $tune $obj "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/j" >/dev/null 2>"$tmp/err" || st=$?
 [ $st -ne 0 ] && grep -q -- '--jobs under mpirun' "$tmp/err" || fail "--jobs under mpirun: exit $st $(cat "$tmp/err")"

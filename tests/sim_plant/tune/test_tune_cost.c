@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* The cost of a run: the weighted terms, the fall, the bounds, and the
  * condition weights that make a term 20 % of the base cost. */
+#include <math.h>
 #include <string.h>
 
 #include "sim_plant/tune/tune_cost.h"
@@ -154,6 +155,46 @@ static void test_a_condition_term_is_its_share_of_the_base_cost(void **state)
     assert_near(w[0], 0.0, 0);
 }
 
+/* Two cases: the means, the largest peak and clipped fraction, and a fall in
+ * either is the candidate's. */
+static void test_cases_combine_into_one_candidate(void **state)
+{
+    (void)state;
+    const tune_objective o = objective();
+    sil_result a = walked(), b = walked();
+    b.pt.metabolic_cost_j_per_kg_m = 5.0;
+    b.pt.walking_speed_m_s = 1.35;
+    b.peak_torque_nm = 130.0;
+    b.clip[SIL_CLIP_RATE].cycles = 200;
+    tune_measures each[2], m;
+    tune_measure(&o, &a, true, 20.0, &each[0]);
+    tune_measure(&o, &b, true, 20.0, &each[1]);
+    tune_measures_combine(each, 2, &m);
+    assert_true(m.ran && m.gait);
+    assert_near(m.term[TUNE_T_METABOLIC], 4.5, 1e-12);
+    assert_near(m.term[TUNE_T_SPEED], (0.05 + 0.05) / 2, 1e-12);
+    assert_near(m.walking_speed_m_s, 1.3, 1e-12);
+    assert_near(m.term[TUNE_T_KINEMATICS], 8.0, 1e-12);
+    assert_near(m.peak_torque_nm, 130.0, 0);
+    assert_near(m.rate_clipped_fraction, 0.01, 1e-12);
+    tune_measures one;
+    tune_measures_combine(each, 1, &one);
+    assert_memory_equal(&one, &each[0], sizeof one);
+    /* the second case falls at 9 of its 18 s: the candidate did not walk */
+    b.pt.fell = true;
+    b.pt.t_fell_s = 9.0;
+    tune_measure(&o, &b, true, 20.0, &each[1]);
+    tune_measures_combine(each, 2, &m);
+    assert_false(m.gait);
+    assert_near(m.walked_fraction, 0.75, 1e-12);
+    assert_true(tune_cost(&o, NULL, &m) > tune_cost(&o, NULL, &each[0]) + 1000.0 - 1.0);
+    /* and one that did not run leaves the candidate without a cost */
+    tune_measure(&o, &b, false, 20.0, &each[1]);
+    tune_measures_combine(each, 2, &m);
+    assert_false(m.ran);
+    assert_true(isnan(tune_cost(&o, NULL, &m)));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -163,6 +204,7 @@ int main(void)
         cmocka_unit_test(test_a_late_fall_costs_more_than_a_poor_walk),
         cmocka_unit_test(test_an_unweighted_term_is_left_out),
         cmocka_unit_test(test_a_condition_term_is_its_share_of_the_base_cost),
+        cmocka_unit_test(test_cases_combine_into_one_candidate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -24,7 +24,8 @@ static const char full[] =
     "         min_net_work_j_per_stride: -5, rate_clipped_fraction: 0.05,\n"
     "         penalty: 50}\n"
     "optimiser: {seed: 7, seeds: 3, generations: 40, population: 12,\n"
-    "            sigma: 0.5, rounds: 4, tolerance: 0.01}\n";
+    "            sigma: 0.5, rounds: 4, tolerance: 0.01}\n"
+    "cases: [{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]\n";
 
 static int load(const char *text, tune_objective *o, sy_error *e)
 {
@@ -62,6 +63,11 @@ static void test_every_key_is_read(void **state)
     assert_int_equal(o.opt.rounds, 4);
     assert_near(o.opt.sigma, 0.5, 0);
     assert_near(o.opt.tolerance, 0.01, 0);
+    assert_int_equal(o.n_cases, 2);
+    assert_near(o.cases[0].init_speed_m_s, 0, 0); /* {}: the model's start, the profile as tuned */
+    assert_near(o.cases[0].push_off_scale, 1, 0);
+    assert_near(o.cases[1].init_speed_m_s, 1.3, 0);
+    assert_near(o.cases[1].push_off_scale, 0.9, 0);
 }
 
 static void test_the_least_file_takes_the_defaults(void **state)
@@ -79,6 +85,9 @@ static void test_the_least_file_takes_the_defaults(void **state)
     assert_int_equal(o.n_conditions, 0);
     assert_memory_equal(&o.moves, &def.moves, sizeof o.moves);
     assert_memory_equal(&o.opt, &def.opt, sizeof o.opt);
+    assert_int_equal(o.n_cases, 1);
+    assert_near(o.cases[0].init_speed_m_s, 0, 0);
+    assert_near(o.cases[0].push_off_scale, 1, 0);
 }
 
 /* A key of full replaced, and where and why the loader refuses it. */
@@ -110,6 +119,12 @@ static const struct {
     {"generations: 40", "generations: 4.5", 15, 45, "generations"},
     {"rounds: 4", "rounds: 4, rounds: 5", 16, 36, "rounds"},
     {"weights:", "wheights:", 6, 1, "wheights"},
+    {"init_speed_m_s: 1.3", "init_speed_m_s: 5", 17, 30, "outside"},
+    {"push_off_scale: 0.9", "push_off_scale: 2", 17, 51, "outside"},
+    {"push_off_scale: 0.9", "push_off: 0.9", 17, 35, "push_off"},
+    {"[{}, {init", "[{}, {}, {}, {}, {init", 17, 8, "1 to 4"},
+    {"[{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]", "[]", 17, 8, "cases: 0"},
+    {"[{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]", "{}", 17, 8, "cases"},
 };
 
 static char *edited(const char *find, const char *replace)

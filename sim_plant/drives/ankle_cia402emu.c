@@ -116,7 +116,8 @@ int main(int argc, char **argv)
     if (fixture_run(PROG, &o.fx, &d, &st) != 0)
         return 1;
     printf(PROG ": %lu frames in, %lu out, %u SYNCs, %u EMCYs, %lu failed sends, "
-                "%lu page faults from disk\n",
-           st.frames_in, st.frames_out, c.st.syncs, c.st.emcys, st.send_failures, st.disk_faults);
+                "%lu page faults while serving (%lu from disk)\n",
+           st.frames_in, st.frames_out, c.st.syncs, c.st.emcys, st.send_failures, st.page_faults,
+           st.disk_faults);
     return fflush(stdout) == 0 ? 0 : 1;
 }

@@ -87,7 +87,8 @@ int main(int argc, char **argv)
     if (fixture_run(PROG, &o.fx, &d, &st) != 0)
         return 1;
     printf(PROG ": %lu replies, %u commands, %u watchdog timeouts, %lu failed sends, "
-                "%lu page faults from disk\n",
-           st.frames_out, m.st.commands, m.st.timeouts, st.send_failures, st.disk_faults);
+                "%lu page faults while serving (%lu from disk)\n",
+           st.frames_out, m.st.commands, m.st.timeouts, st.send_failures, st.page_faults,
+           st.disk_faults);
     return fflush(stdout) == 0 ? 0 : 1;
 }

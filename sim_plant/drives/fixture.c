@@ -252,10 +252,11 @@ static can_port *open_port(const fixture_options *o, const fixture_drive *d, cha
     return can_socketcan_open(o->can, d->rx_ids, (size_t)d->n_rx_ids, err, n);
 }
 
-/* Resident code and data: a page of the program read from disk on its first
- * use would hold the drive's reply back behind the disk (milliseconds in a
- * VM whose clock runs on while it waits). Later allocations are not locked,
- * so a small lock limit cannot make them fail. */
+/* Code and data mapped and resident before the first frame: a page touched
+ * for the first time while serving is a fault, and one that waits for the
+ * disk or for memory to be reclaimed holds the drive's reply back
+ * (milliseconds in a VM whose clock runs on while it waits). Later
+ * allocations are not locked, so a small lock limit cannot make them fail. */
 static void go_realtime(const char *prog)
 {
     const struct sched_param sp = {.sched_priority = FIXTURE_FIFO_PRIORITY};
@@ -265,10 +266,14 @@ static void go_realtime(const char *prog)
         fprintf(stderr, "%s: warning: memory not locked: %s\n", prog, strerror(errno));
 }
 
-static long disk_faults(void)
+/* The page faults so far: all of them, and those that read from disk. */
+static void page_faults(long *all, long *disk)
 {
     struct rusage ru;
-    return getrusage(RUSAGE_SELF, &ru) == 0 ? ru.ru_majflt : 0;
+    if (getrusage(RUSAGE_SELF, &ru) != 0)
+        memset(&ru, 0, sizeof ru);
+    *all = ru.ru_minflt + ru.ru_majflt;
+    *disk = ru.ru_majflt;
 }
 
 static void catch_stop_signals(void)
@@ -307,9 +312,12 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     f.rng = rng_seed(0);
     if (o->arrival_grid_us > 0)
         f.arrivals = malloc(FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals);
-    const long disk_faults_before = disk_faults();
+    long all0, disk0, all1, disk1;
+    page_faults(&all0, &disk0);
     serve(&f);
-    st->disk_faults = (unsigned long)(disk_faults() - disk_faults_before);
+    page_faults(&all1, &disk1);
+    st->page_faults = (unsigned long)(all1 - all0);
+    st->disk_faults = (unsigned long)(disk1 - disk0);
     can_close(f.port);
     if (f.arrivals) {
         time_arrivals(&f, o->arrival_grid_us);

@@ -111,7 +111,8 @@ typedef struct {
 typedef struct {
     unsigned long frames_in, frames_out, send_failures, load_frames;
     unsigned long arrivals;    /* answered frames timed (--arrival-grid-us) */
-    unsigned long disk_faults; /* page faults that read from disk while serving */
+    unsigned long page_faults; /* while serving (getrusage: minor and major) */
+    unsigned long disk_faults; /* of them, those that read from disk */
     double arrival_p50_us, arrival_p99_us, arrival_p999_us, arrival_max_us;
 } fixture_stats;
 

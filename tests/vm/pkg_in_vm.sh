@@ -62,7 +62,10 @@ start_drive() {
     systemd-run --quiet --unit=ankle-drive "$(command -v ankle-mitemu)" --can vcan0 --realtime --joint free ||
         fail "cannot start the drive emulator"
     wait_for 10 is_state "$drive" active || fail "the drive emulator is not running"
+    drive_inv=$(prop "$drive" InvocationID)
 }
+# the summary line of the drive emulator's latest run, once it is in the journal
+drive_summary() { journalctl --no-pager -q -o cat _SYSTEMD_INVOCATION_ID="$drive_inv" | grep 'page faults while serving'; }
 stop_drive() {
     systemctl stop "$drive" 2>/dev/null
     systemctl reset-failed "$drive" 2>/dev/null
@@ -238,10 +241,12 @@ rows=$(($(wc -l <"$tel") - 2))
 grep -q "trial: ankle-fw, .*, $rows rows," trial.svg || fail "the report does not hold the $rows rows of $tel"
 misses=$(fw_log | sed -n 's/.*deadline misses \([0-9]*\),.*/\1/p')
 wait_for 20 sh -c "! systemctl -q is-active $drive" || fail "the drive emulator still hears frames"
-# the emulator stands in for a drive's own controller: no reply of its waited on the disk
-faults=$(journalctl --no-pager -q -o cat -u "$drive" | sed -n 's/.*, \([0-9]*\) page faults from disk$/\1/p' | tail -n 1)
-[ "$faults" = 0 ] || fail "the drive emulator read pages from disk while it served: '$faults'"
-pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses; ankle-report read its $rows telemetry rows; the drive emulator read no page from disk"
+# the emulator stands in for a drive's own controller: its memory is locked
+# (--realtime), so no reply of its waits for a page
+wait_for 20 drive_summary || fail "no summary from the drive emulator"
+faults=$(drive_summary | sed -n 's/.*, \([0-9]*\) page faults while serving .*/\1/p')
+[ "$faults" = 0 ] || fail "the drive emulator took page faults while it served: $(drive_summary)"
+pass "exit 0, last frame $(tail -n 1 "$frames" | awk '{print $3}'), $(wc -l <"$frames") frames logged, $misses deadline misses; ankle-report read its $rows telemetry rows; no page fault in the drive emulator"
 
 # ---- no drive: the self-check refuses, no loop ------------------------------------------------
 step no-drive

@@ -32,6 +32,7 @@
 #include "firmware/host/cli_opt.h"
 #include "firmware/host/output.h"
 #include "firmware/host/profile_yaml.h"
+#include "sim_plant/analysis/push_off.h"
 #include "sim_plant/optim/cmaes.h"
 #include "sim_plant/optim/pool.h"
 #include "sim_plant/tune/tune_cost.h"
@@ -163,6 +164,11 @@ static int evaluate_base(tuner *t)
     if (evaluate_all(t, 1) != 0)
         return -1;
     t->base_m = t->meas[0];
+    if (t->obj.n_conditions > 0 && !t->base_m.gait && t->dist.rank == 0)
+        fprintf(stderr,
+                "ankle-tune: warning: the base did not walk%s: the condition terms have no "
+                "weight\n",
+                t->obj.n_cases > 1 ? " in every case" : "");
     tune_condition_weights(&t->obj, &t->base_m, t->cond_w);
     t->base_cost = tune_cost(&t->obj, t->cond_w, &t->base_m);
     t->best.cost = isnan(t->base_cost) ? INFINITY : t->base_cost;
@@ -481,9 +487,36 @@ static int make_out_dir(const char *dir)
     return -1;
 }
 
+/* Each case's push-off scale applied to the base profile: a case the device
+ * would refuse at the base is an error here, not a candidate without a cost. */
+static int check_cases(const tuner *t)
+{
+    for (int c = 0; c < t->obj.n_cases; c++) {
+        const double scale = t->obj.cases[c].push_off_scale;
+        prof_profile p = t->space.profile;
+        int where;
+        if (scale == 1.0)
+            continue;
+        if (push_off_scale(&p, scale) == 0) {
+            fprintf(stderr,
+                    "ankle-tune: %s: case %d: push_off_scale %g: %s has no push-off pattern\n",
+                    t->o.objective, c + 1, scale, t->o.profile);
+            return -1;
+        }
+        const prof_error e = prof_validate(&p, t->space.hw_torque_max_nm, &where);
+        if (e != PROF_OK) {
+            fprintf(stderr,
+                    "ankle-tune: %s: case %d: %s with its push-off scaled by %g: %s (at %d)\n",
+                    t->o.objective, c + 1, t->o.profile, scale, prof_error_text(e), where);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 static int set_up(tuner *t)
 {
-    if (load_inputs(t) != 0)
+    if (load_inputs(t) != 0 || check_cases(t) != 0)
         return -1;
     apply_overrides(t);
     if (allocate(t) != 0) {

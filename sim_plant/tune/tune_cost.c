@@ -45,6 +45,7 @@ void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double
     m->wbam_second_half = p->wbam_range_second_half;
     m->peak_torque_nm = r->peak_torque_nm;
     m->net_work_j_per_stride = r->net_work_j_per_stride;
+    m->net_work_least_j_per_stride = m->net_work_most_j_per_stride = r->net_work_j_per_stride;
     m->rate_clipped_fraction =
         r->ticks ? (double)r->clip[SIL_CLIP_RATE].cycles / (double)r->ticks : 0.0;
 }
@@ -62,6 +63,10 @@ void tune_measures_combine(const tune_measures *each, int n, tune_measures *out)
         out->peak_torque_nm = fmax(out->peak_torque_nm, m->peak_torque_nm);
         out->rate_clipped_fraction = fmax(out->rate_clipped_fraction, m->rate_clipped_fraction);
         out->net_work_j_per_stride += m->net_work_j_per_stride;
+        out->net_work_least_j_per_stride =
+            fmin(out->net_work_least_j_per_stride, m->net_work_least_j_per_stride);
+        out->net_work_most_j_per_stride =
+            fmax(out->net_work_most_j_per_stride, m->net_work_most_j_per_stride);
         out->walking_speed_m_s += m->walking_speed_m_s;
         out->metabolic_net_j_per_kg_m += m->metabolic_net_j_per_kg_m;
         out->wbam_first_half += m->wbam_first_half;
@@ -100,8 +105,8 @@ double tune_penalty(const tune_objective *o, const tune_measures *m)
         e += m->rate_clipped_fraction > b->rate_clipped_fraction
                  ? (m->rate_clipped_fraction - b->rate_clipped_fraction) / b->rate_clipped_fraction
                  : 0.0;
-    e += above(m->net_work_j_per_stride, b->max_net_work_j_per_stride); /* +inf: none */
-    e += below(m->net_work_j_per_stride, b->min_net_work_j_per_stride); /* -inf: none */
+    e += above(m->net_work_most_j_per_stride, b->max_net_work_j_per_stride);  /* +inf: none */
+    e += below(m->net_work_least_j_per_stride, b->min_net_work_j_per_stride); /* -inf: none */
     return b->penalty * e;
 }
 

@@ -18,6 +18,7 @@ typedef struct {
     double walked_fraction; /* of the walker's time */
     double term[TUNE_TERMS];
     double peak_torque_nm, net_work_j_per_stride, rate_clipped_fraction;
+    double net_work_least_j_per_stride, net_work_most_j_per_stride; /* over the cases */
     double walking_speed_m_s;
     /* reported beside the terms (seeds.csv), not costed */
     double metabolic_net_j_per_kg_m; /* without the basal rate */
@@ -30,8 +31,10 @@ void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double
 
 /* One candidate's measures from its n runs (the objective's cases, each[0..n-1]):
  * it ran and walked only if every run did; the peak torque and the clipped
- * fraction are the largest (the bounds hold in every case); every other
- * number is the mean. n = 1 copies each[0]. */
+ * fraction are the largest and the net work's least and most are kept (the
+ * bounds hold in every case); every other number is the mean (the speed
+ * term is the mean distance from the target, not the mean speed's). n = 1
+ * copies each[0]. */
 void tune_measures_combine(const tune_measures *each, int n, tune_measures *out);
 
 /* The condition weights w_c = share_c * base cost / term_c at the base

@@ -39,7 +39,7 @@ base_cost() { sed -n 's/.*; base cost \([0-9.]*\)$/\1/p' "$1"; }
 { cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"
 { cat $obj; echo 'cases: [{}]'; } >"$tmp/one_case.yaml"
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/c" >"$tmp/c.log"
-grep -q '20 s per candidate in each of 2 case(s)\|10 s per candidate in each of 2 case(s)' "$tmp/c.log" ||
+grep -q '10 s per candidate in each of 2 case(s)' "$tmp/c.log" ||
     fail "two cases: $(head -n 1 "$tmp/c.log")"
 mpirun --oversubscribe --mca btl self,vader -np 3 \
     $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/cm" >"$tmp/cm.log" 2>&1 ||
@@ -50,6 +50,14 @@ cmp "$tmp/c/seeds.csv" "$tmp/cm/seeds.csv" || fail "with cases, mpirun and the l
     fail "the second case did not change the base cost: $(base_cost "$tmp/c.log")"
 $tune "$tmp/one_case.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 1 -o "$tmp/o" >/dev/null
 cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "cases: [{}] is not the default"
+$tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/cr" >/dev/null
+$tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/cr" --resume >/dev/null
+cmp "$tmp/c/seeds.csv" "$tmp/cr/seeds.csv" || fail "with cases, the resumed run differs"
+{ cat $obj; echo 'cases: [{push_off_scale: 1.2}]'; } >"$tmp/scaled.yaml"
+st=0; $tune "$tmp/scaled.yaml" --profile profiles/pass.yaml --walker sim_plant/walker/params/walker_pass.yaml \
+    "${small[@]}" --generations 1 -o "$tmp/s" >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q "scaled.yaml: case 1: push_off_scale 1.2: profiles/pass.yaml has no push-off pattern" "$tmp/err" ||
+    fail "a case the base cannot take: exit $st $(cat "$tmp/err")"
 st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 3 -o "$tmp/c" --resume >/dev/null 2>"$tmp/err" || st=$?
 [ $st -ne 0 ] && grep -q 'state.tune: written for another' "$tmp/err" ||
     fail "a state written with cases resumed without them: exit $st $(cat "$tmp/err")"

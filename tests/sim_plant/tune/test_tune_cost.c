@@ -177,6 +177,16 @@ static void test_cases_combine_into_one_candidate(void **state)
     assert_near(m.term[TUNE_T_KINEMATICS], 8.0, 1e-12);
     assert_near(m.peak_torque_nm, 130.0, 0);
     assert_near(m.rate_clipped_fraction, 0.01, 1e-12);
+    /* net work of 10 and -10 J: the mean is 0, and the bounds see both */
+    tune_objective ob = o;
+    ob.bounds.max_net_work_j_per_stride = 5.0;
+    ob.bounds.min_net_work_j_per_stride = -5.0;
+    b.net_work_j_per_stride = -10.0;
+    tune_measure(&o, &b, true, 20.0, &each[1]);
+    tune_measures_combine(each, 2, &m);
+    assert_near(m.net_work_j_per_stride, 0.0, 1e-12);
+    const double w = ob.bounds.penalty;
+    assert_near(tune_penalty(&ob, &m), w * (5.0 / 5.0 + 5.0 / 5.0), 1e-9);
     tune_measures one;
     tune_measures_combine(each, 1, &one);
     assert_memory_equal(&one, &each[0], sizeof one);

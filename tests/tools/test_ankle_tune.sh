@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # ankle-tune: the same seed gives byte-identical profiles whatever the number
-# of worker processes and across the ranks of mpirun; a resumed run equals one
+# of worker processes and across the ranks of mpirun, also with cases; a resumed run equals one
 # that did not stop; the tuned profile passes ankle-profile check, names its
 # provenance and costs less than its base; the report is drawn; bad input is
 # refused with where and why.
@@ -39,8 +39,7 @@ base_cost() { sed -n 's/.*; base cost \([0-9.]*\)$/\1/p' "$1"; }
 { cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"
 { cat $obj; echo 'cases: [{}]'; } >"$tmp/one_case.yaml"
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/c" >"$tmp/c.log"
-grep -q '10 s per candidate in each of 2 case(s)' "$tmp/c.log" ||
-    fail "two cases: $(head -n 1 "$tmp/c.log")"
+grep -q '10 s per candidate in each of 2 case(s)' "$tmp/c.log" || fail "two cases: $(head -n 1 "$tmp/c.log")"
 mpirun --oversubscribe --mca btl self,vader -np 3 \
     $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/cm" >"$tmp/cm.log" 2>&1 ||
     fail "mpirun with cases: $(cat "$tmp/cm.log")"
@@ -53,14 +52,14 @@ cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "cases: [{}] is not the defaul
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/cr" >/dev/null
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/cr" --resume >/dev/null
 cmp "$tmp/c/seeds.csv" "$tmp/cr/seeds.csv" || fail "with cases, the resumed run differs"
+st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 3 -o "$tmp/c" --resume >/dev/null 2>"$tmp/err" || st=$?
+[ $st -ne 0 ] && grep -q 'state.tune: written for another' "$tmp/err" ||
+    fail "a state written with two cases resumed with one: exit $st $(cat "$tmp/err")"
 { cat $obj; echo 'cases: [{push_off_scale: 1.2}]'; } >"$tmp/scaled.yaml"
 st=0; $tune "$tmp/scaled.yaml" --profile profiles/pass.yaml --walker sim_plant/walker/params/walker_pass.yaml \
     "${small[@]}" --generations 1 -o "$tmp/s" >/dev/null 2>"$tmp/err" || st=$?
 [ $st -eq 1 ] && grep -q "scaled.yaml: case 1: push_off_scale 1.2: profiles/pass.yaml has no push-off pattern" "$tmp/err" ||
     fail "a case the base cannot take: exit $st $(cat "$tmp/err")"
-st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 3 -o "$tmp/c" --resume >/dev/null 2>"$tmp/err" || st=$?
-[ $st -ne 0 ] && grep -q 'state.tune: written for another' "$tmp/err" ||
-    fail "a state written with cases resumed without them: exit $st $(cat "$tmp/err")"
 
 st=0; mpirun --oversubscribe --mca btl self,vader -np 2 \
     $tune $obj "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/j" >/dev/null 2>"$tmp/err" || st=$?
@@ -138,7 +137,7 @@ for f in profiles/objectives/*.yaml; do
     grep -qF "\"$f\"" tests/sim_plant/tune/test_tune_objective.c || fail "$f is not loaded by test_tune_objective"
 done
 key() { grep "^$1:" "$2"; }
-for k in speed_m_s evaluation_s weights tune bounds; do
+for k in speed_m_s evaluation_s weights tune bounds cases; do
     [ "$(key $k profiles/objectives/pow.yaml)" = "$(key $k profiles/objectives/pow_continued.yaml)" ] ||
         fail "pow_continued.yaml's $k is not POW's"
 done
@@ -146,5 +145,7 @@ search() { key optimiser "$1" | sed 's/seed: [0-9]*,//'; }
 for v in mc ijl rjl irjl dynbal; do
     [ "$(search profiles/objectives/$v.yaml)" = "$(search profiles/objectives/pow_continued.yaml)" ] ||
         fail "$v.yaml's search is not the control's: $(key optimiser profiles/objectives/$v.yaml)"
+    [ "$(key cases profiles/objectives/$v.yaml)" = "$(key cases profiles/objectives/pow_continued.yaml)" ] ||
+        fail "$v.yaml's cases are not the control's"
 done
 echo "test_ankle_tune: ok"

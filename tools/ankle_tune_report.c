@@ -11,8 +11,15 @@
 
 extern char **environ;
 
-#define PATH_LEN 1024
-#define SIL_FELL 4 /* ankle-sil's exit status when the walker fell */
+#define PATH_LEN  1024
+#define SIL_SETUP 1 /* ankle-sil's exit status for a set-up error (a profile the device refuses)   \
+                     */
+#define SIL_FAULT 3 /* a fault latched */
+#define SIL_FELL  4 /* the walker fell */
+
+/* The push-off scales of the robustness runs (sim_plant/README.md's, for the shipped sets). */
+static const double robust_scale[] = {0.8, 0.9, 1.1, 1.2};
+#define N_ROBUST ((int)(sizeof robust_scale / sizeof robust_scale[0]))
 
 /* The folder of this program (from /proc/self/exe). */
 static int own_dir(char *out, size_t n)
@@ -71,6 +78,70 @@ static int sil_run_of(const char *dir, const char *name, const char *profile, co
     return rc == 0 || rc == SIL_FELL ? 0 : -1;
 }
 
+/* The pair run with its push-off scaled: what became of it, or NULL when ankle-sil did not end. */
+static const char *scaled_run(const char *profile, const char *walker, const char *duration,
+                              double scale)
+{
+    char f[32];
+    snprintf(f, sizeof f, "%g", scale);
+    char *argv[] = {"ankle-sil",
+                    "--plant",
+                    "walker",
+                    "--walker-params",
+                    (char *)walker,
+                    "--profile",
+                    (char *)profile,
+                    "--duration",
+                    (char *)duration,
+                    "--push-off-scale",
+                    f,
+                    NULL};
+    switch (run(argv, "/dev/null")) {
+    case 0:
+        return "walked";
+    case SIL_FELL:
+        return "fell";
+    case SIL_FAULT:
+        return "fault";
+    case SIL_SETUP:
+        return "refused";
+    default:
+        return NULL;
+    }
+}
+
+/* DIR/robustness.csv: the base and the tuned pair with the push-off scaled, and a line each. */
+static int robustness(const char *dir, const char *const profile[2], const char *const walker[2],
+                      const char *duration)
+{
+    static const char *const pair[2] = {"base", "tuned"};
+    char path[PATH_LEN], line[2][200];
+    snprintf(path, sizeof path, "%s/robustness.csv", dir);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "ankle-tune: %s: cannot write\n", path);
+        return -1;
+    }
+    fprintf(f, "pair,push_off_scale,outcome\n");
+    int bad = 0;
+    for (int p = 0; p < 2; p++) {
+        size_t at = 0;
+        line[p][0] = '\0';
+        for (int k = 0; k < N_ROBUST; k++) {
+            const char *o = scaled_run(profile[p], walker[p], duration, robust_scale[k]);
+            bad |= !o;
+            fprintf(f, "%s,%g,%s\n", pair[p], robust_scale[k], o ? o : "error");
+            at += (size_t)snprintf(line[p] + at, sizeof line[p] - at, " x%g %s", robust_scale[k],
+                                   o ? o : "error");
+        }
+    }
+    bad |= fclose(f) != 0;
+    for (int p = 0; p < 2; p++)
+        printf("ankle-tune: robustness over %s s with the push-off scaled, %s:%s\n", duration,
+               pair[p], line[p]);
+    return bad ? -1 : 0;
+}
+
 int tune_report(const char *dir, const char *base_profile, const char *base_walker, double check_s)
 {
     char tuned[PATH_LEN], walker[PATH_LEN], torque[PATH_LEN], svg[PATH_LEN], html[PATH_LEN];
@@ -96,5 +167,8 @@ int tune_report(const char *dir, const char *base_profile, const char *base_walk
     bad |= sil_run_of(dir, "before", base_profile, base_walker, duration) != 0;
     bad |= sil_run_of(dir, "after", tuned, walker, duration) != 0;
     bad |= run(report, NULL) != 0;
+    const char *const profiles[2] = {base_profile, tuned}, *const walkers[2] = {base_walker,
+                                                                                walker};
+    bad |= robustness(dir, profiles, walkers, duration) != 0;
     return bad ? -1 : 0;
 }

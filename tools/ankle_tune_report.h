@@ -8,8 +8,11 @@
  *   ankle-sil --plant walker ... --duration CHECK --out DIR/before --json > DIR/before.json
  *   ankle-sil ... DIR/profile.yaml, DIR/walker.yaml       --out DIR/after  > DIR/after.json
  *   ankle-report DIR/before DIR/after -o DIR/report.svg --html DIR/report.html
- * Each command and its exit status is printed. A run that falls is reported
- * (ankle-sil's exit status 4) and is not an error here.
+ *   ankle-sil ... --push-off-scale F for the base and the tuned pair, F in
+ *     0.8, 0.9, 1.1, 1.2 -> DIR/robustness.csv (pair, scale, walked | fell |
+ *     fault | refused: a scaled profile the device would not load)
+ * Each command is printed. A run that falls is reported (ankle-sil's exit
+ * status 4) and is not an error here.
  */
 #ifndef TOOLS_ANKLE_TUNE_REPORT_H
 #define TOOLS_ANKLE_TUNE_REPORT_H

@@ -118,6 +118,16 @@ for f in progress.svg torque.svg report.svg report.html before/log.csv after/log
 done
 grep -q '"outcome": "walked"' "$tmp/p/before.json" || fail "the base did not walk 8 s"
 grep -q '<svg' "$tmp/p/progress.svg" || fail "progress.svg is not an SVG"
+# the robustness runs: both pairs at each push-off scale, what became of each
+[ "$(head -n 1 "$tmp/p/robustness.csv")" = "pair,push_off_scale,outcome" ] &&
+    [ "$(sed 1d "$tmp/p/robustness.csv" | cut -d, -f1,2 | tr '\n' ' ')" = \
+        "base,0.8 base,0.9 base,1.1 base,1.2 tuned,0.8 tuned,0.9 tuned,1.1 tuned,1.2 " ] &&
+    ! sed 1d "$tmp/p/robustness.csv" | cut -d, -f3 | grep -qvx 'walked\|fell\|fault\|refused' ||
+    fail "robustness.csv: $(cat "$tmp/p/robustness.csv")"
+# the shipped POW pair walks at every scale (test_patient_robustness.sh, 30 s)
+[ "$(grep -c '^base,.*,walked$' "$tmp/p/robustness.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/robustness.csv")"
+grep -q 'robustness over 8 s with the push-off scaled, tuned: x0.8 [a-z]* x0.9' "$tmp/p.log" ||
+    fail "no robustness line: $(grep robustness "$tmp/p.log")"
 
 # bad input: where and why, exit 1; bad usage: exit 2
 printf 'format: 1\nname: X\nspeed_m_s: 1.3\nweights: {metabolic: 1, joy: 2}\n' >"$tmp/bad.yaml"

@@ -263,7 +263,10 @@ static void go_realtime(const char *prog)
     if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
         fprintf(stderr, "%s: warning: no SCHED_FIFO: %s\n", prog, strerror(errno));
     if (mlockall(MCL_CURRENT) != 0)
-        fprintf(stderr, "%s: warning: memory not locked: %s\n", prog, strerror(errno));
+        fprintf(stderr,
+                "%s: warning: memory not locked: %s (the limit: ulimit -l, or a unit's "
+                "LimitMEMLOCK=)\n",
+                prog, strerror(errno));
 }
 
 /* The page faults so far: all of them, and those that read from disk. */
@@ -274,6 +277,15 @@ static void page_faults(long *all, long *disk)
         memset(&ru, 0, sizeof ru);
     *all = ru.ru_minflt + ru.ru_majflt;
     *disk = ru.ru_majflt;
+}
+
+/* Every page of p written once now, so that none is first met while serving
+ * (volatile: a store the compiler may not drop as unread). */
+static void touch_pages(void *p, size_t bytes)
+{
+    volatile unsigned char *b = p;
+    for (size_t i = 0; i < bytes; i += 4096)
+        b[i] = 0;
 }
 
 static void catch_stop_signals(void)
@@ -312,6 +324,7 @@ int fixture_run(const char *prog, const fixture_options *o, const fixture_drive 
     f.rng = rng_seed(0);
     if (o->arrival_grid_us > 0)
         f.arrivals = malloc(FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals);
+    touch_pages(f.arrivals, f.arrivals ? FIXTURE_MAX_ARRIVALS * sizeof *f.arrivals : 0);
     long all0, disk0, all1, disk1;
     page_faults(&all0, &disk0);
     serve(&f);

@@ -55,7 +55,8 @@ done
 
 # the table: the tuned point (seeds.csv's "best" row) and the range of the
 # seeds' own bests in the last round; the outcome of the 30 s check run of
-# the tuned pair (after.json)
+# the tuned pair (after.json); how many of its push-off-scaled runs walked
+# (robustness.csv, beside the base pair's)
 # (each awk finds its column by the header's name: `k` below)
 HEADER='FNR == 1 { k = 0; for (i = 1; i <= NF; i++) if ($i == name) k = i; if (!k) exit 1; next }'
 range() { # SEEDS_CSV COLUMN -> "min..max"
@@ -72,21 +73,26 @@ below_all() { # VARIANT_CSV CONTROL_CSV COLUMN -> yes when every seed of the fir
         f == 2 && $2 != "best" && $4 == 1 { if (!n2++ || $k < lo) lo = $k }
         END { print (n1 && n2 && hi < lo) ? "yes" : "no" }' "$1" "$2"
 }
+robust() { # ROBUSTNESS_CSV -> "tuned walked/runs (base walked/runs)"
+    [ -f "$1" ] || { printf 'no report'; return; }
+    awk -F, 'NR > 1 { n[$1]++; w[$1] += $3 == "walked" }
+        END { printf "%d/%d (base %d/%d)", w["tuned"], n["tuned"], w["base"], n["base"] }' "$1"
+}
 json() { # FILE KEY -> value
     python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print(v if not isinstance(v,float) else f"{v:.3f}")' "$1" "$2"
 }
 {
-    echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | wall s |"
-    echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+    echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | push-off x0.8..1.2 walked | wall s |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     for c in pass pow pow_continued mc ijl rjl irjl dynbal; do
         s="$out/$c/seeds.csv"
-        printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" \
+        printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" \
             "$(best "$s" metabolic_j_per_kg_m)" "$(range "$s" metabolic_j_per_kg_m)" \
             "$(best "$s" knee_intact_bw)" "$(range "$s" knee_intact_bw)" \
             "$(best "$s" knee_residual_bw)" "$(range "$s" knee_residual_bw)" \
             "$(best "$s" wbam_difference)" "$(range "$s" wbam_difference)" \
             "$(best "$s" peak_torque_nm)" "$(json "$out/$c/after.json" outcome)" \
-            "$(awk -v c="$c" '$1 == c { print $2 }' "$times")"
+            "$(robust "$out/$c/robustness.csv")" "$(awk -v c="$c" '$1 == c { print $2 }' "$times")"
     done
     echo
     echo "Each variant's own term against the control's (POW continued from the tuned POW"

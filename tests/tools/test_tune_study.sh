@@ -30,11 +30,18 @@ for c in pow_continued mc ijl rjl irjl dynbal; do # each variant's base is the t
         fail "$c does not start from the tuned POW: $(sed -n 3p "$out/$c/profile.yaml")"
 done
 grep -qF "# Base profile profiles/pass.yaml," "$out/pass/profile.yaml" || fail "PASS's base: $(sed -n 3p "$out/pass/profile.yaml")"
+grep -q '^| MC | .* | no report | [0-9]* |$' "$out/summary.md" || fail "MC's robustness (--no-report): $(grep '^| MC |' "$out/summary.md")"
 cp "$out/summary.md" "$tmp/summary1.md"
 
 study
 [ -z "$(ran)" ] && [ "$(kept)" = 8 ] || fail "second run ran '$(ran)', kept $(kept)"
 cmp -s "$out/summary.md" "$tmp/summary1.md" || fail "the summary changed with nothing run"
+# a report's robustness runs, counted (as ankle-tune writes them)
+printf 'pair,push_off_scale,outcome\nbase,0.8,walked\nbase,0.9,walked\nbase,1.1,walked\nbase,1.2,fell\ntuned,0.8,fell\ntuned,0.9,fault\ntuned,1.1,walked\ntuned,1.2,refused\n' \
+    >"$out/mc/robustness.csv"
+study
+grep -q '^| MC | .* | 1/4 (base 3/4) | [0-9]* |$' "$out/summary.md" || fail "MC's robustness: $(grep '^| MC |' "$out/summary.md")"
+rm "$out/mc/robustness.csv"
 
 sed -i '/^ijl /d' "$out/times.txt" # as if the run had stopped during IJL
 study

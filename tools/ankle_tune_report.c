@@ -9,13 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "sim_plant/sil/sil_outcome.h"
+
 extern char **environ;
 
 #define PATH_LEN  1024
-#define SIL_SETUP 1 /* ankle-sil's exit status for a set-up error (a profile the device refuses)   \
-                     */
-#define SIL_FAULT 3 /* a fault latched */
-#define SIL_FELL  4 /* the walker fell */
+#define SIL_SETUP 1 /* ankle-sil's exit status for a set-up error: here, a profile refused */
 
 /* The push-off scales of the robustness runs (sim_plant/README.md's, for the shipped sets). */
 static const double robust_scale[] = {0.8, 0.9, 1.1, 1.2};
@@ -73,9 +72,9 @@ static int sil_run_of(const char *dir, const char *name, const char *profile, co
                     "--profile", (char *)profile, "--duration", (char *)duration,  "--out",
                     out,         "--json",        NULL};
     const int rc = run(argv, json);
-    if (rc == SIL_FELL)
+    if (rc == SIL_EXIT_FELL)
         printf("ankle-tune: the %s run fell within %s s (%s)\n", name, duration, json);
-    return rc == 0 || rc == SIL_FELL ? 0 : -1;
+    return rc == SIL_EXIT_WALKED || rc == SIL_EXIT_FELL ? 0 : -1;
 }
 
 /* The pair run with its push-off scaled: what became of it, or NULL when ankle-sil did not end. */
@@ -97,11 +96,11 @@ static const char *scaled_run(const char *profile, const char *walker, const cha
                     f,
                     NULL};
     switch (run(argv, "/dev/null")) {
-    case 0:
+    case SIL_EXIT_WALKED:
         return "walked";
-    case SIL_FELL:
+    case SIL_EXIT_FELL:
         return "fell";
-    case SIL_FAULT:
+    case SIL_EXIT_FAULT:
         return "fault";
     case SIL_SETUP:
         return "refused";

@@ -2,6 +2,7 @@
 /* ankle-tune's report by its sibling programs (tools/ankle_tune_report.h). */
 #include "tools/ankle_tune_report.h"
 
+#include <errno.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -9,12 +10,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "control/profile.h"
+#include "firmware/fw.h"
+#include "firmware/host/profile_yaml.h"
+#include "sim_plant/analysis/push_off.h"
 #include "sim_plant/sil/sil_outcome.h"
 
 extern char **environ;
 
-#define PATH_LEN  1024
-#define SIL_SETUP 1 /* ankle-sil's exit status for a set-up error: here, a profile refused */
+#define PATH_LEN 1024
 
 /* The push-off scales of the robustness runs (sim_plant/README.md's, for the shipped sets). */
 static const double robust_scale[] = {0.8, 0.9, 1.1, 1.2};
@@ -102,11 +106,27 @@ static const char *scaled_run(const char *profile, const char *walker, const cha
         return "fell";
     case SIL_EXIT_FAULT:
         return "fault";
-    case SIL_SETUP:
-        return "refused";
     default:
-        return NULL;
+        return NULL; /* a set-up error, a torque that was not finite, an output not written */
     }
+}
+
+/* Why profile cannot be run with its push-off scaled ("no-push-off", "refused":
+ * the device would not load it), or NULL when it can (or does not load:
+ * ankle-sil then says why). */
+static const char *unscalable(const char *profile, double scale)
+{
+    fw_config cfg;
+    fw_default_config(&cfg, 1000.0f);
+    const float hw_max_nm = cfg.ctl.safety.hw_torque_max_nm;
+    prof_profile p;
+    prof_yaml_error e;
+    int where;
+    if (prof_yaml_load_file(profile, hw_max_nm, &p, &e) != 0)
+        return NULL;
+    if (push_off_scale(&p, scale) == 0)
+        return "no-push-off";
+    return prof_validate(&p, hw_max_nm, &where) == PROF_OK ? NULL : "refused";
 }
 
 /* DIR/robustness.csv: the base and the tuned pair with the push-off scaled, and a line each. */
@@ -118,7 +138,7 @@ static int robustness(const char *dir, const char *const profile[2], const char 
     snprintf(path, sizeof path, "%s/robustness.csv", dir);
     FILE *f = fopen(path, "w");
     if (!f) {
-        fprintf(stderr, "ankle-tune: %s: cannot write\n", path);
+        fprintf(stderr, "ankle-tune: %s: %s\n", path, strerror(errno));
         return -1;
     }
     fprintf(f, "pair,push_off_scale,outcome\n");
@@ -127,14 +147,19 @@ static int robustness(const char *dir, const char *const profile[2], const char 
         size_t at = 0;
         line[p][0] = '\0';
         for (int k = 0; k < N_ROBUST; k++) {
-            const char *o = scaled_run(profile[p], walker[p], duration, robust_scale[k]);
+            const char *o = unscalable(profile[p], robust_scale[k]);
+            if (!o)
+                o = scaled_run(profile[p], walker[p], duration, robust_scale[k]);
             bad |= !o;
             fprintf(f, "%s,%g,%s\n", pair[p], robust_scale[k], o ? o : "error");
             at += (size_t)snprintf(line[p] + at, sizeof line[p] - at, " x%g %s", robust_scale[k],
                                    o ? o : "error");
         }
     }
-    bad |= fclose(f) != 0;
+    if (ferror(f) | (fclose(f) != 0)) {
+        fprintf(stderr, "ankle-tune: %s: not written whole\n", path);
+        bad = 1;
+    }
     for (int p = 0; p < 2; p++)
         printf("ankle-tune: robustness over %s s with the push-off scaled, %s:%s\n", duration,
                pair[p], line[p]);

@@ -10,7 +10,8 @@
  *   ankle-report DIR/before DIR/after -o DIR/report.svg --html DIR/report.html
  *   ankle-sil ... --push-off-scale F for the base and the tuned pair, F in
  *     0.8, 0.9, 1.1, 1.2 -> DIR/robustness.csv (pair, scale, walked | fell |
- *     fault | refused: a scaled profile the device would not load)
+ *     fault, or without a run: refused, a scaled profile the device would
+ *     not load, or no-push-off, a profile with no push-off pattern)
  * Each command is printed. A run that falls is reported (ankle-sil's exit
  * status 4) and is not an error here.
  */

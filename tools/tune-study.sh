@@ -38,7 +38,7 @@ one() { # CONDITION PROFILE WALKER
         return
     fi
     sed -i "/^$1 /d" "$times"
-    rm -f "$out/$1/inputs"
+    rm -f "$out/$1/inputs" "$out/$1/after.json" "$out/$1/robustness.csv" # (a --no-report run writes none)
     echo "== $1" >&2
     $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
         >"$out/$1.log"
@@ -73,10 +73,11 @@ below_all() { # VARIANT_CSV CONTROL_CSV COLUMN -> yes when every seed of the fir
         f == 2 && $2 != "best" && $4 == 1 { if (!n2++ || $k < lo) lo = $k }
         END { print (n1 && n2 && hi < lo) ? "yes" : "no" }' "$1" "$2"
 }
-robust() { # ROBUSTNESS_CSV -> "tuned walked/runs (base walked/runs)"
+robust() { # ROBUSTNESS_CSV -> "tuned walked/runs (base walked/runs)"; runs: those that ran or were refused
     [ -f "$1" ] || { printf 'no report'; return; }
-    awk -F, 'NR > 1 { n[$1]++; w[$1] += $3 == "walked" }
-        END { printf "%d/%d (base %d/%d)", w["tuned"], n["tuned"], w["base"], n["base"] }' "$1"
+    awk -F, 'NR > 1 && $3 != "no-push-off" { n[$1]++; w[$1] += $3 == "walked" }
+        END { if (!n["tuned"] && !n["base"]) printf "n/a (no push-off pattern)"
+              else printf "%d/%d (base %d/%d)", w["tuned"], n["tuned"], w["base"], n["base"] }' "$1"
 }
 json() { # FILE KEY -> value
     python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print(v if not isinstance(v,float) else f"{v:.3f}")' "$1" "$2"

@@ -128,6 +128,12 @@ grep -q '<svg' "$tmp/p/progress.svg" || fail "progress.svg is not an SVG"
 [ "$(grep -c '^base,.*,walked$' "$tmp/p/robustness.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/robustness.csv")"
 grep -q 'robustness over 8 s with the push-off scaled, tuned: x0.8 [a-z]* x0.9' "$tmp/p.log" ||
     fail "no robustness line: $(grep robustness "$tmp/p.log")"
+# a passive foot has no push-off to scale: no run, and said so
+build/ankle-tune profiles/objectives/pass.yaml --profile profiles/pass.yaml \
+    --walker sim_plant/walker/params/walker_pass.yaml --seeds 1 --rounds 1 --population 3 \
+    --generations 1 --evaluation 8 --check 8 -o "$tmp/q" >"$tmp/q.log" || fail "PASS report run: $(cat "$tmp/q.log")"
+[ "$(sed 1d "$tmp/q/robustness.csv" | cut -d, -f3 | sort -u)" = no-push-off ] ||
+    fail "PASS's robustness.csv: $(cat "$tmp/q/robustness.csv")"
 
 # bad input: where and why, exit 1; bad usage: exit 2
 printf 'format: 1\nname: X\nspeed_m_s: 1.3\nweights: {metabolic: 1, joy: 2}\n' >"$tmp/bad.yaml"

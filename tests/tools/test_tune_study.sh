@@ -41,7 +41,11 @@ printf 'pair,push_off_scale,outcome\nbase,0.8,walked\nbase,0.9,walked\nbase,1.1,
     >"$out/mc/robustness.csv"
 study
 grep -q '^| MC | .* | 1/4 (base 3/4) | [0-9]* |$' "$out/summary.md" || fail "MC's robustness: $(grep '^| MC |' "$out/summary.md")"
-rm "$out/mc/robustness.csv"
+printf 'pair,push_off_scale,outcome\n' >"$out/pass/robustness.csv"
+for p in base tuned; do for f in 0.8 0.9 1.1 1.2; do echo "$p,$f,no-push-off"; done; done >>"$out/pass/robustness.csv"
+study
+grep -q '^| PASS | .* | n/a (no push-off pattern) | [0-9]* |$' "$out/summary.md" || fail "PASS's robustness: $(grep '^| PASS |' "$out/summary.md")"
+rm "$out/mc/robustness.csv" "$out/pass/robustness.csv"
 
 sed -i '/^ijl /d' "$out/times.txt" # as if the run had stopped during IJL
 study

@@ -198,6 +198,7 @@ static void test_the_shipped_objectives(void **state)
         {"profiles/objectives/irjl.yaml", 2, TUNE_T_KNEE_INTACT, true},
         {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true},
         {"profiles/objectives/pow_continued.yaml", 0, 0, true},
+        {"profiles/objectives/pow_robust.yaml", 0, 0, true},
     };
     tune_objective pow;
     sy_error pe;
@@ -227,6 +228,15 @@ static void test_the_shipped_objectives(void **state)
         assert_true(o.moves.walker);
         assert_int_equal(o.moves.peaks, shipped[i].profile_moves);
     }
+    /* the robust POW: POW's search over the push-off's variation */
+    tune_objective r;
+    sy_error re;
+    assert_int_equal(tune_objective_load("profiles/objectives/pow_robust.yaml", &r, &re), 0);
+    assert_int_equal(r.n_cases, 3);
+    assert_near(r.cases[1].push_off_scale, 0.9, 0);
+    assert_near(r.cases[2].push_off_scale, 1.1, 0);
+    assert_near(r.speed_m_s, pow.speed_m_s, 0);
+    assert_memory_equal(&r.bounds, &pow.bounds, sizeof r.bounds);
 }
 
 int main(void)

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # POW tuned over the device's push-off variation: every candidate walks with its
 # push-off as tuned and scaled by 0.9 and 1.1 (cases; profiles/objectives/README.md).
-# Measured on this 2-core VM (2026-12-17, from the shipped POW pair, 780 s): the
+# Measured on this 2-core VM (2026-12-17, from the shipped POW pair, 822 s): the
 # tuned pair walks 30 s with its push-off scaled by 0.8, 0.9, 1.1 and 1.2
 # (robustness.csv), where the pair of pow.yaml falls at 0.8 and 0.9; it tracks
 # less closely (kinematics 6.2 deg, GRF 0.116 BW in the 30 s check, against 5.6

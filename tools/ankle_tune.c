@@ -494,21 +494,23 @@ static int check_cases(const tuner *t)
     for (int c = 0; c < t->obj.n_cases; c++) {
         const double scale = t->obj.cases[c].push_off_scale;
         prof_profile p = t->space.profile;
-        int where;
+        prof_error e = PROF_OK;
+        int where = 0;
         if (scale == 1.0)
             continue;
-        if (push_off_scale(&p, scale) == 0) {
+        switch (push_off_scale_checked(&p, scale, t->space.hw_torque_max_nm, &e, &where)) {
+        case PUSH_OFF_NONE:
             fprintf(stderr,
                     "ankle-tune: %s: case %d: push_off_scale %g: %s has no push-off pattern\n",
                     t->o.objective, c + 1, scale, t->o.profile);
             return -1;
-        }
-        const prof_error e = prof_validate(&p, t->space.hw_torque_max_nm, &where);
-        if (e != PROF_OK) {
+        case PUSH_OFF_REFUSED:
             fprintf(stderr,
                     "ankle-tune: %s: case %d: %s with its push-off scaled by %g: %s (at %d)\n",
                     t->o.objective, c + 1, t->o.profile, scale, prof_error_text(e), where);
             return -1;
+        case PUSH_OFF_SCALED:
+            break;
         }
     }
     return 0;

@@ -120,13 +120,14 @@ static const char *unscalable(const char *profile, double scale)
     fw_default_config(&cfg, 1000.0f);
     const float hw_max_nm = cfg.ctl.safety.hw_torque_max_nm;
     prof_profile p;
-    prof_yaml_error e;
+    prof_yaml_error ye;
+    prof_error e;
     int where;
-    if (prof_yaml_load_file(profile, hw_max_nm, &p, &e) != 0)
+    if (prof_yaml_load_file(profile, hw_max_nm, &p, &ye) != 0)
         return NULL;
-    if (push_off_scale(&p, scale) == 0)
-        return "no-push-off";
-    return prof_validate(&p, hw_max_nm, &where) == PROF_OK ? NULL : "refused";
+    static const char *const why[] = {
+        [PUSH_OFF_SCALED] = NULL, [PUSH_OFF_NONE] = "no-push-off", [PUSH_OFF_REFUSED] = "refused"};
+    return why[push_off_scale_checked(&p, scale, hw_max_nm, &e, &where)];
 }
 
 /* DIR/robustness.csv: the base and the tuned pair with the push-off scaled, and a line each. */

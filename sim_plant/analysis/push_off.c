@@ -25,3 +25,12 @@ int push_off_scale(prof_profile *p, double factor)
         }
     return n;
 }
+
+push_off_outcome push_off_scale_checked(prof_profile *p, double factor, float hw_max_nm,
+                                        prof_error *e, int *where)
+{
+    if (push_off_scale(p, factor) == 0)
+        return PUSH_OFF_NONE;
+    *e = prof_validate(p, hw_max_nm, where);
+    return *e == PROF_OK ? PUSH_OFF_SCALED : PUSH_OFF_REFUSED;
+}

@@ -26,4 +26,11 @@ bool push_off_pattern(const prof_profile *p, int k);
  * the device takes it). */
 int push_off_scale(prof_profile *p, double factor);
 
+/* push_off_scale and then prof_validate against hw_max_nm, as the device
+ * would: PUSH_OFF_SCALED, PUSH_OFF_NONE (no push-off pattern) or
+ * PUSH_OFF_REFUSED (*e and *where say why). */
+typedef enum { PUSH_OFF_SCALED, PUSH_OFF_NONE, PUSH_OFF_REFUSED } push_off_outcome;
+push_off_outcome push_off_scale_checked(prof_profile *p, double factor, float hw_max_nm,
+                                        prof_error *e, int *where);
+
 #endif

@@ -11,6 +11,7 @@
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "hal/can_unix.h"
 #include "hal/loadcell.h"
@@ -284,7 +285,8 @@ static void page_faults(long *all, long *disk)
 static void touch_pages(void *p, size_t bytes)
 {
     volatile unsigned char *b = p;
-    for (size_t i = 0; i < bytes; i += 4096)
+    const long page = sysconf(_SC_PAGESIZE);
+    for (size_t i = 0; i<bytes; i += page> 0 ? (size_t)page : 4096)
         b[i] = 0;
 }
 

@@ -485,18 +485,20 @@ static int scale_push_off(const sil_options *o, float hw_max_nm, prof_profile *p
         snprintf(err, n, "push-off scale %g: it must be above 0", o->push_off_scale);
         return -1;
     }
-    if (push_off_scale(p, o->push_off_scale) == 0) {
+    prof_error e = PROF_OK;
+    int where = 0;
+    switch (push_off_scale_checked(p, o->push_off_scale, hw_max_nm, &e, &where)) {
+    case PUSH_OFF_NONE:
         snprintf(err, n,
                  "push-off scale %g: the profile has no push-off pattern (peak at %.0f..%.0f %%)",
                  o->push_off_scale, 100 * PUSH_OFF_FROM, 100 * PUSH_OFF_TO);
         return -1;
-    }
-    int where;
-    const prof_error e = prof_validate(p, hw_max_nm, &where);
-    if (e != PROF_OK) {
+    case PUSH_OFF_REFUSED:
         snprintf(err, n, "the profile with its push-off scaled by %g: %s (at %d)",
                  o->push_off_scale, prof_error_text(e), where);
         return -1;
+    case PUSH_OFF_SCALED:
+        break;
     }
     return 0;
 }

@@ -74,9 +74,30 @@ static void test_a_passive_profile_has_no_push_off(void **state)
     assert_memory_equal(&p, &before, sizeof p);
 }
 
+/* Scaled and checked as the device would: taken, no push-off, or refused with why. */
+static void test_the_checked_scale_says_what_the_device_would(void **state)
+{
+    (void)state;
+    prof_error e = PROF_OK;
+    int where = -1;
+    prof_profile p = load("profiles/pow.yaml");
+    assert_int_equal(push_off_scale_checked(&p, 1.1, DEVICE_HW_TORQUE_MAX_NM, &e, &where),
+                     PUSH_OFF_SCALED);
+    assert_int_equal(e, PROF_OK);
+    prof_profile pass = load("profiles/pass.yaml");
+    assert_int_equal(push_off_scale_checked(&pass, 1.1, DEVICE_HW_TORQUE_MAX_NM, &e, &where),
+                     PUSH_OFF_NONE);
+    p = load("profiles/pow.yaml"); /* a push-off peak far beyond the device's limit */
+    assert_int_equal(push_off_scale_checked(&p, 1.0e6, DEVICE_HW_TORQUE_MAX_NM, &e, &where),
+                     PUSH_OFF_REFUSED);
+    assert_int_not_equal(e, PROF_OK);
+    assert_true(where >= 0 && where < RF_NUM_PATTERNS && push_off_pattern(&p, where));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_the_checked_scale_says_what_the_device_would),
         cmocka_unit_test(test_the_window_is_late_stance_and_wraps),
         cmocka_unit_test(test_scaling_touches_only_push_off_peaks),
         cmocka_unit_test(test_a_passive_profile_has_no_push_off),

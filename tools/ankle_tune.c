@@ -21,12 +21,14 @@
  * --json) and report.svg / report.html (both runs in one picture,
  * ankle-report), drawn by the sibling programs.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "firmware/fw.h"
 #include "firmware/host/cli_opt.h"
@@ -39,6 +41,7 @@
 #include "sim_plant/tune/tune_outputs.h"
 #include "sim_plant/tune/tune_space.h"
 #include "sim_plant/tune/tune_state.h"
+#include "sim_plant/walker/walker.h"
 #include "tools/ankle_tune_dist.h"
 #include "tools/ankle_tune_report.h"
 
@@ -86,6 +89,9 @@ typedef struct {
     double *pop;         /* seeds x lambda rows of n */
     tune_measures *meas; /* their measures */
     tune_measures *runs; /* each candidate's runs, one per case (candidate-major) */
+    const tune_case
+        *case_set; /* the cases evaluate_all runs: the objective's, or the validation's */
+    int n_case_set;
     double *cost, *sorted;
     tune_progress prog;
     struct timespec t0;
@@ -97,10 +103,10 @@ typedef struct {
 static void evaluate(void *ctx, int i, void *out)
 {
     const tuner *t = ctx;
-    const tune_case *k = &t->obj.cases[i % t->obj.n_cases];
+    const tune_case *k = &t->case_set[i % t->n_case_set];
     prof_profile p;
     walker_params_set w;
-    const double *z = t->pop + (size_t)(i / t->obj.n_cases) * (size_t)t->space.n;
+    const double *z = t->pop + (size_t)(i / t->n_case_set) * (size_t)t->space.n;
     if (tune_space_point(&t->space, z, &p, &w) != 0)
         return; /* out stays zero: not run */
     sil_options so;
@@ -123,7 +129,7 @@ static void evaluate(void *ctx, int i, void *out)
  * share of the runs in its jobs, merged over the ranks, then combined. */
 static int evaluate_all(tuner *t, int n)
 {
-    const int cases = t->obj.n_cases, runs = n * cases;
+    const int cases = t->n_case_set, runs = n * cases;
     const size_t bytes = sizeof(tune_measures) * (size_t)runs;
     if (tune_dist_bcast(&t->dist, t->pop, sizeof(double) * (size_t)n * (size_t)t->space.n) != 0)
         return -1;
@@ -255,13 +261,63 @@ static int save_seeds(const tuner *t, char *err, size_t n)
                            err, n);
 }
 
-/* The best so far as files (rank 0). */
-static int save_best(const tuner *t)
+/* A point's profile and walker set in dir. */
+static int save_pair(const tuner *t, const char *dir, const double *z, const tune_provenance *pv,
+                     char *err, size_t n)
 {
     prof_profile p;
     walker_params_set w;
-    if (tune_space_point(&t->space, t->best.z, &p, &w) != 0)
+    if (tune_space_point(&t->space, z, &p, &w) != 0) {
+        snprintf(err, n, "%s: the point has no profile", dir);
         return -1;
+    }
+    return tune_save_profile(dir, &p, pv, t->space.hw_torque_max_nm, err, n) != 0 ||
+                   tune_save_walker(dir, &w, pv, err, n) != 0
+               ? -1
+               : 0;
+}
+
+static int make_dir(const char *dir, char *err, size_t n)
+{
+    struct stat st;
+    if (mkdir(dir, 0777) == 0 || (stat(dir, &st) == 0 && S_ISDIR(st.st_mode)))
+        return 0;
+    snprintf(err, n, "cannot create %s: %s", dir, strerror(errno));
+    return -1;
+}
+
+/* DIR/seeds/SEED/: each seed's best pair of this round, the points seeds.csv
+ * measures (a seed that kept none has no folder). */
+static int save_seed_pairs(const tuner *t, tune_provenance pv, char *err, size_t n)
+{
+    char dir[1024], point[64];
+    if (snprintf(dir, sizeof dir, "%s/seeds/%llu", t->o.out, (unsigned long long)UINT64_MAX) >=
+        (int)sizeof dir) {
+        snprintf(err, n, "%s: path too long", t->o.out);
+        return -1;
+    }
+    snprintf(dir, sizeof dir, "%s/seeds", t->o.out);
+    if (make_dir(dir, err, n) != 0)
+        return -1;
+    const tune_optimiser *p = &t->obj.opt;
+    for (int s = 0; s < p->seeds; s++) {
+        const tune_best *b = &t->seed_best[s];
+        const uint64_t seed = p->seed + (uint64_t)t->round * (uint64_t)p->seeds + (uint64_t)s;
+        if (b->cost == INFINITY)
+            continue;
+        snprintf(dir, sizeof dir, "%s/seeds/%llu", t->o.out, (unsigned long long)seed);
+        snprintf(point, sizeof point, "seed %llu's best of round %d", (unsigned long long)seed,
+                 t->round + 1);
+        pv.point = point, pv.best_cost = b->cost, pv.best = &b->m;
+        if (make_dir(dir, err, n) != 0 || save_pair(t, dir, b->z, &pv, err, n) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+/* The best so far as files, and each seed's (rank 0). */
+static int save_best(const tuner *t)
+{
     const tune_provenance pv = {.objective = t->o.objective,
                                 .profile = t->o.profile,
                                 .walker = t->o.walker,
@@ -274,10 +330,9 @@ static int save_best(const tuner *t)
                                 .best = &t->best.m,
                                 .cond_w = t->cond_w};
     char err[800];
-    if (tune_save_profile(t->o.out, &p, &pv, t->space.hw_torque_max_nm, err, sizeof err) != 0 ||
-        tune_save_walker(t->o.out, &w, &pv, err, sizeof err) != 0 ||
+    if (save_pair(t, t->o.out, t->best.z, &pv, err, sizeof err) != 0 ||
         tune_progress_save(&t->prog, t->o.out, err, sizeof err) != 0 ||
-        save_seeds(t, err, sizeof err) != 0) {
+        save_seeds(t, err, sizeof err) != 0 || save_seed_pairs(t, pv, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;
     }
@@ -406,6 +461,103 @@ static int run_protocol(tuner *t)
     return 0;
 }
 
+/* ---- the validation ------------------------------------------------------------------ */
+
+/* The validation cases the base profile can take (a push-off scale of a
+ * profile without push-off, or one the device would refuse, is left out). */
+static int usable_validation(const tuner *t, tune_case *out)
+{
+    int n = 0;
+    for (int c = 0; c < t->obj.n_validation; c++) {
+        const tune_case *k = &t->obj.validation[c];
+        prof_profile p = t->space.profile;
+        prof_error e;
+        int where;
+        if (k->push_off_scale == 1.0 ||
+            push_off_scale_checked(&p, k->push_off_scale, t->space.hw_torque_max_nm, &e, &where) ==
+                PUSH_OFF_SCALED)
+            out[n++] = *k;
+    }
+    return n;
+}
+
+/* DIR/validation.csv from the runs of pairs who[0..np-1] (-1 the base, else
+ * a seed) in cases[0..nc-1], and a line saying how many walked (rank 0). */
+static int save_validation(const tuner *t, const tune_case *cases, int nc, const int *who, int np)
+{
+    static tune_validation_row rows[(TUNE_MAX_SEEDS + 1) * TUNE_MAX_VALIDATION];
+    printf("ankle-tune: validation, %d case(s) the search did not see, %g s each; walked:", nc,
+           t->obj.evaluation_s);
+    for (int i = 0; i < np; i++) {
+        const uint64_t seed =
+            t->obj.opt.seed + (uint64_t)t->round * (uint64_t)t->obj.opt.seeds + (uint64_t)who[i];
+        int walked = 0;
+        for (int c = 0; c < nc; c++) {
+            tune_validation_row *v = &rows[i * nc + c];
+            if (who[i] < 0)
+                snprintf(v->pair, sizeof v->pair, "base");
+            else
+                snprintf(v->pair, sizeof v->pair, "%llu", (unsigned long long)seed);
+            v->init_speed_m_s =
+                cases[c].init_speed_m_s > 0.0 ? cases[c].init_speed_m_s : WALKER_INIT_SPEED_M_S;
+            v->push_off_scale = cases[c].push_off_scale;
+            v->m = t->runs[i * nc + c];
+            v->cost = tune_cost(&t->obj, t->cond_w, &v->m);
+            walked += v->m.gait;
+        }
+        printf(" %s%s %d/%d", who[i] < 0 ? "" : "seed ", rows[i * nc].pair, walked, nc);
+    }
+    printf("\n");
+    char err[800];
+    if (tune_validation_save(t->o.out, rows, np * nc, err, sizeof err) != 0) {
+        fprintf(stderr, "ankle-tune: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+/* No validation: no file of an earlier run's is left to be taken for this one's. */
+static int remove_validation(const tuner *t)
+{
+    char path[1024];
+    if (snprintf(path, sizeof path, "%s/validation.csv", t->o.out) >= (int)sizeof path) {
+        fprintf(stderr, "ankle-tune: %s: path too long\n", t->o.out);
+        return -1;
+    }
+    if (unlink(path) == 0 || errno == ENOENT)
+        return 0;
+    fprintf(stderr, "ankle-tune: cannot remove %s: %s\n", path, strerror(errno));
+    return -1;
+}
+
+/* After the run, the base and each seed's best pair walk in every validation
+ * case: a change that fits only the trajectories it was tuned on shows there. */
+static int validate(tuner *t)
+{
+    tune_case cases[TUNE_MAX_VALIDATION];
+    const int nc = usable_validation(t, cases), dim = t->space.n;
+    if (nc < t->obj.n_validation && t->dist.rank == 0)
+        printf("ankle-tune: validation: %d push-off case(s) left out: %s cannot take them\n",
+               t->obj.n_validation - nc, t->o.profile);
+    if (nc == 0)
+        return t->dist.rank == 0 ? remove_validation(t) : 0;
+    int who[TUNE_MAX_SEEDS + 1], np = 0;
+    memset(t->pop, 0, sizeof(double) * (size_t)dim);
+    who[np++] = -1;
+    for (int s = 0; s < t->obj.opt.seeds; s++)
+        if (t->seed_best[s].cost != INFINITY) {
+            memcpy(t->pop + (size_t)np * (size_t)dim, t->seed_best[s].z,
+                   sizeof(double) * (size_t)dim);
+            who[np++] = s;
+        }
+    t->case_set = cases, t->n_case_set = nc;
+    const int rc = evaluate_all(t, np);
+    t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
+    if (rc != 0)
+        return -1;
+    return t->dist.rank == 0 ? save_validation(t, cases, nc, who, np) : 0;
+}
+
 /* ---- set-up ------------------------------------------------------------------------ */
 
 static int load_inputs(tuner *t)
@@ -470,7 +622,11 @@ static int allocate(tuner *t)
     const size_t n = (size_t)t->obj.opt.seeds * (size_t)t->lambda;
     t->pop = calloc(n * (size_t)t->space.n, sizeof(double));
     t->meas = calloc(n, sizeof(tune_measures));
-    t->runs = calloc(n * (size_t)t->obj.n_cases, sizeof(tune_measures));
+    const size_t pairs =
+        (size_t)t->obj.opt.seeds + 1; /* the validation's: the base and each seed's */
+    const size_t runs = n * (size_t)t->obj.n_cases, checks = pairs * (size_t)t->obj.n_validation;
+    t->runs = calloc(runs > checks ? runs : checks, sizeof(tune_measures));
+    t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
     t->cost = calloc(n, sizeof(double));
     t->sorted = calloc(n, sizeof(double));
     return t->pop && t->meas && t->runs && t->cost && t->sorted ? 0 : -1;
@@ -478,12 +634,10 @@ static int allocate(tuner *t)
 
 static int make_out_dir(const char *dir)
 {
-    if (mkdir(dir, 0777) == 0)
+    char err[800];
+    if (make_dir(dir, err, sizeof err) == 0)
         return 0;
-    struct stat st;
-    if (stat(dir, &st) == 0 && S_ISDIR(st.st_mode))
-        return 0;
-    fprintf(stderr, "ankle-tune: cannot create %s\n", dir);
+    fprintf(stderr, "ankle-tune: %s\n", err);
     return -1;
 }
 
@@ -622,6 +776,10 @@ static int tune(tuner *t)
                t->obj.name, t->space.n, t->space.n_profile, t->obj.opt.seeds, t->lambda,
                t->dist.size, t->o.jobs, t->obj.evaluation_s, t->obj.n_cases, t->base_cost);
     if (run_protocol(t) != 0)
+        return 1;
+    if (t->dist.rank == 0 && save_best(t) != 0) /* a resumed run that had ended ran nothing */
+        return 1;
+    if (validate(t) != 0)
         return 1;
     if (t->dist.rank != 0 || t->o.no_report)
         return 0;

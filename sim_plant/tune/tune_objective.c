@@ -40,6 +40,10 @@ void tune_objective_default(tune_objective *o)
                               .tolerance = 0.005};
     o->cases[0] = (tune_case){.init_speed_m_s = 0.0, .push_off_scale = 1.0};
     o->n_cases = 1;
+    static const tune_case held_out[] = {
+        {1.1, 1.0}, {1.2, 1.0}, {0.0, 0.95}, {0.0, 1.05}}; /* profiles/objectives/README.md */
+    memcpy(o->validation, held_out, sizeof held_out);
+    o->n_validation = (int)N_OF(held_out);
 }
 
 /* A double member: key, inclusive range, offset in its structure. */
@@ -246,17 +250,30 @@ static int read_case(sy_doc *d, const sy_node *map, tune_case *c)
     return read_map(d, map, "a case", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), c);
 }
 
+/* A sequence of lo..hi cases into c[], their number into *n. */
+static int read_case_list(sy_doc *d, const sy_node *seq, const char *what, int lo, int hi,
+                          tune_case *c, int *n)
+{
+    if (sy_expect_kind(d, seq, SY_SEQ, what))
+        return -1;
+    if (seq->count < lo || seq->count > hi)
+        return SY_FAIL(d, seq, "%s: %d, %d to %d", what, seq->count, lo, hi);
+    for (int i = 0; i < seq->count; i++)
+        if (read_case(d, sy_node_at(d, sy_seq_item(d, seq, i)), &c[i]))
+            return -1;
+    *n = seq->count;
+    return 0;
+}
+
 static int read_cases(sy_doc *d, const sy_node *seq, tune_objective *o)
 {
-    if (sy_expect_kind(d, seq, SY_SEQ, "cases"))
-        return -1;
-    if (seq->count < 1 || seq->count > TUNE_MAX_CASES)
-        return SY_FAIL(d, seq, "cases: %d, 1 to %d", seq->count, TUNE_MAX_CASES);
-    for (int i = 0; i < seq->count; i++)
-        if (read_case(d, sy_node_at(d, sy_seq_item(d, seq, i)), &o->cases[i]))
-            return -1;
-    o->n_cases = seq->count;
-    return 0;
+    return read_case_list(d, seq, "cases", 1, TUNE_MAX_CASES, o->cases, &o->n_cases);
+}
+
+static int read_validation(sy_doc *d, const sy_node *seq, tune_objective *o)
+{
+    return read_case_list(d, seq, "validation", 0, TUNE_MAX_VALIDATION, o->validation,
+                          &o->n_validation);
 }
 
 typedef int (*section_reader)(sy_doc *, const sy_node *, tune_objective *);
@@ -268,16 +285,16 @@ static int read_moves_of(sy_doc *d, const sy_node *map, tune_objective *o)
 
 static int read_objective(sy_doc *d, tune_objective *o)
 {
-    static const char *const top[] = {"format",       "name",    "description", "speed_m_s",
-                                      "evaluation_s", "weights", "condition",   "tune",
-                                      "steps",        "bounds",  "optimiser",   "cases"};
+    static const char *const top[] = {
+        "format", "name",  "description", "speed_m_s", "evaluation_s", "weights",   "condition",
+        "tune",   "steps", "bounds",      "optimiser", "cases",        "validation"};
     static const struct {
         const char *key;
         section_reader read;
     } sections[] = {{"weights", read_weights}, {"condition", read_conditions},
                     {"tune", read_moves_of},   {"steps", read_steps},
                     {"bounds", read_bounds},   {"optimiser", read_optimiser},
-                    {"cases", read_cases}};
+                    {"cases", read_cases},     {"validation", read_validation}};
     const sy_node *root = sy_root(d);
     int wi;
     if (sy_expect_kind(d, root, SY_MAP, "an objective mapping") ||

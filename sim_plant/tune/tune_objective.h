@@ -37,6 +37,7 @@
 #define TUNE_MAX_CONDITIONS      4
 #define TUNE_MAX_SEEDS           16
 #define TUNE_MAX_CASES           4
+#define TUNE_MAX_VALIDATION      8
 
 /* The measured terms, in the file's names (tune_term_name). */
 typedef enum {
@@ -117,6 +118,13 @@ typedef struct {
     tune_optimiser opt;
     tune_case cases[TUNE_MAX_CASES];
     int n_cases; /* 1.. (default: one, the model's start at the profile as tuned) */
+    /* Cases the search never sees: after the run, the base and each seed's best
+     * pair walk in each (ankle-tune's validation.csv), so a change that only
+     * fits the trajectories it was tuned on shows. Not part of the search: a
+     * state resumes whatever they are. Default: starts at 1.1 and 1.2 m/s, push-off
+     * times 0.95 and 1.05; `validation: []` none. */
+    tune_case validation[TUNE_MAX_VALIDATION];
+    int n_validation;
 } tune_objective;
 
 /* The defaults of every optional key (profiles/objectives/README.md). */

@@ -79,6 +79,8 @@ static void provenance(text *t, const tune_provenance *pv)
         put(t, "Condition term %s at %.0f %% of the base cost: weight %.6g.\n",
             tune_term_name(pv->obj->condition[c].term), 100.0 * pv->obj->condition[c].share,
             pv->cond_w[c]);
+    if (pv->point)
+        put(t, "This is %s (the run's best: ../../profile.yaml).\n", pv->point);
     put_measures(t, "Base", pv->base_cost, pv->base);
     put_measures(t, "Tuned", pv->best_cost, pv->best);
 }
@@ -180,15 +182,20 @@ int tune_save_walker(const char *dir, const walker_params_set *w, const tune_pro
                : walker_params_save(path, w, header, err, n);
 }
 
-static void seed_row(FILE *f, int round, const char *seed, double cost, const tune_measures *q)
+#define MEASURE_COLUMNS                                                                            \
+    "cost,walked,metabolic_j_per_kg_m,knee_intact_bw,knee_residual_bw,wbam_difference,"            \
+    "kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,net_work_j_per_stride,"                        \
+    "metabolic_net_j_per_kg_m,wbam_first_half,wbam_second_half,tracking_error,pelvis_tilt_deg\n"
+
+/* The MEASURE_COLUMNS of one point, and the line's end. */
+static void measure_cells(FILE *f, double cost, const tune_measures *q)
 {
-    fprintf(
-        f, "%d,%s,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f\n",
-        round + 1, seed, cost, q->gait ? 1 : 0, q->term[TUNE_T_METABOLIC],
-        q->term[TUNE_T_KNEE_INTACT], q->term[TUNE_T_KNEE_RESIDUAL], q->term[TUNE_T_WBAM],
-        q->term[TUNE_T_KINEMATICS], q->term[TUNE_T_GRF], q->walking_speed_m_s, q->peak_torque_nm,
-        q->net_work_j_per_stride, q->metabolic_net_j_per_kg_m, q->wbam_first_half,
-        q->wbam_second_half, q->term[TUNE_T_TRACKING], q->term[TUNE_T_TILT]);
+    fprintf(f, "%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f\n",
+            cost, q->gait ? 1 : 0, q->term[TUNE_T_METABOLIC], q->term[TUNE_T_KNEE_INTACT],
+            q->term[TUNE_T_KNEE_RESIDUAL], q->term[TUNE_T_WBAM], q->term[TUNE_T_KINEMATICS],
+            q->term[TUNE_T_GRF], q->walking_speed_m_s, q->peak_torque_nm, q->net_work_j_per_stride,
+            q->metabolic_net_j_per_kg_m, q->wbam_first_half, q->wbam_second_half,
+            q->term[TUNE_T_TRACKING], q->term[TUNE_T_TILT]);
 }
 
 int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
@@ -200,16 +207,36 @@ int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_
     if (join(path, sizeof path, dir, "seeds.csv", err, n) != 0 ||
         file_replace_begin(&r, path, err, n) != 0)
         return -1;
-    fprintf(r.f, "round,seed,cost,walked,metabolic_j_per_kg_m,knee_intact_bw,knee_residual_bw,"
-                 "wbam_difference,kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,"
-                 "net_work_j_per_stride,metabolic_net_j_per_kg_m,wbam_first_half,"
-                 "wbam_second_half,tracking_error,pelvis_tilt_deg\n");
+    fprintf(r.f, "round,seed," MEASURE_COLUMNS);
     for (int k = 0; k < seeds; k++) {
-        char seed[24];
-        snprintf(seed, sizeof seed, "%llu", (unsigned long long)seed_values[k]);
-        seed_row(r.f, round, seed, costs[k], &m[k]);
+        fprintf(r.f, "%d,%llu,", round + 1, (unsigned long long)seed_values[k]);
+        measure_cells(r.f, costs[k], &m[k]);
     }
-    seed_row(r.f, round, "best", best_cost, best);
+    fprintf(r.f, "%d,best,", round + 1);
+    measure_cells(r.f, best_cost, best);
+    return file_replace_commit(&r, err, n);
+}
+
+const char *tune_validation_outcome(const tune_measures *m)
+{
+    return !m->ran ? "not-run" : m->gait ? "walked" : "did-not-walk";
+}
+
+int tune_validation_save(const char *dir, const tune_validation_row *rows, int n_rows, char *err,
+                         size_t n)
+{
+    char path[PATH_MAX_];
+    file_replace r;
+    if (join(path, sizeof path, dir, "validation.csv", err, n) != 0 ||
+        file_replace_begin(&r, path, err, n) != 0)
+        return -1;
+    fprintf(r.f, "pair,init_speed_m_s,push_off_scale,outcome," MEASURE_COLUMNS);
+    for (int i = 0; i < n_rows; i++) {
+        const tune_validation_row *v = &rows[i];
+        fprintf(r.f, "%s,%g,%g,%s,", v->pair, v->init_speed_m_s, v->push_off_scale,
+                tune_validation_outcome(&v->m));
+        measure_cells(r.f, v->cost, &v->m);
+    }
     return file_replace_commit(&r, err, n);
 }
 

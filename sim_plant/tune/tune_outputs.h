@@ -25,6 +25,8 @@ typedef struct {
     double base_cost, best_cost;
     const tune_measures *base, *best;
     const double *cond_w; /* the condition weights (TUNE_MAX_CONDITIONS) */
+    const char *point;    /* NULL: the best of the run; else which point best_cost and best
+                             are ("seed 203's best of round 1") */
 } tune_provenance;
 
 /* DIR/profile.yaml: p named after the objective ("MC tuned"), its provenance in the
@@ -44,6 +46,23 @@ int tune_save_walker(const char *dir, const walker_params_set *w, const tune_pro
 int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
                     const double *costs, const tune_measures *m, double best_cost,
                     const tune_measures *best, char *err, size_t n);
+
+/* One validation run: a pair ("base", or a seed's value) in one case. */
+typedef struct {
+    char pair[24];
+    double init_speed_m_s, push_off_scale; /* as run: the speed the walker started at */
+    double cost;                           /* NaN: not run */
+    tune_measures m;
+} tune_validation_row;
+
+/* "walked", "did-not-walk" (a fall, a fault or too few strides) or "not-run"
+ * (the SIL refused it: a scaled profile the device would not load). */
+const char *tune_validation_outcome(const tune_measures *m);
+
+/* DIR/validation.csv: one line per row, the measures in seeds.csv's columns
+ * after pair, init_speed_m_s, push_off_scale and outcome. */
+int tune_validation_save(const char *dir, const tune_validation_row *rows, int n_rows, char *err,
+                         size_t n);
 
 /* The cost per generation. */
 typedef struct {

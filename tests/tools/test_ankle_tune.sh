@@ -32,6 +32,28 @@ cmp "$tmp/a/walker.yaml" "$tmp/m/walker.yaml" || fail "mpirun and the local run 
 cmp "$tmp/a/seeds.csv" "$tmp/m/seeds.csv" || fail "mpirun and the local run differ (seeds.csv)"
 [ "$(grep -c '^1,[0-9]*,' "$tmp/a/seeds.csv")" -eq 2 ] && [ "$(grep -c '^1,best,' "$tmp/a/seeds.csv")" -eq 1 ] ||
     fail "seeds.csv: not one row per seed and the best: $(cat "$tmp/a/seeds.csv")"
+cmp "$tmp/a/validation.csv" "$tmp/m/validation.csv" || fail "mpirun and the local run differ (validation.csv)"
+
+# each seed's best pair beside the run's best: the seed that kept the lowest cost has its body
+seeds_of() { awk -F, 'NR > 1 && $2 != "best" { print $2 }' "$1/seeds.csv"; }
+for s in $(seeds_of "$tmp/a"); do
+    build/ankle-profile check "$tmp/a/seeds/$s/profile.yaml" >/dev/null || fail "seed $s's profile fails check"
+    [ -s "$tmp/a/seeds/$s/walker.yaml" ] || fail "seed $s has no walker set"
+    grep -q "^# This is seed $s's best of round 1" "$tmp/a/seeds/$s/profile.yaml" || fail "seed $s's header"
+done
+lowest=$(awk -F, 'NR > 1 && $2 != "best" { print $3, $2 }' "$tmp/a/seeds.csv" | sort -g | head -n 1 | cut -d' ' -f2)
+cmp -s <(grep -v '^#' "$tmp/a/profile.yaml") <(grep -v '^#' "$tmp/a/seeds/$lowest/profile.yaml") ||
+    fail "the run's best is not seed $lowest's best"
+# the validation: the base and each seed's pair in each of the four held-out cases
+[ "$(head -n 1 "$tmp/a/validation.csv" | cut -d, -f1-6)" = "pair,init_speed_m_s,push_off_scale,outcome,cost,walked" ] ||
+    fail "validation.csv's header: $(head -n 1 "$tmp/a/validation.csv")"
+[ "$(sed 1d "$tmp/a/validation.csv" | cut -d, -f1-3 | tr '\n' ' ')" = \
+    "$(for p in base $(seeds_of "$tmp/a"); do printf '%s,1.1,1 %s,1.2,1 %s,1,0.95 %s,1,1.05 ' $p $p $p $p; done)" ] ||
+    fail "validation.csv's rows: $(cat "$tmp/a/validation.csv")"
+! sed 1d "$tmp/a/validation.csv" | cut -d, -f4 | grep -qvx 'walked\|did-not-walk\|not-run' ||
+    fail "validation.csv's outcomes: $(cat "$tmp/a/validation.csv")"
+grep -q '^ankle-tune: validation, 4 case(s) the search did not see, 10 s each; walked: base [0-4]/4 seed' "$tmp/a.log" ||
+    fail "no validation line: $(grep validation "$tmp/a.log")"
 
 # cases: every candidate walks in each, and its cost is theirs together; the
 # runs spread over the jobs and the ranks and the result stays the same
@@ -49,6 +71,11 @@ cmp "$tmp/c/seeds.csv" "$tmp/cm/seeds.csv" || fail "with cases, mpirun and the l
     fail "the second case did not change the base cost: $(base_cost "$tmp/c.log")"
 $tune "$tmp/one_case.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 1 -o "$tmp/o" >/dev/null
 cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "cases: [{}] is not the default"
+# the validation is no part of the search: a finished run resumed with another writes its own
+{ cat "$tmp/one_case.yaml"; echo 'validation: []'; } >"$tmp/no_validation.yaml"
+$tune "$tmp/no_validation.yaml" "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/o" --resume >"$tmp/o.log"
+[ ! -e "$tmp/o/validation.csv" ] && ! grep -q validation "$tmp/o.log" || fail "validation: [] left a validation"
+cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "the resumed run without validation differs"
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/cr" >/dev/null
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/cr" --resume >/dev/null
 cmp "$tmp/c/seeds.csv" "$tmp/cr/seeds.csv" || fail "with cases, the resumed run differs"
@@ -60,6 +87,13 @@ st=0; $tune "$tmp/scaled.yaml" --profile profiles/pass.yaml --walker sim_plant/w
     "${small[@]}" --generations 1 -o "$tmp/s" >/dev/null 2>"$tmp/err" || st=$?
 [ $st -eq 1 ] && grep -q "scaled.yaml: case 1: push_off_scale 1.2: profiles/pass.yaml has no push-off pattern" "$tmp/err" ||
     fail "a case the base cannot take: exit $st $(cat "$tmp/err")"
+
+# a passive base: the push-off cases of the validation are left out, and said so
+$tune profiles/objectives/pass.yaml --profile profiles/pass.yaml --walker sim_plant/walker/params/walker_pass.yaml \
+    --seeds 1 --rounds 1 --population 2 --generations 1 --evaluation 4 --no-report -o "$tmp/pv" >"$tmp/pv.log"
+grep -q 'validation: 2 push-off case(s) left out: profiles/pass.yaml cannot take them' "$tmp/pv.log" &&
+    [ "$(sed 1d "$tmp/pv/validation.csv" | cut -d, -f2,3 | sort -u | tr '\n' ' ')" = "1.1,1 1.2,1 " ] ||
+    fail "PASS's validation: $(cat "$tmp/pv.log" "$tmp/pv/validation.csv")"
 
 st=0; mpirun --oversubscribe --mca btl self,vader -np 2 \
     $tune $obj "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/j" >/dev/null 2>"$tmp/err" || st=$?

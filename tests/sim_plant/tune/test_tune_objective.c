@@ -25,7 +25,8 @@ static const char full[] =
     "         penalty: 50}\n"
     "optimiser: {seed: 7, seeds: 3, generations: 40, population: 12,\n"
     "            sigma: 0.5, rounds: 4, tolerance: 0.01}\n"
-    "cases: [{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]\n";
+    "cases: [{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]\n"
+    "validation: [{init_speed_m_s: 1.15}, {push_off_scale: 1.1}]\n";
 
 static int load(const char *text, tune_objective *o, sy_error *e)
 {
@@ -68,6 +69,11 @@ static void test_every_key_is_read(void **state)
     assert_near(o.cases[0].push_off_scale, 1, 0);
     assert_near(o.cases[1].init_speed_m_s, 1.3, 0);
     assert_near(o.cases[1].push_off_scale, 0.9, 0);
+    assert_int_equal(o.n_validation, 2);
+    assert_near(o.validation[0].init_speed_m_s, 1.15, 0);
+    assert_near(o.validation[0].push_off_scale, 1, 0);
+    assert_near(o.validation[1].init_speed_m_s, 0, 0);
+    assert_near(o.validation[1].push_off_scale, 1.1, 0);
 }
 
 static void test_the_least_file_takes_the_defaults(void **state)
@@ -88,6 +94,18 @@ static void test_the_least_file_takes_the_defaults(void **state)
     assert_int_equal(o.n_cases, 1);
     assert_near(o.cases[0].init_speed_m_s, 0, 0);
     assert_near(o.cases[0].push_off_scale, 1, 0);
+    /* the held-out starts and push-offs of profiles/objectives/README.md */
+    const double speed[] = {1.1, 1.2, 0, 0}, scale[] = {1, 1, 0.95, 1.05};
+    assert_int_equal(o.n_validation, 4);
+    for (int c = 0; c < 4; c++) {
+        assert_near(o.validation[c].init_speed_m_s, speed[c], 0);
+        assert_near(o.validation[c].push_off_scale, scale[c], 0);
+    }
+    assert_int_equal(
+        load("format: 1\nname: X\nspeed_m_s: 1.2\nweights: {metabolic: 1}\nvalidation: []\n", &o,
+             &e),
+        0);
+    assert_int_equal(o.n_validation, 0);
 }
 
 /* A key of full replaced, and where and why the loader refuses it. */
@@ -125,6 +143,9 @@ static const struct {
     {"[{}, {init", "[{}, {}, {}, {}, {init", 17, 8, "1 to 4"},
     {"[{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]", "[]", 17, 8, "cases: 0"},
     {"[{}, {init_speed_m_s: 1.3, push_off_scale: 0.9}]", "{}", 17, 8, "cases"},
+    {"[{init_speed_m_s: 1.15}", "[{}, {}, {}, {}, {}, {}, {}, {}, {init_speed_m_s: 1.15}", 18, 13,
+     "0 to 8"},
+    {"{push_off_scale: 1.1}]", "{push_off_scale: 1.6}]", 18, 55, "outside"},
 };
 
 static char *edited(const char *find, const char *replace)

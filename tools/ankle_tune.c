@@ -21,6 +21,7 @@
  * --json) and report.svg / report.html (both runs in one picture,
  * ankle-report), drawn by the sibling programs.
  */
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -280,10 +281,45 @@ static int save_pair(const tuner *t, const char *dir, const double *z, const tun
 static int make_dir(const char *dir, char *err, size_t n)
 {
     struct stat st;
-    if (mkdir(dir, 0777) == 0 || (stat(dir, &st) == 0 && S_ISDIR(st.st_mode)))
+    if (mkdir(dir, 0777) == 0)
         return 0;
-    snprintf(err, n, "cannot create %s: %s", dir, strerror(errno));
+    const int e = errno;
+    if (stat(dir, &st) == 0 && S_ISDIR(st.st_mode))
+        return 0;
+    snprintf(err, n, "cannot create %s: %s", dir, strerror(e));
     return -1;
+}
+
+/* An earlier round's (or run's) DIR/seeds/SEED/ folders: only the pairs this
+ * round keeps are left to be taken for seeds.csv's (rank 0). */
+static int clear_seed_pairs(const tuner *t)
+{
+    static const char *const files[] = {"profile.yaml", "walker.yaml"};
+    char dir[1024], path[1024 + 2 * 256 + 16]; /* a name in a folder is at most 255 bytes */
+    if (snprintf(dir, sizeof dir, "%s/seeds", t->o.out) >= (int)sizeof dir) {
+        fprintf(stderr, "ankle-tune: %s: path too long\n", t->o.out);
+        return -1;
+    }
+    DIR *d = opendir(dir);
+    if (!d)
+        return errno == ENOENT ? 0 : -1;
+    int rc = 0;
+    for (struct dirent *e; (e = readdir(d));) {
+        if (e->d_name[0] == '.')
+            continue;
+        for (int f = 0; f < 2; f++) {
+            snprintf(path, sizeof path, "%s/%s/%s", dir, e->d_name, files[f]);
+            if (unlink(path) != 0 && errno != ENOENT)
+                rc = -1;
+        }
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (rmdir(path) != 0 && errno != ENOENT)
+            fprintf(stderr, "ankle-tune: warning: %s: %s: left as it is\n", path, strerror(errno));
+    }
+    closedir(d);
+    if (rc != 0)
+        fprintf(stderr, "ankle-tune: cannot clear %s of an earlier round's pairs\n", dir);
+    return rc;
 }
 
 /* DIR/seeds/SEED/: each seed's best pair of this round, the points seeds.csv
@@ -439,13 +475,14 @@ static int run_protocol(tuner *t)
     st.round = 0, st.gen_done = 0;
     if (t->o.resume && resume(t, &st) != 0)
         return -1;
+    t->round = st.round; /* (a resume with fewer --rounds runs none: its files keep their round) */
     double before = t->o.resume ? st.round_before : t->best.cost;
     for (int round = st.round; round < p->rounds; round++) {
         const bool resumed = t->o.resume && round == st.round;
         t->round = round;
         if (!resumed) {
             before = t->best.cost;
-            if (start_round(t, round) != 0)
+            if (start_round(t, round) != 0 || (t->dist.rank == 0 && clear_seed_pairs(t) != 0))
                 return -1;
         }
         for (int g = resumed ? st.gen_done : 0; g < p->generations; g++)
@@ -481,11 +518,14 @@ static int usable_validation(const tuner *t, tune_case *out)
     return n;
 }
 
-/* DIR/validation.csv from the runs of pairs who[0..np-1] (-1 the base, else
- * a seed) in cases[0..nc-1], and a line saying how many walked (rank 0). */
+#define PAIR_BASE (-1)
+#define PAIR_BEST (-2)
+
+/* DIR/validation.csv from the runs of pairs who[0..np-1] (PAIR_BASE, PAIR_BEST
+ * or a seed) in cases[0..nc-1], and a line saying how many walked (rank 0). */
 static int save_validation(const tuner *t, const tune_case *cases, int nc, const int *who, int np)
 {
-    static tune_validation_row rows[(TUNE_MAX_SEEDS + 1) * TUNE_MAX_VALIDATION];
+    static tune_validation_row rows[(TUNE_MAX_SEEDS + 2) * TUNE_MAX_VALIDATION];
     printf("ankle-tune: validation, %d case(s) the search did not see, %g s each; walked:", nc,
            t->obj.evaluation_s);
     for (int i = 0; i < np; i++) {
@@ -495,7 +535,7 @@ static int save_validation(const tuner *t, const tune_case *cases, int nc, const
         for (int c = 0; c < nc; c++) {
             tune_validation_row *v = &rows[i * nc + c];
             if (who[i] < 0)
-                snprintf(v->pair, sizeof v->pair, "base");
+                snprintf(v->pair, sizeof v->pair, "%s", who[i] == PAIR_BASE ? "base" : "best");
             else
                 snprintf(v->pair, sizeof v->pair, "%llu", (unsigned long long)seed);
             v->init_speed_m_s =
@@ -541,15 +581,17 @@ static int validate(tuner *t)
                t->obj.n_validation - nc, t->o.profile);
     if (nc == 0)
         return t->dist.rank == 0 ? remove_validation(t) : 0;
-    int who[TUNE_MAX_SEEDS + 1], np = 0;
+    int who[TUNE_MAX_SEEDS + 2], np = 0;
     memset(t->pop, 0, sizeof(double) * (size_t)dim);
-    who[np++] = -1;
+    who[np++] = PAIR_BASE;
     for (int s = 0; s < t->obj.opt.seeds; s++)
         if (t->seed_best[s].cost != INFINITY) {
             memcpy(t->pop + (size_t)np * (size_t)dim, t->seed_best[s].z,
                    sizeof(double) * (size_t)dim);
             who[np++] = s;
         }
+    memcpy(t->pop + (size_t)np * (size_t)dim, t->best.z, sizeof(double) * (size_t)dim);
+    who[np++] = PAIR_BEST; /* profile.yaml's: it may be an earlier round's */
     t->case_set = cases, t->n_case_set = nc;
     const int rc = evaluate_all(t, np);
     t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
@@ -620,10 +662,10 @@ static int allocate(tuner *t)
     t->lambda = cmaes_lambda(probe);
     cmaes_free(probe);
     const size_t n = (size_t)t->obj.opt.seeds * (size_t)t->lambda;
-    t->pop = calloc(n * (size_t)t->space.n, sizeof(double));
-    t->meas = calloc(n, sizeof(tune_measures));
-    const size_t pairs =
-        (size_t)t->obj.opt.seeds + 1; /* the validation's: the base and each seed's */
+    const size_t pairs = (size_t)t->obj.opt.seeds + 2; /* the validation's: base, seeds, best */
+    const size_t rows = n > pairs ? n : pairs;
+    t->pop = calloc(rows * (size_t)t->space.n, sizeof(double));
+    t->meas = calloc(rows, sizeof(tune_measures));
     const size_t runs = n * (size_t)t->obj.n_cases, checks = pairs * (size_t)t->obj.n_validation;
     t->runs = calloc(runs > checks ? runs : checks, sizeof(tune_measures));
     t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
@@ -775,6 +817,8 @@ static int tune(tuner *t)
                "rank(s) x %d job(s), %g s per candidate in each of %d case(s); base cost %.4f\n",
                t->obj.name, t->space.n, t->space.n_profile, t->obj.opt.seeds, t->lambda,
                t->dist.size, t->o.jobs, t->obj.evaluation_s, t->obj.n_cases, t->base_cost);
+    if (!t->o.resume && t->dist.rank == 0 && remove_validation(t) != 0)
+        return 1; /* an earlier run's, which a failure of this one would leave */
     if (run_protocol(t) != 0)
         return 1;
     if (t->dist.rank == 0 && save_best(t) != 0) /* a resumed run that had ended ran nothing */

@@ -11,6 +11,7 @@ tune=build/ankle-tune
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
+base_cost() { sed -n 's/.*; base cost \([0-9.]*\)$/\1/p' "$1"; }
 base=(--profile profiles/pow.yaml --walker sim_plant/walker/params/walker_pow.yaml)
 small=(--seeds 2 --rounds 1 --population 6 --evaluation 10 --no-report)
 obj=profiles/objectives/mc.yaml
@@ -48,16 +49,27 @@ cmp -s <(grep -v '^#' "$tmp/a/profile.yaml") <(grep -v '^#' "$tmp/a/seeds/$lowes
 [ "$(head -n 1 "$tmp/a/validation.csv" | cut -d, -f1-6)" = "pair,init_speed_m_s,push_off_scale,outcome,cost,walked" ] ||
     fail "validation.csv's header: $(head -n 1 "$tmp/a/validation.csv")"
 [ "$(sed 1d "$tmp/a/validation.csv" | cut -d, -f1-3 | tr '\n' ' ')" = \
-    "$(for p in base $(seeds_of "$tmp/a"); do printf '%s,1.1,1 %s,1.2,1 %s,1,0.95 %s,1,1.05 ' $p $p $p $p; done)" ] ||
+    "$(for p in base $(seeds_of "$tmp/a") best; do printf '%s,1.1,1 %s,1.2,1 %s,1,0.95 %s,1,1.05 ' $p $p $p $p; done)" ] ||
     fail "validation.csv's rows: $(cat "$tmp/a/validation.csv")"
+[ "$(awk -F, '$1 == "base" { print $5 }' "$tmp/a/validation.csv" | sort -u | wc -l)" -eq 4 ] ||
+    fail "the base costs the same in the four cases: they did not run as labelled"
 ! sed 1d "$tmp/a/validation.csv" | cut -d, -f4 | grep -qvx 'walked\|did-not-walk\|not-run' ||
     fail "validation.csv's outcomes: $(cat "$tmp/a/validation.csv")"
-grep -q '^ankle-tune: validation, 4 case(s) the search did not see, 10 s each; walked: base [0-4]/4 seed' "$tmp/a.log" ||
+grep -q '^ankle-tune: validation, 4 case(s) the search did not see, 10 s each; walked: base [0-4]/4 seed .* best [0-4]/4$' "$tmp/a.log" ||
     fail "no validation line: $(grep validation "$tmp/a.log")"
+# in the one case the search saw, each pair costs what the search found: the rows are those pairs' runs
+{ cat $obj; echo 'validation: [{}]'; } >"$tmp/seen.yaml"
+$tune "$tmp/seen.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/vs" >"$tmp/vs.log"
+cmp "$tmp/a/seeds.csv" "$tmp/vs/seeds.csv" || fail "the validation changed the search"
+[ "$(awk -F, 'NR > 2 { printf "%s %s ", $1, $5 }' "$tmp/vs/validation.csv")" = \
+    "$(awk -F, 'NR > 1 && $2 != "best" { printf "%s %s ", $2, $3 }' "$tmp/a/seeds.csv";
+       awk -F, '$2 == "best" { printf "best %s ", $3 }' "$tmp/a/seeds.csv")" ] &&
+    awk -F, -v b="$(base_cost "$tmp/vs.log")" 'NR == 2 { d = $5 - b; exit !($1 == "base" && d < 1e-4 && d > -1e-4) }' \
+        "$tmp/vs/validation.csv" ||
+    fail "validation in the tuned case: $(cat "$tmp/vs/validation.csv") against $(cat "$tmp/a/seeds.csv"), base $(base_cost "$tmp/vs.log")"
 
 # cases: every candidate walks in each, and its cost is theirs together; the
 # runs spread over the jobs and the ranks and the result stays the same
-base_cost() { sed -n 's/.*; base cost \([0-9.]*\)$/\1/p' "$1"; }
 { cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"
 { cat $obj; echo 'cases: [{}]'; } >"$tmp/one_case.yaml"
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/c" >"$tmp/c.log"
@@ -110,6 +122,8 @@ tol0=$tmp/mc_tol0.yaml
 sed 's/tolerance: [0-9.]*/tolerance: 0/' $obj >"$tol0"
 $tune "$tol0" "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/u" >"$tmp/u.log"
 grep -q 'round 2/2 gen   1/1' "$tmp/u.log" || fail "the two-round run stopped after one: $(cat "$tmp/u.log")"
+[ "$(ls "$tmp/u/seeds" | tr '\n' ' ')" = "$(seeds_of "$tmp/u" | tr '\n' ' ')" ] ||
+    fail "seeds/ holds other than the last round's: $(ls "$tmp/u/seeds"), seeds.csv $(seeds_of "$tmp/u")"
 # and a round that improves the cost by less than the tolerance ends the run
 sed 's/tolerance: [0-9.]*/tolerance: 1/' $obj >"$tmp/mc_tol1.yaml"
 $tune "$tmp/mc_tol1.yaml" "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/w" >"$tmp/w.log"

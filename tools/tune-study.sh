@@ -39,7 +39,7 @@ one() { # CONDITION PROFILE WALKER
     fi
     sed -i "/^$1 /d" "$times"
     rm -f "$out/$1/inputs" "$out/$1/after.json" "$out/$1/robustness.csv" # (a --no-report run writes none)
-    rm -rf "$out/$1/seeds" # (a run with other seeds would leave the old ones beside its own)
+    rm -f "$out/$1/validation.csv"
     echo "== $1" >&2
     $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
         >"$out/$1.log"
@@ -74,21 +74,26 @@ below_all() { # VARIANT_CSV CONTROL_CSV COLUMN -> yes when every seed of the fir
         f == 2 && $2 != "best" && $4 == 1 { if (!n2++ || $k < lo) lo = $k }
         END { print (n1 && n2 && hi < lo) ? "yes" : "no" }' "$1" "$2"
 }
-held_means() { # VALIDATION_CSV COLUMN -> "seed mean" per seed, over the held-out cases it walked
-    awk -F, -v name="$2" "$HEADER"'
-        $1 != "base" && $4 == "walked" { sum[$1] += $k; n[$1]++ }
-        END { for (s in n) printf "%s %.6f\n", s, sum[s] / n[s] }' "$1"
+held() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN -> "v|k SEED MEAN": each seed's mean over
+    # the held-out cases every seed of both walked (a seed that fell in a hard case is not
+    # scored on the easy ones alone); the base and the run's best (a seed's pair again) left out
+    awk -F, -v name="$3" "$HEADER"'
+        $1 != "base" && $1 != "best" {
+            p = (FNR == NR ? "v " : "k ") $1; c = $2 "," $3
+            pairs[p] = 1; cases[c] = 1; val[p, c] = $k; ok[p, c] = $4 == "walked" }
+        END { for (c in cases) { all = 1; for (p in pairs) if (!ok[p, c]) all = 0; if (all) common[c] = 1 }
+              for (p in pairs) { s = 0; n = 0; for (c in common) { s += val[p, c]; n++ }
+                                 if (n) printf "%s %.4f\n", p, s / n } }' "$1" "$2"
 }
-held_range() { # VALIDATION_CSV COLUMN -> "min..max" of the seeds' held-out means
-    [ -f "$1" ] || { printf 'no validation'; return; }
-    held_means "$1" "$2" | awk '{ v = $2 + 0; if (n++ == 0 || v < lo) lo = v; if (n == 1 || v > hi) hi = v }
-        END { if (n) printf "%.3f..%.3f", lo, hi; else printf "no seed walked" }'
-}
-held_below() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN -> yes when every held-out mean of the first is below every one of the second
+held_range() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN v|k -> "min..max" of that side's held-out means
     [ -f "$1" ] && [ -f "$2" ] || { printf 'no validation'; return; }
-    { held_means "$1" "$3" | sed 's/^/v /'; held_means "$2" "$3" | sed 's/^/k /'; } |
-        awk '$1 == "v" { if (!n1++ || $3 > hi) hi = $3 } $1 == "k" { if (!n2++ || $3 < lo) lo = $3 }
-            END { print (n1 && n2 && hi < lo) ? "yes" : "no" }'
+    held "$1" "$2" "$3" | awk -v w="$4" '$1 == w { v = $3 + 0; if (n++ == 0 || v < lo) lo = v; if (n == 1 || v > hi) hi = v }
+        END { if (n) printf "%.4f..%.4f", lo, hi; else printf "no case every seed walked" }'
+}
+held_below() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN -> yes when every held-out mean of the variant is below every one of the control
+    [ -f "$1" ] && [ -f "$2" ] || { printf 'no validation'; return; }
+    held "$1" "$2" "$3" | awk '$1 == "v" { if (!n1++ || $3 > hi) hi = $3 } $1 == "k" { if (!n2++ || $3 < lo) lo = $3 }
+        END { print (n1 && n2 && hi < lo) ? "yes" : "no" }'
 }
 robust() { # ROBUSTNESS_CSV -> "tuned walked/runs (base walked/runs)"; runs: those that ran or were refused
     [ -f "$1" ] || { printf 'no report'; return; }
@@ -116,9 +121,9 @@ json() { # FILE KEY -> value
     echo "Each variant's own term against the control's (POW continued from the tuned POW"
     echo "with the variants' search): lower beyond the spread when every seed's best of the"
     echo "variant is below every seed's best of the control. POW's own seeds for reference."
-    echo "Held out: the same for each seed's mean over the validation cases it walked"
-    echo "(validation.csv: starts and push-offs the search did not see), where a change"
-    echo "that fits only the trajectories it was tuned on does not last."
+    echo "Held out: the same for each seed's mean over the validation cases (validation.csv:"
+    echo "starts and push-offs the search did not see) that every seed of both walked, where"
+    echo "a change that fits only the trajectories it was tuned on does not last."
     echo
     echo "| condition | term | tuned | seeds | control | control's seeds | lower beyond the spread | POW's seeds | held out: seeds | control's | lower beyond the spread |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|"
@@ -130,7 +135,7 @@ json() { # FILE KEY -> value
         printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" "$t" "$(best "$v" "$t")" \
             "$(range "$v" "$t")" "$(best "$k" "$t")" "$(range "$k" "$t")" \
             "$(below_all "$v" "$k" "$t")" "$(range "$p" "$t")" \
-            "$(held_range "$vv" "$t")" "$(held_range "$kv" "$t")" "$(held_below "$vv" "$kv" "$t")"
+            "$(held_range "$vv" "$kv" "$t" v)" "$(held_range "$vv" "$kv" "$t" k)" "$(held_below "$vv" "$kv" "$t")"
     done
     echo
     tools/study-compare.py "$out" || echo "(tools/study-compare.py did not finish: its message is above)"

@@ -46,16 +46,16 @@ for p in base tuned; do for f in 0.8 0.9 1.1 1.2; do echo "$p,$f,no-push-off"; d
 study
 grep -q '^| PASS | .* | n/a (no push-off pattern) | [0-9]* |$' "$out/summary.md" || fail "PASS's robustness: $(grep '^| PASS |' "$out/summary.md")"
 rm "$out/mc/robustness.csv" "$out/pass/robustness.csv"
-# the held-out comparison: each seed's mean over the validation cases it walked (not the base's)
+# the held-out comparison: each seed's mean over the cases every seed walked (not the base's, not the best's)
 h='pair,init_speed_m_s,push_off_scale,outcome,cost,walked,metabolic_j_per_kg_m'
-printf '%s\nbase,1.1,1,walked,1,1,1.0\n201,1.1,1,walked,1,1,4.0\n201,1.2,1,walked,1,1,4.2\n201,1,0.95,did-not-walk,1e3,0,9.0\n202,1.1,1,walked,1,1,4.2\n' "$h" >"$out/mc/validation.csv"
-printf '%s\n701,1.1,1,walked,1,1,4.3\n702,1.1,1,walked,1,1,4.4\n' "$h" >"$out/pow_continued/validation.csv"
+printf '%s\nbase,1.1,1,walked,1,1,1.0\n201,1.1,1,walked,1,1,4.0\n201,1.2,1,walked,1,1,4.2\n201,1,0.95,did-not-walk,1e3,0,1.0\n202,1.1,1,walked,1,1,4.2\n202,1.2,1,walked,1,1,4.4\n202,1,0.95,walked,1,1,1.0\nbest,1.1,1,walked,1,1,1.0\n' "$h" >"$out/mc/validation.csv"
+printf '%s\n701,1.1,1,walked,1,1,4.3\n701,1.2,1,walked,1,1,4.5\n702,1.1,1,walked,1,1,4.4\n702,1.2,1,walked,1,1,4.6\n' "$h" >"$out/pow_continued/validation.csv"
 study
-grep -q '^| MC | metabolic_j_per_kg_m | .* | 4.100..4.200 | 4.300..4.400 | yes |$' "$out/summary.md" ||
+grep -q '^| MC | metabolic_j_per_kg_m | .* | 4.1000..4.3000 | 4.4000..4.5000 | yes |$' "$out/summary.md" ||
     fail "MC held out: $(grep '^| MC | metabolic' "$out/summary.md")"
-sed -i 's/^701,1.1,1,walked,1,1,4.3$/701,1.1,1,walked,1,1,4.15/' "$out/pow_continued/validation.csv"
+sed -i 's/^701,1.1,1,walked,1,1,4.3$/701,1.1,1,walked,1,1,4.1/' "$out/pow_continued/validation.csv"
 study
-grep -q '^| MC | metabolic_j_per_kg_m | .* | 4.100..4.200 | 4.150..4.400 | no |$' "$out/summary.md" ||
+grep -q '^| MC | metabolic_j_per_kg_m | .* | 4.1000..4.3000 | 4.3000..4.5000 | no |$' "$out/summary.md" ||
     fail "MC held out, overlapping: $(grep '^| MC | metabolic' "$out/summary.md")"
 rm "$out/mc/validation.csv" "$out/pow_continued/validation.csv"
 

@@ -225,6 +225,7 @@ static const measure measures[] = {
     WALKER("step_length_asymmetry", step_length_asymmetry, M_DOUBLE),
     WALKER("stride_time_intact_s", stride_time_intact_s, M_DOUBLE),
     WALKER("stride_time_residual_s", stride_time_residual_s, M_DOUBLE),
+    WALKER("stride_time_cv", stride_time_cv, M_DOUBLE),
     WALKER("strides_intact", strides_intact, M_INT),
     WALKER("strides_residual", strides_residual, M_INT),
 #define TRACKED(leg, leg_name, i, name)                                                            \

@@ -128,7 +128,7 @@ static json_t *json_walker(const sil_options *o, const patient_result *p)
         j,
         json_pack(
             "{s:o, s:b, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, "
-            "s:o, s:o, s:o, s:o, s:i, s:i}",
+            "s:o, s:o, s:o, s:o, s:o, s:i, s:i}",
             "walker_params",
             json_out_str(o->walker_set ? "(optimiser candidate)" : o->walker_params), "fell",
             p->fell, "metabolic_model", json_out_str(p->metabolic_model), "t_fell_s",
@@ -151,7 +151,8 @@ static json_t *json_walker(const sil_options *o, const patient_result *p)
             json_out_fixed(p->pelvis_tilt_mean_abs_deg, 3), "step_length_asymmetry",
             json_out_fixed(p->step_length_asymmetry, 4), "stride_time_intact_s",
             json_out_fixed(p->stride_time_intact_s, 4), "stride_time_residual_s",
-            json_out_fixed(p->stride_time_residual_s, 4), "strides_intact", p->strides_intact,
+            json_out_fixed(p->stride_time_residual_s, 4), "stride_time_cv",
+            json_out_fixed(p->stride_time_cv, 5), "strides_intact", p->strides_intact,
             "strides_residual", p->strides_residual));
 }
 

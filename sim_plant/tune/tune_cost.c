@@ -40,6 +40,7 @@ void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double
     m->term[TUNE_T_WBAM] = fabs(p->wbam_range_difference);
     m->term[TUNE_T_TRACKING] = p->tracking.sd_normalised_error;
     m->term[TUNE_T_TILT] = p->pelvis_tilt_mean_abs_deg;
+    m->term[TUNE_T_PERIODICITY] = 100.0 * p->stride_time_cv;
     m->metabolic_net_j_per_kg_m = p->metabolic_cost_net_j_per_kg_m;
     m->wbam_first_half = p->wbam_range_first_half;
     m->wbam_second_half = p->wbam_range_second_half;

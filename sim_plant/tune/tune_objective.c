@@ -11,9 +11,9 @@
 
 #define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
-static const char *const term_names[TUNE_TERMS] = {"kinematics", "grf",         "metabolic",
-                                                   "speed",      "knee_intact", "knee_residual",
-                                                   "wbam",       "tracking",    "tilt"};
+static const char *const term_names[TUNE_TERMS] = {
+    "kinematics",    "grf",  "metabolic", "speed", "knee_intact",
+    "knee_residual", "wbam", "tracking",  "tilt",  "periodicity"};
 
 const char *tune_term_name(tune_term t)
 {
@@ -81,8 +81,9 @@ static int read_map(sy_doc *d, const sy_node *map, const char *where, const char
 
 static int read_weights(sy_doc *d, const sy_node *map, tune_objective *o)
 {
-    static const char *const keys[] = {"fall",        "kinematics",    "grf",  "metabolic", "speed",
-                                       "knee_intact", "knee_residual", "wbam", "tracking",  "tilt"};
+    static const char *const keys[] = {"fall",     "kinematics",  "grf",           "metabolic",
+                                       "speed",    "knee_intact", "knee_residual", "wbam",
+                                       "tracking", "tilt",        "periodicity"};
     static const num_field f[] = {
         {"fall", 0, 1e6, OFS(fall)},
         {"kinematics", 0, 1e6, OFS(weight[TUNE_T_KINEMATICS])},
@@ -94,6 +95,7 @@ static int read_weights(sy_doc *d, const sy_node *map, tune_objective *o)
         {"wbam", 0, 1e6, OFS(weight[TUNE_T_WBAM])},
         {"tracking", 0, 1e6, OFS(weight[TUNE_T_TRACKING])},
         {"tilt", 0, 1e6, OFS(weight[TUNE_T_TILT])},
+        {"periodicity", 0, 1e6, OFS(weight[TUNE_T_PERIODICITY])},
     };
     return read_map(d, map, "weights", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), o);
 }

@@ -50,6 +50,7 @@ typedef enum {
     TUNE_T_WBAM,          /* |WBAM range difference| between the halves of the stride */
     TUNE_T_TRACKING,      /* Eq. 1's tracking: SD-normalised squared error (patient_tracking) */
     TUNE_T_TILT,          /* Eq. 1's posture: mean |pelvis tilt| from upright, deg */
+    TUNE_T_PERIODICITY,   /* stride-to-stride: the stride durations' SD over their mean, % */
     TUNE_TERMS
 } tune_term;
 

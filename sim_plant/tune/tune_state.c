@@ -26,8 +26,10 @@ static void fingerprint_text(FILE *f, const tune_space *s, const tune_objective 
     fprintf(f, "%d %d %a %a %a %a %d %d %a %llu\n", s->n, s->n_profile, o->speed_m_s,
             o->evaluation_s, o->fall, (double)s->hw_torque_max_nm, p->seeds, p->population,
             p->sigma, (unsigned long long)p->seed);
-    for (int t = 0; t < TUNE_TERMS; t++)
-        fprintf(f, "%a ", o->weight[t]);
+    for (int t = 0; t < TUNE_TERMS; t++) /* (a weight of a later term only when it is set:
+                                              earlier states resume) */
+        if (t < TUNE_T_PERIODICITY || o->weight[t] != 0.0)
+            fprintf(f, "%a ", o->weight[t]);
     for (int c = 0; c < o->n_conditions; c++)
         fprintf(f, "%d %a ", (int)o->condition[c].term, o->condition[c].share);
     const tune_moves *m = &o->moves;

@@ -291,6 +291,33 @@ static double mean_stride(const patient_state *s, int leg, double t_from, int *n
            *n_out;
 }
 
+/* The strides' durations' spread, SD over mean, of the strides from t_from
+ * on, the mean of both legs' (a leg with fewer than 3 strides has none: 0). */
+static double stride_time_cv(const patient_state *s, double t_from)
+{
+    double cv_sum = 0.0;
+    int legs = 0;
+    for (int leg = 0; leg < 2; leg++) {
+        const int n = s->strikes[leg];
+        double mean = 0.0, m2 = 0.0, prev = NAN; /* Welford's running mean and squares */
+        int k = 0;
+        for (int i = n > PATIENT_MAX_STEPS ? n - PATIENT_MAX_STEPS : 0; i < n; i++) {
+            const double t = s->strike_t[leg][i % PATIENT_MAX_STEPS];
+            if (t >= t_from && isfinite(prev)) {
+                const double d = t - prev, delta = d - mean;
+                mean += delta / ++k;
+                m2 += delta * (d - mean);
+            }
+            prev = t >= t_from ? t : NAN;
+        }
+        if (k >= 3 && mean > 0.0) {
+            cv_sum += sqrt(m2 / (k - 1)) / mean;
+            legs++;
+        }
+    }
+    return legs ? cv_sum / legs : 0.0;
+}
+
 /* The floor under the data's SD in Eq. 1: ground forces have no spread in
  * swing, where a division by the bare SD would weigh one early heel strike
  * above the whole cycle. Angles' SDs are all above it (2.2 deg at least). */
@@ -375,6 +402,7 @@ void patient_finish(const patient_state *s, const patient_params *p, patient_res
     r->pelvis_tilt_mean_abs_deg = s->tilt_n ? s->tilt_abs_sum_rad / s->tilt_n * DEG : 0;
     r->stride_time_residual_s = mean_stride(s, 0, s->t_from_s, &r->strides_residual);
     r->stride_time_intact_s = mean_stride(s, 1, s->t_from_s, &r->strides_intact);
+    r->stride_time_cv = stride_time_cv(s, s->t_from_s);
     patient_tracking_of(s->bins, &r->tracking);
     r->kinematics_rmse_deg = r->tracking.kinematics_rmse_deg;
     r->grf_rmse_bw = r->tracking.grf_rmse_bw;

@@ -27,7 +27,8 @@
  * joint-angle and ground-force RMSE and the study's SD-normalised tracking
  * error (patient_tracking) against Bovi 2011 over the gait cycle, the
  * pelvis tilt (mean of its magnitude: Eq. 1's upright-posture term),
- * and the step-length asymmetry (residual - intact) / mean.
+ * the step-length asymmetry (residual - intact) / mean, and the stride
+ * durations' spread (SD over mean: how far the gait is from repeating).
  */
 #ifndef SIM_PLANT_PATIENT_H
 #define SIM_PLANT_PATIENT_H
@@ -133,6 +134,8 @@ typedef struct {
     double pelvis_tilt_mean_abs_deg; /* from upright, sampled once per control step */
     double step_length_asymmetry;
     double stride_time_intact_s, stride_time_residual_s;
+    double stride_time_cv; /* the stride durations' SD over their mean, mean of both legs: 0 for
+                              a gait that repeats itself, larger the less it does */
     int strides_intact, strides_residual;
     double sim_s;      /* walker time (from release) */
     double distance_m; /* pelvis travel from the start */

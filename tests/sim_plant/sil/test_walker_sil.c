@@ -126,6 +126,7 @@ static void all_finite(const patient_result *p)
                         p->step_length_asymmetry,
                         p->stride_time_intact_s,
                         p->stride_time_residual_s,
+                        p->stride_time_cv,
                         p->distance_m,
                         p->sim_s};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)

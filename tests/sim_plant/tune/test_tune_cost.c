@@ -32,6 +32,7 @@ static sil_result walked(void)
     r.pt.kinematics_rmse_deg = 8.0;
     r.pt.tracking.sd_normalised_error = 2.5;
     r.pt.pelvis_tilt_mean_abs_deg = 3.0;
+    r.pt.stride_time_cv = 0.07;
     r.pt.knee_load_peak_bw_intact = 4.0;
     r.pt.knee_load_peak_bw_residual = 3.0;
     r.pt.wbam_range_difference = -0.02;
@@ -59,6 +60,9 @@ static void test_the_weighted_terms(void **state)
     eq1.weight[TUNE_T_KINEMATICS] = 0.0;
     eq1.weight[TUNE_T_TRACKING] = 2.0;
     assert_near(tune_cost(&eq1, NULL, &m), 4.0 + 100 * 0.05 + 2.0 * 2.5, 1e-9);
+    assert_near(m.term[TUNE_T_PERIODICITY], 7.0, 1e-12); /* per cent */
+    eq1.weight[TUNE_T_PERIODICITY] = 0.5;
+    assert_near(tune_cost(&eq1, NULL, &m), 4.0 + 100 * 0.05 + 2.0 * 2.5 + 0.5 * 7.0, 1e-9);
 }
 
 static void test_a_fall_costs_more_than_any_walk(void **state)

@@ -15,7 +15,7 @@ static const char full[] =
     "speed_m_s: 1.3\n"
     "evaluation_s: 12\n"
     "weights: {fall: 50, kinematics: 0.1, grf: 5, metabolic: 1, speed: 100,\n"
-    "          knee_intact: 2, knee_residual: 3, wbam: 4, tracking: 6, tilt: 7}\n"
+    "          knee_intact: 2, knee_residual: 3, wbam: 4, tracking: 6, tilt: 7, periodicity: 8}\n"
     "condition: [{term: metabolic, share: 0.2}, {term: wbam, share: 0.1}]\n"
     "tune: {timing: false, peaks: true, pd: false, walker: true}\n"
     "steps: {timing_pct: 2, peak_fraction: 0.2, pd_fraction: 0.3,\n"
@@ -44,7 +44,7 @@ static void test_every_key_is_read(void **state)
     assert_near(o.speed_m_s, 1.3, 0);
     assert_near(o.evaluation_s, 12, 0);
     assert_near(o.fall, 50, 0);
-    const double w[TUNE_TERMS] = {0.1, 5, 1, 100, 2, 3, 4, 6, 7};
+    const double w[TUNE_TERMS] = {0.1, 5, 1, 100, 2, 3, 4, 6, 7, 8};
     for (int t = 0; t < TUNE_TERMS; t++)
         assert_near(o.weight[t], w[t], 0);
     assert_int_equal(o.n_conditions, 2);

@@ -200,16 +200,24 @@ static void measure_cells(FILE *f, double cost, const tune_measures *q)
             q->term[TUNE_T_TRACKING], q->term[TUNE_T_TILT], q->term[TUNE_T_PERIODICITY]);
 }
 
+/* DIR/file begun (replaced atomically at file_replace_commit) with its header line. */
+static int csv_begin(file_replace *r, const char *dir, const char *file, const char *header,
+                     char *err, size_t n)
+{
+    char path[PATH_MAX_];
+    if (join(path, sizeof path, dir, file, err, n) != 0 || file_replace_begin(r, path, err, n) != 0)
+        return -1;
+    fputs(header, r->f);
+    return 0;
+}
+
 int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_values,
                     const double *costs, const tune_measures *m, double best_cost,
                     const tune_measures *best, char *err, size_t n)
 {
-    char path[PATH_MAX_];
     file_replace r;
-    if (join(path, sizeof path, dir, "seeds.csv", err, n) != 0 ||
-        file_replace_begin(&r, path, err, n) != 0)
+    if (csv_begin(&r, dir, "seeds.csv", "round,seed," MEASURE_COLUMNS, err, n) != 0)
         return -1;
-    fprintf(r.f, "round,seed," MEASURE_COLUMNS);
     for (int k = 0; k < seeds; k++) {
         fprintf(r.f, "%d,%llu,", round + 1, (unsigned long long)seed_values[k]);
         measure_cells(r.f, costs[k], &m[k]);
@@ -227,12 +235,10 @@ const char *tune_validation_outcome(const tune_measures *m)
 int tune_validation_save(const char *dir, const tune_validation_row *rows, int n_rows, char *err,
                          size_t n)
 {
-    char path[PATH_MAX_];
     file_replace r;
-    if (join(path, sizeof path, dir, "validation.csv", err, n) != 0 ||
-        file_replace_begin(&r, path, err, n) != 0)
+    if (csv_begin(&r, dir, "validation.csv",
+                  "pair,init_speed_m_s,push_off_scale,outcome," MEASURE_COLUMNS, err, n) != 0)
         return -1;
-    fprintf(r.f, "pair,init_speed_m_s,push_off_scale,outcome," MEASURE_COLUMNS);
     for (int i = 0; i < n_rows; i++) {
         const tune_validation_row *v = &rows[i];
         fprintf(r.f, "%s,%g,%g,%s,", v->pair, v->init_speed_m_s, v->push_off_scale,

@@ -184,14 +184,19 @@ static int evaluate_base(tuner *t)
     return 0;
 }
 
+/* Seed s's value in round r: seed + r x seeds + s (profiles/objectives/README.md). */
+static uint64_t seed_of(const tune_optimiser *p, int round, int s)
+{
+    return p->seed + (uint64_t)round * (uint64_t)p->seeds + (uint64_t)s;
+}
+
 /* A new optimiser per seed around the best so far. */
 static int start_round(tuner *t, int round)
 {
     const tune_optimiser *p = &t->obj.opt;
     for (int s = 0; s < p->seeds; s++) {
         cmaes_free(t->c[s]);
-        const uint64_t seed = p->seed + (uint64_t)round * (uint64_t)p->seeds + (uint64_t)s;
-        t->c[s] = cmaes_new(t->space.n, t->best.z, p->sigma, p->population, seed);
+        t->c[s] = cmaes_new(t->space.n, t->best.z, p->sigma, p->population, seed_of(p, round, s));
         if (!t->c[s])
             return -1;
         t->seed_best[s].cost = INFINITY;
@@ -254,7 +259,7 @@ static int save_seeds(const tuner *t, char *err, size_t n)
     double costs[TUNE_MAX_SEEDS];
     tune_measures m[TUNE_MAX_SEEDS];
     for (int s = 0; s < p->seeds; s++) {
-        values[s] = p->seed + (uint64_t)t->round * (uint64_t)p->seeds + (uint64_t)s;
+        values[s] = seed_of(p, t->round, s);
         costs[s] = t->seed_best[s].cost;
         m[s] = t->seed_best[s].m;
     }
@@ -338,7 +343,7 @@ static int save_seed_pairs(const tuner *t, tune_provenance pv, char *err, size_t
     const tune_optimiser *p = &t->obj.opt;
     for (int s = 0; s < p->seeds; s++) {
         const tune_best *b = &t->seed_best[s];
-        const uint64_t seed = p->seed + (uint64_t)t->round * (uint64_t)p->seeds + (uint64_t)s;
+        const uint64_t seed = seed_of(p, t->round, s);
         if (b->cost == INFINITY)
             continue;
         snprintf(dir, sizeof dir, "%s/seeds/%llu", t->o.out, (unsigned long long)seed);
@@ -529,15 +534,14 @@ static int save_validation(const tuner *t, const tune_case *cases, int nc, const
     printf("ankle-tune: validation, %d case(s) the search did not see, %g s each; walked:", nc,
            t->obj.evaluation_s);
     for (int i = 0; i < np; i++) {
-        const uint64_t seed =
-            t->obj.opt.seed + (uint64_t)t->round * (uint64_t)t->obj.opt.seeds + (uint64_t)who[i];
         int walked = 0;
         for (int c = 0; c < nc; c++) {
             tune_validation_row *v = &rows[i * nc + c];
             if (who[i] < 0)
                 snprintf(v->pair, sizeof v->pair, "%s", who[i] == PAIR_BASE ? "base" : "best");
             else
-                snprintf(v->pair, sizeof v->pair, "%llu", (unsigned long long)seed);
+                snprintf(v->pair, sizeof v->pair, "%llu",
+                         (unsigned long long)seed_of(&t->obj.opt, t->round, who[i]));
             v->init_speed_m_s =
                 cases[c].init_speed_m_s > 0.0 ? cases[c].init_speed_m_s : WALKER_INIT_SPEED_M_S;
             v->push_off_scale = cases[c].push_off_scale;

@@ -6,7 +6,7 @@ name: "DynBal"
 description: "POW plus the WBAM range difference at 20 % of POW's cost; start from the tuned POW"
 speed_m_s: 1.30
 evaluation_s: 20
-weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1}
+weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1, periodicity: 2}
 condition: [{term: wbam, share: 0.2}]
 tune: {timing: true, peaks: true, pd: true, walker: true}
 bounds: {peak_torque_nm: 127, rate_clipped_fraction: 0.05, penalty: 100}

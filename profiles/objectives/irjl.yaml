@@ -6,7 +6,7 @@ name: "IRJL"
 description: "POW plus both knees' contact force peaks, 10 % of POW's cost each; start from the tuned POW"
 speed_m_s: 1.30
 evaluation_s: 20
-weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1}
+weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1, periodicity: 2}
 condition: [{term: knee_intact, share: 0.1}, {term: knee_residual, share: 0.1}]
 tune: {timing: true, peaks: true, pd: true, walker: true}
 bounds: {peak_torque_nm: 127, rate_clipped_fraction: 0.05, penalty: 100}

@@ -6,7 +6,7 @@ name: "PASS"
 description: "the passive foot: only the patient's control moves (a spring and damper cannot be tuned to add work)"
 speed_m_s: 1.26
 evaluation_s: 20
-weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1}
+weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1, periodicity: 2}
 tune: {timing: false, peaks: false, pd: false, walker: true}
 bounds: {peak_torque_nm: 127, rate_clipped_fraction: 0.05, penalty: 100}
 optimiser: {seed: 101, seeds: 3, generations: 40, rounds: 2, tolerance: 0.005, sigma: 0.3}

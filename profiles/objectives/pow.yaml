@@ -6,7 +6,7 @@ name: "POW"
 description: "the powered ankle tracking able-bodied gait: patterns, PD law and the patient's control"
 speed_m_s: 1.30
 evaluation_s: 20
-weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1}
+weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1, periodicity: 2}
 tune: {timing: true, peaks: true, pd: true, walker: true}
 bounds: {peak_torque_nm: 127, rate_clipped_fraction: 0.05, penalty: 100}
 optimiser: {seed: 1, seeds: 3, generations: 60, rounds: 3, tolerance: 0.005, sigma: 0.3}

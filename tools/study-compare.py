@@ -9,19 +9,32 @@ with ankle-tune's seeds.csv; each seed's best point of the last round is one
 sample. Prints Markdown: every measure as mean +- SD over the seeds beside
 the study's figure (sim_plant/analysis/data/study004_results.csv), then the
 checks of issue 13's done-when list, each "holds" or "does not hold" with
-its numbers. A difference between two conditions is called only where the
+its numbers, and of issue 14's (the tuned variants' terms, the peak
+torques, the 30 s checks in OUT/C/after.json, the wall time per condition
+in OUT/times.txt; "not measured" where a file is missing). A difference
+between two conditions is called only where the
 seeds' ranges do not overlap; otherwise it is "within the spread". Each
 variant is judged against the control (OUT/pow_continued: POW's objective
 run from the tuned POW with the variants' search, so the extra generations
 alone move it too) when there is one, else against POW.
 """
 import csv
+import json
 import os
 import statistics
 import sys
 
 CONDITIONS = ["pass", "pow", "mc", "ijl", "rjl", "irjl", "dynbal"]
 CONTROL = "pow_continued"
+POWERED = [c for c in CONDITIONS if c != "pass"]
+PEAK_TORQUE_NM = (104.0, 127.0)  # the study's peak ankle torques (issue 14)
+CHECK_S = 30.0  # every tuned profile walks this long (issue 14)
+WALL_LIMIT_S = 15 * 60  # one condition's tuning on this machine (issue 14)
+# issue 14: each variant lowers its own term(s), beyond the spread
+OWN_TERMS = [("mc", ["metabolic_j_per_kg_m"], "MC's metabolic cost"),
+             ("ijl", ["knee_intact_bw"], "IJL's intact knee peak"),
+             ("rjl", ["knee_residual_bw"], "RJL's residual knee peak"),
+             ("irjl", ["knee_intact_bw", "knee_residual_bw"], "IRJL's intact and residual knee peaks")]
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_STUDY = os.path.join(HERE, "..", "sim_plant", "analysis", "data", "study004_results.csv")
 MEASURES = [  # seeds.csv column, heading, digits
@@ -57,11 +70,22 @@ DIRECTIONS = [
 ]
 
 
-def seeds(out, cond):
-    """The last round's seed rows that walked, as dicts of floats."""
+def read_seeds(out, cond):
     path = os.path.join(out, cond, "seeds.csv")
     with open(path, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["seed"] != "best" and r["walked"] == "1"]
+        return path, list(csv.DictReader(f))
+
+
+def tuned_peak_nm(out, cond):
+    """The tuned pair's peak torque (seeds.csv's best row)."""
+    _, rows = read_seeds(out, cond)
+    return [float(r["peak_torque_nm"]) for r in rows if r["seed"] == "best"][0]
+
+
+def seeds(out, cond):
+    """The last round's seed rows that walked, as dicts of floats."""
+    path, rows = read_seeds(out, cond)
+    rows = [r for r in rows if r["seed"] != "best" and r["walked"] == "1"]
     if not rows:
         raise SystemExit(f"study-compare: {path}: no seed walked")
     missing = [col for col, _, _ in MEASURES if col not in rows[0]]
@@ -123,7 +147,13 @@ def measures_table(data, study):
 
 
 def check(name, ok, numbers):
-    return f"| {name} | {'holds' if ok else 'does not hold'} | {numbers} |"
+    """ok: True, False, or None (not measured)."""
+    word = "not measured" if ok is None else ("holds" if ok else "does not hold")
+    return f"| {name} | {word} | {numbers} |"
+
+
+def span(xs, digits):
+    return f"{min(xs):.{digits}f}..{max(xs):.{digits}f}"
 
 
 def checks_table(data, study):
@@ -151,6 +181,77 @@ def checks_table(data, study):
     lines.append(check("WBAM ranges within 1.5x the study's", worst <= 1.5,
                        f"worst {worst:.2f}x ({where})" if where else "all within"))
     return lines
+
+
+def own_terms_rows(data, reference):
+    """Issue 14's variant rows: each one's own terms against the reference's seeds."""
+    name = "the control's" if reference == CONTROL else "POW's"
+    for c, cols, label in OWN_TERMS:
+        ok = all(direction(values(data[c], col), values(data[reference], col)) == -1 for col in cols)
+        numbers = "; ".join(f"{span(values(data[c], col), 3)} against {span(values(data[reference], col), 3)}"
+                            + (f" (POW's {span(values(data['pow'], col), 3)})" if reference != "pow" else "")
+                            for col in cols)
+        yield check(f"{label} below {name}, beyond the spread", ok, numbers)
+    others = [c for c in CONDITIONS if c != "dynbal"]
+    lowest = min(others, key=lambda c: min(values(data[c], "wbam_difference")))
+    dyn = values(data["dynbal"], "wbam_difference")
+    ok = all(max(dyn) < min(values(data[c], "wbam_difference")) for c in others)
+    yield check("DynBal's WBAM range difference the smallest of all conditions, beyond the spread", ok,
+                f"{span(dyn, 4)} against the next, {lowest.upper()}'s "
+                f"{span(values(data[lowest], 'wbam_difference'), 4)}")
+
+
+def after_checks(out):
+    """Each condition's 30 s check (after.json): None when one is missing."""
+    runs = {}
+    for c in CONDITIONS:
+        path = os.path.join(out, c, "after.json")
+        if not os.path.exists(path):
+            return None
+        with open(path) as f:
+            runs[c] = json.load(f)
+    return runs
+
+
+def wall_times(out):
+    path = os.path.join(out, "times.txt")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return {name: float(t) for name, t in (line.split() for line in f if line.strip())}
+
+
+def peaks_row(out):
+    lo, hi = PEAK_TORQUE_NM
+    peaks = {c: tuned_peak_nm(out, c) for c in POWERED}
+    outside = [f"{c.upper()} {v:.1f}" for c, v in peaks.items() if not lo <= v <= hi]
+    return check(f"the powered conditions' tuned peak torques within {lo:.0f}..{hi:.0f} N*m",
+                 not outside, f"{min(peaks.values()):.1f}..{max(peaks.values()):.1f} N*m"
+                 + (f" ({', '.join(outside)} outside)" if outside else ""))
+
+
+def walks_row(out):
+    name = f"every tuned profile walks {CHECK_S:.0f} s"
+    runs = after_checks(out)
+    if runs is None:
+        return check(name, None, "no after.json (--no-report)")
+    bad = [c.upper() for c, r in runs.items() if r.get("outcome") != "walked" or r.get("sim_s", 0) < CHECK_S]
+    return check(name, not bad, ", ".join(bad) + " did not" if bad else f"{len(runs)} of {len(runs)}")
+
+
+def wall_row(out):
+    name = f"one condition's tuning under {WALL_LIMIT_S / 60:.0f} minutes"
+    times = wall_times(out)
+    if not times:
+        return check(name, None, "no times.txt")
+    slowest = max(times, key=times.get)
+    return check(name, times[slowest] < WALL_LIMIT_S, f"the longest {slowest.upper()} {times[slowest]:.0f} s")
+
+
+def tuning_table(data, reference, out):
+    lines = ["| issue 14 asks | result | measured |", "|---|---|---|"]
+    lines += own_terms_rows(data, reference)
+    return lines + [peaks_row(out), walks_row(out), wall_row(out)]
 
 
 def directions_table(data, reference):
@@ -183,6 +284,9 @@ def main(argv):
     print("\nThe direction of each variant's change (called only where the seeds' ranges "
           "do not overlap):\n")
     print("\n".join(directions_table(data, reference)))
+    print("\nIssue 14's done-when list on these numbers (the variants against "
+          + ("the control" if reference == CONTROL else "POW, no control run") + "):\n")
+    print("\n".join(tuning_table(data, reference, out)))
 
 
 if __name__ == "__main__":

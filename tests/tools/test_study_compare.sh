@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # tools/study-compare.py on seeds files made up for it: the mean +- SD over
-# the seeds, the relative metabolic change, each of issue 13's checks both
-# ways, directions called only beyond the spread, and its refusals.
+# the seeds, the relative metabolic change, each of issue 13's and issue 14's
+# checks both ways, directions called only beyond the spread, and its refusals.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 tmp=$(mktemp -d)
@@ -50,12 +50,39 @@ dir IJL metabolic_j_per_kg_m "within the spread" "not called"
 dir DYNBAL wbam_difference lower yes
 dir DYNBAL metabolic_j_per_kg_m "within the spread" "not called"
 grep -qF "| here vs POW (no control run) (seeds' ranges) |" <<<"$out" || fail "no control: not said"
+# issue 14's list: each variant's own terms, DynBal's WBAM the lowest, the peaks, the 30 s checks, the times
+check "MC's metabolic cost below POW's, beyond the spread" "holds" "3.600..3.800 against 4.100..4.300"
+check "IRJL's intact and residual knee peaks below POW's, beyond the spread" "holds" \
+    "3.000..3.200 against 3.900..4.100; 4.000..4.200 against 5.000..5.100"
+check "DynBal's WBAM range difference the smallest of all conditions, beyond the spread" "holds" \
+    "0.0075..0.0080 against the next, IJL's 0.0110..0.0110"
+check "the powered conditions' tuned peak torques within 104..127 N*m" "holds" "110.0..110.0 N*m"
+check "every tuned profile walks 30 s" "not measured" "no after.json (--no-report)"
+check "one condition's tuning under 15 minutes" "not measured" "no times.txt"
+sed -i 's/^2,best,0.5,1,9,9,9,9,9,9,1.3,110,/2,best,0.5,1,9,9,9,9,9,9,1.3,127.5,/' "$tmp/ijl/seeds.csv"
+sed -i '2s/,0\.012,4\.5,/,0.005,4.5,/' "$tmp/mc/seeds.csv" # MC's first seed: a WBAM difference below DynBal's
+for c in pass pow mc ijl rjl irjl dynbal; do echo '{"outcome": "walked", "sim_s": 30.0}' >"$tmp/$c/after.json"; done
+printf 'pow 572\npass 244\nmc 899\n' >"$tmp/times.txt"
+out=$(python3 tools/study-compare.py "$tmp")
+check "the powered conditions' tuned peak torques within 104..127 N*m" "does not hold" "110.0..127.5 N*m (IJL 127.5 outside)"
+check "DynBal's WBAM range difference the smallest of all conditions, beyond the spread" "does not hold" \
+    "0.0075..0.0080 against the next, MC's 0.0050..0.0120"
+check "every tuned profile walks 30 s" "holds" "7 of 7"
+check "one condition's tuning under 15 minutes" "holds" "the longest MC 899 s"
+echo '{"outcome": "fell", "sim_s": 30.0}' >"$tmp/rjl/after.json"
+echo '{"outcome": "walked", "sim_s": 1.0}' >"$tmp/pass/after.json"
+printf 'pow 901\n' >>"$tmp/times.txt"
+out=$(python3 tools/study-compare.py "$tmp")
+check "every tuned profile walks 30 s" "does not hold" "PASS, RJL did not"
+check "one condition's tuning under 15 minutes" "does not hold" "the longest POW 901 s"
 # with the control, the variants are judged against it: a control as low as
 # MC leaves MC's metabolic change within the spread
 write pow_continued 3.6 2.4 3.9 5.0 4.5 0.08 0.041 0.022   3.7 2.5 4.0 5.0 4.6 0.09 0.041 0.022   3.8 2.6 4.1 5.1 4.7 0.09 0.041 0.022
 out=$(python3 tools/study-compare.py "$tmp")
 grep -qF "| here vs the control (seeds' ranges) |" <<<"$out" || fail "control: not used"
 dir MC metabolic_j_per_kg_m "within the spread" "not called"
+check "MC's metabolic cost below the control's, beyond the spread" "does not hold" \
+    "3.600..3.800 against 3.600..3.800 (POW's 4.100..4.300)"
 dir IJL knee_intact_bw lower yes
 rm -r "$tmp/pow_continued"
 out=$(python3 tools/study-compare.py "$tmp")

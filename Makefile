@@ -314,7 +314,7 @@ check: deps-test
 	@$(MAKE) --no-print-directory format-check lint layers cross fuzz-smoke run-tests
 
 # The study's seven conditions with ankle-tune (tools/tune-study.sh): about
-# 3 to 13 minutes each on two cores (41 in all). TUNE_ARGS go to every ankle-tune run.
+# 4 to 10 minutes each on two cores (40 in all, 2026-12-25). TUNE_ARGS go to every ankle-tune run.
 TUNE_OUT ?= $(B)/tune-study
 tune-study: all
 	@tools/tune-study.sh $(TUNE_OUT) $(TUNE_ARGS)

@@ -226,8 +226,9 @@ static void test_the_shipped_objectives(void **state)
     assert_int_equal(tune_objective_load("profiles/objectives/pow.yaml", &pow, &pe), 0);
     /* Eq. 1: tracking dominates, metabolic cost at weight 1 (profiles/objectives/README.md) */
     assert_true(pow.weight[TUNE_T_TRACKING] >= 10.0 && pow.weight[TUNE_T_METABOLIC] == 1.0);
-    /* a gait that repeats itself: without it no variant's term showed beyond the spread */
-    assert_true(pow.weight[TUNE_T_PERIODICITY] > 0.0);
+    /* a gait that repeats itself, at the weight the objectives' README measured
+     * letting three variants' terms show beyond the spread (1 too little) */
+    assert_near(pow.weight[TUNE_T_PERIODICITY], 2.0, 0);
     for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
         tune_objective o;
         sy_error e;

@@ -314,10 +314,12 @@ check: deps-test
 	@$(MAKE) --no-print-directory format-check lint layers cross fuzz-smoke run-tests
 
 # The study's seven conditions with ankle-tune (tools/tune-study.sh): about
-# 4 to 10 minutes each on two cores (40 in all, 2026-12-25). TUNE_ARGS go to every ankle-tune run.
+# 4 to 10 minutes each on two cores (40 in all, 2026-12-25). TUNE_ARGS go to every
+# ankle-tune run; TUNE_MODEL=H0918 starts from the H0918 walker sets.
 TUNE_OUT ?= $(B)/tune-study
+TUNE_MODEL ?= H0914
 tune-study: all
-	@tools/tune-study.sh $(TUNE_OUT) $(TUNE_ARGS)
+	@tools/tune-study.sh --model $(TUNE_MODEL) $(TUNE_OUT) $(TUNE_ARGS)
 
 bench: $(BENCH_BINS) $(B)/ankle-sil $(B)/ankle-fw $(B)/ankle-mitemu
 	@tools/deps.sh bench

@@ -14,9 +14,21 @@
 # objective, base profile and walker set) the same as this run's. So other
 # options, an edited objective or a POW tuned again (the variants' base) run
 # the condition again; a rebuilt ankle-tune does not (delete OUT/C for that).
-# Usage: tools/tune-study.sh OUT [ankle-tune options...]   (make tune-study)
+# --model H0918 starts POW and PASS from the H0918 walker sets (BFSH and RF on
+# both legs; sim_plant/walker/params/README.md) instead of H0914's.
+# Usage: tools/tune-study.sh [--model H0914|H0918] OUT [ankle-tune options...]   (make tune-study)
 set -euo pipefail
-out=${1:?usage: tools/tune-study.sh OUT [ankle-tune options]}
+usage="usage: tools/tune-study.sh [--model H0914|H0918] OUT [ankle-tune options]"
+suffix= # the walker sets' file names: walker_pow$suffix.yaml
+if [ "${1:-}" = --model ]; then
+    case "${2:-}" in
+    H0914) ;;
+    H0918) suffix=_h0918 ;;
+    *) echo "tune-study: --model '${2:-}': H0914 or H0918" >&2; exit 2 ;;
+    esac
+    shift 2
+fi
+out=${1:?$usage}
 shift
 cd "$(dirname "$0")/.."
 tune=build/ankle-tune
@@ -48,8 +60,8 @@ one() { # CONDITION PROFILE WALKER
     tail -n 1 "$out/$1.log" >&2
 }
 extra=("$@")
-one pow profiles/pow.yaml "$params/walker_pow.yaml"
-one pass profiles/pass.yaml "$params/walker_pass.yaml"
+one pow profiles/pow.yaml "$params/walker_pow$suffix.yaml"
+one pass profiles/pass.yaml "$params/walker_pass$suffix.yaml"
 for c in pow_continued mc ijl rjl irjl dynbal; do
     one "$c" "$out/pow/profile.yaml" "$out/pow/walker.yaml"
 done

@@ -5,7 +5,8 @@
 # the summary's tables; a second run keeps every finished condition; a
 # condition that did not finish runs again alone; a changed tuned POW takes
 # every condition that starts from it along (PASS stays); other options run
-# everything again.
+# everything again; --model H0918 starts POW and PASS from the H0918 sets; an
+# unknown model is refused.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 tmp=$(mktemp -d)
@@ -73,4 +74,16 @@ study
 study_args=(--population 3)
 study
 [ "$(ran)" = "$conditions " ] || fail "other options: ran '$(ran)'"
+
+# the H0918 patient: POW's and PASS's base walker sets, and every condition run again
+tools/tune-study.sh --model H0918 "$out" --generations 1 --seeds 1 --rounds 1 "${study_args[@]}" \
+    --evaluation 1 --check 1 --no-report --jobs 1 >"$tmp/out" 2>"$tmp/err" || fail "H0918: $(tail -n 5 "$tmp/err")"
+[ "$(ran)" = "$conditions " ] || fail "H0918: ran '$(ran)'"
+for c in pow pass; do
+    grep -qF "walker set sim_plant/walker/params/walker_${c}_h0918.yaml;" "$out/$c/profile.yaml" ||
+        fail "H0918 $c's base: $(sed -n 3p "$out/$c/profile.yaml")"
+done
+grep -q '^model: H0918' "$out/mc/walker.yaml" || fail "MC from the H0918 POW has no H0918 set"
+st=0; tools/tune-study.sh --model H1 "$out" >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 2 ] && grep -q "model 'H1': H0914 or H0918" "$tmp/err" || fail "--model H1: exit $st $(cat "$tmp/err")"
 echo "test_tune_study: ok"

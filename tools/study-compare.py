@@ -10,10 +10,10 @@ sample. Prints Markdown: every measure as mean +- SD over the seeds beside
 the study's figure (sim_plant/analysis/data/study004_results.csv), then the
 checks of issue 13's done-when list, each "holds" or "does not hold" with
 its numbers, and of issue 14's (the tuned variants' terms, the peak
-torques, the 30 s checks in OUT/C/after.json, the wall time per condition
-in OUT/times.txt; "not measured" where a file is missing). A difference
-between two conditions is called only where the
-seeds' ranges do not overlap; otherwise it is "within the spread". Each
+torques, the 30 s checks in OUT/C/after.json, the wall time of each run in
+OUT/times.txt; "not measured" where a file is missing). A difference
+between two conditions is called only where the seeds' ranges do not
+overlap; otherwise it is "within the spread". Each
 variant is judged against the control (OUT/pow_continued: POW's objective
 run from the tuned POW with the variants' search, so the extra generations
 alone move it too) when there is one, else against POW.
@@ -77,9 +77,12 @@ def read_seeds(out, cond):
 
 
 def tuned_peak_nm(out, cond):
-    """The tuned pair's peak torque (seeds.csv's best row)."""
-    _, rows = read_seeds(out, cond)
-    return [float(r["peak_torque_nm"]) for r in rows if r["seed"] == "best"][0]
+    """The tuned pair's peak torque (seeds.csv's best row, which must have walked)."""
+    path, rows = read_seeds(out, cond)
+    best = [r for r in rows if r["seed"] == "best" and r["walked"] == "1"]
+    if not best:
+        raise SystemExit(f"study-compare: {path}: no best row that walked")
+    return float(best[0]["peak_torque_nm"])
 
 
 def seeds(out, cond):
@@ -183,67 +186,94 @@ def checks_table(data, study):
     return lines
 
 
+def against(data, cond, reference, col):
+    """'A..B against C..D (POW's E..F)': a variant's seeds, the reference's, POW's."""
+    text = f"{span(values(data[cond], col), 3)} against {span(values(data[reference], col), 3)}"
+    if reference != "pow":
+        text += f" (POW's {span(values(data['pow'], col), 3)})"
+    return text
+
+
 def own_terms_rows(data, reference):
     """Issue 14's variant rows: each one's own terms against the reference's seeds."""
     name = "the control's" if reference == CONTROL else "POW's"
     for c, cols, label in OWN_TERMS:
         ok = all(direction(values(data[c], col), values(data[reference], col)) == -1 for col in cols)
-        numbers = "; ".join(f"{span(values(data[c], col), 3)} against {span(values(data[reference], col), 3)}"
-                            + (f" (POW's {span(values(data['pow'], col), 3)})" if reference != "pow" else "")
-                            for col in cols)
+        numbers = "; ".join(against(data, c, reference, col) for col in cols)
         yield check(f"{label} below {name}, beyond the spread", ok, numbers)
     others = [c for c in CONDITIONS if c != "dynbal"]
     lowest = min(others, key=lambda c: min(values(data[c], "wbam_difference")))
     dyn = values(data["dynbal"], "wbam_difference")
     ok = all(max(dyn) < min(values(data[c], "wbam_difference")) for c in others)
-    yield check("DynBal's WBAM range difference the smallest of all conditions, beyond the spread", ok,
-                f"{span(dyn, 4)} against the next, {lowest.upper()}'s "
+    yield check("DynBal's WBAM range difference the smallest of the seven conditions, beyond the spread",
+                ok, f"{span(dyn, 4)} against the lowest of the others, {lowest.upper()}'s "
                 f"{span(values(data[lowest], 'wbam_difference'), 4)}")
 
 
 def after_checks(out):
-    """Each condition's 30 s check (after.json): None when one is missing."""
+    """{condition: its 30 s check (after.json)} for those that have one."""
     runs = {}
     for c in CONDITIONS:
         path = os.path.join(out, c, "after.json")
-        if not os.path.exists(path):
-            return None
-        with open(path) as f:
-            runs[c] = json.load(f)
+        if os.path.exists(path):
+            with open(path) as f:
+                runs[c] = json.load(f)
     return runs
 
 
 def wall_times(out):
+    """{run: its longest wall time, s} from OUT/times.txt, or None without one."""
     path = os.path.join(out, "times.txt")
     if not os.path.exists(path):
         return None
+    times = {}
     with open(path) as f:
-        return {name: float(t) for name, t in (line.split() for line in f if line.strip())}
+        for n, line in enumerate(f, 1):
+            fields = line.split()
+            if not fields:
+                continue
+            try:
+                name, seconds = fields[0], float(fields[1]) if len(fields) == 2 else None
+            except ValueError:
+                seconds = None
+            if seconds is None:
+                raise SystemExit(f"study-compare: {path}:{n}: not 'CONDITION SECONDS': {line.strip()}")
+            times[name] = max(seconds, times.get(name, 0.0))
+    return times
 
 
 def peaks_row(out):
     lo, hi = PEAK_TORQUE_NM
     peaks = {c: tuned_peak_nm(out, c) for c in POWERED}
     outside = [f"{c.upper()} {v:.1f}" for c, v in peaks.items() if not lo <= v <= hi]
-    return check(f"the powered conditions' tuned peak torques within {lo:.0f}..{hi:.0f} N*m",
-                 not outside, f"{min(peaks.values()):.1f}..{max(peaks.values()):.1f} N*m"
+    return check(f"the powered conditions' tuned peak torques (mean per-stride peak) within "
+                 f"{lo:.0f}..{hi:.0f} N*m", not outside,
+                 f"{min(peaks.values()):.1f}..{max(peaks.values()):.1f} N*m"
                  + (f" ({', '.join(outside)} outside)" if outside else ""))
 
 
 def walks_row(out):
     name = f"every tuned profile walks {CHECK_S:.0f} s"
     runs = after_checks(out)
-    if runs is None:
+    if not runs:
         return check(name, None, "no after.json (--no-report)")
-    bad = [c.upper() for c, r in runs.items() if r.get("outcome") != "walked" or r.get("sim_s", 0) < CHECK_S]
-    return check(name, not bad, ", ".join(bad) + " did not" if bad else f"{len(runs)} of {len(runs)}")
+    missing = [c.upper() for c in CONDITIONS if c not in runs]
+    if missing:
+        return check(name, None, f"no after.json for {', '.join(missing)}")
+    bad = [f"{c.upper()} {r.get('outcome')} after {r.get('sim_s', 0):.0f} s" for c, r in runs.items()
+           if r.get("outcome") != "walked" or r.get("sim_s", 0) < CHECK_S]
+    return check(name, not bad, ", ".join(bad) if bad else f"{len(runs)} of {len(runs)}")
 
 
-def wall_row(out):
-    name = f"one condition's tuning under {WALL_LIMIT_S / 60:.0f} minutes"
+def wall_row(out, reference):
+    runs = CONDITIONS + ([CONTROL] if reference == CONTROL else [])
+    name = f"each tuning run ({len(runs)}) under {WALL_LIMIT_S / 60:.0f} minutes"
     times = wall_times(out)
-    if not times:
+    if times is None:
         return check(name, None, "no times.txt")
+    missing = [c.upper() for c in runs if c not in times]
+    if missing:
+        return check(name, None, f"no time for {', '.join(missing)}")
     slowest = max(times, key=times.get)
     return check(name, times[slowest] < WALL_LIMIT_S, f"the longest {slowest.upper()} {times[slowest]:.0f} s")
 
@@ -251,7 +281,7 @@ def wall_row(out):
 def tuning_table(data, reference, out):
     lines = ["| issue 14 asks | result | measured |", "|---|---|---|"]
     lines += own_terms_rows(data, reference)
-    return lines + [peaks_row(out), walks_row(out), wall_row(out)]
+    return lines + [peaks_row(out), walks_row(out), wall_row(out, reference)]
 
 
 def directions_table(data, reference):

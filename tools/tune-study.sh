@@ -19,9 +19,11 @@
 # Usage: tools/tune-study.sh [--model H0914|H0918] OUT [ankle-tune options...]   (make tune-study)
 set -euo pipefail
 usage="usage: tools/tune-study.sh [--model H0914|H0918] OUT [ankle-tune options]"
+model=H0914
 suffix= # the walker sets' file names: walker_pow$suffix.yaml
 if [ "${1:-}" = --model ]; then
-    case "${2:-}" in
+    model=${2:-}
+    case "$model" in
     H0914) ;;
     H0918) suffix=_h0918 ;;
     *) echo "tune-study: --model '${2:-}': H0914 or H0918" >&2; exit 2 ;;
@@ -30,6 +32,9 @@ if [ "${1:-}" = --model ]; then
 fi
 out=${1:?$usage}
 shift
+for a in "$@"; do # ankle-tune would refuse it only after a condition's old results were removed
+    [ "$a" != --model ] || { echo "tune-study: --model goes before OUT ($usage)" >&2; exit 2; }
+done
 cd "$(dirname "$0")/.."
 tune=build/ankle-tune
 params=sim_plant/walker/params
@@ -117,6 +122,8 @@ json() { # FILE KEY -> value
     python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print(v if not isinstance(v,float) else f"{v:.3f}")' "$1" "$2"
 }
 {
+    echo "Walker model $model (POW's and PASS's base sets: walker_pow$suffix.yaml, walker_pass$suffix.yaml)."
+    echo
     echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | push-off x0.8..1.2 walked | wall s |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     for c in pass pow pow_continued mc ijl rjl irjl dynbal; do
@@ -150,6 +157,6 @@ json() { # FILE KEY -> value
             "$(held_range "$vv" "$kv" "$t" v)" "$(held_range "$vv" "$kv" "$t" k)" "$(held_below "$vv" "$kv" "$t")"
     done
     echo
-    tools/study-compare.py "$out" || echo "(tools/study-compare.py did not finish: its message is above)"
+    tools/study-compare.py "$out" 2>&1 || echo "(tools/study-compare.py did not finish: its message is above)"
 } >"$out/summary.md"
 cat "$out/summary.md"

@@ -19,7 +19,7 @@ write() {
         echo "2,$k,1,1,$1,$3,$4,$(awk -v a="$7" -v b="$8" 'BEGIN{print a-b}'),$5,$6,1.3,110,10,$2,$7,$8,1,5" >>"$tmp/$c/seeds.csv"
         shift 8; k=$((k + 1))
     done
-    echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5" >>"$tmp/$c/seeds.csv" # never read
+    echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5" >>"$tmp/$c/seeds.csv" # only its peak torque is read
 }
 #       metabolic net   knee_i knee_r kin  grf   w1    w2
 write pass 5.0 3.8 5.0 5.0 4.0 0.05 0.068 0.042   5.2 4.0 5.2 5.1 4.2 0.05 0.068 0.042   5.4 4.2 5.4 5.2 4.4 0.05 0.068 0.042
@@ -52,29 +52,46 @@ dir DYNBAL metabolic_j_per_kg_m "within the spread" "not called"
 grep -qF "| here vs POW (no control run) (seeds' ranges) |" <<<"$out" || fail "no control: not said"
 # issue 14's list: each variant's own terms, DynBal's WBAM the lowest, the peaks, the 30 s checks, the times
 check "MC's metabolic cost below POW's, beyond the spread" "holds" "3.600..3.800 against 4.100..4.300"
+check "IJL's intact knee peak below POW's, beyond the spread" "holds" "3.000..3.200 against 3.900..4.100"
+check "RJL's residual knee peak below POW's, beyond the spread" "holds" "4.000..4.200 against 5.000..5.100"
 check "IRJL's intact and residual knee peaks below POW's, beyond the spread" "holds" \
     "3.000..3.200 against 3.900..4.100; 4.000..4.200 against 5.000..5.100"
-check "DynBal's WBAM range difference the smallest of all conditions, beyond the spread" "holds" \
-    "0.0075..0.0080 against the next, IJL's 0.0110..0.0110"
-check "the powered conditions' tuned peak torques within 104..127 N*m" "holds" "110.0..110.0 N*m"
+dyn="DynBal's WBAM range difference the smallest of the seven conditions, beyond the spread"
+check "$dyn" "holds" "0.0075..0.0080 against the lowest of the others, IJL's 0.0110..0.0110"
+peaks="the powered conditions' tuned peak torques (mean per-stride peak) within 104..127 N*m"
+check "$peaks" "holds" "110.0..110.0 N*m"
 check "every tuned profile walks 30 s" "not measured" "no after.json (--no-report)"
-check "one condition's tuning under 15 minutes" "not measured" "no times.txt"
+check "each tuning run (7) under 15 minutes" "not measured" "no times.txt"
+# one of IRJL's two knees not lower is enough to fail its row
+sed -i '2,4s/^\(2,[123],1,1,[0-9.]*,[0-9.]*,\)4\.[012],/\15.2,/' "$tmp/irjl/seeds.csv"
+out=$(python3 tools/study-compare.py "$tmp")
+check "IRJL's intact and residual knee peaks below POW's, beyond the spread" "does not hold" \
+    "3.000..3.200 against 3.900..4.100; 5.200..5.200 against 5.000..5.100"
 sed -i 's/^2,best,0.5,1,9,9,9,9,9,9,1.3,110,/2,best,0.5,1,9,9,9,9,9,9,1.3,127.5,/' "$tmp/ijl/seeds.csv"
 sed -i '2s/,0\.012,4\.5,/,0.005,4.5,/' "$tmp/mc/seeds.csv" # MC's first seed: a WBAM difference below DynBal's
-for c in pass pow mc ijl rjl irjl dynbal; do echo '{"outcome": "walked", "sim_s": 30.0}' >"$tmp/$c/after.json"; done
-printf 'pow 572\npass 244\nmc 899\n' >"$tmp/times.txt"
+for c in pass pow mc ijl rjl irjl; do echo '{"outcome": "walked", "sim_s": 30.0}' >"$tmp/$c/after.json"; done
+printf 'pow 572\npass 244\nmc 899\nijl 1\nrjl 1\nirjl 1\n\ndynbal 1\nmc 10\n' >"$tmp/times.txt"
 out=$(python3 tools/study-compare.py "$tmp")
-check "the powered conditions' tuned peak torques within 104..127 N*m" "does not hold" "110.0..127.5 N*m (IJL 127.5 outside)"
-check "DynBal's WBAM range difference the smallest of all conditions, beyond the spread" "does not hold" \
-    "0.0075..0.0080 against the next, MC's 0.0050..0.0120"
+check "$peaks" "does not hold" "110.0..127.5 N*m (IJL 127.5 outside)"
+check "$dyn" "does not hold" "0.0075..0.0080 against the lowest of the others, MC's 0.0050..0.0120"
+check "every tuned profile walks 30 s" "not measured" "no after.json for DYNBAL"
+check "each tuning run (7) under 15 minutes" "holds" "the longest MC 899 s" # the longer of MC's two
+echo '{"outcome": "walked", "sim_s": 30.0}' >"$tmp/dynbal/after.json"
+out=$(python3 tools/study-compare.py "$tmp")
 check "every tuned profile walks 30 s" "holds" "7 of 7"
-check "one condition's tuning under 15 minutes" "holds" "the longest MC 899 s"
 echo '{"outcome": "fell", "sim_s": 30.0}' >"$tmp/rjl/after.json"
-echo '{"outcome": "walked", "sim_s": 1.0}' >"$tmp/pass/after.json"
-printf 'pow 901\n' >>"$tmp/times.txt"
+echo '{"outcome": "walked", "sim_s": 10.0}' >"$tmp/pass/after.json"
+printf 'pow 900\n' >>"$tmp/times.txt"
 out=$(python3 tools/study-compare.py "$tmp")
-check "every tuned profile walks 30 s" "does not hold" "PASS, RJL did not"
-check "one condition's tuning under 15 minutes" "does not hold" "the longest POW 901 s"
+check "every tuned profile walks 30 s" "does not hold" "PASS walked after 10 s, RJL fell after 30 s"
+check "each tuning run (7) under 15 minutes" "does not hold" "the longest POW 900 s"
+sed -i '/^dynbal /d' "$tmp/times.txt"
+out=$(python3 tools/study-compare.py "$tmp")
+check "each tuning run (7) under 15 minutes" "not measured" "no time for DYNBAL"
+printf 'pow 9:32\n' >>"$tmp/times.txt"
+if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "times.txt 'pow 9:32' accepted"; fi
+grep -qF "times.txt:10: not 'CONDITION SECONDS': pow 9:32" "$tmp/err" || fail "times.txt: $(cat "$tmp/err")"
+rm "$tmp/times.txt" "$tmp"/*/after.json
 # with the control, the variants are judged against it: a control as low as
 # MC leaves MC's metabolic change within the spread
 write pow_continued 3.6 2.4 3.9 5.0 4.5 0.08 0.041 0.022   3.7 2.5 4.0 5.0 4.6 0.09 0.041 0.022   3.8 2.6 4.1 5.1 4.7 0.09 0.041 0.022
@@ -91,7 +108,11 @@ sed -i 's/^2,\([123]\),1,1,4\.\([123]\),/2,\1,1,1,5.\2,/' "$tmp/pow/seeds.csv"
 out=$(python3 tools/study-compare.py "$tmp")
 check "POW's metabolic cost at least 12 % below PASS (basal included)" "does not hold" "0.0 % below"
 dir MC metabolic_j_per_kg_m lower yes
-# refusals: a condition missing, a file from an older ankle-tune, no seed that walked
+sed -i '/^2,best,/d' "$tmp/rjl/seeds.csv"
+if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "a seeds.csv without its best row accepted"; fi
+grep -q "rjl/seeds.csv: no best row that walked" "$tmp/err" || fail "no best row: $(cat "$tmp/err")"
+echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5" >>"$tmp/rjl/seeds.csv"
+# refusals: no best row, a condition missing, a file from an older ankle-tune, no seed that walked
 mv "$tmp/rjl" "$tmp/rjl.x"
 if python3 tools/study-compare.py "$tmp" 2>"$tmp/err"; then fail "a missing condition accepted"; fi
 grep -q "rjl/seeds.csv" "$tmp/err" || fail "missing: $(cat "$tmp/err")"

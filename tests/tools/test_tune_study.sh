@@ -84,6 +84,18 @@ for c in pow pass; do
         fail "H0918 $c's base: $(sed -n 3p "$out/$c/profile.yaml")"
 done
 grep -q '^model: H0918' "$out/mc/walker.yaml" || fail "MC from the H0918 POW has no H0918 set"
+grep -q '^Walker model H0918 ' "$out/summary.md" || fail "the summary does not name H0918: $(head -n 1 "$out/summary.md")"
 st=0; tools/tune-study.sh --model H1 "$out" >/dev/null 2>"$tmp/err" || st=$?
 [ $st -eq 2 ] && grep -q "model 'H1': H0914 or H0918" "$tmp/err" || fail "--model H1: exit $st $(cat "$tmp/err")"
+# after OUT it is refused before anything of OUT is touched
+cp "$out/times.txt" "$tmp/times.before"
+st=0; tools/tune-study.sh "$out" --model H0918 >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 2 ] && grep -q "model goes before OUT" "$tmp/err" || fail "--model after OUT: exit $st $(cat "$tmp/err")"
+cmp -s "$out/times.txt" "$tmp/times.before" || fail "--model after OUT changed times.txt"
+# back to H0914 in the same OUT: POW and PASS start from the H0914 sets again, and everything runs
+tools/tune-study.sh --model H0914 "$out" --generations 1 --seeds 1 --rounds 1 "${study_args[@]}" \
+    --evaluation 1 --check 1 --no-report --jobs 1 >"$tmp/out" 2>"$tmp/err" || fail "H0914: $(tail -n 5 "$tmp/err")"
+[ "$(ran)" = "$conditions " ] || fail "H0914 after H0918: ran '$(ran)'"
+grep -qF "walker set sim_plant/walker/params/walker_pow.yaml;" "$out/pow/profile.yaml" ||
+    fail "H0914 POW's base: $(sed -n 3p "$out/pow/profile.yaml")"
 echo "test_tune_study: ok"

@@ -233,10 +233,10 @@ def wall_times(out):
             if not fields:
                 continue
             try:
-                name, seconds = fields[0], float(fields[1]) if len(fields) == 2 else None
-            except ValueError:
-                seconds = None
-            if seconds is None:
+                name, seconds = fields[0], float(fields[1])
+                if len(fields) != 2:
+                    raise ValueError
+            except (ValueError, IndexError):
                 raise SystemExit(f"study-compare: {path}:{n}: not 'CONDITION SECONDS': {line.strip()}")
             times[name] = max(seconds, times.get(name, 0.0))
     return times

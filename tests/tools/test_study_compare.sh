@@ -91,6 +91,9 @@ check "each tuning run (7) under 15 minutes" "not measured" "no time for DYNBAL"
 printf 'pow 9:32\n' >>"$tmp/times.txt"
 if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "times.txt 'pow 9:32' accepted"; fi
 grep -qF "times.txt:10: not 'CONDITION SECONDS': pow 9:32" "$tmp/err" || fail "times.txt: $(cat "$tmp/err")"
+sed -i '$s/.*/pow 1 2/' "$tmp/times.txt"
+if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "times.txt 'pow 1 2' accepted"; fi
+grep -qF "times.txt:10: not 'CONDITION SECONDS': pow 1 2" "$tmp/err" || fail "times.txt: $(cat "$tmp/err")"
 rm "$tmp/times.txt" "$tmp"/*/after.json
 # with the control, the variants are judged against it: a control as low as
 # MC leaves MC's metabolic change within the spread

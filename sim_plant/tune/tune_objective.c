@@ -134,8 +134,8 @@ static int read_conditions(sy_doc *d, const sy_node *seq, tune_objective *o)
 
 static int read_moves(sy_doc *d, const sy_node *map, tune_moves *m)
 {
-    static const char *const keys[] = {"timing", "peaks", "pd", "walker"};
-    bool *const dst[] = {&m->timing, &m->peaks, &m->pd, &m->walker};
+    static const char *const keys[] = {"timing", "peaks", "pd", "walker", "split_legs"};
+    bool *const dst[] = {&m->timing, &m->peaks, &m->pd, &m->walker, &m->split_legs};
     if (read_map(d, map, "tune", keys, N_OF(keys)))
         return -1;
     for (int i = 0; i < N_OF(keys); i++) {
@@ -145,6 +145,9 @@ static int read_moves(sy_doc *d, const sy_node *map, tune_moves *m)
     }
     if (!(m->timing || m->peaks || m->pd || m->walker))
         return SY_FAIL(d, map, "tune: nothing would move (set one of timing, peaks, pd, walker)");
+    if (m->split_legs && !m->walker)
+        return SY_FAIL(d, map,
+                       "tune: split_legs needs walker: true (the split set would not move)");
     return 0;
 }
 

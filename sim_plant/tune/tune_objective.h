@@ -63,10 +63,12 @@ typedef struct {
 
 /* Which profile and walker numbers move (the rest stay as in the base). */
 typedef struct {
-    bool timing; /* every pattern's start, rise and fall */
-    bool peaks;  /* every pattern's peak */
-    bool pd;     /* every walking PD segment's kp, kd and theta_ref */
-    bool walker; /* the walker's tunable parameters (walker_params_vector) */
+    bool timing;     /* every pattern's start, rise and fall */
+    bool peaks;      /* every pattern's peak */
+    bool pd;         /* every walking PD segment's kp, kd and theta_ref */
+    bool walker;     /* the walker's tunable parameters (walker_params_vector) */
+    bool split_legs; /* each reflex both legs share becomes one per leg before the search
+                        (walker_params_split_legs), so the legs are tuned apart */
 } tune_moves;
 
 /* The optimiser's search scale of each kind of number (one sigma). */

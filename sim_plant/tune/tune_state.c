@@ -35,8 +35,9 @@ static void fingerprint_text(FILE *f, const tune_space *s, const tune_objective 
     const tune_moves *m = &o->moves;
     const tune_steps *st = &o->steps;
     const tune_bounds *b = &o->bounds;
-    fprintf(f, "\n%d%d%d%d %a %a %a %a\n", m->timing, m->peaks, m->pd, m->walker, st->timing_pct,
-            st->peak_fraction, st->pd_fraction, st->walker_fraction);
+    fprintf(f, "\n%d%d%d%d%s %a %a %a %a\n", m->timing, m->peaks, m->pd, m->walker,
+            m->split_legs ? " split" : "", /* (only when set: earlier states resume) */
+            st->timing_pct, st->peak_fraction, st->pd_fraction, st->walker_fraction);
     fprintf(f, "%a %a %a %a %a\n", b->peak_torque_nm, b->max_net_work_j_per_stride,
             b->min_net_work_j_per_stride, b->rate_clipped_fraction, b->penalty);
     /* (the one default case adds nothing: states written before cases existed resume) */

@@ -68,6 +68,26 @@ cmp "$tmp/a/seeds.csv" "$tmp/vs/seeds.csv" || fail "the validation changed the s
         "$tmp/vs/validation.csv" ||
     fail "validation in the tuned case: $(cat "$tmp/vs/validation.csv") against $(cat "$tmp/a/seeds.csv"), base $(base_cost "$tmp/vs.log")"
 
+# tune: split_legs: every reflex both legs share becomes one per leg before
+# the search; the split base walks as the shared one does (the same base
+# cost) with more numbers to tune, and the tuned set keeps one per leg
+sed 's/, split_legs: true//' $obj >"$tmp/shared.yaml"
+sed 's/walker: true}/walker: true, split_legs: true}/' "$tmp/shared.yaml" >"$tmp/split.yaml"
+! grep -q split_legs "$tmp/shared.yaml" && grep -q 'split_legs: true}' "$tmp/split.yaml" ||
+    fail "the shared and split copies of $obj"
+for legs in shared split; do
+    $tune "$tmp/$legs.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/$legs" \
+        >"$tmp/$legs.log"
+done
+[ "$(base_cost "$tmp/split.log")" = "$(base_cost "$tmp/shared.log")" ] ||
+    fail "split, the base costs $(base_cost "$tmp/split.log"), shared $(base_cost "$tmp/shared.log")"
+numbers() { sed -n '1s/.*: \([0-9]*\) numbers (.*/\1/p' "$1"; }
+[ "$(numbers "$tmp/split.log")" -gt "$(numbers "$tmp/shared.log")" ] ||
+    fail "split, $(numbers "$tmp/split.log") numbers to tune, shared $(numbers "$tmp/shared.log")"
+grep -q 'leg: intact' "$tmp/split/walker.yaml" && grep -q 'leg: residual' "$tmp/split/walker.yaml" ||
+    fail "split, the tuned set has no per-leg reflexes"
+! grep -q 'leg:' "$tmp/shared/walker.yaml" || fail "shared, the tuned set has per-leg reflexes"
+
 # cases: every candidate walks in each, and its cost is theirs together; the
 # runs spread over the jobs and the ranks and the result stays the same
 { cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"
@@ -201,7 +221,7 @@ for f in profiles/objectives/*.yaml; do
     grep -qF "\"$f\"" tests/sim_plant/tune/test_tune_objective.c || fail "$f is not loaded by test_tune_objective"
 done
 key() { grep "^$1:" "$2"; }
-for k in speed_m_s evaluation_s weights tune bounds cases; do
+for k in speed_m_s evaluation_s weights bounds cases; do
     [ "$(key $k profiles/objectives/pow.yaml)" = "$(key $k profiles/objectives/pow_continued.yaml)" ] ||
         fail "pow_continued.yaml's $k is not POW's"
 done
@@ -211,5 +231,7 @@ for v in mc ijl rjl irjl dynbal; do
         fail "$v.yaml's search is not the control's: $(key optimiser profiles/objectives/$v.yaml)"
     [ "$(key cases profiles/objectives/$v.yaml)" = "$(key cases profiles/objectives/pow_continued.yaml)" ] ||
         fail "$v.yaml's cases are not the control's"
+    [ "$(key tune profiles/objectives/$v.yaml)" = "$(key tune profiles/objectives/pow_continued.yaml)" ] ||
+        fail "$v.yaml moves other numbers than the control: $(key tune profiles/objectives/$v.yaml)"
 done
 echo "test_ankle_tune: ok"

@@ -17,7 +17,7 @@ static const char full[] =
     "weights: {fall: 50, kinematics: 0.1, grf: 5, metabolic: 1, speed: 100,\n"
     "          knee_intact: 2, knee_residual: 3, wbam: 4, tracking: 6, tilt: 7, periodicity: 8}\n"
     "condition: [{term: metabolic, share: 0.2}, {term: wbam, share: 0.1}]\n"
-    "tune: {timing: false, peaks: true, pd: false, walker: true}\n"
+    "tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true}\n"
     "steps: {timing_pct: 2, peak_fraction: 0.2, pd_fraction: 0.3,\n"
     "        walker_fraction: 0.04}\n"
     "bounds: {peak_torque_nm: 127, max_net_work_j_per_stride: 20,\n"
@@ -54,6 +54,7 @@ static void test_every_key_is_read(void **state)
     assert_false(o.moves.timing);
     assert_true(o.moves.peaks);
     assert_false(o.moves.pd);
+    assert_true(o.moves.split_legs);
     assert_near(o.steps.walker_fraction, 0.04, 0);
     assert_near(o.bounds.min_net_work_j_per_stride, -5, 0);
     assert_near(o.bounds.penalty, 50, 0);
@@ -90,6 +91,7 @@ static void test_the_least_file_takes_the_defaults(void **state)
     assert_near(o.weight[TUNE_T_GRF], 0, 0);
     assert_int_equal(o.n_conditions, 0);
     assert_memory_equal(&o.moves, &def.moves, sizeof o.moves);
+    assert_false(def.moves.split_legs); /* the legs share the set's reflexes unless asked */
     assert_memory_equal(&o.opt, &def.opt, sizeof o.opt);
     assert_int_equal(o.n_cases, 1);
     assert_near(o.cases[0].init_speed_m_s, 0, 0);
@@ -127,8 +129,10 @@ static const struct {
     {"share: 0.2", "share: 0", 8, 38, "share"},
     {"share: 0.2}", "share: 0.2, extra: 1}", 8, 43, "extra"},
     {"timing: false", "timing: no", 9, 16, "timing"},
-    {"tune: {timing: false, peaks: true, pd: false, walker: true}",
+    {"tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true}",
      "tune: {timing: false, peaks: false, pd: false, walker: false}", 9, 7, "nothing would move"},
+    {"walker: true, split_legs", "walker: false, split_legs", 9, 7, "split_legs needs walker"},
+    {"split_legs: true", "split_legs: 1", 9, 73, "split_legs"},
     {"timing_pct: 2", "timing_pct: 50", 10, 21, "outside"},
     {"penalty: 50", "penalty: -50", 14, 19, "outside"},
     {"min_net_work_j_per_stride: -5", "min_net_work_j_per_stride: 25", 12, 9, "is above"},

@@ -607,13 +607,13 @@ static int validate(tuner *t)
 /* ---- set-up ------------------------------------------------------------------------ */
 
 /* The objective's tune.split_legs: the walker set from path, one reflex per leg. */
-static int split_legs(walker_params_set *w, const char *path)
+static int split_legs(walker_params_set *w, const char *objective, const char *path)
 {
     walker_model wk;
     walker_model_init(&wk, w->muscle_set);
     char err[200];
     if (walker_params_split_legs(w, &wk, err, sizeof err) != 0) {
-        fprintf(stderr, "ankle-tune: tune: split_legs: %s: %s\n", path, err);
+        fprintf(stderr, "ankle-tune: %s: tune: split_legs: %s: %s\n", objective, path, err);
         return -1;
     }
     return 0;
@@ -642,7 +642,7 @@ static int load_inputs(tuner *t)
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;
     }
-    if (t->obj.moves.split_legs && split_legs(&w, o->walker) != 0)
+    if (t->obj.moves.split_legs && split_legs(&w, o->objective, o->walker) != 0)
         return -1;
     if (tune_space_init(&t->space, &t->obj, &base, &w, cfg.ctl.safety.hw_torque_max_nm) != 0) {
         fprintf(stderr,

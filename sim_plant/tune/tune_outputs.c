@@ -63,7 +63,8 @@ static void provenance(text *t, const tune_provenance *pv)
     const tune_optimiser *o = &pv->obj->opt;
     put(t, "Tuned by ankle-tune (tools/ankle_tune.c) for the objective \"%s\" (%s).\n",
         pv->obj->name, pv->objective);
-    put(t, "Base profile %s, walker set %s; %d generations run.\n", pv->profile, pv->walker,
+    put(t, "Base profile %s, walker set %s%s; %d generations run.\n", pv->profile, pv->walker,
+        pv->obj->moves.split_legs ? " split per leg (the objective's tune: split_legs)" : "",
         pv->generations_done);
     put(t, "Reproduce: ankle-tune ");
     put_word(t, pv->objective);

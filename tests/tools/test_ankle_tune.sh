@@ -79,8 +79,13 @@ for legs in shared split; do
     $tune "$tmp/$legs.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/$legs" \
         >"$tmp/$legs.log"
 done
+cmp -s <(grep '^base,' "$tmp/split/validation.csv") <(grep '^base,' "$tmp/shared/validation.csv") ||
+    fail "split, the base walks otherwise than shared: $(grep '^base,' "$tmp/split/validation.csv")"
 [ "$(base_cost "$tmp/split.log")" = "$(base_cost "$tmp/shared.log")" ] ||
     fail "split, the base costs $(base_cost "$tmp/split.log"), shared $(base_cost "$tmp/shared.log")"
+grep -q "^# Base profile .*, walker set .* split per leg (the objective's tune: split_legs);" \
+    "$tmp/split/walker.yaml" && ! grep -q "split per leg" "$tmp/shared/walker.yaml" ||
+    fail "the split is not in the tuned set's header: $(grep '^# Base' "$tmp/split/walker.yaml")"
 numbers() { sed -n '1s/.*: \([0-9]*\) numbers (.*/\1/p' "$1"; }
 [ "$(numbers "$tmp/split.log")" -gt "$(numbers "$tmp/shared.log")" ] ||
     fail "split, $(numbers "$tmp/split.log") numbers to tune, shared $(numbers "$tmp/shared.log")"
@@ -221,7 +226,7 @@ for f in profiles/objectives/*.yaml; do
     grep -qF "\"$f\"" tests/sim_plant/tune/test_tune_objective.c || fail "$f is not loaded by test_tune_objective"
 done
 key() { grep "^$1:" "$2"; }
-for k in speed_m_s evaluation_s weights bounds cases; do
+for k in speed_m_s evaluation_s weights tune bounds cases; do
     [ "$(key $k profiles/objectives/pow.yaml)" = "$(key $k profiles/objectives/pow_continued.yaml)" ] ||
         fail "pow_continued.yaml's $k is not POW's"
 done

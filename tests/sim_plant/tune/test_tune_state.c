@@ -245,7 +245,7 @@ static void test_trailing_text_and_a_foreign_objective_are_refused(void **state)
     assert_true(want.fingerprint != fp);
     assert_non_null(strstr(load(err, sizeof err), "written for another"));
     want.fingerprint = fp;
-    tune_objective split = obj; /* the walker's numbers would be others */
+    tune_objective split = obj; /* the flag on its own (a set already per leg splits to itself) */
     split.moves.split_legs = !obj.moves.split_legs;
     assert_true(tune_fingerprint(&space, &split) != fp);
     want.generations = st.generations + 5; /* round 1 of the state ran the old count */

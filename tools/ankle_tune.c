@@ -619,6 +619,20 @@ static int split_legs(walker_params_set *w, const char *objective, const char *p
     return 0;
 }
 
+/* The objective's tune.feedforward: a feed-forward excitation with peak 0
+ * for every muscle of the walker set from path that has none. */
+static int add_feedforward(walker_params_set *w, const char *objective, const char *path)
+{
+    walker_model wk;
+    walker_model_init(&wk, w->muscle_set);
+    char err[200];
+    if (walker_params_add_feedforward(w, &wk, err, sizeof err) < 0) {
+        fprintf(stderr, "ankle-tune: %s: tune: feedforward: %s: %s\n", objective, path, err);
+        return -1;
+    }
+    return 0;
+}
+
 static int load_inputs(tuner *t)
 {
     const opts *o = &t->o;
@@ -642,6 +656,8 @@ static int load_inputs(tuner *t)
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;
     }
+    if (t->obj.moves.feedforward && add_feedforward(&w, o->objective, o->walker) != 0)
+        return -1;
     if (t->obj.moves.split_legs && split_legs(&w, o->objective, o->walker) != 0)
         return -1;
     if (tune_space_init(&t->space, &t->obj, &base, &w, cfg.ctl.safety.hw_torque_max_nm) != 0) {

@@ -26,8 +26,12 @@ void tune_objective_default(tune_objective *o)
     o->evaluation_s = 20.0;
     o->fall = 100.0;
     o->moves = (tune_moves){.timing = true, .peaks = true, .pd = true, .walker = true};
-    o->steps = (tune_steps){
-        .timing_pct = 1.0, .peak_fraction = 0.1, .pd_fraction = 0.1, .walker_fraction = 0.03};
+    o->steps = (tune_steps){.timing_pct = 1.0,
+                            .peak_fraction = 0.1,
+                            .pd_fraction = 0.1,
+                            .walker_fraction = 0.03,
+                            .feedforward_timing = 0.1,
+                            .feedforward_peak = 0.3};
     o->bounds.penalty = 100.0;
     o->bounds.max_net_work_j_per_stride = INFINITY;
     o->bounds.min_net_work_j_per_stride = -INFINITY;
@@ -134,8 +138,10 @@ static int read_conditions(sy_doc *d, const sy_node *seq, tune_objective *o)
 
 static int read_moves(sy_doc *d, const sy_node *map, tune_moves *m)
 {
-    static const char *const keys[] = {"timing", "peaks", "pd", "walker", "split_legs"};
-    bool *const dst[] = {&m->timing, &m->peaks, &m->pd, &m->walker, &m->split_legs};
+    static const char *const keys[] = {"timing", "peaks",      "pd",
+                                       "walker", "split_legs", "feedforward"};
+    bool *const dst[] = {&m->timing, &m->peaks,      &m->pd,
+                         &m->walker, &m->split_legs, &m->feedforward};
     if (read_map(d, map, "tune", keys, N_OF(keys)))
         return -1;
     for (int i = 0; i < N_OF(keys); i++) {
@@ -148,18 +154,23 @@ static int read_moves(sy_doc *d, const sy_node *map, tune_moves *m)
     if (m->split_legs && !m->walker)
         return SY_FAIL(d, map,
                        "tune: split_legs needs walker: true (the split set would not move)");
+    if (m->feedforward && !m->walker)
+        return SY_FAIL(d, map,
+                       "tune: feedforward needs walker: true (the excitations would not move)");
     return 0;
 }
 
 static int read_steps(sy_doc *d, const sy_node *map, tune_objective *o)
 {
-    static const char *const keys[] = {"timing_pct", "peak_fraction", "pd_fraction",
-                                       "walker_fraction"};
+    static const char *const keys[] = {"timing_pct",      "peak_fraction",      "pd_fraction",
+                                       "walker_fraction", "feedforward_timing", "feedforward_peak"};
     static const num_field f[] = {
         {"timing_pct", 0.01, 20, OFS(steps.timing_pct)},
         {"peak_fraction", 0.001, 2, OFS(steps.peak_fraction)},
         {"pd_fraction", 0.001, 2, OFS(steps.pd_fraction)},
         {"walker_fraction", 1e-4, 10, OFS(steps.walker_fraction)},
+        {"feedforward_timing", 1e-4, 1, OFS(steps.feedforward_timing)},
+        {"feedforward_peak", 1e-4, 2, OFS(steps.feedforward_peak)},
     };
     return read_map(d, map, "steps", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), o);
 }

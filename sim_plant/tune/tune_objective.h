@@ -63,20 +63,25 @@ typedef struct {
 
 /* Which profile and walker numbers move (the rest stay as in the base). */
 typedef struct {
-    bool timing;     /* every pattern's start, rise and fall */
-    bool peaks;      /* every pattern's peak */
-    bool pd;         /* every walking PD segment's kp, kd and theta_ref */
-    bool walker;     /* the walker's tunable parameters (walker_params_vector) */
-    bool split_legs; /* each reflex both legs share becomes one per leg before the search
-                        (walker_params_split_legs), so the legs are tuned apart */
+    bool timing;      /* every pattern's start, rise and fall */
+    bool peaks;       /* every pattern's peak */
+    bool pd;          /* every walking PD segment's kp, kd and theta_ref */
+    bool walker;      /* the walker's tunable parameters (walker_params_vector) */
+    bool split_legs;  /* each reflex both legs share becomes one per leg before the search
+                         (walker_params_split_legs), so the legs are tuned apart */
+    bool feedforward; /* a feed-forward excitation with peak 0 for every muscle that has none
+                         yet, before the search (walker_params_add_feedforward) */
 } tune_moves;
 
 /* The optimiser's search scale of each kind of number (one sigma). */
 typedef struct {
-    double timing_pct;      /* start, rise, fall, in % of the stride */
-    double peak_fraction;   /* of |peak|, plus 1 % of the torque limit */
-    double pd_fraction;     /* of kp, kd; theta_ref by pd_fraction rad */
-    double walker_fraction; /* of |value|, plus 0.01 (ankle-walkopt's --std-factor) */
+    double timing_pct;         /* start, rise, fall, in % of the stride */
+    double peak_fraction;      /* of |peak|, plus 1 % of the torque limit */
+    double pd_fraction;        /* of kp, kd; theta_ref by pd_fraction rad */
+    double walker_fraction;    /* of |value|, plus 0.01 (ankle-walkopt's --std-factor) */
+    double feedforward_timing; /* a feed-forward excitation's start, rise, fall (cycles) */
+    double feedforward_peak;   /* and its peak (excitation): both absolute, since a
+                                  pattern's peak starts at 0 */
 } tune_steps;
 
 /* Limits on the run, each a penalty above it (0: no bound). */

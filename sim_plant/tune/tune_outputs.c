@@ -63,8 +63,10 @@ static void provenance(text *t, const tune_provenance *pv)
     const tune_optimiser *o = &pv->obj->opt;
     put(t, "Tuned by ankle-tune (tools/ankle_tune.c) for the objective \"%s\" (%s).\n",
         pv->obj->name, pv->objective);
-    put(t, "Base profile %s, walker set %s%s; %d generations run.\n", pv->profile, pv->walker,
-        pv->obj->moves.split_legs ? " split per leg (the objective's tune: split_legs)" : "",
+    const tune_moves *m = &pv->obj->moves;
+    put(t, "Base profile %s, walker set %s%s%s; %d generations run.\n", pv->profile, pv->walker,
+        m->feedforward ? " with feed-forward excitations (the objective's tune: feedforward)" : "",
+        m->split_legs ? " split per leg (the objective's tune: split_legs)" : "",
         pv->generations_done);
     put(t, "Reproduce: ankle-tune ");
     put_word(t, pv->objective);

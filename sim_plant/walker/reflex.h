@@ -46,8 +46,8 @@ enum {
 };
 
 #define REFLEX_MAX_MUSCLES  16
-#define REFLEX_MAX_REFLEXES 96 /* a parameter reflex gives at most one arc per leg */
-#define REFLEX_MAX_DELAY    64 /* samples of sensor history */
+#define REFLEX_MAX_REFLEXES 128 /* a parameter reflex gives at most one arc per leg */
+#define REFLEX_MAX_DELAY    64  /* samples of sensor history */
 
 typedef struct {
     double stance_load_threshold, swing_load_threshold;

@@ -538,6 +538,18 @@ int walker_params_vector(const walker_params_set *w, double *x, char names[][40]
     return n;
 }
 
+int walker_params_vector_gains(const walker_params_set *w, int *gain)
+{
+    int n = 0;
+    for (int i = 0; i < 4 + 7; i++) /* the thresholds but liftoff's, the offsets */
+        gain[n++] = -1;
+    for (int i = 0; i < w->n; i++)
+        for (int g = 0; g < WALKER_PARAMS_GAINS; g++)
+            if (w->r[i].present & (1u << g))
+                gain[n++] = g;
+    return n;
+}
+
 /* A feed-forward start is a phase: taken modulo the cycle (the top of its
  * range, just below one cycle, meets 0). */
 static double wrap_phase(double x)
@@ -611,6 +623,53 @@ void walker_params_build(const walker_params_set *w, const walker_model *wk, dou
                                                  (float)r->gain[WALKER_PARAMS_FF_PEAK]}};
         }
     }
+}
+
+/* Where each muscle kind's feed-forward excitation starts, in fractions of the
+ * cycle from heel strike: start, rise, fall (kinds order). */
+static const double ff_timing[KINDS][3] = {
+    {0.80, 0.10, 0.15}, /* hams: terminal swing into loading response */
+    {0.90, 0.05, 0.15}, /* gmax: the same, later */
+    {0.45, 0.10, 0.15}, /* ilps: pre-swing, initial swing */
+    {0.90, 0.05, 0.15}, /* vas: weight acceptance */
+    {0.25, 0.20, 0.10}, /* gas: mid and terminal stance */
+    {0.15, 0.30, 0.10}, /* sol: the same, earlier */
+    {0.55, 0.05, 0.20}, /* ta: swing */
+    {0.55, 0.10, 0.15}, /* bfsh: pre-swing, swing */
+    {0.50, 0.05, 0.10}, /* rf: pre-swing */
+};
+
+static bool has_feedforward(const walker_params_set *w, int kind)
+{
+    for (int i = 0; i < w->n; i++)
+        if (w->r[i].target == kind && (w->r[i].present & WALKER_PARAMS_FF_BITS))
+            return true;
+    return false;
+}
+
+int walker_params_add_feedforward(walker_params_set *w, const walker_model *wk, char *err, size_t n)
+{
+    walker_params_set out = *w;
+    for (int k = 0; k < KINDS; k++) {
+        if (muscle_index(wk, k, 1) < 0 || has_feedforward(w, k))
+            continue;
+        if (out.n >= WALKER_PARAMS_MAX_REFLEXES) {
+            snprintf(err, n, "a feed-forward reflex for %s would be one more than %d", kinds[k],
+                     WALKER_PARAMS_MAX_REFLEXES);
+            return -1;
+        }
+        walker_params_reflex *r = &out.r[out.n++];
+        *r = (walker_params_reflex){.states = (1u << REFLEX_STATES) - 1,
+                                    .target = k,
+                                    .source = -1,
+                                    .leg = WALKER_PARAMS_LEG_BOTH,
+                                    .present = WALKER_PARAMS_FF_BITS};
+        for (int g = 0; g < 3; g++)
+            r->gain[WALKER_PARAMS_FF_START + g] = ff_timing[k][g];
+    }
+    const int added = out.n - w->n;
+    *w = out;
+    return added;
 }
 
 int walker_params_split_legs(walker_params_set *w, const walker_model *wk, char *err, size_t n)

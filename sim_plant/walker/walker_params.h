@@ -19,8 +19,9 @@
 #include "sim_plant/walker/reflex.h"
 #include "sim_plant/walker/walker.h"
 
-#define WALKER_PARAMS_MAX_REFLEXES 48 /* an H0918 set split per leg needs 36 */
-#define WALKER_PARAMS_MAX_VECTOR   (5 + 7 + WALKER_PARAMS_MAX_REFLEXES * 12)
+#define WALKER_PARAMS_MAX_REFLEXES                                                                 \
+    64 /* an H0918 set split per leg needs 36, 51 with feed-forward */
+#define WALKER_PARAMS_MAX_VECTOR (5 + 7 + WALKER_PARAMS_MAX_REFLEXES * 12)
 
 enum {
     WALKER_PARAMS_C0,
@@ -85,6 +86,9 @@ int walker_params_save(const char *path, const walker_params_set *w, const char 
 
 /* The tunable numbers: count, values, and a name for each (static storage). */
 int walker_params_vector(const walker_params_set *w, double *x, char names[][40]);
+/* The same count; for each number the reflex gain it is (WALKER_PARAMS_C0 ..
+ * WALKER_PARAMS_FF_PEAK), or -1 for a threshold or an initial offset. */
+int walker_params_vector_gains(const walker_params_set *w, int *gain);
 void walker_params_from_vector(walker_params_set *w, const double *x);
 
 /* Expand into a reflex controller for the walker's muscles (both legs;
@@ -100,5 +104,15 @@ void walker_params_build(const walker_params_set *w, const walker_model *wk, dou
  * a muscle's sum may be taken in another order). 0, or -1 with why in err
  * (more than WALKER_PARAMS_MAX_REFLEXES; w untouched). */
 int walker_params_split_legs(walker_params_set *w, const walker_model *wk, char *err, size_t n);
+
+/* Add a feed-forward excitation (the study's rise-fall pattern over the leg's
+ * cycle, in every gait state, no delay) with peak 0 for each muscle of wk
+ * that no feed-forward reflex drives yet, shared by both legs, its timing
+ * roughly where that muscle is active in able-bodied walking: a starting
+ * point for a search, the set walks bit for bit as before. The number
+ * added, or -1 with why in err (more than WALKER_PARAMS_MAX_REFLEXES; w
+ * untouched). */
+int walker_params_add_feedforward(walker_params_set *w, const walker_model *wk, char *err,
+                                  size_t n);
 
 #endif

@@ -93,6 +93,24 @@ grep -q 'leg: intact' "$tmp/split/walker.yaml" && grep -q 'leg: residual' "$tmp/
     fail "split, the tuned set has no per-leg reflexes"
 ! grep -q 'leg:' "$tmp/shared/walker.yaml" || fail "shared, the tuned set has per-leg reflexes"
 
+# tune: feedforward: a feed-forward excitation with peak 0 for each of the
+# set's seven muscles before the search; the base walks as it did (the same
+# base cost), with their 28 numbers to tune, and the tuned set keeps them
+sed 's/walker: true}/walker: true, feedforward: true}/' "$tmp/shared.yaml" >"$tmp/ff.yaml"
+grep -q 'feedforward: true}' "$tmp/ff.yaml" || fail "the feed-forward copy of $obj"
+$tune "$tmp/ff.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/ff" >"$tmp/ff.log"
+cmp -s <(grep '^base,' "$tmp/ff/validation.csv") <(grep '^base,' "$tmp/shared/validation.csv") ||
+    fail "feed-forward, the base walks otherwise: $(grep '^base,' "$tmp/ff/validation.csv")"
+[ "$(base_cost "$tmp/ff.log")" = "$(base_cost "$tmp/shared.log")" ] ||
+    fail "feed-forward, the base costs $(base_cost "$tmp/ff.log"), without $(base_cost "$tmp/shared.log")"
+[ "$(numbers "$tmp/ff.log")" -eq $(($(numbers "$tmp/shared.log") + 28)) ] ||
+    fail "feed-forward, $(numbers "$tmp/ff.log") numbers to tune, without $(numbers "$tmp/shared.log")"
+grep -q "^# Base profile .*, walker set .* with feed-forward excitations (the objective's tune: feedforward);" \
+    "$tmp/ff/walker.yaml" && ! grep -q "feed-forward" "$tmp/shared/walker.yaml" ||
+    fail "the feed-forward is not in the tuned set's header: $(grep '^# Base' "$tmp/ff/walker.yaml")"
+[ "$(grep -c 'ff_peak' "$tmp/ff/walker.yaml")" -eq 7 ] && [ "$(grep -c 'ff_peak' "$tmp/shared/walker.yaml")" -eq 0 ] ||
+    fail "feed-forward, the tuned set has $(grep -c 'ff_peak' "$tmp/ff/walker.yaml") patterns"
+
 # cases: every candidate walks in each, and its cost is theirs together; the
 # runs spread over the jobs and the ranks and the result stays the same
 { cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"

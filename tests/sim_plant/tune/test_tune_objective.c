@@ -17,9 +17,10 @@ static const char full[] =
     "weights: {fall: 50, kinematics: 0.1, grf: 5, metabolic: 1, speed: 100,\n"
     "          knee_intact: 2, knee_residual: 3, wbam: 4, tracking: 6, tilt: 7, periodicity: 8}\n"
     "condition: [{term: metabolic, share: 0.2}, {term: wbam, share: 0.1}]\n"
-    "tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true}\n"
+    "tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true, feedforward: "
+    "true}\n"
     "steps: {timing_pct: 2, peak_fraction: 0.2, pd_fraction: 0.3,\n"
-    "        walker_fraction: 0.04}\n"
+    "        walker_fraction: 0.04, feedforward_timing: 0.2, feedforward_peak: 0.5}\n"
     "bounds: {peak_torque_nm: 127, max_net_work_j_per_stride: 20,\n"
     "         min_net_work_j_per_stride: -5, rate_clipped_fraction: 0.05,\n"
     "         penalty: 50}\n"
@@ -55,7 +56,10 @@ static void test_every_key_is_read(void **state)
     assert_true(o.moves.peaks);
     assert_false(o.moves.pd);
     assert_true(o.moves.split_legs);
+    assert_true(o.moves.feedforward);
     assert_near(o.steps.walker_fraction, 0.04, 0);
+    assert_near(o.steps.feedforward_timing, 0.2, 0);
+    assert_near(o.steps.feedforward_peak, 0.5, 0);
     assert_near(o.bounds.min_net_work_j_per_stride, -5, 0);
     assert_near(o.bounds.penalty, 50, 0);
     assert_int_equal(o.opt.seed, 7);
@@ -91,7 +95,11 @@ static void test_the_least_file_takes_the_defaults(void **state)
     assert_near(o.weight[TUNE_T_GRF], 0, 0);
     assert_int_equal(o.n_conditions, 0);
     assert_memory_equal(&o.moves, &def.moves, sizeof o.moves);
-    assert_false(def.moves.split_legs); /* the legs share the set's reflexes unless asked */
+    assert_false(def.moves.split_legs);  /* the legs share the set's reflexes unless asked */
+    assert_false(def.moves.feedforward); /* and no excitation is added */
+    assert_memory_equal(&o.steps, &def.steps, sizeof o.steps);
+    assert_near(def.steps.feedforward_timing, 0.1, 0);
+    assert_near(def.steps.feedforward_peak, 0.3, 0);
     assert_memory_equal(&o.opt, &def.opt, sizeof o.opt);
     assert_int_equal(o.n_cases, 1);
     assert_near(o.cases[0].init_speed_m_s, 0, 0);
@@ -129,10 +137,15 @@ static const struct {
     {"share: 0.2", "share: 0", 8, 38, "share"},
     {"share: 0.2}", "share: 0.2, extra: 1}", 8, 43, "extra"},
     {"timing: false", "timing: no", 9, 16, "timing"},
-    {"tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true}",
+    {"tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true, feedforward: "
+     "true}",
      "tune: {timing: false, peaks: false, pd: false, walker: false}", 9, 7, "nothing would move"},
     {"walker: true, split_legs", "walker: false, split_legs", 9, 7, "split_legs needs walker"},
     {"split_legs: true", "split_legs: 1", 9, 73, "split_legs"},
+    {"walker: true, split_legs: true, feedforward", "walker: false, feedforward", 9, 7,
+     "feedforward needs walker"},
+    {"feedforward: true", "feedforward: yes", 9, 92, "feedforward"},
+    {"feedforward_peak: 0.5", "feedforward_peak: 3", 11, 75, "outside"},
     {"timing_pct: 2", "timing_pct: 50", 10, 21, "outside"},
     {"penalty: 50", "penalty: -50", 14, 19, "outside"},
     {"min_net_work_j_per_stride: -5", "min_net_work_j_per_stride: 25", 12, 9, "is above"},

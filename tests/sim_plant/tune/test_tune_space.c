@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* The search space: the base at z = 0, valid profiles everywhere else, the
  * moves an objective asks for and no others. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -186,6 +187,35 @@ static void test_a_walker_out_of_range_is_refused(void **state)
     in.o.moves = (tune_moves){.timing = true, .peaks = true, .pd = true, .walker = true};
 }
 
+/* A feed-forward pattern moves by the objective's own steps, absolute (its
+ * peak starts at 0, where a step in proportion would not move it); the
+ * reflex gains keep theirs. */
+static void test_feedforward_moves_by_its_own_steps(void **state)
+{
+    (void)state;
+    walker_params_set ff = in.w;
+    walker_model wk;
+    walker_default_model(&wk);
+    char err[200];
+    assert_int_equal(walker_params_add_feedforward(&ff, &wk, err, sizeof err), 7);
+    in.o.moves = (tune_moves){.walker = true};
+    in.o.steps.feedforward_timing = 0.07, in.o.steps.feedforward_peak = 0.4;
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &ff, in.hw), 0);
+    const int first = s.n - 7 * 4; /* the patterns, at the end of the vector */
+    for (int i = first; i < s.n; i++)
+        assert_near(s.step[i], (i - first) % 4 == 3 ? 0.4 : 0.07, 0);
+    double z[TUNE_MAX_DIM] = {0};
+    z[s.n - 1] = 1.0; /* ta's peak, one step */
+    prof_profile p;
+    walker_params_set w;
+    assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    assert_near(w.r[w.n - 1].gain[WALKER_PARAMS_FF_PEAK], 0.4, 1e-15);
+    assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
+    for (int i = 0; i < s.n; i++)
+        assert_true(s.step[i] == in.o.steps.walker_fraction * fabs(s.x0[i]) + 0.01);
+    tune_objective_default(&in.o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -195,6 +225,7 @@ int main(void)
         cmocka_unit_test(test_only_the_chosen_numbers_move),
         cmocka_unit_test(test_a_passive_profile_keeps_its_spring),
         cmocka_unit_test(test_a_walker_out_of_range_is_refused),
+        cmocka_unit_test(test_feedforward_moves_by_its_own_steps),
     };
     return cmocka_run_group_tests(tests, set_up, NULL);
 }

@@ -248,6 +248,16 @@ static void test_trailing_text_and_a_foreign_objective_are_refused(void **state)
     tune_objective split = obj; /* the flag on its own (a set already per leg splits to itself) */
     split.moves.split_legs = !obj.moves.split_legs;
     assert_true(tune_fingerprint(&space, &split) != fp);
+    tune_objective ff_steps = obj; /* the feed-forward steps count where the set has patterns */
+    ff_steps.steps.feedforward_peak *= 2;
+    assert_true(tune_fingerprint(&space, &ff_steps) == fp); /* none here: older states resume */
+    static tune_space with_ff;
+    with_ff = space;
+    walker_model wk;
+    walker_default_model(&wk);
+    assert_true(walker_params_add_feedforward(&with_ff.walker, &wk, err, sizeof err) > 0);
+    assert_true(tune_fingerprint(&with_ff, &obj) != fp);
+    assert_true(tune_fingerprint(&with_ff, &ff_steps) != tune_fingerprint(&with_ff, &obj));
     want.generations = st.generations + 5; /* round 1 of the state ran the old count */
     assert_non_null(strstr(load(err, sizeof err), "another number of generations"));
     want.generations = st.generations;

@@ -265,6 +265,28 @@ static void test_every_shipped_set_is_in_range(void **state)
     assert_non_null(strstr(err, "liftoff_threshold"));
 }
 
+/* The patient of sets a and b, 3 s without a prosthesis torque: the same
+ * pose and excitations bit for bit. */
+static void assert_same_walk(const walker_params_set *a, const walker_params_set *b)
+{
+    patient_params pa, pb;
+    patient_state sa, sb;
+    patient_params_from(&pa, a, 0.001);
+    patient_params_from(&pb, b, 0.001);
+    patient_init(&sa, &pa);
+    patient_init(&sb, &pb);
+    for (int k = 0; k < 3000; k++) {
+        patient_control(&sa, &pa);
+        patient_control(&sb, &pb);
+        for (int h = 0; h < 2; h++) {
+            patient_substep(&sa, &pa, 0.0, 0.0005);
+            patient_substep(&sb, &pb, 0.0, 0.0005);
+        }
+    }
+    assert_memory_equal(sa.w.q, sb.w.q, sizeof sa.w.q);
+    assert_memory_equal(sa.u, sb.u, sizeof sa.u);
+}
+
 /* Per-leg reflexes: every shared reflex becomes an intact copy in place and
  * a residual copy at the end (none for a muscle the residual leg lacks);
  * the patient walks bit for bit as before; a split set saves and loads. */
@@ -292,23 +314,7 @@ static void test_split_legs_keeps_the_walker(void **state)
     walker_params_set again = b; /* nothing shared is left to split */
     assert_int_equal(walker_params_split_legs(&again, &wk, err, sizeof err), 0);
     assert_int_equal(again.n, b.n);
-
-    patient_params pa, pb;
-    patient_state sa, sb;
-    patient_params_from(&pa, &a, 0.001);
-    patient_params_from(&pb, &b, 0.001);
-    patient_init(&sa, &pa);
-    patient_init(&sb, &pb);
-    for (int k = 0; k < 3000; k++) { /* 3 s */
-        patient_control(&sa, &pa);
-        patient_control(&sb, &pb);
-        for (int h = 0; h < 2; h++) {
-            patient_substep(&sa, &pa, 0.0, 0.0005);
-            patient_substep(&sb, &pb, 0.0, 0.0005);
-        }
-    }
-    assert_memory_equal(sa.w.q, sb.w.q, sizeof sa.w.q);
-    assert_memory_equal(sa.u, sb.u, sizeof sa.u);
+    assert_same_walk(&a, &b);
 
     char tmp[] = "/tmp/wp_split_XXXXXX";
     close(mkstemp(tmp));
@@ -437,6 +443,68 @@ static void test_the_h0918_model(void **state)
     remove(tmp);
 }
 
+/* Feed-forward excitations added for a search: one per muscle of the set's
+ * model, peak 0 (the patient walks bit for bit as before), none twice; their
+ * numbers are the pattern's in the vector; an H0918 set gets BFSH's and RF's
+ * too and still splits per leg; a full set is refused, untouched. */
+static void test_add_feedforward(void **state)
+{
+    (void)state;
+    walker_params_set a, b;
+    char err[400];
+    assert_int_equal(walker_params_load(shipped[1], &a, err, sizeof err), 0);
+    walker_model wk;
+    walker_default_model(&wk);
+    b = a;
+    assert_int_equal(walker_params_add_feedforward(&b, &wk, err, sizeof err), 7);
+    assert_int_equal(b.n, a.n + 7);
+    unsigned targets = 0;
+    for (int i = a.n; i < b.n; i++) {
+        assert_int_equal(b.r[i].present, WALKER_PARAMS_FF_BITS);
+        assert_int_equal(b.r[i].leg, WALKER_PARAMS_LEG_BOTH);
+        assert_int_equal(b.r[i].states, 0x1F);
+        assert_near(b.r[i].gain[WALKER_PARAMS_FF_PEAK], 0, 0);
+        targets |= 1u << b.r[i].target;
+    }
+    assert_int_equal(targets, 0x7F); /* hams gmax ilps vas gas sol ta */
+    assert_int_equal(walker_params_check(&b, err, sizeof err), 0);
+    walker_params_set again = b;
+    assert_int_equal(walker_params_add_feedforward(&again, &wk, err, sizeof err), 0);
+    assert_int_equal(again.n, b.n);
+    assert_same_walk(&a, &b);
+
+    double x[WALKER_PARAMS_MAX_VECTOR];
+    int gain[WALKER_PARAMS_MAX_VECTOR];
+    const int n = walker_params_vector(&b, x, NULL);
+    assert_int_equal(walker_params_vector_gains(&b, gain), n);
+    for (int i = 0; i < 11; i++)
+        assert_int_equal(gain[i], -1);
+    for (int i = 0; i < 4; i++)
+        assert_int_equal(gain[n - 4 + i], WALKER_PARAMS_FF_START + i);
+    const int n_a = walker_params_vector(&a, x, NULL);
+    assert_int_equal(walker_params_vector_gains(&a, gain), n_a);
+    assert_int_equal(n, n_a + 7 * 4);
+
+    walker_params_set h;
+    assert_int_equal(
+        walker_params_load("sim_plant/walker/params/walker_pow_h0918.yaml", &h, err, sizeof err),
+        0);
+    walker_model wk18;
+    walker_model_init(&wk18, h.muscle_set);
+    assert_int_equal(walker_params_add_feedforward(&h, &wk18, err, sizeof err), 9);
+    if (walker_params_split_legs(&h, &wk18, err, sizeof err) != 0 ||
+        walker_params_check(&h, err, sizeof err) != 0)
+        fail_msg("H0918 with feed-forward, split: %s", err);
+
+    walker_params_set full = a;
+    for (full.n = a.n; full.n < WALKER_PARAMS_MAX_REFLEXES; full.n++)
+        full.r[full.n] = a.r[full.n % a.n];
+    const walker_params_set before = full;
+    assert_int_equal(walker_params_add_feedforward(&full, &wk, err, sizeof err), -1);
+    assert_non_null(strstr(err, "more than"));
+    assert_memory_equal(&full, &before, sizeof full);
+}
+
 /* Every shipped set, H0918's included, can be split per leg (the refits
  * start from them) and stays valid. */
 static void test_every_shipped_set_splits(void **state)
@@ -471,6 +539,7 @@ int main(void)
         cmocka_unit_test(test_every_shipped_set_is_in_range),
         cmocka_unit_test(test_split_legs_keeps_the_walker),
         cmocka_unit_test(test_feedforward_reflexes),
+        cmocka_unit_test(test_add_feedforward),
         cmocka_unit_test(test_the_h0918_model),
         cmocka_unit_test(test_every_shipped_set_splits),
     };

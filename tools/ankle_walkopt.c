@@ -212,8 +212,8 @@ static int evaluate_all(const opts *o, const problem *pb, const double *pop, int
     return rc;
 }
 
-/* Far above the largest walker state: WALKER_PARAMS_MAX_VECTOR parameters give C and B
- * 2 x 588^2 hex floats, about 15 MB. */
+/* Far above the largest walker state: WALKER_PARAMS_MAX_VECTOR (780) parameters give C
+ * and B 2 x 780^2 hex floats, about 27 MB. */
 #define STATE_MAX_BYTES (64u << 20)
 
 /* The optimiser state: a regular file, read whole, then checked by cmaes_load. */

@@ -30,7 +30,7 @@ void tune_objective_default(tune_objective *o)
                             .peak_fraction = 0.1,
                             .pd_fraction = 0.1,
                             .walker_fraction = 0.03,
-                            .feedforward_timing = 0.1,
+                            .feedforward_timing_cycles = 0.1,
                             .feedforward_peak = 0.3};
     o->bounds.penalty = 100.0;
     o->bounds.max_net_work_j_per_stride = INFINITY;
@@ -162,14 +162,18 @@ static int read_moves(sy_doc *d, const sy_node *map, tune_moves *m)
 
 static int read_steps(sy_doc *d, const sy_node *map, tune_objective *o)
 {
-    static const char *const keys[] = {"timing_pct",      "peak_fraction",      "pd_fraction",
-                                       "walker_fraction", "feedforward_timing", "feedforward_peak"};
+    static const char *const keys[] = {"timing_pct",
+                                       "peak_fraction",
+                                       "pd_fraction",
+                                       "walker_fraction",
+                                       "feedforward_timing_cycles",
+                                       "feedforward_peak"};
     static const num_field f[] = {
         {"timing_pct", 0.01, 20, OFS(steps.timing_pct)},
         {"peak_fraction", 0.001, 2, OFS(steps.peak_fraction)},
         {"pd_fraction", 0.001, 2, OFS(steps.pd_fraction)},
         {"walker_fraction", 1e-4, 10, OFS(steps.walker_fraction)},
-        {"feedforward_timing", 1e-4, 1, OFS(steps.feedforward_timing)},
+        {"feedforward_timing_cycles", 1e-4, 1, OFS(steps.feedforward_timing_cycles)},
         {"feedforward_peak", 1e-4, 2, OFS(steps.feedforward_peak)},
     };
     return read_map(d, map, "steps", keys, N_OF(keys)) || read_numbers(d, map, f, N_OF(f), o);

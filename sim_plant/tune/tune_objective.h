@@ -75,13 +75,13 @@ typedef struct {
 
 /* The optimiser's search scale of each kind of number (one sigma). */
 typedef struct {
-    double timing_pct;         /* start, rise, fall, in % of the stride */
-    double peak_fraction;      /* of |peak|, plus 1 % of the torque limit */
-    double pd_fraction;        /* of kp, kd; theta_ref by pd_fraction rad */
-    double walker_fraction;    /* of |value|, plus 0.01 (ankle-walkopt's --std-factor) */
-    double feedforward_timing; /* a feed-forward excitation's start, rise, fall (cycles) */
-    double feedforward_peak;   /* and its peak (excitation): both absolute, since a
-                                  pattern's peak starts at 0 */
+    double timing_pct;                /* start, rise, fall, in % of the stride */
+    double peak_fraction;             /* of |peak|, plus 1 % of the torque limit */
+    double pd_fraction;               /* of kp, kd; theta_ref by pd_fraction rad */
+    double walker_fraction;           /* of |value|, plus 0.01 (ankle-walkopt's --std-factor) */
+    double feedforward_timing_cycles; /* a feed-forward excitation's start, rise, fall (cycles) */
+    double feedforward_peak;          /* and its peak (excitation): both absolute, since a
+                                         pattern's peak starts at 0 */
 } tune_steps;
 
 /* Limits on the run, each a penalty above it (0: no bound). */

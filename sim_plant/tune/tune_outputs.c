@@ -64,10 +64,13 @@ static void provenance(text *t, const tune_provenance *pv)
     put(t, "Tuned by ankle-tune (tools/ankle_tune.c) for the objective \"%s\" (%s).\n",
         pv->obj->name, pv->objective);
     const tune_moves *m = &pv->obj->moves;
-    put(t, "Base profile %s, walker set %s%s%s; %d generations run.\n", pv->profile, pv->walker,
-        m->feedforward ? " with feed-forward excitations (the objective's tune: feedforward)" : "",
-        m->split_legs ? " split per leg (the objective's tune: split_legs)" : "",
-        pv->generations_done);
+    put(t, "Base profile %s, walker set %s", pv->profile, pv->walker);
+    if (m->feedforward)
+        put(t, " with feed-forward excitations (the objective's tune: feedforward)%s",
+            m->split_legs ? "," : "");
+    if (m->split_legs)
+        put(t, " split per leg (the objective's tune: split_legs)");
+    put(t, "; %d generations run.\n", pv->generations_done);
     put(t, "Reproduce: ankle-tune ");
     put_word(t, pv->objective);
     put(t, " --profile ");

@@ -63,8 +63,9 @@ static double walker_number_step(const tune_steps *st, int gain, double x)
 {
     if (gain == WALKER_PARAMS_FF_PEAK)
         return st->feedforward_peak;
-    if (gain >= WALKER_PARAMS_FF_START)
-        return st->feedforward_timing;
+    if (gain == WALKER_PARAMS_FF_START || gain == WALKER_PARAMS_FF_RISE ||
+        gain == WALKER_PARAMS_FF_FALL)
+        return st->feedforward_timing_cycles;
     return st->walker_fraction * fabs(x) + 0.01;
 }
 

@@ -19,14 +19,6 @@
 #define TRAILER       "crc32 "
 #define TRAILER_LEN   15 /* "crc32 xxxxxxxx\n" */
 
-static bool has_feedforward(const walker_params_set *w)
-{
-    for (int i = 0; i < w->n; i++)
-        if (w->r[i].present & WALKER_PARAMS_FF_BITS)
-            return true;
-    return false;
-}
-
 /* What a resumed run must share with the one that wrote the state, as text. */
 static void fingerprint_text(FILE *f, const tune_space *s, const tune_objective *o)
 {
@@ -46,8 +38,9 @@ static void fingerprint_text(FILE *f, const tune_space *s, const tune_objective 
     fprintf(f, "\n%d%d%d%d%s %a %a %a %a\n", m->timing, m->peaks, m->pd, m->walker,
             m->split_legs ? " split" : "", /* (only when set: earlier states resume) */
             st->timing_pct, st->peak_fraction, st->pd_fraction, st->walker_fraction);
-    if (has_feedforward(&s->walker)) /* (only then: earlier states resume) */
-        fprintf(f, "ff %a %a\n", st->feedforward_timing, st->feedforward_peak);
+    if (walker_params_has_feedforward(&s->walker, -1)) /* (only where they are used: the
+                                                           states of other sets resume) */
+        fprintf(f, "ff %a %a\n", st->feedforward_timing_cycles, st->feedforward_peak);
     fprintf(f, "%a %a %a %a %a\n", b->peak_torque_nm, b->max_net_work_j_per_stride,
             b->min_net_work_j_per_stride, b->rate_clipped_fraction, b->penalty);
     /* (the one default case adds nothing: states written before cases existed resume) */

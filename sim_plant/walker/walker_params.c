@@ -514,40 +514,45 @@ int walker_params_save(const char *path, const walker_params_set *w, const char 
     return file_replace_commit(&r, err, n);
 }
 
-int walker_params_vector(const walker_params_set *w, double *x, char names[][40])
+/* One number of the vector: its value, name and gain (each when asked). */
+static void put_number(double *x, char names[][40], int *gain, int n, double v, int g,
+                       const char *name0, const char *name1, const char *name2)
+{
+    if (x)
+        x[n] = v;
+    if (names)
+        snprintf(names[n], 40, "%s%s%s", name0, name1, name2);
+    if (gain)
+        gain[n] = g;
+}
+
+/* The vector's layout, the one order walker_params_from_vector reads back. */
+static int vector_layout(const walker_params_set *w, double *x, char names[][40], int *gain)
 {
     int n = 0;
     for (int i = 0; i < 5; i++)
-        if (i != 3) {
-            if (names)
-                snprintf(names[n], 40, "%s", thr_names[i]);
-            x[n++] = thr_value(&w->sp, i);
-        }
-    for (int i = 0; i < 7; i++) {
-        if (names)
-            snprintf(names[n], 40, "offset.%s", off_names[i]);
-        x[n++] = w->init_offsets_rad[i];
-    }
+        if (i != 3) /* liftoff_threshold stays */
+            put_number(x, names, gain, n++, thr_value(&w->sp, i), -1, thr_names[i], "", "");
+    for (int i = 0; i < 7; i++)
+        put_number(x, names, gain, n++, w->init_offsets_rad[i], -1, "offset.", off_names[i], "");
     for (int i = 0; i < w->n; i++)
         for (int g = 0; g < WALKER_PARAMS_GAINS; g++)
             if (w->r[i].present & (1u << g)) {
-                if (names)
-                    snprintf(names[n], 40, "r%d.%s.%s", i, kinds[w->r[i].target], gain_names[g]);
-                x[n++] = w->r[i].gain[g];
+                char reflex[24];
+                snprintf(reflex, sizeof reflex, "r%d.%s.", i, kinds[w->r[i].target]);
+                put_number(x, names, gain, n++, w->r[i].gain[g], g, reflex, gain_names[g], "");
             }
     return n;
 }
 
+int walker_params_vector(const walker_params_set *w, double *x, char names[][40])
+{
+    return vector_layout(w, x, names, NULL);
+}
+
 int walker_params_vector_gains(const walker_params_set *w, int *gain)
 {
-    int n = 0;
-    for (int i = 0; i < 4 + 7; i++) /* the thresholds but liftoff's, the offsets */
-        gain[n++] = -1;
-    for (int i = 0; i < w->n; i++)
-        for (int g = 0; g < WALKER_PARAMS_GAINS; g++)
-            if (w->r[i].present & (1u << g))
-                gain[n++] = g;
-    return n;
+    return vector_layout(w, NULL, NULL, gain);
 }
 
 /* A feed-forward start is a phase: taken modulo the cycle (the top of its
@@ -558,6 +563,28 @@ static double wrap_phase(double x)
     return v > gain_range[WALKER_PARAMS_FF_START].hi ? 0.0 : v;
 }
 
+static double clamp_to(double v, const walker_params_range *r)
+{
+    return v < r->lo ? r->lo : v > r->hi ? r->hi : v;
+}
+
+/* A feed-forward pattern made valid: its start a phase, its rise, fall and
+ * peak within their ranges, a rise and fall longer than the cycle
+ * shortened in proportion (a valid pattern stays as it is). */
+static void fit_feedforward(double *gain)
+{
+    gain[WALKER_PARAMS_FF_START] = wrap_phase(gain[WALKER_PARAMS_FF_START]);
+    for (int g = WALKER_PARAMS_FF_RISE; g <= WALKER_PARAMS_FF_PEAK; g++)
+        gain[g] = clamp_to(gain[g], &gain_range[g]);
+    double *rise = &gain[WALKER_PARAMS_FF_RISE], *fall = &gain[WALKER_PARAMS_FF_FALL];
+    if (*rise + *fall <= 1.0)
+        return;
+    *rise /= *rise + *fall;
+    *fall = 1.0 - *rise;
+    while (*rise + *fall > 1.0)
+        *fall = nextafter(*fall, 0.0);
+}
+
 void walker_params_from_vector(walker_params_set *w, const double *x)
 {
     int n = 0;
@@ -566,12 +593,14 @@ void walker_params_from_vector(walker_params_set *w, const double *x)
             *thr(&w->sp, i) = x[n++];
     for (int i = 0; i < 7; i++)
         w->init_offsets_rad[i] = x[n++];
-    for (int i = 0; i < w->n; i++)
+    for (int i = 0; i < w->n; i++) {
+        walker_params_reflex *r = &w->r[i];
         for (int g = 0; g < WALKER_PARAMS_GAINS; g++)
-            if (w->r[i].present & (1u << g)) {
-                const double v = x[n++];
-                w->r[i].gain[g] = g == WALKER_PARAMS_FF_START ? wrap_phase(v) : v;
-            }
+            if (r->present & (1u << g))
+                r->gain[g] = x[n++];
+        if ((r->present & WALKER_PARAMS_FF_BITS) == WALKER_PARAMS_FF_BITS)
+            fit_feedforward(r->gain);
+    }
 }
 
 static int muscle_index(const walker_model *wk, int kind, int leg)
@@ -625,8 +654,8 @@ void walker_params_build(const walker_params_set *w, const walker_model *wk, dou
     }
 }
 
-/* Where each muscle kind's feed-forward excitation starts, in fractions of the
- * cycle from heel strike: start, rise, fall (kinds order). */
+/* Each muscle kind's feed-forward pattern in fractions of the cycle from heel
+ * strike: start, rise, fall (kinds order). */
 static const double ff_timing[KINDS][3] = {
     {0.80, 0.10, 0.15}, /* hams: terminal swing into loading response */
     {0.90, 0.05, 0.15}, /* gmax: the same, later */
@@ -639,10 +668,10 @@ static const double ff_timing[KINDS][3] = {
     {0.50, 0.05, 0.10}, /* rf: pre-swing */
 };
 
-static bool has_feedforward(const walker_params_set *w, int kind)
+bool walker_params_has_feedforward(const walker_params_set *w, int kind)
 {
     for (int i = 0; i < w->n; i++)
-        if (w->r[i].target == kind && (w->r[i].present & WALKER_PARAMS_FF_BITS))
+        if ((kind < 0 || w->r[i].target == kind) && (w->r[i].present & WALKER_PARAMS_FF_BITS))
             return true;
     return false;
 }
@@ -651,7 +680,8 @@ int walker_params_add_feedforward(walker_params_set *w, const walker_model *wk, 
 {
     walker_params_set out = *w;
     for (int k = 0; k < KINDS; k++) {
-        if (muscle_index(wk, k, 1) < 0 || has_feedforward(w, k))
+        if (!kind_in_set(k, w->muscle_set) || muscle_index(wk, k, 1) < 0 ||
+            walker_params_has_feedforward(w, k))
             continue;
         if (out.n >= WALKER_PARAMS_MAX_REFLEXES) {
             snprintf(err, n, "a feed-forward reflex for %s would be one more than %d", kinds[k],

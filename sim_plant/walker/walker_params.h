@@ -7,7 +7,9 @@
  * keys, unknown muscles, non-numbers, non-finite values and values outside
  * their physiological range (sim_plant/walker/params/README.md) are errors given
  * as file:line:col. walker_params_vector / walker_params_from_vector flatten the tunable numbers
- * (all but delays and the liftoff threshold) for an optimiser.
+ * (all but delays and the liftoff threshold) for an optimiser; a feed-forward pattern read
+ * back is made valid (its start taken modulo the cycle, rise, fall and peak clamped to their
+ * ranges, a rise and fall longer than the cycle shortened in proportion).
  */
 #ifndef SIM_PLANT_WALKER_PARAMS_H
 #define SIM_PLANT_WALKER_PARAMS_H
@@ -19,9 +21,9 @@
 #include "sim_plant/walker/reflex.h"
 #include "sim_plant/walker/walker.h"
 
-#define WALKER_PARAMS_MAX_REFLEXES                                                                 \
-    64 /* an H0918 set split per leg needs 36, 51 with feed-forward */
-#define WALKER_PARAMS_MAX_VECTOR (5 + 7 + WALKER_PARAMS_MAX_REFLEXES * 12)
+/* An H0918 set split per leg has 36 reflexes, with feed-forward added 51. */
+#define WALKER_PARAMS_MAX_REFLEXES 64
+#define WALKER_PARAMS_MAX_VECTOR   (5 + 7 + WALKER_PARAMS_MAX_REFLEXES * 12)
 
 enum {
     WALKER_PARAMS_C0,
@@ -106,13 +108,16 @@ void walker_params_build(const walker_params_set *w, const walker_model *wk, dou
 int walker_params_split_legs(walker_params_set *w, const walker_model *wk, char *err, size_t n);
 
 /* Add a feed-forward excitation (the study's rise-fall pattern over the leg's
- * cycle, in every gait state, no delay) with peak 0 for each muscle of wk
- * that no feed-forward reflex drives yet, shared by both legs, its timing
- * roughly where that muscle is active in able-bodied walking: a starting
- * point for a search, the set walks bit for bit as before. The number
- * added, or -1 with why in err (more than WALKER_PARAMS_MAX_REFLEXES; w
- * untouched). */
+ * cycle, in every gait state, no delay) with peak 0 for each muscle kind of
+ * w's muscle set on wk's intact leg that no feed-forward reflex of w drives
+ * yet on either leg, shared by both legs (the residual leg runs those of the
+ * kinds it has), its timing roughly where that muscle is active in
+ * able-bodied walking: a starting point for a search, the set walks bit for
+ * bit as before. The number added, or -1 with why in err (more than
+ * WALKER_PARAMS_MAX_REFLEXES; w untouched). */
 int walker_params_add_feedforward(walker_params_set *w, const walker_model *wk, char *err,
                                   size_t n);
+/* Whether a feed-forward reflex of w drives muscle kind `kind` (-1: any). */
+bool walker_params_has_feedforward(const walker_params_set *w, int kind);
 
 #endif

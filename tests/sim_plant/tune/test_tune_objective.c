@@ -20,7 +20,7 @@ static const char full[] =
     "tune: {timing: false, peaks: true, pd: false, walker: true, split_legs: true, feedforward: "
     "true}\n"
     "steps: {timing_pct: 2, peak_fraction: 0.2, pd_fraction: 0.3,\n"
-    "        walker_fraction: 0.04, feedforward_timing: 0.2, feedforward_peak: 0.5}\n"
+    "        walker_fraction: 0.04, feedforward_timing_cycles: 0.2, feedforward_peak: 0.5}\n"
     "bounds: {peak_torque_nm: 127, max_net_work_j_per_stride: 20,\n"
     "         min_net_work_j_per_stride: -5, rate_clipped_fraction: 0.05,\n"
     "         penalty: 50}\n"
@@ -58,7 +58,7 @@ static void test_every_key_is_read(void **state)
     assert_true(o.moves.split_legs);
     assert_true(o.moves.feedforward);
     assert_near(o.steps.walker_fraction, 0.04, 0);
-    assert_near(o.steps.feedforward_timing, 0.2, 0);
+    assert_near(o.steps.feedforward_timing_cycles, 0.2, 0);
     assert_near(o.steps.feedforward_peak, 0.5, 0);
     assert_near(o.bounds.min_net_work_j_per_stride, -5, 0);
     assert_near(o.bounds.penalty, 50, 0);
@@ -98,7 +98,7 @@ static void test_the_least_file_takes_the_defaults(void **state)
     assert_false(def.moves.split_legs);  /* the legs share the set's reflexes unless asked */
     assert_false(def.moves.feedforward); /* and no excitation is added */
     assert_memory_equal(&o.steps, &def.steps, sizeof o.steps);
-    assert_near(def.steps.feedforward_timing, 0.1, 0);
+    assert_near(def.steps.feedforward_timing_cycles, 0.1, 0);
     assert_near(def.steps.feedforward_peak, 0.3, 0);
     assert_memory_equal(&o.opt, &def.opt, sizeof o.opt);
     assert_int_equal(o.n_cases, 1);
@@ -145,7 +145,7 @@ static const struct {
     {"walker: true, split_legs: true, feedforward", "walker: false, feedforward", 9, 7,
      "feedforward needs walker"},
     {"feedforward: true", "feedforward: yes", 9, 92, "feedforward"},
-    {"feedforward_peak: 0.5", "feedforward_peak: 3", 11, 75, "outside"},
+    {"feedforward_peak: 0.5", "feedforward_peak: 3", 11, 82, "outside"},
     {"timing_pct: 2", "timing_pct: 50", 10, 21, "outside"},
     {"penalty: 50", "penalty: -50", 14, 19, "outside"},
     {"min_net_work_j_per_stride: -5", "min_net_work_j_per_stride: 25", 12, 9, "is above"},

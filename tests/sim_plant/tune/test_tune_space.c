@@ -199,7 +199,7 @@ static void test_feedforward_moves_by_its_own_steps(void **state)
     char err[200];
     assert_int_equal(walker_params_add_feedforward(&ff, &wk, err, sizeof err), 7);
     in.o.moves = (tune_moves){.walker = true};
-    in.o.steps.feedforward_timing = 0.07, in.o.steps.feedforward_peak = 0.4;
+    in.o.steps.feedforward_timing_cycles = 0.07, in.o.steps.feedforward_peak = 0.4;
     assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &ff, in.hw), 0);
     const int first = s.n - 7 * 4; /* the patterns, at the end of the vector */
     for (int i = first; i < s.n; i++)
@@ -210,6 +210,9 @@ static void test_feedforward_moves_by_its_own_steps(void **state)
     walker_params_set w;
     assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
     assert_near(w.r[w.n - 1].gain[WALKER_PARAMS_FF_PEAK], 0.4, 1e-15);
+    z[s.n - 1] = 0.0, z[s.n - 3] = -3.0; /* ta's rise 0.05 - 0.21: made 0, the point runs */
+    assert_int_equal(tune_space_point(&s, z, &p, &w), 0);
+    assert_near(w.r[w.n - 1].gain[WALKER_PARAMS_FF_RISE], 0, 0);
     assert_int_equal(tune_space_init(&s, &in.o, &in.pow, &in.w, in.hw), 0);
     for (int i = 0; i < s.n; i++)
         assert_true(s.step[i] == in.o.steps.walker_fraction * fabs(s.x0[i]) + 0.01);

@@ -256,8 +256,9 @@ static void test_trailing_text_and_a_foreign_objective_are_refused(void **state)
     walker_model wk;
     walker_default_model(&wk);
     assert_true(walker_params_add_feedforward(&with_ff.walker, &wk, err, sizeof err) > 0);
-    assert_true(tune_fingerprint(&with_ff, &obj) != fp);
-    assert_true(tune_fingerprint(&with_ff, &ff_steps) != tune_fingerprint(&with_ff, &obj));
+    assert_true(tune_fingerprint(&with_ff, &obj) != fp); /* the set itself differs */
+    assert_true(tune_fingerprint(&with_ff, &ff_steps) != /* and so do the steps, with patterns */
+                tune_fingerprint(&with_ff, &obj));
     want.generations = st.generations + 5; /* round 1 of the state ran the old count */
     assert_non_null(strstr(load(err, sizeof err), "another number of generations"));
     want.generations = st.generations;

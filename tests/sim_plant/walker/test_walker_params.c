@@ -380,8 +380,19 @@ static void test_feedforward_reflexes(void **state)
         assert_near(a.r[0].gain[WALKER_PARAMS_FF_START], starts[i][1], 1e-12);
         assert_int_equal(walker_params_check(&a, err, sizeof err), 0);
     }
-    x[n - 3] = 0.9; /* rise 0.15 -> 0.9: with fall 0.2 past one cycle */
+    x[n - 3] = 0.9; /* rise 0.15 -> 0.9: with fall 0.2 past one cycle, both shortened */
     walker_params_from_vector(&a, x);
+    assert_int_equal(walker_params_check(&a, err, sizeof err), 0);
+    const double *g = a.r[0].gain;
+    assert_true(g[WALKER_PARAMS_FF_RISE] + g[WALKER_PARAMS_FF_FALL] <= 1.0);
+    assert_near(g[WALKER_PARAMS_FF_RISE] / g[WALKER_PARAMS_FF_FALL], 0.9 / 0.2, 1e-9);
+    x[n - 3] = -0.5, x[n - 2] = 1.5, x[n - 1] = 3; /* each past its range: clamped */
+    walker_params_from_vector(&a, x);
+    assert_int_equal(walker_params_check(&a, err, sizeof err), 0);
+    assert_near(g[WALKER_PARAMS_FF_RISE], 0, 0);
+    assert_near(g[WALKER_PARAMS_FF_FALL], 1, 0);
+    assert_near(g[WALKER_PARAMS_FF_PEAK], 1, 0);
+    a.r[0].gain[WALKER_PARAMS_FF_RISE] = 0.9; /* a file is not made valid: it is refused */
     assert_int_equal(walker_params_check(&a, err, sizeof err), -1);
     assert_non_null(strstr(err, "feed-forward"));
 }
@@ -475,10 +486,22 @@ static void test_add_feedforward(void **state)
 
     double x[WALKER_PARAMS_MAX_VECTOR];
     int gain[WALKER_PARAMS_MAX_VECTOR];
-    const int n = walker_params_vector(&b, x, NULL);
+    static char names[WALKER_PARAMS_MAX_VECTOR][40];
+    static const char *const gain_name[WALKER_PARAMS_GAINS] = {
+        ".C0", ".KF",       ".KL",       ".L0",      ".KV",      ".KP",
+        ".P0", ".knee_max", ".ff_start", ".ff_rise", ".ff_fall", ".ff_peak"};
+    const int n = walker_params_vector(&b, x, names);
     assert_int_equal(walker_params_vector_gains(&b, gain), n);
-    for (int i = 0; i < 11; i++)
-        assert_int_equal(gain[i], -1);
+    for (int i = 0; i < n; i++) { /* each number's gain is the one its name says */
+        if (names[i][0] != 'r' || !strchr(names[i], '.')) {
+            assert_int_equal(gain[i], -1);
+            continue;
+        }
+        assert_true(gain[i] >= 0 && gain[i] < WALKER_PARAMS_GAINS);
+        const char *tail = names[i] + strlen(names[i]) - strlen(gain_name[gain[i]]);
+        assert_string_equal(tail, gain_name[gain[i]]);
+    }
+    assert_int_equal(gain[10], -1); /* the last offset */
     for (int i = 0; i < 4; i++)
         assert_int_equal(gain[n - 4 + i], WALKER_PARAMS_FF_START + i);
     const int n_a = walker_params_vector(&a, x, NULL);
@@ -491,10 +514,16 @@ static void test_add_feedforward(void **state)
         0);
     walker_model wk18;
     walker_model_init(&wk18, h.muscle_set);
+    const int h_shared = h.n;
     assert_int_equal(walker_params_add_feedforward(&h, &wk18, err, sizeof err), 9);
     if (walker_params_split_legs(&h, &wk18, err, sizeof err) != 0 ||
         walker_params_check(&h, err, sizeof err) != 0)
         fail_msg("H0918 with feed-forward, split: %s", err);
+    assert_int_equal(h_shared, 20); /* split 36, and 51 with the 9 + 6 feed-forward copies, */
+    assert_int_equal(h.n, 51);      /* what WALKER_PARAMS_MAX_REFLEXES is sized for */
+    walker_params_set h0914 = a;    /* H0918's model for an H0914 set: H0914's kinds only */
+    assert_int_equal(walker_params_add_feedforward(&h0914, &wk18, err, sizeof err), 7);
+    assert_int_equal(walker_params_check(&h0914, err, sizeof err), 0);
 
     walker_params_set full = a;
     for (full.n = a.n; full.n < WALKER_PARAMS_MAX_REFLEXES; full.n++)

@@ -20,9 +20,15 @@ extern char **environ;
 
 #define PATH_LEN 1024
 
-/* The push-off scales of the robustness runs (sim_plant/README.md's, for the shipped sets). */
-static const double robust_scale[] = {0.8, 0.9, 1.1, 1.2};
-#define N_ROBUST ((int)(sizeof robust_scale / sizeof robust_scale[0]))
+#define N_RUNS 4 /* runs per pair and perturbation */
+
+/* How a pair is perturbed in the robustness runs: ankle-sil's option and its values. */
+typedef struct {
+    const char *file, *column, *option, *what;
+    const char *unit_before, *unit_after; /* around a value in the summary line */
+    double value[N_RUNS];
+    const char *(*cannot)(const char *profile, double value); /* why not, or NULL: it runs */
+} perturbation;
 
 /* The folder of this program (from /proc/self/exe). */
 static int own_dir(char *out, size_t n)
@@ -81,12 +87,13 @@ static int sil_run_of(const char *dir, const char *name, const char *profile, co
     return rc == SIL_EXIT_WALKED || rc == SIL_EXIT_FELL ? 0 : -1;
 }
 
-/* The pair run with its push-off scaled: what became of it, or NULL when ankle-sil did not end. */
-static const char *scaled_run(const char *profile, const char *walker, const char *duration,
-                              double scale)
+/* The pair run with one perturbation (ankle-sil's option and value): what became of it,
+ * or NULL when ankle-sil did not end. */
+static const char *perturbed_run(const char *profile, const char *walker, const char *duration,
+                                 const char *option, double value)
 {
     char f[32];
-    snprintf(f, sizeof f, "%g", scale);
+    snprintf(f, sizeof f, "%g", value);
     char *argv[] = {"ankle-sil",
                     "--plant",
                     "walker",
@@ -96,7 +103,7 @@ static const char *scaled_run(const char *profile, const char *walker, const cha
                     (char *)profile,
                     "--duration",
                     (char *)duration,
-                    "--push-off-scale",
+                    (char *)option,
                     f,
                     NULL};
     switch (run(argv, "/dev/null")) {
@@ -130,31 +137,54 @@ static const char *unscalable(const char *profile, double scale)
     return why[push_off_scale_checked(&p, scale, hw_max_nm, &e, &where)];
 }
 
-/* DIR/robustness.csv: the base and the tuned pair with the push-off scaled, and a line each. */
-static int robustness(const char *dir, const char *const profile[2], const char *const walker[2],
-                      const char *duration)
+/* The robustness runs: the push-off scales of sim_plant/README.md's (for the shipped
+ * sets), and starts within 3 % of the model's 1.0 m/s, where a pair that walks only
+ * from its own start falls. */
+static const perturbation perturbations[] = {
+    {.file = "robustness.csv",
+     .column = "push_off_scale",
+     .option = "--push-off-scale",
+     .what = "with the push-off scaled",
+     .unit_before = "x",
+     .unit_after = "",
+     .value = {0.8, 0.9, 1.1, 1.2},
+     .cannot = unscalable},
+    {.file = "starts.csv",
+     .column = "init_speed_m_s",
+     .option = "--init-speed",
+     .what = "from other starts",
+     .unit_before = "",
+     .unit_after = " m/s",
+     .value = {0.97, 0.99, 1.01, 1.03},
+     .cannot = NULL},
+};
+
+/* DIR/<file>: the base and the tuned pair under one perturbation, and a line each. */
+static int robustness(const char *dir, const perturbation *pt, const char *const profile[2],
+                      const char *const walker[2], const char *duration)
 {
     static const char *const pair[2] = {"base", "tuned"};
-    char path[PATH_LEN], line[2][200];
-    snprintf(path, sizeof path, "%s/robustness.csv", dir);
+    char path[PATH_LEN], line[2][240];
+    snprintf(path, sizeof path, "%s/%s", dir, pt->file);
     FILE *f = fopen(path, "w");
     if (!f) {
         fprintf(stderr, "ankle-tune: %s: %s\n", path, strerror(errno));
         return -1;
     }
-    fprintf(f, "pair,push_off_scale,outcome\n");
+    fprintf(f, "pair,%s,outcome\n", pt->column);
     int bad = 0;
     for (int p = 0; p < 2; p++) {
         size_t at = 0;
         line[p][0] = '\0';
-        for (int k = 0; k < N_ROBUST; k++) {
-            const char *o = unscalable(profile[p], robust_scale[k]);
+        for (int k = 0; k < N_RUNS; k++) {
+            const double v = pt->value[k];
+            const char *o = pt->cannot ? pt->cannot(profile[p], v) : NULL;
             if (!o)
-                o = scaled_run(profile[p], walker[p], duration, robust_scale[k]);
+                o = perturbed_run(profile[p], walker[p], duration, pt->option, v);
             bad |= !o;
-            fprintf(f, "%s,%g,%s\n", pair[p], robust_scale[k], o ? o : "error");
-            at += (size_t)snprintf(line[p] + at, sizeof line[p] - at, " x%g %s", robust_scale[k],
-                                   o ? o : "error");
+            fprintf(f, "%s,%g,%s\n", pair[p], v, o ? o : "error");
+            at += (size_t)snprintf(line[p] + at, sizeof line[p] - at, " %s%g%s %s", pt->unit_before,
+                                   v, pt->unit_after, o ? o : "error");
         }
     }
     if (ferror(f) | (fclose(f) != 0)) {
@@ -162,8 +192,8 @@ static int robustness(const char *dir, const char *const profile[2], const char 
         bad = 1;
     }
     for (int p = 0; p < 2; p++)
-        printf("ankle-tune: robustness over %s s with the push-off scaled, %s:%s\n", duration,
-               pair[p], line[p]);
+        printf("ankle-tune: robustness over %s s %s, %s:%s\n", duration, pt->what, pair[p],
+               line[p]);
     return bad ? -1 : 0;
 }
 
@@ -194,6 +224,7 @@ int tune_report(const char *dir, const char *base_profile, const char *base_walk
     bad |= run(report, NULL) != 0;
     const char *const profiles[2] = {base_profile, tuned}, *const walkers[2] = {base_walker,
                                                                                 walker};
-    bad |= robustness(dir, profiles, walkers, duration) != 0;
+    for (size_t k = 0; k < sizeof perturbations / sizeof perturbations[0]; k++)
+        bad |= robustness(dir, &perturbations[k], profiles, walkers, duration) != 0;
     return bad ? -1 : 0;
 }

@@ -55,7 +55,7 @@ one() { # CONDITION PROFILE WALKER
         return
     fi
     sed -i "/^$1 /d" "$times"
-    rm -f "$out/$1/inputs" "$out/$1/after.json" "$out/$1/robustness.csv" # (a --no-report run writes none)
+    rm -f "$out/$1/inputs" "$out/$1/after.json" "$out/$1/robustness.csv" "$out/$1/starts.csv" # (a --no-report run writes none)
     rm -f "$out/$1/validation.csv"
     echo "== $1" >&2
     $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
@@ -74,7 +74,8 @@ done
 # the table: the tuned point (seeds.csv's "best" row) and the range of the
 # seeds' own bests in the last round; the outcome of the 30 s check run of
 # the tuned pair (after.json); how many of its push-off-scaled runs walked
-# (robustness.csv, beside the base pair's)
+# (robustness.csv, beside the base pair's), and of its runs from other
+# starts (starts.csv)
 # (each awk finds its column by the header's name: `k` below)
 HEADER='FNR == 1 { k = 0; for (i = 1; i <= NF; i++) if ($i == name) k = i; if (!k) exit 1; next }'
 range() { # SEEDS_CSV COLUMN -> "min..max"
@@ -112,7 +113,7 @@ held_below() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN -> yes when every 
     held "$1" "$2" "$3" | awk '$1 == "v" { if (!n1++ || $3 > hi) hi = $3 } $1 == "k" { if (!n2++ || $3 < lo) lo = $3 }
         END { print (n1 && n2 && hi < lo) ? "yes" : "no" }'
 }
-robust() { # ROBUSTNESS_CSV -> "tuned walked/runs (base walked/runs)"; runs: those that ran or were refused
+robust() { # ROBUSTNESS_CSV|STARTS_CSV -> "tuned walked/runs (base walked/runs)"; runs: those that ran or were refused
     [ -f "$1" ] || { printf 'no report'; return; }
     awk -F, 'NR > 1 && $3 != "no-push-off" { n[$1]++; w[$1] += $3 == "walked" }
         END { if (!n["tuned"] && !n["base"]) printf "n/a (no push-off pattern)"
@@ -124,17 +125,18 @@ json() { # FILE KEY -> value
 {
     echo "Walker model $model (POW's and PASS's base sets: walker_pow$suffix.yaml, walker_pass$suffix.yaml)."
     echo
-    echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | push-off x0.8..1.2 walked | wall s |"
-    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | push-off x0.8..1.2 walked | starts 0.97..1.03 m/s walked | wall s |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     for c in pass pow pow_continued mc ijl rjl irjl dynbal; do
         s="$out/$c/seeds.csv"
-        printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" \
+        printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" \
             "$(best "$s" metabolic_j_per_kg_m)" "$(range "$s" metabolic_j_per_kg_m)" \
             "$(best "$s" knee_intact_bw)" "$(range "$s" knee_intact_bw)" \
             "$(best "$s" knee_residual_bw)" "$(range "$s" knee_residual_bw)" \
             "$(best "$s" wbam_difference)" "$(range "$s" wbam_difference)" \
             "$(best "$s" peak_torque_nm)" "$(json "$out/$c/after.json" outcome)" \
-            "$(robust "$out/$c/robustness.csv")" "$(awk -v c="$c" '$1 == c { print $2 }' "$times")"
+            "$(robust "$out/$c/robustness.csv")" "$(robust "$out/$c/starts.csv")" \
+            "$(awk -v c="$c" '$1 == c { print $2 }' "$times")"
     done
     echo
     echo "Each variant's own term against the control's (POW continued from the tuned POW"

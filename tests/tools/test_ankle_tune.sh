@@ -219,12 +219,22 @@ grep -q '<svg' "$tmp/p/progress.svg" || fail "progress.svg is not an SVG"
 [ "$(grep -c '^base,.*,walked$' "$tmp/p/robustness.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/robustness.csv")"
 grep -q 'robustness over 8 s with the push-off scaled, tuned: x0.8 [a-z]* x0.9' "$tmp/p.log" ||
     fail "no robustness line: $(grep robustness "$tmp/p.log")"
+# and both pairs from starts within 3 % of the model's: the shipped POW pair walks from each
+[ "$(head -n 1 "$tmp/p/starts.csv")" = "pair,init_speed_m_s,outcome" ] &&
+    [ "$(sed 1d "$tmp/p/starts.csv" | cut -d, -f1,2 | tr '\n' ' ')" = \
+        "base,0.97 base,0.99 base,1.01 base,1.03 tuned,0.97 tuned,0.99 tuned,1.01 tuned,1.03 " ] &&
+    ! sed 1d "$tmp/p/starts.csv" | cut -d, -f3 | grep -qvx 'walked\|fell\|fault' ||
+    fail "starts.csv: $(cat "$tmp/p/starts.csv")"
+[ "$(grep -c '^base,.*,walked$' "$tmp/p/starts.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/starts.csv")"
+grep -q 'robustness over 8 s from other starts, tuned: 0.97 m/s [a-z]* 0.99 m/s' "$tmp/p.log" ||
+    fail "no starts line: $(grep robustness "$tmp/p.log")"
 # a passive foot has no push-off to scale: no run, and said so
 build/ankle-tune profiles/objectives/pass.yaml --profile profiles/pass.yaml \
     --walker sim_plant/walker/params/walker_pass.yaml --seeds 1 --rounds 1 --population 3 \
     --generations 1 --evaluation 8 --check 8 -o "$tmp/q" >"$tmp/q.log" || fail "PASS report run: $(cat "$tmp/q.log")"
 [ "$(sed 1d "$tmp/q/robustness.csv" | cut -d, -f3 | sort -u)" = no-push-off ] ||
     fail "PASS's robustness.csv: $(cat "$tmp/q/robustness.csv")"
+[ "$(grep -c '^base,.*,walked$' "$tmp/q/starts.csv")" -eq 4 ] || fail "PASS's starts.csv: $(cat "$tmp/q/starts.csv")"
 
 # bad input: where and why, exit 1; bad usage: exit 2
 printf 'format: 1\nname: X\nspeed_m_s: 1.3\nweights: {metabolic: 1, joy: 2}\n' >"$tmp/bad.yaml"

@@ -164,7 +164,7 @@ static int robustness(const char *dir, const perturbation *pt, const char *const
                       const char *const walker[2], const char *duration)
 {
     static const char *const pair[2] = {"base", "tuned"};
-    char path[PATH_LEN], line[2][240];
+    char path[PATH_LEN], line[2][200];
     snprintf(path, sizeof path, "%s/%s", dir, pt->file);
     FILE *f = fopen(path, "w");
     if (!f) {
@@ -185,6 +185,8 @@ static int robustness(const char *dir, const perturbation *pt, const char *const
             fprintf(f, "%s,%g,%s\n", pair[p], v, o ? o : "error");
             at += (size_t)snprintf(line[p] + at, sizeof line[p] - at, " %s%g%s %s", pt->unit_before,
                                    v, pt->unit_after, o ? o : "error");
+            if (at >= sizeof line[p]) /* (cut short: the line is only the log's) */
+                at = sizeof line[p] - 1;
         }
     }
     if (ferror(f) | (fclose(f) != 0)) {

@@ -228,6 +228,10 @@ grep -q 'robustness over 8 s with the push-off scaled, tuned: x0.8 [a-z]* x0.9' 
 [ "$(grep -c '^base,.*,walked$' "$tmp/p/starts.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/starts.csv")"
 grep -q 'robustness over 8 s from other starts, tuned: 0.97 m/s [a-z]* 0.99 m/s' "$tmp/p.log" ||
     fail "no starts line: $(grep robustness "$tmp/p.log")"
+for v in 0.97 0.99 1.01 1.03; do # each pair's run was given its start
+    [ "$(grep -c -- "--duration 8 --init-speed $v > /dev/null\$" "$tmp/p.log")" -eq 2 ] ||
+        fail "the runs from $v m/s: $(grep -- --init-speed "$tmp/p.log")"
+done
 # a passive foot has no push-off to scale: no run, and said so
 build/ankle-tune profiles/objectives/pass.yaml --profile profiles/pass.yaml \
     --walker sim_plant/walker/params/walker_pass.yaml --seeds 1 --rounds 1 --population 3 \

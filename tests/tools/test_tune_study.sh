@@ -42,6 +42,10 @@ printf 'pair,push_off_scale,outcome\nbase,0.8,walked\nbase,0.9,walked\nbase,1.1,
     >"$out/mc/robustness.csv"
 study
 grep -q '^| MC | .* | 1/4 (base 3/4) | no report | [0-9]* |$' "$out/summary.md" || fail "MC's robustness: $(grep '^| MC |' "$out/summary.md")"
+echo '{"outcome": "walked"}' >"$out/mc/after.json" # a report of before starts.csv existed
+study
+grep -q '^| MC | .* | walked | 1/4 (base 3/4) | not measured | [0-9]* |$' "$out/summary.md" ||
+    fail "MC's starts, not measured: $(grep '^| MC |' "$out/summary.md")"
 printf 'pair,init_speed_m_s,outcome\nbase,0.97,walked\nbase,0.99,walked\nbase,1.01,walked\nbase,1.03,walked\ntuned,0.97,fell\ntuned,0.99,walked\ntuned,1.01,fell\ntuned,1.03,fell\n' \
     >"$out/mc/starts.csv"
 study
@@ -50,7 +54,7 @@ printf 'pair,push_off_scale,outcome\n' >"$out/pass/robustness.csv"
 for p in base tuned; do for f in 0.8 0.9 1.1 1.2; do echo "$p,$f,no-push-off"; done; done >>"$out/pass/robustness.csv"
 study
 grep -q '^| PASS | .* | n/a (no push-off pattern) | no report | [0-9]* |$' "$out/summary.md" || fail "PASS's robustness: $(grep '^| PASS |' "$out/summary.md")"
-rm "$out/mc/robustness.csv" "$out/mc/starts.csv" "$out/pass/robustness.csv"
+rm "$out/mc/robustness.csv" "$out/mc/starts.csv" "$out/mc/after.json" "$out/pass/robustness.csv"
 # the held-out comparison: each seed's mean over the cases every seed walked (not the base's, not the best's)
 h='pair,init_speed_m_s,push_off_scale,outcome,cost,walked,metabolic_j_per_kg_m'
 printf '%s\nbase,1.1,1,walked,1,1,1.0\n201,1.1,1,walked,1,1,4.0\n201,1.2,1,walked,1,1,4.2\n201,1,0.95,did-not-walk,1e3,0,1.0\n202,1.1,1,walked,1,1,4.2\n202,1.2,1,walked,1,1,4.4\n202,1,0.95,walked,1,1,1.0\nbest,1.1,1,walked,1,1,1.0\n' "$h" >"$out/mc/validation.csv"

@@ -287,6 +287,22 @@ static void assert_same_walk(const walker_params_set *a, const walker_params_set
     assert_memory_equal(sa.u, sb.u, sizeof sa.u);
 }
 
+/* op on a copy of a filled up to WALKER_PARAMS_MAX_REFLEXES with a's own
+ * reflexes: refused, the set untouched. */
+static void assert_full_set_refused(const walker_params_set *a, const walker_model *wk,
+                                    int (*op)(walker_params_set *, const walker_model *, char *,
+                                              size_t))
+{
+    walker_params_set full = *a;
+    for (full.n = a->n; full.n < WALKER_PARAMS_MAX_REFLEXES; full.n++)
+        full.r[full.n] = a->r[full.n % a->n];
+    const walker_params_set before = full;
+    char err[400];
+    assert_int_equal(op(&full, wk, err, sizeof err), -1);
+    assert_non_null(strstr(err, "more than"));
+    assert_memory_equal(&full, &before, sizeof full);
+}
+
 /* Per-leg reflexes: every shared reflex becomes an intact copy in place and
  * a residual copy at the end (none for a muscle the residual leg lacks);
  * the patient walks bit for bit as before; a split set saves and loads. */
@@ -325,13 +341,7 @@ static void test_split_legs_keeps_the_walker(void **state)
     assert_int_equal(c.n, b.n);
     assert_int_equal(c.r[b.n - 1].leg, WALKER_PARAMS_LEG_RESIDUAL);
 
-    walker_params_set full = a; /* too many to split: refused, untouched */
-    for (full.n = a.n; full.n < WALKER_PARAMS_MAX_REFLEXES; full.n++)
-        full.r[full.n] = a.r[full.n % a.n];
-    const walker_params_set before = full;
-    assert_int_equal(walker_params_split_legs(&full, &wk, err, sizeof err), -1);
-    assert_non_null(strstr(err, "more than"));
-    assert_memory_equal(&full, &before, sizeof full);
+    assert_full_set_refused(&a, &wk, walker_params_split_legs); /* too many to split */
 }
 
 /* A feed-forward reflex loads, saves and loads back the same, becomes a
@@ -525,13 +535,7 @@ static void test_add_feedforward(void **state)
     assert_int_equal(walker_params_add_feedforward(&h0914, &wk18, err, sizeof err), 7);
     assert_int_equal(walker_params_check(&h0914, err, sizeof err), 0);
 
-    walker_params_set full = a;
-    for (full.n = a.n; full.n < WALKER_PARAMS_MAX_REFLEXES; full.n++)
-        full.r[full.n] = a.r[full.n % a.n];
-    const walker_params_set before = full;
-    assert_int_equal(walker_params_add_feedforward(&full, &wk, err, sizeof err), -1);
-    assert_non_null(strstr(err, "more than"));
-    assert_memory_equal(&full, &before, sizeof full);
+    assert_full_set_refused(&a, &wk, walker_params_add_feedforward);
 }
 
 /* Every shipped set, H0918's included, can be split per leg (the refits

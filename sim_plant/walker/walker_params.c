@@ -514,14 +514,14 @@ int walker_params_save(const char *path, const walker_params_set *w, const char 
     return file_replace_commit(&r, err, n);
 }
 
-/* One number of the vector: its value, name and gain (each when asked). */
+/* One number of the vector: its value, name (two parts) and gain (each when asked). */
 static void put_number(double *x, char names[][40], int *gain, int n, double v, int g,
-                       const char *name0, const char *name1, const char *name2)
+                       const char *name0, const char *name1)
 {
     if (x)
         x[n] = v;
     if (names)
-        snprintf(names[n], 40, "%s%s%s", name0, name1, name2);
+        snprintf(names[n], 40, "%s%s", name0, name1);
     if (gain)
         gain[n] = g;
 }
@@ -532,15 +532,15 @@ static int vector_layout(const walker_params_set *w, double *x, char names[][40]
     int n = 0;
     for (int i = 0; i < 5; i++)
         if (i != 3) /* liftoff_threshold stays */
-            put_number(x, names, gain, n++, thr_value(&w->sp, i), -1, thr_names[i], "", "");
+            put_number(x, names, gain, n++, thr_value(&w->sp, i), -1, thr_names[i], "");
     for (int i = 0; i < 7; i++)
-        put_number(x, names, gain, n++, w->init_offsets_rad[i], -1, "offset.", off_names[i], "");
+        put_number(x, names, gain, n++, w->init_offsets_rad[i], -1, "offset.", off_names[i]);
     for (int i = 0; i < w->n; i++)
         for (int g = 0; g < WALKER_PARAMS_GAINS; g++)
             if (w->r[i].present & (1u << g)) {
                 char reflex[24];
                 snprintf(reflex, sizeof reflex, "r%d.%s.", i, kinds[w->r[i].target]);
-                put_number(x, names, gain, n++, w->r[i].gain[g], g, reflex, gain_names[g], "");
+                put_number(x, names, gain, n++, w->r[i].gain[g], g, reflex, gain_names[g]);
             }
     return n;
 }

@@ -115,8 +115,9 @@ held_below() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN -> yes when every 
 }
 robust() { # ROBUSTNESS_CSV|STARTS_CSV -> "tuned walked/runs (base walked/runs)"; runs: those that ran or were refused
     [ -f "$1" ] || { [ -f "$(dirname "$1")/after.json" ] && printf 'not measured' || printf 'no report'; return; }
-    awk -F, 'NR > 1 && $3 != "no-push-off" { n[$1]++; w[$1] += $3 == "walked" }
-        END { if (!n["tuned"] && !n["base"]) printf "n/a (no push-off pattern)"
+    awk -F, 'NR > 1 { rows++ } NR > 1 && $3 != "no-push-off" { n[$1]++; w[$1] += $3 == "walked" }
+        END { if (!rows) printf "no runs"
+              else if (!n["tuned"] && !n["base"]) printf "n/a (no push-off pattern)"
               else printf "%d/%d (base %d/%d)", w["tuned"], n["tuned"], w["base"], n["base"] }' "$1"
 }
 json() { # FILE KEY -> value

@@ -96,6 +96,7 @@ typedef struct {
     double *cost, *sorted;
     tune_progress prog;
     struct timespec t0;
+    bool state_too_large; /* said once: the run goes on, not resumable from here */
 } tuner;
 
 /* ---- one candidate -------------------------------------------------------------- */
@@ -380,8 +381,10 @@ static int save_best(const tuner *t)
     return 0;
 }
 
-/* The protocol's place after generation g of round (rank 0). */
-static int save_state(const tuner *t, int round, int g, double round_before)
+/* The protocol's place after generation g of round (rank 0). A state too
+ * large to resume from is not written (the last one that fitted stays, and a
+ * resume from it continues exactly); the run goes on after saying so once. */
+static int save_state(tuner *t, int round, int g, double round_before)
 {
     static tune_state st; /* large */
     st.fingerprint = tune_fingerprint(&t->space, &t->obj);
@@ -399,7 +402,13 @@ static int save_state(const tuner *t, int round, int g, double round_before)
         memcpy(st.seed_z[s], t->seed_best[s].z, sizeof st.seed_z[s]);
     }
     char err[800];
-    if (tune_state_save(t->o.out, &st, &t->prog, t->c, err, sizeof err) != 0) {
+    const int rc =
+        tune_state_save(t->o.out, &st, &t->prog, t->c, TUNE_STATE_MAX_BYTES, err, sizeof err);
+    if (rc == 1 && !t->state_too_large)
+        fprintf(stderr, "ankle-tune: warning: %s; a resume goes on from the last state written\n",
+                err);
+    t->state_too_large |= rc == 1;
+    if (rc < 0) {
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;
     }

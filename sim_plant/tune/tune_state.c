@@ -96,7 +96,7 @@ static void write_state(FILE *f, const tune_state *st, const tune_progress *p, c
 }
 
 int tune_state_save(const char *dir, const tune_state *st, const tune_progress *p, cmaes *const *c,
-                    char *err, size_t n)
+                    size_t max_bytes, char *err, size_t n)
 {
     char path[PATH_LEN];
     if (snprintf(path, sizeof path, "%s/state.tune", dir) >= (int)sizeof path) {
@@ -113,7 +113,11 @@ int tune_state_save(const char *dir, const tune_state *st, const tune_progress *
     write_state(m, st, p, c);
     int rc = fclose(m) == 0 ? 0 : -1;
     file_replace r;
-    if (rc == 0 && (rc = file_replace_begin(&r, path, err, n)) == 0) {
+    if (rc == 0 && len + TRAILER_LEN > max_bytes) {
+        snprintf(err, n, "%s: not written: the state is %zu bytes, above the %zu a resume reads",
+                 path, len + TRAILER_LEN, max_bytes);
+        rc = 1;
+    } else if (rc == 0 && (rc = file_replace_begin(&r, path, err, n)) == 0) {
         fwrite(buf, 1, len, r.f);
         fprintf(r.f, TRAILER "%08x\n", (unsigned)prof_crc32((const uint8_t *)buf, len));
         rc = file_replace_commit(&r, err, n);

@@ -41,9 +41,12 @@ typedef struct {
 /* What the state must match: the space's numbers and the objective. */
 uint32_t tune_fingerprint(const tune_space *s, const tune_objective *o);
 
-/* DIR/state.tune; 0, or -1 with the reason in err. */
+/* DIR/state.tune, replaced; 0, or -1 with the reason in err. 1 (the reason in
+ * err, the file as it was) when the state would be longer than max_bytes
+ * (TUNE_STATE_MAX_BYTES, the most tune_state_load reads): no file is written
+ * that a resume would refuse. */
 int tune_state_save(const char *dir, const tune_state *st, const tune_progress *p, cmaes *const *c,
-                    char *err, size_t n);
+                    size_t max_bytes, char *err, size_t n);
 /* Read DIR/state.tune into *st, *p (rows replaced) and c[0..seeds) (new
  * optimisers); want gives the fingerprint, n, seeds, lambda and
  * generations it must have. 0, or -1 with the reason in err (nothing kept). */

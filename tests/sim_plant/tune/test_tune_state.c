@@ -127,7 +127,34 @@ static const char *load(char *err, size_t n)
 static void save(void)
 {
     char err[600];
-    assert_int_equal(tune_state_save(dir, &st, &prog, c, err, sizeof err), 0);
+    assert_int_equal(tune_state_save(dir, &st, &prog, c, TUNE_STATE_MAX_BYTES, err, sizeof err), 0);
+}
+
+/* A state longer than the limit is not written (a resume would refuse it):
+ * the file stays as it was, and the reason gives both sizes. */
+static void test_a_state_above_the_limit_is_not_written(void **state)
+{
+    (void)state;
+    save();
+    size_t len = 0;
+    char *before = slurp(&len);
+    tune_state other = st;
+    other.gen_done = 4;
+    char err[600];
+    assert_int_equal(tune_state_save(dir, &other, &prog, c, len - 1, err, sizeof err), 1);
+    char want_err[100];
+    snprintf(want_err, sizeof want_err, "the state is %zu bytes, above the %zu a resume reads", len,
+             len - 1);
+    assert_non_null(strstr(err, want_err));
+    size_t len_after = 0;
+    char *after = slurp(&len_after);
+    assert_int_equal(len_after, len);
+    assert_memory_equal(after, before, len);
+    assert_int_equal(tune_state_save(dir, &other, &prog, c, len, err, sizeof err), 0); /* fits */
+    assert_string_equal(load(err, sizeof err), "loaded");
+    assert_int_equal(got.gen_done, 4);
+    free(before);
+    free(after);
 }
 
 static void test_what_is_saved_loads_back_exactly(void **state)
@@ -269,6 +296,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_what_is_saved_loads_back_exactly),
+        cmocka_unit_test(test_a_state_above_the_limit_is_not_written),
         cmocka_unit_test(test_a_state_cut_short_or_changed_is_refused),
         cmocka_unit_test(test_each_bad_content_is_refused_for_its_reason),
         cmocka_unit_test(test_trailing_text_and_a_foreign_objective_are_refused),

@@ -57,18 +57,6 @@ static void add_pd(tune_space *s, const tune_objective *o)
     }
 }
 
-/* One walker number's step: a feed-forward pattern's own, absolute (its
- * peak starts at 0), else in proportion to the value. */
-static double walker_number_step(const tune_steps *st, int gain, double x)
-{
-    if (gain == WALKER_PARAMS_FF_PEAK)
-        return st->feedforward_peak;
-    if (gain == WALKER_PARAMS_FF_START || gain == WALKER_PARAMS_FF_RISE ||
-        gain == WALKER_PARAMS_FF_FALL)
-        return st->feedforward_timing_cycles;
-    return st->walker_fraction * fabs(x) + 0.01;
-}
-
 int tune_space_init(tune_space *s, const tune_objective *o, const prof_profile *base,
                     const walker_params_set *walker, float hw_torque_max_nm)
 {
@@ -83,14 +71,11 @@ int tune_space_init(tune_space *s, const tune_objective *o, const prof_profile *
     }
     s->n = s->n_profile;
     if (o->moves.walker) {
-        double x[WALKER_PARAMS_MAX_VECTOR];
-        int gain[WALKER_PARAMS_MAX_VECTOR];
-        const int m = walker_params_vector(walker, x, NULL);
-        walker_params_vector_gains(walker, gain);
-        for (int i = 0; i < m; i++) {
-            s->x0[s->n] = x[i];
-            s->step[s->n++] = walker_number_step(&o->steps, gain[i], x[i]);
-        }
+        const walker_params_steps st = {.fraction = o->steps.walker_fraction,
+                                        .ff_timing_cycles = o->steps.feedforward_timing_cycles,
+                                        .ff_peak = o->steps.feedforward_peak};
+        walker_params_vector(walker, s->x0 + s->n, NULL);
+        s->n += walker_params_vector_steps(walker, &st, s->step + s->n);
     }
     return s->n > 0 ? 0 : -1;
 }

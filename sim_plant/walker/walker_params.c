@@ -555,6 +555,28 @@ int walker_params_vector_gains(const walker_params_set *w, int *gain)
     return vector_layout(w, NULL, NULL, gain);
 }
 
+static double number_step(const walker_params_steps *s, int gain, double x)
+{
+    if (gain == WALKER_PARAMS_FF_PEAK)
+        return s->ff_peak;
+    if (gain == WALKER_PARAMS_FF_START || gain == WALKER_PARAMS_FF_RISE ||
+        gain == WALKER_PARAMS_FF_FALL)
+        return s->ff_timing_cycles;
+    return s->fraction * fabs(x) + 0.01;
+}
+
+int walker_params_vector_steps(const walker_params_set *w, const walker_params_steps *s,
+                               double *step)
+{
+    double x[WALKER_PARAMS_MAX_VECTOR];
+    int gain[WALKER_PARAMS_MAX_VECTOR];
+    const int m = walker_params_vector(w, x, NULL);
+    walker_params_vector_gains(w, gain);
+    for (int i = 0; i < m; i++)
+        step[i] = number_step(s, gain[i], x[i]);
+    return m;
+}
+
 /* A feed-forward start is a phase: taken modulo the cycle (the top of its
  * range, just below one cycle, meets 0). */
 static double wrap_phase(double x)

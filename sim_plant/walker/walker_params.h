@@ -93,6 +93,18 @@ int walker_params_vector(const walker_params_set *w, double *x, char names[][40]
 int walker_params_vector_gains(const walker_params_set *w, int *gain);
 void walker_params_from_vector(walker_params_set *w, const double *x);
 
+/* How far a search moves each tunable number per unit of its sigma: a reflex
+ * gain, threshold or initial offset by fraction * |x| + 0.01 (in proportion
+ * to its value), a feed-forward pattern's start, rise and fall by
+ * ff_timing_cycles and its peak by ff_peak (absolute: a pattern added with
+ * peak 0 would not move in proportion, and a start is a phase). */
+typedef struct {
+    double fraction, ff_timing_cycles, ff_peak;
+} walker_params_steps;
+/* The same count as walker_params_vector; step[i] for its number i. */
+int walker_params_vector_steps(const walker_params_set *w, const walker_params_steps *s,
+                               double *step);
+
 /* Expand into a reflex controller for the walker's muscles (both legs;
  * reflexes on a muscle the residual leg lacks are left out there). */
 void walker_params_build(const walker_params_set *w, const walker_model *wk, double dt_s,

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # ankle-walkopt: the same seed gives the same parameters whatever the number
 # of worker processes; a resumed run equals one that did not stop; progress
-# is printed; bad options are refused.
+# is printed; feed-forward patterns move by their own steps; bad options are
+# refused.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 opt=build/ankle-walkopt
@@ -78,6 +79,20 @@ $opt "${walking[@]}" --generations 1 --jobs 2 --split-legs -o "$tmp/l.yaml" >/de
 grep -q '^# .*--split-legs (any --jobs)' "$tmp/l.yaml" || fail "--split-legs not in the header"
 [ "$(grep -c 'leg: intact' "$tmp/l.yaml")" -ge 10 ] && [ "$(grep -c 'leg: residual' "$tmp/l.yaml")" -ge 8 ] &&
     ! grep -q '^  - {' <(grep -v 'leg: ' "$tmp/l.yaml") || fail "--split-legs: not one reflex per leg"
+# a feed-forward pattern moves by its own steps, so a peak of 0 moves (in
+# proportion to its value it would not), and the header says them
+sed '$a\  - {states: "11111", target: ta, delay_s: 0, ff_start: 0.5, ff_rise: 0.2, ff_fall: 0.2, ff_peak: 0}' \
+    sim_plant/walker/params/walker_pow.yaml >"$tmp/ff.yaml"
+ff_peak() { sed -n 's/.*target: ta, .*ff_peak: \([-0-9.e]*\)}.*/\1/p' "$1"; }
+for step in 0.0001 0.3; do
+    $opt "${walking[@]}" --init "$tmp/ff.yaml" --generations 1 --jobs 2 --ff-peak-step $step -o "$tmp/ff$step.yaml" >/dev/null
+    grep -q "^# .*--std-factor 0.05 --ff-timing-step 0.02 --ff-peak-step $step$" "$tmp/ff$step.yaml" ||
+        fail "feed-forward steps not in the header: $(head -6 "$tmp/ff$step.yaml")"
+done
+awk -v s="$(ff_peak "$tmp/ff0.0001.yaml")" -v b="$(ff_peak "$tmp/ff0.3.yaml")" \
+    'BEGIN { exit !(s != "" && b != "" && s * s < 1e-6 && b * b > 1e-4) }' ||
+    fail "feed-forward peak after one generation: $(ff_peak "$tmp/ff0.0001.yaml") with step 0.0001, $(ff_peak "$tmp/ff0.3.yaml") with 0.3"
+! grep -q -- '--ff-' "$tmp/u.yaml" || fail "the steps of patterns the set has not are in its header"
 # a passive foot has no push-off to scale: refused before any candidate runs
 if $opt --init sim_plant/walker/params/walker_pass.yaml --profile profiles/pass.yaml -o "$tmp/p.yaml" \
     --push-off-scales 0.8,1.2 2>"$tmp/err"; then fail "scales on a passive profile accepted"; fi

@@ -2,6 +2,7 @@
 /* The walker parameter files: strict loading with file:line:col errors,
  * exact save/load, the optimiser's vector, and the expansion to both legs. */
 #include <glob.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -538,6 +539,37 @@ static void test_add_feedforward(void **state)
     assert_full_set_refused(&a, &wk, walker_params_add_feedforward);
 }
 
+/* A search's steps: in proportion for reflex gains, thresholds and offsets,
+ * absolute for feed-forward timing and peaks (which start at 0). */
+static void test_vector_steps(void **state)
+{
+    (void)state;
+    walker_params_set w;
+    char err[400];
+    assert_int_equal(walker_params_load(shipped[1], &w, err, sizeof err), 0);
+    walker_model wk;
+    walker_default_model(&wk);
+    assert_int_equal(walker_params_add_feedforward(&w, &wk, err, sizeof err), 7);
+    w.r[w.n - 1].gain[WALKER_PARAMS_FF_PEAK] = 0.4;
+    double x[WALKER_PARAMS_MAX_VECTOR], step[WALKER_PARAMS_MAX_VECTOR];
+    int gain[WALKER_PARAMS_MAX_VECTOR];
+    const int n = walker_params_vector(&w, x, NULL);
+    walker_params_vector_gains(&w, gain);
+    const walker_params_steps st = {.fraction = 0.05, .ff_timing_cycles = 0.02, .ff_peak = 0.07};
+    assert_int_equal(walker_params_vector_steps(&w, &st, step), n);
+    int n_ff = 0;
+    for (int i = 0; i < n; i++) {
+        const bool ff = gain[i] >= WALKER_PARAMS_FF_START && gain[i] <= WALKER_PARAMS_FF_PEAK;
+        const double want = gain[i] == WALKER_PARAMS_FF_PEAK ? 0.07
+                            : ff                             ? 0.02
+                                                             : 0.05 * fabs(x[i]) + 0.01;
+        assert_near(step[i], want, 0);
+        n_ff += ff;
+    }
+    assert_int_equal(n_ff, 7 * 4);
+    assert_near(step[n - 1], 0.07, 0); /* a peak of 0.4 still moves by its own step */
+}
+
 /* Every shipped set, H0918's included, can be split per leg (the refits
  * start from them) and stays valid. */
 static void test_every_shipped_set_splits(void **state)
@@ -573,6 +605,7 @@ int main(void)
         cmocka_unit_test(test_split_legs_keeps_the_walker),
         cmocka_unit_test(test_feedforward_reflexes),
         cmocka_unit_test(test_add_feedforward),
+        cmocka_unit_test(test_vector_steps),
         cmocka_unit_test(test_the_h0918_model),
         cmocka_unit_test(test_every_shipped_set_splits),
     };

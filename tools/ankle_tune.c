@@ -54,7 +54,7 @@ static const char usage[] =
     "(profiles/objectives/README.md) and writes DIR/profile.yaml, DIR/walker.yaml and the\n"
     "report. The numbered options override the objective's optimiser section; --jobs\n"
     "(default 2) never changes the result. Under mpirun every rank evaluates a share.\n"
-    "--resume goes on from DIR/state.tune (written after every generation).\n"
+    "--resume goes on from DIR/state.tune (written after every generation, up to 256 MiB).\n"
     "Exit status: 0 done, 1 a file could not be read or written (or a run failed),\n"
     "2 usage.\n";
 
@@ -96,7 +96,7 @@ typedef struct {
     double *cost, *sorted;
     tune_progress prog;
     struct timespec t0;
-    bool state_too_large; /* said once: the run goes on, not resumable from here */
+    bool state_limit_said; /* a state too large to resume from: said once */
 } tuner;
 
 /* ---- one candidate -------------------------------------------------------------- */
@@ -382,8 +382,8 @@ static int save_best(const tuner *t)
 }
 
 /* The protocol's place after generation g of round (rank 0). A state too
- * large to resume from is not written (the last one that fitted stays, and a
- * resume from it continues exactly); the run goes on after saying so once. */
+ * large to resume from is not written (and an older one is removed); the run
+ * goes on after saying so once. */
 static int save_state(tuner *t, int round, int g, double round_before)
 {
     static tune_state st; /* large */
@@ -404,10 +404,10 @@ static int save_state(tuner *t, int round, int g, double round_before)
     char err[800];
     const int rc =
         tune_state_save(t->o.out, &st, &t->prog, t->c, TUNE_STATE_MAX_BYTES, err, sizeof err);
-    if (rc == 1 && !t->state_too_large)
-        fprintf(stderr, "ankle-tune: warning: %s; a resume goes on from the last state written\n",
-                err);
-    t->state_too_large |= rc == 1;
+    if (rc == 1 && !t->state_limit_said) {
+        fprintf(stderr, "ankle-tune: warning: %s; this run cannot be resumed\n", err);
+        t->state_limit_said = true;
+    }
     if (rc < 0) {
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;

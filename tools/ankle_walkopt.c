@@ -65,7 +65,8 @@ static const char usage[] =
     "intact and the residual leg are tuned apart.\n"
     "Each number moves by --std-factor of its value plus 0.01 per unit of sigma (1), but a\n"
     "feed-forward pattern's start, rise and fall by --ff-timing-step cycles (0.02) and\n"
-    "its peak by --ff-peak-step (0.05), so a pattern of peak 0 moves.\n"
+    "its peak by --ff-peak-step (0.05), so a pattern of peak 0 moves. --resume needs the\n"
+    "options of the run it continues (its state holds the optimiser, not the steps).\n"
     "Exit status: 0 done, 1 a file could not be read or written, 2 usage.\n";
 
 #define MAX_JOBS        64 /* worker processes at once */
@@ -82,7 +83,8 @@ typedef struct {
     uint64_t seed;
     int jobs, generations, pop;
     double duration_s, v_lo, v_hi, std_factor, kin_weight, grf_weight;
-    double ff_timing_step, ff_peak_step; /* cycles, excitation: feed-forward patterns' steps */
+    double ff_timing_step_cycles,
+        ff_peak_step; /* feed-forward patterns' steps (peak: excitation) */
     double w_effort_extra, w_knee_intact, w_knee_residual, w_wbam;
     value_list scales; /* push-off; none: the profile as it is */
     value_list speeds; /* starting speeds, m/s; none: the model's */
@@ -342,8 +344,8 @@ static const cli_opt options[] = {
     {"--pop", OPT(pop), .lo = 2, .hi = 1000},
     {"--duration", OPT(duration_s), .lo = 1, .hi = 600},
     {"--std-factor", OPT(std_factor), .lo = 1e-4, .hi = 10},
-    {"--ff-timing-step", OPT(ff_timing_step), .lo = 1e-4, .hi = 1},
-    {"--ff-peak-step", OPT(ff_peak_step), .lo = 1e-4, .hi = 1},
+    {"--ff-timing-step", OPT(ff_timing_step_cycles), .lo = 1e-4, .hi = 1},
+    {"--ff-peak-step", OPT(ff_peak_step), .lo = 1e-4, .hi = 2},
     {"--kin-weight", OPT(kin_weight), .lo = 0, .hi = 100},
     {"--grf-weight", OPT(grf_weight), .lo = 0, .hi = 1000},
     {"--w-effort", OPT(w_effort_extra), .lo = 0, .hi = 1000},
@@ -405,7 +407,7 @@ static int load_initial(walkopt *w)
         return -1;
     }
     const walker_params_steps st = {.fraction = w->o.std_factor,
-                                    .ff_timing_cycles = w->o.ff_timing_step,
+                                    .ff_timing_cycles = w->o.ff_timing_step_cycles,
                                     .ff_peak = w->o.ff_peak_step};
     pb->n = walker_params_vector(&pb->base, pb->x0, NULL);
     walker_params_vector_steps(&pb->base, &st, pb->std);
@@ -509,15 +511,15 @@ static int save_result(const walkopt *w)
     walker_params_set set;
     candidate(&w->pb, cmaes_best(w->c, &best), &set);
     char scales[MAX_LIST_VALUES * 24 + 32] = "", speeds[MAX_LIST_VALUES * 24 + 32] = "",
-                                       noise[40] = "", ff[80] = "";
+                                       noise[40] = "", ff[96] = "";
     char header[1600], err[600];
     list_text(" --push-off-scales ", &o->scales, scales, sizeof scales);
     list_text(" --init-speeds ", &o->speeds, speeds, sizeof speeds);
     if (o->sensor_noise > 0.0)
         snprintf(noise, sizeof noise, " --sensor-noise %.15g", o->sensor_noise);
-    if (walker_params_has_feedforward(&w->pb.base, -1)) /* (the steps of a set that has them) */
-        snprintf(ff, sizeof ff, " --ff-timing-step %g --ff-peak-step %g", o->ff_timing_step,
-                 o->ff_peak_step);
+    if (walker_params_has_feedforward(&w->pb.base, -1))
+        snprintf(ff, sizeof ff, " --ff-timing-step %.15g --ff-peak-step %.15g",
+                 o->ff_timing_step_cycles, o->ff_peak_step);
     snprintf(header, sizeof header,
              "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
              "Reproduce: build/ankle-walkopt --init %s -o %s --profile %s --seed %llu\n"
@@ -583,7 +585,7 @@ int main(int argc, char **argv)
                        .v_lo = 1.2,
                        .v_hi = 1.35,
                        .std_factor = 0.05,
-                       .ff_timing_step = 0.02,
+                       .ff_timing_step_cycles = 0.02,
                        .ff_peak_step = 0.05,
                        .kin_weight = 0.05}};
     const int parsed = parse_options(argc, argv, &w.o);

@@ -114,8 +114,9 @@ held_below() { # VARIANT_VALIDATION CONTROL_VALIDATION COLUMN -> yes when every 
         END { print (n1 && n2 && hi < lo) ? "yes" : "no" }'
 }
 robust() { # ROBUSTNESS_CSV|STARTS_CSV -> "tuned walked/runs (base walked/runs)"; runs: those that ran or were refused
+    # ("no runs" for a file without rows: a report cut short)
     [ -f "$1" ] || { [ -f "$(dirname "$1")/after.json" ] && printf 'not measured' || printf 'no report'; return; }
-    awk -F, 'NR > 1 { rows++ } NR > 1 && $3 != "no-push-off" { n[$1]++; w[$1] += $3 == "walked" }
+    awk -F, 'NR > 1 && NF { rows++ } NR > 1 && $3 != "no-push-off" { n[$1]++; w[$1] += $3 == "walked" }
         END { if (!rows) printf "no runs"
               else if (!n["tuned"] && !n["base"]) printf "n/a (no push-off pattern)"
               else printf "%d/%d (base %d/%d)", w["tuned"], n["tuned"], w["base"], n["base"] }' "$1"

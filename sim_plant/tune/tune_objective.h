@@ -81,7 +81,8 @@ typedef struct {
     double walker_fraction;           /* of |value|, plus 0.01 (ankle-walkopt's --std-factor) */
     double feedforward_timing_cycles; /* a feed-forward excitation's start, rise, fall (cycles) */
     double feedforward_peak;          /* and its peak (excitation): both absolute, since a
-                                         pattern's peak starts at 0 */
+                                         pattern's peak starts at 0 (ankle-walkopt's
+                                         --ff-timing-step, --ff-peak-step) */
 } tune_steps;
 
 /* Limits on the run, each a penalty above it (0: no bound). */

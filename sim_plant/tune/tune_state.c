@@ -2,10 +2,12 @@
 /* ankle-tune's state file. */
 #include "sim_plant/tune/tune_state.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "firmware/host/file_read.h"
 #include "firmware/host/file_replace.h"
@@ -95,6 +97,20 @@ static void write_state(FILE *f, const tune_state *st, const tune_progress *p, c
         cmaes_save(c[s], f);
 }
 
+/* A state of `bytes` is not written; an older one is removed. 1, or -1 when
+ * it cannot be. */
+static int refuse_too_long(const char *path, size_t bytes, size_t max_bytes, char *err, size_t n)
+{
+    if (unlink(path) != 0 && errno != ENOENT) {
+        snprintf(err, n, "%s: cannot remove the state of an earlier generation: %s", path,
+                 strerror(errno));
+        return -1;
+    }
+    snprintf(err, n, "%s: not written: the state is %zu bytes, above the %zu a resume reads", path,
+             bytes, max_bytes);
+    return 1;
+}
+
 int tune_state_save(const char *dir, const tune_state *st, const tune_progress *p, cmaes *const *c,
                     size_t max_bytes, char *err, size_t n)
 {
@@ -113,10 +129,10 @@ int tune_state_save(const char *dir, const tune_state *st, const tune_progress *
     write_state(m, st, p, c);
     int rc = fclose(m) == 0 ? 0 : -1;
     file_replace r;
+    if (max_bytes > TUNE_STATE_MAX_BYTES)
+        max_bytes = TUNE_STATE_MAX_BYTES;
     if (rc == 0 && len + TRAILER_LEN > max_bytes) {
-        snprintf(err, n, "%s: not written: the state is %zu bytes, above the %zu a resume reads",
-                 path, len + TRAILER_LEN, max_bytes);
-        rc = 1;
+        rc = refuse_too_long(path, len + TRAILER_LEN, max_bytes, err, n);
     } else if (rc == 0 && (rc = file_replace_begin(&r, path, err, n)) == 0) {
         fwrite(buf, 1, len, r.f);
         fprintf(r.f, TRAILER "%08x\n", (unsigned)prof_crc32((const uint8_t *)buf, len));

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /*
  * ankle-tune's resumable state, DIR/state.tune, replaced atomically after
- * every generation: where the protocol is (round, generations done in it,
+ * every generation (unless it would be longer than TUNE_STATE_MAX_BYTES, the
+ * most a resume reads: then it is removed): where the protocol is (round, generations done in it,
  * the cost the round started from), the best point so far and each seed's
  * best in the round, the progress
  * rows and every seed's CMA-ES state (cmaes_save: doubles as hex floats, so
@@ -42,9 +43,10 @@ typedef struct {
 uint32_t tune_fingerprint(const tune_space *s, const tune_objective *o);
 
 /* DIR/state.tune, replaced; 0, or -1 with the reason in err. 1 (the reason in
- * err, the file as it was) when the state would be longer than max_bytes
- * (TUNE_STATE_MAX_BYTES, the most tune_state_load reads): no file is written
- * that a resume would refuse. */
+ * err) when the state would be longer than max_bytes (at most
+ * TUNE_STATE_MAX_BYTES, the most tune_state_load reads): nothing is written,
+ * and an older DIR/state.tune is removed, so that no resume takes it for
+ * this point of the run. */
 int tune_state_save(const char *dir, const tune_state *st, const tune_progress *p, cmaes *const *c,
                     size_t max_bytes, char *err, size_t n);
 /* Read DIR/state.tune into *st, *p (rows replaced) and c[0..seeds) (new

@@ -50,9 +50,13 @@ printf 'pair,init_speed_m_s,outcome\nbase,0.97,walked\nbase,0.99,walked\nbase,1.
     >"$out/mc/starts.csv"
 study
 grep -q '^| MC | .* | 1/4 (base 3/4) | 1/4 (base 4/4) | [0-9]* |$' "$out/summary.md" || fail "MC's starts: $(grep '^| MC |' "$out/summary.md")"
-printf 'pair,push_off_scale,outcome\n' >"$out/pass/robustness.csv" # a report cut short: no rows
-study
-grep -q '^| PASS | .* | no runs | no report | [0-9]* |$' "$out/summary.md" || fail "PASS's empty robustness: $(grep '^| PASS |' "$out/summary.md")"
+for empty in '' 'pair,push_off_scale,outcome\n' 'pair,push_off_scale,outcome\n\n'; do # a report cut short
+    printf "$empty" >"$out/pass/robustness.csv"
+    study
+    grep -q '^| PASS | .* | no runs | no report | [0-9]* |$' "$out/summary.md" ||
+        fail "PASS's robustness without rows ('$empty'): $(grep '^| PASS |' "$out/summary.md")"
+done
+printf 'pair,push_off_scale,outcome\n' >"$out/pass/robustness.csv"
 for p in base tuned; do for f in 0.8 0.9 1.1 1.2; do echo "$p,$f,no-push-off"; done; done >>"$out/pass/robustness.csv"
 study
 grep -q '^| PASS | .* | n/a (no push-off pattern) | no report | [0-9]* |$' "$out/summary.md" || fail "PASS's robustness: $(grep '^| PASS |' "$out/summary.md")"

@@ -92,6 +92,11 @@ done
 awk -v s="$(ff_peak "$tmp/ff0.0001.yaml")" -v b="$(ff_peak "$tmp/ff0.3.yaml")" \
     'BEGIN { exit !(s != "" && b != "" && s * s < 1e-6 && b * b > 1e-4) }' ||
     fail "feed-forward peak after one generation: $(ff_peak "$tmp/ff0.0001.yaml") with step 0.0001, $(ff_peak "$tmp/ff0.3.yaml") with 0.3"
+ff_start() { sed -n 's/.*target: ta, .*ff_start: \([-0-9.e]*\),.*/\1/p' "$1"; }
+$opt "${walking[@]}" --init "$tmp/ff.yaml" --generations 1 --jobs 2 --ff-timing-step 0.0001 -o "$tmp/fft.yaml" >/dev/null
+awk -v s="$(ff_start "$tmp/fft.yaml")" -v b="$(ff_start "$tmp/ff0.3.yaml")" \
+    'BEGIN { exit !(s != "" && b != "" && (s - 0.5)^2 < 1e-6 && (b - 0.5)^2 > 1e-6) }' ||
+    fail "feed-forward start after one generation: $(ff_start "$tmp/fft.yaml") with step 0.0001, $(ff_start "$tmp/ff0.3.yaml") with 0.02"
 ! grep -q -- '--ff-' "$tmp/u.yaml" || fail "the steps of patterns the set has not are in its header"
 # a passive foot has no push-off to scale: refused before any candidate runs
 if $opt --init sim_plant/walker/params/walker_pass.yaml --profile profiles/pass.yaml -o "$tmp/p.yaml" \

@@ -130,14 +130,15 @@ static void save(void)
     assert_int_equal(tune_state_save(dir, &st, &prog, c, TUNE_STATE_MAX_BYTES, err, sizeof err), 0);
 }
 
-/* A state longer than the limit is not written (a resume would refuse it):
- * the file stays as it was, and the reason gives both sizes. */
+/* A state longer than the limit is not written (a resume would refuse it),
+ * and the older one is removed (a resume would take it for this point of the
+ * run); the reason gives both sizes. */
 static void test_a_state_above_the_limit_is_not_written(void **state)
 {
     (void)state;
     save();
     size_t len = 0;
-    char *before = slurp(&len);
+    free(slurp(&len));
     tune_state other = st;
     other.gen_done = 4;
     char err[600];
@@ -146,15 +147,12 @@ static void test_a_state_above_the_limit_is_not_written(void **state)
     snprintf(want_err, sizeof want_err, "the state is %zu bytes, above the %zu a resume reads", len,
              len - 1);
     assert_non_null(strstr(err, want_err));
-    size_t len_after = 0;
-    char *after = slurp(&len_after);
-    assert_int_equal(len_after, len);
-    assert_memory_equal(after, before, len);
+    assert_int_equal(access(path, F_OK), -1);
+    assert_int_equal(tune_state_save(dir, &other, &prog, c, len - 1, err, sizeof err),
+                     1);                                                               /* none */
     assert_int_equal(tune_state_save(dir, &other, &prog, c, len, err, sizeof err), 0); /* fits */
     assert_string_equal(load(err, sizeof err), "loaded");
     assert_int_equal(got.gen_done, 4);
-    free(before);
-    free(after);
 }
 
 static void test_what_is_saved_loads_back_exactly(void **state)

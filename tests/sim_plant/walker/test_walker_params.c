@@ -555,13 +555,13 @@ static void test_vector_steps(void **state)
     int gain[WALKER_PARAMS_MAX_VECTOR];
     const int n = walker_params_vector(&w, x, NULL);
     walker_params_vector_gains(&w, gain);
-    const walker_params_steps st = {.fraction = 0.05, .ff_timing_cycles = 0.02, .ff_peak = 0.07};
+    const walker_params_steps st = {.fraction = 0.05, .ff_timing_cycles = 0.03, .ff_peak = 0.07};
     assert_int_equal(walker_params_vector_steps(&w, &st, step), n);
     int n_ff = 0;
     for (int i = 0; i < n; i++) {
         const bool ff = gain[i] >= WALKER_PARAMS_FF_START && gain[i] <= WALKER_PARAMS_FF_PEAK;
         const double want = gain[i] == WALKER_PARAMS_FF_PEAK ? 0.07
-                            : ff                             ? 0.02
+                            : ff                             ? 0.03
                                                              : 0.05 * fabs(x[i]) + 0.01;
         assert_near(step[i], want, 0);
         n_ff += ff;

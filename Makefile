@@ -314,7 +314,7 @@ check: deps-test
 	@$(MAKE) --no-print-directory format-check lint layers cross fuzz-smoke run-tests
 
 # The study's seven conditions with ankle-tune (tools/tune-study.sh): about
-# 4 to 10 minutes each on two cores (40 in all, 2026-12-25). TUNE_ARGS go to every
+# 4 to 12 minutes each on two cores (about 70 in all, 2026-12-25). TUNE_ARGS go to every
 # ankle-tune run; TUNE_MODEL=H0918 starts from the H0918 walker sets.
 TUNE_OUT ?= $(B)/tune-study
 TUNE_MODEL ?= H0914

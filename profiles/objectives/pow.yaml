@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # The study's POW condition (seeds/004, Eq. 1 and Table 1) as an ankle-tune objective;
-# the terms and how they are scaled: profiles/objectives/README.md.
+# the terms and how they are scaled: profiles/objectives/README.md. Every
+# candidate also walks with its push-off scaled by 0.9 and 1.1 (cases), so the
+# tuned pair walks when the device's push-off varies and is a base the variants'
+# searches can move from (profiles/objectives/README.md, "The shipped chain").
 format: 1
 name: "POW"
 description: "the powered ankle tracking able-bodied gait: patterns, PD law and the patient's control"
@@ -9,4 +12,5 @@ evaluation_s: 20
 weights: {fall: 100, tracking: 20, metabolic: 1, speed: 100, tilt: 0.1, periodicity: 2}
 tune: {timing: true, peaks: true, pd: true, walker: true}
 bounds: {peak_torque_nm: 127, rate_clipped_fraction: 0.05, penalty: 100}
-optimiser: {seed: 1, seeds: 3, generations: 60, rounds: 3, tolerance: 0.005, sigma: 0.3}
+optimiser: {seed: 1, seeds: 3, generations: 20, rounds: 3, tolerance: 0.005, sigma: 0.3}
+cases: [{}, {push_off_scale: 0.9}, {push_off_scale: 1.1}]

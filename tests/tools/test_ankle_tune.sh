@@ -71,9 +71,9 @@ cmp "$tmp/a/seeds.csv" "$tmp/vs/seeds.csv" || fail "the validation changed the s
 # tune: split_legs: every reflex both legs share becomes one per leg before
 # the search; the split base walks as the shared one does (the same base
 # cost) with more numbers to tune, and the tuned set keeps one per leg
-sed 's/, split_legs: true//' $obj >"$tmp/shared.yaml"
+sed -e 's/, split_legs: true//' -e 's/, feedforward: true//' $obj >"$tmp/shared.yaml" # (neither)
 sed 's/walker: true}/walker: true, split_legs: true}/' "$tmp/shared.yaml" >"$tmp/split.yaml"
-! grep -q split_legs "$tmp/shared.yaml" && grep -q 'split_legs: true}' "$tmp/split.yaml" ||
+! grep -q 'split_legs\|feedforward' "$tmp/shared.yaml" && grep -q 'split_legs: true}' "$tmp/split.yaml" ||
     fail "the shared and split copies of $obj"
 for legs in shared split; do
     $tune "$tmp/$legs.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/$legs" \
@@ -160,9 +160,11 @@ $tune $obj "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/r" --resume >/dev
 cmp "$tmp/a/profile.yaml" "$tmp/r/profile.yaml" || fail "the resumed run differs"
 cmp "$tmp/a/seeds.csv" "$tmp/r/seeds.csv" || fail "the resumed run's seeds differ"
 # across a round boundary: the second round starts from where the first left
-# (tolerance 0: a round that improves at all goes on to the next)
+# (tolerance 0: a round that improves at all goes on to the next; without the
+# feed-forward excitations, whose first generation from the shipped POW pair
+# finds nothing better)
 tol0=$tmp/mc_tol0.yaml
-sed 's/tolerance: [0-9.]*/tolerance: 0/' $obj >"$tol0"
+sed -e 's/tolerance: [0-9.]*/tolerance: 0/' -e 's/, feedforward: true//' $obj >"$tol0"
 $tune "$tol0" "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/u" >"$tmp/u.log"
 grep -q 'round 2/2 gen   1/1' "$tmp/u.log" || fail "the two-round run stopped after one: $(cat "$tmp/u.log")"
 [ "$(ls "$tmp/u/seeds" | tr '\n' ' ')" = "$(seeds_of "$tmp/u" | tr '\n' ' ')" ] ||
@@ -253,15 +255,18 @@ st=0; $tune $obj "${base[@]}" -o "$tmp/x" --seeds 99 2>/dev/null || st=$?
 st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 1 -o /proc/none 2>"$tmp/err" >/dev/null || st=$?
 [ $st -eq 1 ] && grep -q 'cannot create /proc/none' "$tmp/err" || fail "-o /proc/none: exit $st $(cat "$tmp/err")"
 # the control is POW's objective with the variants' search (their optimiser
-# line, its own seed); test_tune_objective loads every shipped file
+# line, its own seed, their one case and feed-forward excitations);
+# test_tune_objective loads every shipped file
 for f in profiles/objectives/*.yaml; do
     grep -qF "\"$f\"" tests/sim_plant/tune/test_tune_objective.c || fail "$f is not loaded by test_tune_objective"
 done
 key() { grep "^$1:" "$2"; }
-for k in speed_m_s evaluation_s weights tune bounds cases; do
+for k in speed_m_s evaluation_s weights bounds; do
     [ "$(key $k profiles/objectives/pow.yaml)" = "$(key $k profiles/objectives/pow_continued.yaml)" ] ||
         fail "pow_continued.yaml's $k is not POW's"
 done
+[ "$(key tune profiles/objectives/pow.yaml | sed 's/}$/, feedforward: true}/')" = "$(key tune profiles/objectives/pow_continued.yaml)" ] ||
+    fail "pow_continued.yaml does not move what POW moves and the feed-forward excitations: $(key tune profiles/objectives/pow_continued.yaml)"
 search() { key optimiser "$1" | sed 's/seed: [0-9]*,//'; }
 for v in mc ijl rjl irjl dynbal; do
     [ "$(search profiles/objectives/$v.yaml)" = "$(search profiles/objectives/pow_continued.yaml)" ] ||

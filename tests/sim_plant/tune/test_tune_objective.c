@@ -236,11 +236,12 @@ static void test_the_shipped_objectives(void **state)
         {"profiles/objectives/irjl.yaml", 2, TUNE_T_KNEE_INTACT, true},
         {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true},
         {"profiles/objectives/pow_continued.yaml", 0, 0, true},
-        {"profiles/objectives/pow_robust.yaml", 0, 0, true},
     };
-    tune_objective pow;
+    tune_objective pow, control;
     sy_error pe;
     assert_int_equal(tune_objective_load("profiles/objectives/pow.yaml", &pow, &pe), 0);
+    assert_int_equal(tune_objective_load("profiles/objectives/pow_continued.yaml", &control, &pe),
+                     0);
     /* Eq. 1: tracking dominates, metabolic cost at weight 1 (profiles/objectives/README.md) */
     assert_true(pow.weight[TUNE_T_TRACKING] >= 10.0 && pow.weight[TUNE_T_METABOLIC] == 1.0);
     /* a gait that repeats itself, at the weight the objectives' README measured
@@ -268,16 +269,22 @@ static void test_the_shipped_objectives(void **state)
         assert_true(o.evaluation_s >= 20.0); /* the study's protocol */
         assert_true(o.moves.walker);
         assert_int_equal(o.moves.peaks, shipped[i].profile_moves);
+        /* the control and the variants (the entries after POW): one search, with
+         * feed-forward excitations, so that only the condition term differs */
+        if (i > 1) {
+            assert_true(o.moves.feedforward);
+            assert_int_equal(o.opt.generations, control.opt.generations);
+            assert_int_equal(o.opt.rounds, control.opt.rounds);
+            assert_near(o.opt.sigma, control.opt.sigma, 0);
+            assert_int_equal(o.n_cases, 1);
+        }
     }
-    /* the robust POW: POW's search over the push-off's variation */
-    tune_objective r;
-    sy_error re;
-    assert_int_equal(tune_objective_load("profiles/objectives/pow_robust.yaml", &r, &re), 0);
-    assert_int_equal(r.n_cases, 3);
-    assert_near(r.cases[1].push_off_scale, 0.9, 0);
-    assert_near(r.cases[2].push_off_scale, 1.1, 0);
-    assert_near(r.speed_m_s, pow.speed_m_s, 0);
-    assert_memory_equal(&r.bounds, &pow.bounds, sizeof r.bounds);
+    /* POW over the push-off's variation: the base the variants move from walks
+     * when its push-off changes */
+    assert_int_equal(pow.n_cases, 3);
+    assert_near(pow.cases[1].push_off_scale, 0.9, 0);
+    assert_near(pow.cases[2].push_off_scale, 1.1, 0);
+    assert_false(pow.moves.feedforward);
 }
 
 int main(void)

@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
 # The study's POW condition (seeds/004, Eq. 1 and Table 1) as an ankle-tune objective;
-# the terms and how they are scaled: profiles/objectives/README.md. Every
-# candidate also walks with its push-off scaled by 0.9 and 1.1 (cases), so the
-# tuned pair walks when the device's push-off varies and is a base the variants'
-# searches can move from (profiles/objectives/README.md, "The shipped chain").
+# the terms and how they are scaled: profiles/objectives/README.md. Not the
+# study's: every candidate also walks with its push-off scaled by 0.9 and 1.1
+# (cases, for a pair that walks when the device's push-off varies, issue 13's
+# robustness), and its measures are the three walks' means; the variants' searches
+# move from it (profiles/objectives/README.md, "The shipped chain").
 format: 1
 name: "POW"
 description: "the powered ankle tracking able-bodied gait: patterns, PD law and the patient's control"

@@ -160,12 +160,14 @@ $tune $obj "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/r" --resume >/dev
 cmp "$tmp/a/profile.yaml" "$tmp/r/profile.yaml" || fail "the resumed run differs"
 cmp "$tmp/a/seeds.csv" "$tmp/r/seeds.csv" || fail "the resumed run's seeds differ"
 # across a round boundary: the second round starts from where the first left
-# (tolerance 0: a round that improves at all goes on to the next; without the
-# feed-forward excitations, whose first generation from the shipped POW pair
-# finds nothing better)
+# (tolerance 0: a round that improves at all goes on to the next; seed 5's
+# first generation finds a better point from the shipped POW pair, with the
+# feed-forward excitations that round 2 then starts from)
 tol0=$tmp/mc_tol0.yaml
-sed -e 's/tolerance: [0-9.]*/tolerance: 0/' -e 's/, feedforward: true//' $obj >"$tol0"
-$tune "$tol0" "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/u" >"$tmp/u.log"
+sed 's/tolerance: [0-9.]*/tolerance: 0/' $obj >"$tol0"
+grep -q 'feedforward: true' "$tol0" || fail "the round-boundary objective has no feed-forward"
+round_seed=(--seed 5)
+$tune "$tol0" "${base[@]}" "${small[@]}" "${round_seed[@]}" --rounds 2 --generations 1 -o "$tmp/u" >"$tmp/u.log"
 grep -q 'round 2/2 gen   1/1' "$tmp/u.log" || fail "the two-round run stopped after one: $(cat "$tmp/u.log")"
 [ "$(ls "$tmp/u/seeds" | tr '\n' ' ')" = "$(seeds_of "$tmp/u" | tr '\n' ' ')" ] ||
     fail "seeds/ holds other than the last round's: $(ls "$tmp/u/seeds"), seeds.csv $(seeds_of "$tmp/u")"
@@ -174,12 +176,12 @@ sed 's/tolerance: [0-9.]*/tolerance: 1/' $obj >"$tmp/mc_tol1.yaml"
 $tune "$tmp/mc_tol1.yaml" "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/w" >"$tmp/w.log"
 grep -q 'round 1 improved the cost by less than 100 %: done' "$tmp/w.log" && ! grep -q 'round 2/2' "$tmp/w.log" ||
     fail "tolerance 1 did not stop the run after round 1: $(cat "$tmp/w.log")"
-$tune "$tol0" "${base[@]}" "${small[@]}" --generations 1 -o "$tmp/v" >/dev/null
-$tune "$tol0" "${base[@]}" "${small[@]}" --rounds 2 --generations 1 -o "$tmp/v" --resume >/dev/null
+$tune "$tol0" "${base[@]}" "${small[@]}" "${round_seed[@]}" --generations 1 -o "$tmp/v" >/dev/null
+$tune "$tol0" "${base[@]}" "${small[@]}" "${round_seed[@]}" --rounds 2 --generations 1 -o "$tmp/v" --resume >/dev/null
 cmp "$tmp/u/profile.yaml" "$tmp/v/profile.yaml" || fail "resumed at a round boundary, it differs"
 # a damaged state is refused
 printf ' ' >>"$tmp/v/state.tune"
-st=0; $tune "$tol0" "${base[@]}" "${small[@]}" --rounds 3 --generations 1 -o "$tmp/v" --resume \
+st=0; $tune "$tol0" "${base[@]}" "${small[@]}" "${round_seed[@]}" --rounds 3 --generations 1 -o "$tmp/v" --resume \
     >/dev/null 2>"$tmp/err" || st=$?
 [ $st -eq 1 ] && grep -q 'state.tune: cut short or changed' "$tmp/err" || fail "damaged state: exit $st $(cat "$tmp/err")"
 # a state for other inputs is refused

@@ -27,7 +27,7 @@ rows=$(awk '/^\| condition \| metabolic/ { t = 1; next } t && /^$/ { exit } t &&
 [ "$rows" = 8 ] || fail "the conditions' table has $rows rows: $(cat "$out/summary.md")"
 grep -q '^| IRJL | knee_residual_bw |' "$out/summary.md" || fail "no IRJL row in the variants' table"
 for c in pow_continued mc ijl rjl irjl dynbal; do # each variant's base is the tuned POW pair
-    grep -qE "^# Base profile $out/pow/profile.yaml, walker set $out/pow/walker.yaml( with feed-forward excitations \(the objective's tune: feedforward\))?;" "$out/$c/profile.yaml" ||
+    grep -qE "^# Base profile $out/pow/profile.yaml, walker set $out/pow/walker.yaml with feed-forward excitations \(the objective's tune: feedforward\);" "$out/$c/profile.yaml" ||
         fail "$c does not start from the tuned POW: $(sed -n 3p "$out/$c/profile.yaml")"
 done
 grep -qF "# Base profile profiles/pass.yaml," "$out/pass/profile.yaml" || fail "PASS's base: $(sed -n 3p "$out/pass/profile.yaml")"

@@ -227,15 +227,16 @@ static void test_the_shipped_objectives(void **state)
         int n;
         tune_term term;
         bool profile_moves;
+        bool variants_search; /* the control's: from the tuned POW */
     } shipped[] = {
-        {"profiles/objectives/pass.yaml", 0, 0, false},
-        {"profiles/objectives/pow.yaml", 0, 0, true},
-        {"profiles/objectives/mc.yaml", 1, TUNE_T_METABOLIC, true},
-        {"profiles/objectives/ijl.yaml", 1, TUNE_T_KNEE_INTACT, true},
-        {"profiles/objectives/rjl.yaml", 1, TUNE_T_KNEE_RESIDUAL, true},
-        {"profiles/objectives/irjl.yaml", 2, TUNE_T_KNEE_INTACT, true},
-        {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true},
-        {"profiles/objectives/pow_continued.yaml", 0, 0, true},
+        {"profiles/objectives/pass.yaml", 0, 0, false, false},
+        {"profiles/objectives/pow.yaml", 0, 0, true, false},
+        {"profiles/objectives/mc.yaml", 1, TUNE_T_METABOLIC, true, true},
+        {"profiles/objectives/ijl.yaml", 1, TUNE_T_KNEE_INTACT, true, true},
+        {"profiles/objectives/rjl.yaml", 1, TUNE_T_KNEE_RESIDUAL, true, true},
+        {"profiles/objectives/irjl.yaml", 2, TUNE_T_KNEE_INTACT, true, true},
+        {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true, true},
+        {"profiles/objectives/pow_continued.yaml", 0, 0, true, true},
     };
     tune_objective pow, control;
     sy_error pe;
@@ -269,22 +270,25 @@ static void test_the_shipped_objectives(void **state)
         assert_true(o.evaluation_s >= 20.0); /* the study's protocol */
         assert_true(o.moves.walker);
         assert_int_equal(o.moves.peaks, shipped[i].profile_moves);
-        /* the control and the variants (the entries after POW): one search, with
-         * feed-forward excitations, so that only the condition term differs */
-        if (i > 1) {
+        /* the control and the variants: one search, with feed-forward
+         * excitations, so that only the condition term differs */
+        if (shipped[i].variants_search) {
             assert_true(o.moves.feedforward);
             assert_int_equal(o.opt.generations, control.opt.generations);
             assert_int_equal(o.opt.rounds, control.opt.rounds);
             assert_near(o.opt.sigma, control.opt.sigma, 0);
             assert_int_equal(o.n_cases, 1);
+            assert_near(o.speed_m_s, control.speed_m_s, 0);
+            assert_near(o.evaluation_s, control.evaluation_s, 0);
+            assert_memory_equal(&o.bounds, &control.bounds, sizeof o.bounds);
         }
+        assert_int_equal(o.moves.feedforward, shipped[i].variants_search);
     }
-    /* POW over the push-off's variation: the base the variants move from walks
-     * when its push-off changes */
+    /* POW tuned over the push-off's variation (its cases; robustness.csv
+     * measures whether the tuned pair walks so) */
     assert_int_equal(pow.n_cases, 3);
     assert_near(pow.cases[1].push_off_scale, 0.9, 0);
     assert_near(pow.cases[2].push_off_scale, 1.1, 0);
-    assert_false(pow.moves.feedforward);
 }
 
 int main(void)

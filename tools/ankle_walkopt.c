@@ -83,8 +83,8 @@ typedef struct {
     uint64_t seed;
     int jobs, generations, pop;
     double duration_s, v_lo, v_hi, std_factor, kin_weight, grf_weight;
-    double ff_timing_step_cycles,
-        ff_peak_step; /* feed-forward patterns' steps (peak: excitation) */
+    double ff_timing_step_cycles; /* a feed-forward pattern's start, rise and fall step */
+    double ff_peak_step;          /* and its peak's, in excitation */
     double w_effort_extra, w_knee_intact, w_knee_residual, w_wbam;
     value_list scales; /* push-off; none: the profile as it is */
     value_list speeds; /* starting speeds, m/s; none: the model's */

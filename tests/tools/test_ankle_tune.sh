@@ -213,22 +213,21 @@ for f in progress.svg torque.svg report.svg report.html before/log.csv after/log
 done
 grep -q '"outcome": "walked"' "$tmp/p/before.json" || fail "the base did not walk 8 s"
 grep -q '<svg' "$tmp/p/progress.svg" || fail "progress.svg is not an SVG"
-# the robustness runs: both pairs at each push-off scale, what became of each
-[ "$(head -n 1 "$tmp/p/robustness.csv")" = "pair,push_off_scale,outcome" ] &&
-    [ "$(sed 1d "$tmp/p/robustness.csv" | cut -d, -f1,2 | tr '\n' ' ')" = \
-        "base,0.8 base,0.9 base,1.1 base,1.2 tuned,0.8 tuned,0.9 tuned,1.1 tuned,1.2 " ] &&
-    ! sed 1d "$tmp/p/robustness.csv" | cut -d, -f3 | grep -qvx 'walked\|fell\|fault\|refused' ||
-    fail "robustness.csv: $(cat "$tmp/p/robustness.csv")"
+# the robustness runs: both pairs at each value, what became of each
+perturbed() { # CSV COLUMN "V V V V" OUTCOMES -> fails unless its rows are base and tuned at each V
+    local rows="" p v
+    for p in base tuned; do for v in $3; do rows+="$p,$v "; done; done
+    [ "$(head -n 1 "$tmp/p/$1")" = "pair,$2,outcome" ] &&
+        [ "$(sed 1d "$tmp/p/$1" | cut -d, -f1,2 | tr '\n' ' ')" = "$rows" ] &&
+        ! sed 1d "$tmp/p/$1" | cut -d, -f3 | grep -qvx "$4" || fail "$1: $(cat "$tmp/p/$1")"
+}
+perturbed robustness.csv push_off_scale "0.8 0.9 1.1 1.2" 'walked\|fell\|fault\|refused'
 # the shipped POW pair walks at every scale (test_patient_robustness.sh, 30 s)
 [ "$(grep -c '^base,.*,walked$' "$tmp/p/robustness.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/robustness.csv")"
 grep -q 'robustness over 8 s with the push-off scaled, tuned: x0.8 [a-z]* x0.9' "$tmp/p.log" ||
     fail "no robustness line: $(grep robustness "$tmp/p.log")"
 # and both pairs from starts within 3 % of the model's: the shipped POW pair walks from each
-[ "$(head -n 1 "$tmp/p/starts.csv")" = "pair,init_speed_m_s,outcome" ] &&
-    [ "$(sed 1d "$tmp/p/starts.csv" | cut -d, -f1,2 | tr '\n' ' ')" = \
-        "base,0.97 base,0.99 base,1.01 base,1.03 tuned,0.97 tuned,0.99 tuned,1.01 tuned,1.03 " ] &&
-    ! sed 1d "$tmp/p/starts.csv" | cut -d, -f3 | grep -qvx 'walked\|fell\|fault' ||
-    fail "starts.csv: $(cat "$tmp/p/starts.csv")"
+perturbed starts.csv init_speed_m_s "0.97 0.99 1.01 1.03" 'walked\|fell\|fault'
 [ "$(grep -c '^base,.*,walked$' "$tmp/p/starts.csv")" -eq 4 ] || fail "the base fell: $(cat "$tmp/p/starts.csv")"
 grep -q 'robustness over 8 s from other starts, tuned: 0.97 m/s [a-z]* 0.99 m/s' "$tmp/p.log" ||
     fail "no starts line: $(grep robustness "$tmp/p.log")"

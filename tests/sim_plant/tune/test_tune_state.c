@@ -148,9 +148,9 @@ static void test_a_state_above_the_limit_is_not_written(void **state)
              len - 1);
     assert_non_null(strstr(err, want_err));
     assert_int_equal(access(path, F_OK), -1);
-    assert_int_equal(tune_state_save(dir, &other, &prog, c, len - 1, err, sizeof err),
-                     1);                                                               /* none */
-    assert_int_equal(tune_state_save(dir, &other, &prog, c, len, err, sizeof err), 0); /* fits */
+    /* with no older state to remove, the same; and at the limit it fits */
+    assert_int_equal(tune_state_save(dir, &other, &prog, c, len - 1, err, sizeof err), 1);
+    assert_int_equal(tune_state_save(dir, &other, &prog, c, len, err, sizeof err), 0);
     assert_string_equal(load(err, sizeof err), "loaded");
     assert_int_equal(got.gen_done, 4);
 }

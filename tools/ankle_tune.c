@@ -16,10 +16,12 @@
  * In -o DIR: profile.yaml (the tuned profile, its provenance in the header),
  * walker.yaml (the patient's parameters found with it), progress.csv (best
  * and median cost per generation), both rewritten after every generation;
- * at the end progress.svg, torque.svg (before and after, with the
- * able-bodied band), before/ and after/ (30 s SIL runs, ankle-sil --out and
- * --json) and report.svg / report.html (both runs in one picture,
- * ankle-report), drawn by the sibling programs.
+ * at the end cases.csv and validation.csv (the base, each seed's best pair
+ * and the run's best in each of the objective's cases and of its validation
+ * cases), progress.svg, torque.svg (before and after, with the able-bodied
+ * band), before/ and after/ (30 s SIL runs, ankle-sil --out and --json) and
+ * report.svg / report.html (both runs in one picture, ankle-report), drawn
+ * by the sibling programs.
  */
 #include <dirent.h>
 #include <errno.h>
@@ -87,11 +89,10 @@ typedef struct {
     int round;                           /* the round running */
     int lambda;                          /* per seed */
     cmaes *c[TUNE_MAX_SEEDS];
-    double *pop;         /* seeds x lambda rows of n */
-    tune_measures *meas; /* their measures */
-    tune_measures *runs; /* each candidate's runs, one per case (candidate-major) */
-    const tune_case
-        *case_set; /* the cases evaluate_all runs: the objective's, or the validation's */
+    double *pop;               /* seeds x lambda rows of n */
+    tune_measures *meas;       /* their measures */
+    tune_measures *runs;       /* each candidate's runs, one per case (candidate-major) */
+    const tune_case *case_set; /* the cases evaluate_all runs: the objective's, or the checks' */
     int n_case_set;
     double *cost, *sorted;
     tune_progress prog;
@@ -512,68 +513,61 @@ static int run_protocol(tuner *t)
     return 0;
 }
 
-/* ---- the validation ------------------------------------------------------------------ */
-
-/* The validation cases the base profile can take (a push-off scale of a
- * profile without push-off, or one the device would refuse, is left out). */
-static int usable_validation(const tuner *t, tune_case *out)
-{
-    int n = 0;
-    for (int c = 0; c < t->obj.n_validation; c++) {
-        const tune_case *k = &t->obj.validation[c];
-        prof_profile p = t->space.profile;
-        prof_error e;
-        int where;
-        if (k->push_off_scale == 1.0 ||
-            push_off_scale_checked(&p, k->push_off_scale, t->space.hw_torque_max_nm, &e, &where) ==
-                PUSH_OFF_SCALED)
-            out[n++] = *k;
-    }
-    return n;
-}
+/* ---- the checks after the run ------------------------------------------------------- */
 
 #define PAIR_BASE (-1)
 #define PAIR_BEST (-2)
 
-/* DIR/validation.csv from the runs of pairs who[0..np-1] (PAIR_BASE, PAIR_BEST
- * or a seed) in cases[0..nc-1], and a line saying how many walked (rank 0). */
-static int save_validation(const tuner *t, const tune_case *cases, int nc, const int *who, int np)
+/* The pairs of the checks after the run, each run in each case: the base,
+ * each seed's best, the run's best (their points in t->pop). */
+typedef struct {
+    tune_case cases[TUNE_MAX_CASES + TUNE_MAX_VALIDATION]; /* the objective's, then validation's */
+    int n_objective, n_validation;
+    int who[TUNE_MAX_SEEDS + 2]; /* PAIR_BASE, PAIR_BEST or a seed */
+    int n_pairs;
+} pair_checks;
+
+/* DIR/NAME from the runs of the pairs in cases first..first+nc-1, and a line
+ * saying how many walked, headed by what (rank 0). */
+static int save_case_rows(const tuner *t, const pair_checks *k, int first, int nc, const char *name,
+                          const char *what)
 {
-    static tune_validation_row rows[(TUNE_MAX_SEEDS + 2) * TUNE_MAX_VALIDATION];
-    printf("ankle-tune: validation, %d case(s) the search did not see, %g s each; walked:", nc,
-           t->obj.evaluation_s);
-    for (int i = 0; i < np; i++) {
+    static tune_case_row rows[(TUNE_MAX_SEEDS + 2) * (TUNE_MAX_CASES + TUNE_MAX_VALIDATION)];
+    const int stride = k->n_objective + k->n_validation;
+    printf("ankle-tune: %s, %g s each; walked:", what, t->obj.evaluation_s);
+    for (int i = 0; i < k->n_pairs; i++) {
         int walked = 0;
         for (int c = 0; c < nc; c++) {
-            tune_validation_row *v = &rows[i * nc + c];
-            if (who[i] < 0)
-                snprintf(v->pair, sizeof v->pair, "%s", who[i] == PAIR_BASE ? "base" : "best");
+            const tune_case *kc = &k->cases[first + c];
+            tune_case_row *v = &rows[i * nc + c];
+            if (k->who[i] < 0)
+                snprintf(v->pair, sizeof v->pair, "%s", k->who[i] == PAIR_BASE ? "base" : "best");
             else
                 snprintf(v->pair, sizeof v->pair, "%llu",
-                         (unsigned long long)seed_of(&t->obj.opt, t->round, who[i]));
+                         (unsigned long long)seed_of(&t->obj.opt, t->round, k->who[i]));
             v->init_speed_m_s =
-                cases[c].init_speed_m_s > 0.0 ? cases[c].init_speed_m_s : WALKER_INIT_SPEED_M_S;
-            v->push_off_scale = cases[c].push_off_scale;
-            v->m = t->runs[i * nc + c];
+                kc->init_speed_m_s > 0.0 ? kc->init_speed_m_s : WALKER_INIT_SPEED_M_S;
+            v->push_off_scale = kc->push_off_scale;
+            v->m = t->runs[i * stride + first + c];
             v->cost = tune_cost(&t->obj, t->cond_w, &v->m);
             walked += v->m.gait;
         }
-        printf(" %s%s %d/%d", who[i] < 0 ? "" : "seed ", rows[i * nc].pair, walked, nc);
+        printf(" %s%s %d/%d", k->who[i] < 0 ? "" : "seed ", rows[i * nc].pair, walked, nc);
     }
     printf("\n");
     char err[800];
-    if (tune_validation_save(t->o.out, rows, np * nc, err, sizeof err) != 0) {
+    if (tune_case_rows_save(t->o.out, name, rows, k->n_pairs * nc, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-tune: %s\n", err);
         return -1;
     }
     return 0;
 }
 
-/* No validation: no file of an earlier run's is left to be taken for this one's. */
-static int remove_validation(const tuner *t)
+/* No such file of an earlier run's is left to be taken for this one's. */
+static int remove_output(const tuner *t, const char *name)
 {
     char path[1024];
-    if (snprintf(path, sizeof path, "%s/validation.csv", t->o.out) >= (int)sizeof path) {
+    if (snprintf(path, sizeof path, "%s/%s", t->o.out, name) >= (int)sizeof path) {
         fprintf(stderr, "ankle-tune: %s: path too long\n", t->o.out);
         return -1;
     }
@@ -583,34 +577,71 @@ static int remove_validation(const tuner *t)
     return -1;
 }
 
-/* After the run, the base and each seed's best pair walk in every validation
- * case: a change that fits only the trajectories it was tuned on shows there. */
-static int validate(tuner *t)
+/* The validation cases the base profile can take (a push-off scale of a
+ * profile without push-off, or one the device would refuse, is left out),
+ * after the objective's own in k->cases. */
+static void choose_cases(const tuner *t, pair_checks *k)
 {
-    tune_case cases[TUNE_MAX_VALIDATION];
-    const int nc = usable_validation(t, cases), dim = t->space.n;
-    if (nc < t->obj.n_validation && t->dist.rank == 0)
-        printf("ankle-tune: validation: %d push-off case(s) left out: %s cannot take them\n",
-               t->obj.n_validation - nc, t->o.profile);
-    if (nc == 0)
-        return t->dist.rank == 0 ? remove_validation(t) : 0;
-    int who[TUNE_MAX_SEEDS + 2], np = 0;
+    k->n_objective = t->obj.n_cases;
+    memcpy(k->cases, t->obj.cases, sizeof(tune_case) * (size_t)k->n_objective);
+    k->n_validation = 0;
+    for (int c = 0; c < t->obj.n_validation; c++) {
+        const tune_case *v = &t->obj.validation[c];
+        prof_profile p = t->space.profile;
+        prof_error e;
+        int where;
+        if (v->push_off_scale == 1.0 ||
+            push_off_scale_checked(&p, v->push_off_scale, t->space.hw_torque_max_nm, &e, &where) ==
+                PUSH_OFF_SCALED)
+            k->cases[k->n_objective + k->n_validation++] = *v;
+    }
+}
+
+/* The base, each seed's best and the run's best into t->pop and k->who. */
+static void choose_pairs(tuner *t, pair_checks *k)
+{
+    const int dim = t->space.n;
+    k->n_pairs = 0;
     memset(t->pop, 0, sizeof(double) * (size_t)dim);
-    who[np++] = PAIR_BASE;
+    k->who[k->n_pairs++] = PAIR_BASE;
     for (int s = 0; s < t->obj.opt.seeds; s++)
         if (t->seed_best[s].cost != INFINITY) {
-            memcpy(t->pop + (size_t)np * (size_t)dim, t->seed_best[s].z,
+            memcpy(t->pop + (size_t)k->n_pairs * (size_t)dim, t->seed_best[s].z,
                    sizeof(double) * (size_t)dim);
-            who[np++] = s;
+            k->who[k->n_pairs++] = s;
         }
-    memcpy(t->pop + (size_t)np * (size_t)dim, t->best.z, sizeof(double) * (size_t)dim);
-    who[np++] = PAIR_BEST; /* profile.yaml's: it may be an earlier round's */
-    t->case_set = cases, t->n_case_set = nc;
-    const int rc = evaluate_all(t, np);
+    memcpy(t->pop + (size_t)k->n_pairs * (size_t)dim, t->best.z, sizeof(double) * (size_t)dim);
+    k->who[k->n_pairs++] = PAIR_BEST; /* profile.yaml's: it may be an earlier round's */
+}
+
+/* After the run, the base, each seed's best pair and the run's best walk
+ * in each of the objective's cases (cases.csv: each case's measures, where
+ * seeds.csv has their means over the cases) and in every validation case
+ * (validation.csv: a change that fits only the trajectories it was tuned
+ * on shows there). */
+static int check_pairs(tuner *t)
+{
+    static pair_checks k;
+    choose_cases(t, &k);
+    if (k.n_validation < t->obj.n_validation && t->dist.rank == 0)
+        printf("ankle-tune: validation: %d push-off case(s) left out: %s cannot take them\n",
+               t->obj.n_validation - k.n_validation, t->o.profile);
+    choose_pairs(t, &k);
+    t->case_set = k.cases, t->n_case_set = k.n_objective + k.n_validation;
+    const int rc = evaluate_all(t, k.n_pairs);
     t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
     if (rc != 0)
         return -1;
-    return t->dist.rank == 0 ? save_validation(t, cases, nc, who, np) : 0;
+    if (t->dist.rank != 0)
+        return 0;
+    char what[64];
+    snprintf(what, sizeof what, "the objective's %d case(s)", k.n_objective);
+    if (save_case_rows(t, &k, 0, k.n_objective, "cases.csv", what) != 0)
+        return -1;
+    if (k.n_validation == 0)
+        return remove_output(t, "validation.csv");
+    snprintf(what, sizeof what, "validation, %d case(s) the search did not see", k.n_validation);
+    return save_case_rows(t, &k, k.n_objective, k.n_validation, "validation.csv", what);
 }
 
 /* ---- set-up ------------------------------------------------------------------------ */
@@ -706,11 +737,12 @@ static int allocate(tuner *t)
     t->lambda = cmaes_lambda(probe);
     cmaes_free(probe);
     const size_t n = (size_t)t->obj.opt.seeds * (size_t)t->lambda;
-    const size_t pairs = (size_t)t->obj.opt.seeds + 2; /* the validation's: base, seeds, best */
+    const size_t pairs = (size_t)t->obj.opt.seeds + 2; /* the checks': base, seeds, best */
     const size_t rows = n > pairs ? n : pairs;
     t->pop = calloc(rows * (size_t)t->space.n, sizeof(double));
     t->meas = calloc(rows, sizeof(tune_measures));
-    const size_t runs = n * (size_t)t->obj.n_cases, checks = pairs * (size_t)t->obj.n_validation;
+    const size_t runs = n * (size_t)t->obj.n_cases,
+                 checks = pairs * (size_t)(t->obj.n_cases + t->obj.n_validation);
     t->runs = calloc(runs > checks ? runs : checks, sizeof(tune_measures));
     t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
     t->cost = calloc(n, sizeof(double));
@@ -861,13 +893,14 @@ static int tune(tuner *t)
                "rank(s) x %d job(s), %g s per candidate in each of %d case(s); base cost %.4f\n",
                t->obj.name, t->space.n, t->space.n_profile, t->obj.opt.seeds, t->lambda,
                t->dist.size, t->o.jobs, t->obj.evaluation_s, t->obj.n_cases, t->base_cost);
-    if (!t->o.resume && t->dist.rank == 0 && remove_validation(t) != 0)
+    if (!t->o.resume && t->dist.rank == 0 &&
+        (remove_output(t, "cases.csv") != 0 || remove_output(t, "validation.csv") != 0))
         return 1; /* an earlier run's, which a failure of this one would leave */
     if (run_protocol(t) != 0)
         return 1;
     if (t->dist.rank == 0 && save_best(t) != 0) /* a resumed run that had ended ran nothing */
         return 1;
-    if (validate(t) != 0)
+    if (check_pairs(t) != 0)
         return 1;
     if (t->dist.rank != 0 || t->o.no_report)
         return 0;

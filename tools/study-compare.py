@@ -5,8 +5,9 @@
 Usage: tools/study-compare.py OUT [STUDY_CSV]
 
 OUT holds one folder per condition (pass, pow, mc, ijl, rjl, irjl, dynbal)
-with ankle-tune's seeds.csv; each seed's best point of the last round is one
-sample. Prints Markdown: every measure as mean +- SD over the seeds beside
+with ankle-tune's cases.csv (or seeds.csv, from an ankle-tune before it);
+each seed's best point of the last round, in its objective's first case, is
+one sample. Prints Markdown: every measure as mean +- SD over the seeds beside
 the study's figure (sim_plant/analysis/data/study004_results.csv), then the
 checks of issue 13's done-when list, each "holds" or "does not hold" with
 its numbers, and of issue 14's (the tuned variants' terms, the peak
@@ -71,9 +72,26 @@ DIRECTIONS = [
 
 
 def read_seeds(out, cond):
-    path = os.path.join(out, cond, "seeds.csv")
+    """The seeds' bests and the run's best ("best") in seeds.csv's columns, each
+    in its objective's first case: the pair's first row in cases.csv (POW's
+    nominal case; seeds.csv has the means over its push-off cases), or
+    seeds.csv itself for a run without cases.csv."""
+    path = os.path.join(out, cond, "cases.csv")
+    if not os.path.exists(path):
+        path = os.path.join(out, cond, "seeds.csv")
+        with open(path, newline="") as f:
+            return path, list(csv.DictReader(f))
+    rows, seen = [], set()
     with open(path, newline="") as f:
-        return path, list(csv.DictReader(f))
+        for r in csv.DictReader(f):
+            pair = r.pop("pair")
+            if pair == "base" or pair in seen:
+                continue
+            seen.add(pair)
+            for col in ("init_speed_m_s", "push_off_scale", "outcome"):
+                del r[col]
+            rows.append({"seed": pair, **r})
+    return path, rows
 
 
 def tuned_peak_nm(out, cond):

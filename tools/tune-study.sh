@@ -56,7 +56,7 @@ one() { # CONDITION PROFILE WALKER
     fi
     sed -i "/^$1 /d" "$times"
     rm -f "$out/$1/inputs" "$out/$1/after.json" "$out/$1/robustness.csv" "$out/$1/starts.csv" # (a --no-report run writes none)
-    rm -f "$out/$1/validation.csv"
+    rm -f "$out/$1/validation.csv" "$out/$1/cases.csv"
     echo "== $1" >&2
     $tune "profiles/objectives/$1.yaml" --profile "$2" --walker "$3" -o "$out/$1" "${extra[@]}" \
         >"$out/$1.log"
@@ -72,7 +72,8 @@ for c in pow_continued mc ijl rjl irjl dynbal; do
 done
 
 # the table: the tuned point (seeds.csv's "best" row) and the range of the
-# seeds' own bests in the last round; the outcome of the 30 s check run of
+# seeds' own bests in the last round, each in its objective's first case
+# (cases.csv; seeds.csv has the means over POW's three push-off cases); the outcome of the 30 s check run of
 # the tuned pair (after.json); how many of its push-off-scaled runs walked
 # (robustness.csv, beside the base pair's), and of its runs from other
 # starts (starts.csv)
@@ -121,6 +122,17 @@ robust() { # ROBUSTNESS_CSV|STARTS_CSV -> "tuned walked/runs (base walked/runs)"
               else if (!n["tuned"] && !n["base"]) printf "n/a (no push-off pattern)"
               else printf "%d/%d (base %d/%d)", w["tuned"], n["tuned"], w["base"], n["base"] }' "$1"
 }
+tables=$(mktemp -d)
+trap 'rm -rf "$tables"' EXIT
+first_case() { # CONDITION -> a file of seeds.csv's columns: the seeds' bests and the run's best in
+    # the objective's first case (each pair's first row in cases.csv), or seeds.csv without cases.csv
+    local c="$out/$1/cases.csv"
+    [ -f "$c" ] || { printf '%s' "$out/$1/seeds.csv"; return; }
+    awk -F, 'NR == 1 { printf "round,seed"; for (i = 5; i <= NF; i++) printf ",%s", $i; print ""; next }
+        $1 == "base" || seen[$1]++ { next }
+        { printf "0,%s", $1; for (i = 5; i <= NF; i++) printf ",%s", $i; print "" }' "$c" >"$tables/$1.csv"
+    printf '%s' "$tables/$1.csv"
+}
 json() { # FILE KEY -> value
     python3 -c 'import json,sys; v=json.load(open(sys.argv[1])).get(sys.argv[2]); print(v if not isinstance(v,float) else f"{v:.3f}")' "$1" "$2"
 }
@@ -130,7 +142,7 @@ json() { # FILE KEY -> value
     echo "| condition | metabolic J/(kg m) | seeds | intact knee BW | seeds | residual knee BW | seeds | WBAM diff | seeds | peak torque N*m | 30 s check | push-off x0.8..1.2 walked | starts 0.97..1.03 m/s walked | wall s |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     for c in pass pow pow_continued mc ijl rjl irjl dynbal; do
-        s="$out/$c/seeds.csv"
+        s=$(first_case "$c")
         printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" \
             "$(best "$s" metabolic_j_per_kg_m)" "$(range "$s" metabolic_j_per_kg_m)" \
             "$(best "$s" knee_intact_bw)" "$(range "$s" knee_intact_bw)" \
@@ -153,7 +165,7 @@ json() { # FILE KEY -> value
     for ct in mc:metabolic_j_per_kg_m ijl:knee_intact_bw rjl:knee_residual_bw \
         irjl:knee_intact_bw irjl:knee_residual_bw dynbal:wbam_difference; do
         c=${ct%%:*} t=${ct#*:}
-        v="$out/$c/seeds.csv" k="$out/pow_continued/seeds.csv" p="$out/pow/seeds.csv"
+        v=$(first_case "$c") k=$(first_case pow_continued) p=$(first_case pow)
         vv="$out/$c/validation.csv" kv="$out/pow_continued/validation.csv"
         printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" "$t" "$(best "$v" "$t")" \
             "$(range "$v" "$t")" "$(best "$k" "$t")" "$(range "$k" "$t")" \

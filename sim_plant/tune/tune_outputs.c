@@ -233,22 +233,22 @@ int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_
     return file_replace_commit(&r, err, n);
 }
 
-const char *tune_validation_outcome(const tune_measures *m)
+const char *tune_case_outcome(const tune_measures *m)
 {
     return !m->ran ? "not-run" : m->gait ? "walked" : "did-not-walk";
 }
 
-int tune_validation_save(const char *dir, const tune_validation_row *rows, int n_rows, char *err,
-                         size_t n)
+int tune_case_rows_save(const char *dir, const char *name, const tune_case_row *rows, int n_rows,
+                        char *err, size_t n)
 {
     file_replace r;
-    if (csv_begin(&r, dir, "validation.csv",
-                  "pair,init_speed_m_s,push_off_scale,outcome," MEASURE_COLUMNS, err, n) != 0)
+    if (csv_begin(&r, dir, name, "pair,init_speed_m_s,push_off_scale,outcome," MEASURE_COLUMNS, err,
+                  n) != 0)
         return -1;
     for (int i = 0; i < n_rows; i++) {
-        const tune_validation_row *v = &rows[i];
+        const tune_case_row *v = &rows[i];
         fprintf(r.f, "%s,%g,%g,%s,", v->pair, v->init_speed_m_s, v->push_off_scale,
-                tune_validation_outcome(&v->m));
+                tune_case_outcome(&v->m));
         measure_cells(r.f, v->cost, &v->m);
     }
     return file_replace_commit(&r, err, n);

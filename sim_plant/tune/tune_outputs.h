@@ -47,22 +47,23 @@ int tune_seeds_save(const char *dir, int round, int seeds, const uint64_t *seed_
                     const double *costs, const tune_measures *m, double best_cost,
                     const tune_measures *best, char *err, size_t n);
 
-/* One validation run: a pair ("base", or a seed's value) in one case. */
+/* One run of a pair ("base", "best" or a seed's value) in one case. */
 typedef struct {
     char pair[24];
     double init_speed_m_s, push_off_scale; /* as run: the speed the walker started at */
     double cost;                           /* NaN: not run */
     tune_measures m;
-} tune_validation_row;
+} tune_case_row;
 
 /* "walked", "did-not-walk" (a fall, a fault or too few strides) or "not-run"
  * (the SIL refused it: a scaled profile the device would not load). */
-const char *tune_validation_outcome(const tune_measures *m);
+const char *tune_case_outcome(const tune_measures *m);
 
-/* DIR/validation.csv: one line per row, the measures in seeds.csv's columns
- * after pair, init_speed_m_s, push_off_scale and outcome. */
-int tune_validation_save(const char *dir, const tune_validation_row *rows, int n_rows, char *err,
-                         size_t n);
+/* DIR/NAME (ankle-tune's cases.csv and validation.csv): one line per row,
+ * the measures in seeds.csv's columns after pair, init_speed_m_s,
+ * push_off_scale and outcome. */
+int tune_case_rows_save(const char *dir, const char *name, const tune_case_row *rows, int n_rows,
+                        char *err, size_t n);
 
 /* The cost per generation. */
 typedef struct {

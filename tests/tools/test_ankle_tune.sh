@@ -34,6 +34,11 @@ cmp "$tmp/a/seeds.csv" "$tmp/m/seeds.csv" || fail "mpirun and the local run diff
 [ "$(grep -c '^1,[0-9]*,' "$tmp/a/seeds.csv")" -eq 2 ] && [ "$(grep -c '^1,best,' "$tmp/a/seeds.csv")" -eq 1 ] ||
     fail "seeds.csv: not one row per seed and the best: $(cat "$tmp/a/seeds.csv")"
 cmp "$tmp/a/validation.csv" "$tmp/m/validation.csv" || fail "mpirun and the local run differ (validation.csv)"
+cmp "$tmp/a/cases.csv" "$tmp/m/cases.csv" || fail "mpirun and the local run differ (cases.csv)"
+# in the objective's one case each pair costs what the search found
+[ "$(awk -F, 'NR > 2 { printf "%s %s %s ", $1, $5, $7 }' "$tmp/a/cases.csv")" = \
+    "$(awk -F, 'NR > 1 { printf "%s %s %s ", $2, $3, $5 }' "$tmp/a/seeds.csv")" ] ||
+    fail "cases.csv against seeds.csv: $(cat "$tmp/a/cases.csv" "$tmp/a/seeds.csv")"
 
 # each seed's best pair beside the run's best: the seed that kept the lowest cost has its body
 seeds_of() { awk -F, 'NR > 1 && $2 != "best" { print $2 }' "$1/seeds.csv"; }
@@ -122,6 +127,20 @@ mpirun --oversubscribe --mca btl self,vader -np 3 \
     fail "mpirun with cases: $(cat "$tmp/cm.log")"
 cmp "$tmp/c/profile.yaml" "$tmp/cm/profile.yaml" || fail "with cases, mpirun and the local run differ"
 cmp "$tmp/c/seeds.csv" "$tmp/cm/seeds.csv" || fail "with cases, mpirun and the local run differ (seeds.csv)"
+cmp "$tmp/c/cases.csv" "$tmp/cm/cases.csv" || fail "with cases, mpirun and the local run differ (cases.csv)"
+# cases.csv: each pair in each case; seeds.csv's metabolic cost is the mean of a seed's two
+[ "$(sed 1d "$tmp/c/cases.csv" | cut -d, -f1-3 | tr '\n' ' ')" = \
+    "$(for p in base $(seeds_of "$tmp/c") best; do printf '%s,1,1 %s,1.3,1 ' $p $p; done)" ] ||
+    fail "cases.csv's rows: $(cat "$tmp/c/cases.csv")"
+grep -q '^ankle-tune: the objective.s 2 case(s), 10 s each; walked: base [0-2]/2 seed .* best [0-2]/2$' "$tmp/c.log" ||
+    fail "no line for the objective's cases: $(grep case "$tmp/c.log")"
+awk -F, 'FNR == 1 { next } NR == FNR { if ($2 != "best") seeds[$2] = $5; next }
+         ($1 in seeds) { sum[$1] += $7; k[$1]++ }
+         END { for (s in seeds) { d = sum[s] / k[s] - seeds[s]; if (k[s] != 2 || d > 2e-6 || d < -2e-6) exit 1 }
+               exit length(seeds) != 2 }' "$tmp/c/seeds.csv" "$tmp/c/cases.csv" ||
+    fail "seeds.csv's metabolic costs are not the means of cases.csv's: $(cat "$tmp/c/seeds.csv" "$tmp/c/cases.csv")"
+[ "$(awk -F, '$1 == "base" { print $7 }' "$tmp/c/cases.csv" | sort -u | wc -l)" -eq 2 ] ||
+    fail "the base costs the same in both cases: they did not run as labelled"
 [ "$(base_cost "$tmp/c.log")" != "$(base_cost "$tmp/a.log")" ] ||
     fail "the second case did not change the base cost: $(base_cost "$tmp/c.log")"
 $tune "$tmp/one_case.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 1 -o "$tmp/o" >/dev/null

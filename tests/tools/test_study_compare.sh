@@ -95,6 +95,18 @@ sed -i '$s/.*/pow 1 2/' "$tmp/times.txt"
 if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "times.txt 'pow 1 2' accepted"; fi
 grep -qF "times.txt:10: not 'CONDITION SECONDS': pow 1 2" "$tmp/err" || fail "times.txt: $(cat "$tmp/err")"
 rm "$tmp/times.txt" "$tmp"/*/after.json
+# a run with cases: each seed in its objective's first case (cases.csv, here 1 J/(kg m) dearer
+# than seeds.csv's mean), not in its other cases nor the base's
+awk -F, 'NR == 1 { printf "pair,init_speed_m_s,push_off_scale,outcome"; for (i = 3; i <= NF; i++) printf ",%s", $i; print "" }
+    NR == 2 { printf "base,1,1,walked"; for (i = 3; i <= NF; i++) printf ",%s", i == 5 ? 99 : $i; print "" }
+    NR > 1 { for (c = 1; c <= 2; c++) { printf "%s,1,%s,walked", $2, c == 1 ? 1 : 0.9
+                                        for (i = 3; i <= NF; i++) printf ",%s", (i == 5 && c == 1) ? $i + 1 : $i; print "" } }' \
+    "$tmp/pow/seeds.csv" >"$tmp/pow/cases.csv"
+out=$(python3 tools/study-compare.py "$tmp")
+check "POW's metabolic cost at least 12 % below PASS (basal included)" "does not hold" "0.0 % below"
+rm "$tmp/pow/cases.csv"
+out=$(python3 tools/study-compare.py "$tmp")
+check "POW's metabolic cost at least 12 % below PASS (basal included)" "holds" "19.2 % below"
 # with the control, the variants are judged against it: a control as low as
 # MC leaves MC's metabolic change within the spread
 write pow_continued 3.6 2.4 3.9 5.0 4.5 0.08 0.041 0.022   3.7 2.5 4.0 5.0 4.6 0.09 0.041 0.022   3.8 2.6 4.1 5.1 4.7 0.09 0.041 0.022

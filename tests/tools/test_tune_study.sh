@@ -73,6 +73,15 @@ study
 grep -q '^| MC | metabolic_j_per_kg_m | .* | 4.1000..4.3000 | 4.3000..4.5000 | no |$' "$out/summary.md" ||
     fail "MC held out, overlapping: $(grep '^| MC | metabolic' "$out/summary.md")"
 rm "$out/mc/validation.csv" "$out/pow_continued/validation.csv"
+# the seeds in the objective's first case (cases.csv), not seeds.csv's means over the cases
+cp "$out/pow_continued/cases.csv" "$tmp/cases.csv"
+printf '%s\nbase,1,1,walked,1,1,9.0\n701,1,1,walked,1,1,4.5\n701,1,0.9,walked,1,1,1.0\n702,1,1,walked,1,1,4.6\n702,1,0.9,walked,1,1,1.0\nbest,1,1,walked,1,1,4.55\nbest,1,0.9,walked,1,1,1.0\n' "$h" \
+    >"$out/pow_continued/cases.csv"
+study
+grep -q '^| MC | metabolic_j_per_kg_m | [^|]* | [^|]* | 4\.550 | 4\.500\.\.4\.600 |' "$out/summary.md" &&
+    grep -q '^| POW_CONTINUED | 4\.550 | 4\.500\.\.4\.600 |' "$out/summary.md" ||
+    fail "the control in its first case: $(grep '^| MC | metabolic\|^| POW_CONTINUED' "$out/summary.md")"
+cp "$tmp/cases.csv" "$out/pow_continued/cases.csv"
 
 sed -i '/^ijl /d' "$out/times.txt" # as if the run had stopped during IJL
 study

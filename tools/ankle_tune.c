@@ -297,6 +297,26 @@ static int make_dir(const char *dir, char *err, size_t n)
     return -1;
 }
 
+/* DIR/NAME removed, so that no file of an earlier run's is taken for this one's. */
+static int remove_output(const tuner *t, const char *name)
+{
+    char path[1024];
+    if (snprintf(path, sizeof path, "%s/%s", t->o.out, name) >= (int)sizeof path) {
+        fprintf(stderr, "ankle-tune: %s: path too long\n", t->o.out);
+        return -1;
+    }
+    if (unlink(path) == 0 || errno == ENOENT)
+        return 0;
+    fprintf(stderr, "ankle-tune: cannot remove %s: %s\n", path, strerror(errno));
+    return -1;
+}
+
+/* The checks' files, which the run writes again at its end (rank 0). */
+static int remove_checks(const tuner *t)
+{
+    return remove_output(t, "cases.csv") != 0 || remove_output(t, "validation.csv") != 0 ? -1 : 0;
+}
+
 /* An earlier round's (or run's) DIR/seeds/SEED/ folders: only the pairs this
  * round keeps are left to be taken for seeds.csv's (rank 0). */
 static int clear_seed_pairs(const tuner *t)
@@ -490,6 +510,9 @@ static int run_protocol(tuner *t)
     st.round = 0, st.gen_done = 0;
     if (t->o.resume && resume(t, &st) != 0)
         return -1;
+    /* an earlier run's (kept when a resume is refused), which a failure of this one would leave */
+    if (t->dist.rank == 0 && remove_checks(t) != 0)
+        return -1;
     t->round = st.round; /* (a resume with fewer --rounds runs none: its files keep their round) */
     double before = t->o.resume ? st.round_before : t->best.cost;
     for (int round = st.round; round < p->rounds; round++) {
@@ -563,20 +586,6 @@ static int save_case_rows(const tuner *t, const pair_checks *k, int first, int n
     return 0;
 }
 
-/* No such file of an earlier run's is left to be taken for this one's. */
-static int remove_output(const tuner *t, const char *name)
-{
-    char path[1024];
-    if (snprintf(path, sizeof path, "%s/%s", t->o.out, name) >= (int)sizeof path) {
-        fprintf(stderr, "ankle-tune: %s: path too long\n", t->o.out);
-        return -1;
-    }
-    if (unlink(path) == 0 || errno == ENOENT)
-        return 0;
-    fprintf(stderr, "ankle-tune: cannot remove %s: %s\n", path, strerror(errno));
-    return -1;
-}
-
 /* The validation cases the base profile can take (a push-off scale of a
  * profile without push-off, or one the device would refuse, is left out),
  * after the objective's own in k->cases. */
@@ -628,7 +637,7 @@ static int check_pairs(tuner *t)
                t->obj.n_validation - k.n_validation, t->o.profile);
     choose_pairs(t, &k);
     t->case_set = k.cases, t->n_case_set = k.n_objective + k.n_validation;
-    const int rc = evaluate_all(t, k.n_pairs);
+    const int rc = evaluate_all(t, k.n_pairs); /* (its measures over all cases are not used) */
     t->case_set = t->obj.cases, t->n_case_set = t->obj.n_cases;
     if (rc != 0)
         return -1;
@@ -893,9 +902,6 @@ static int tune(tuner *t)
                "rank(s) x %d job(s), %g s per candidate in each of %d case(s); base cost %.4f\n",
                t->obj.name, t->space.n, t->space.n_profile, t->obj.opt.seeds, t->lambda,
                t->dist.size, t->o.jobs, t->obj.evaluation_s, t->obj.n_cases, t->base_cost);
-    if (!t->o.resume && t->dist.rank == 0 &&
-        (remove_output(t, "cases.csv") != 0 || remove_output(t, "validation.csv") != 0))
-        return 1; /* an earlier run's, which a failure of this one would leave */
     if (run_protocol(t) != 0)
         return 1;
     if (t->dist.rank == 0 && save_best(t) != 0) /* a resumed run that had ended ran nothing */

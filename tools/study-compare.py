@@ -74,8 +74,9 @@ DIRECTIONS = [
 def read_seeds(out, cond):
     """The seeds' bests and the run's best ("best") in seeds.csv's columns, each
     in its objective's first case: the pair's first row in cases.csv (POW's
-    nominal case; seeds.csv has the means over its push-off cases), or
-    seeds.csv itself for a run without cases.csv."""
+    nominal case: its measures, whether it walked, its peak torque; seeds.csv
+    has them over all its push-off cases), or seeds.csv itself for a run
+    without cases.csv (an ankle-tune before it)."""
     path = os.path.join(out, cond, "cases.csv")
     if not os.path.exists(path):
         path = os.path.join(out, cond, "seeds.csv")
@@ -95,7 +96,7 @@ def read_seeds(out, cond):
 
 
 def tuned_peak_nm(out, cond):
-    """The tuned pair's peak torque (seeds.csv's best row, which must have walked)."""
+    """The tuned pair's peak torque (the best row, which must have walked)."""
     path, rows = read_seeds(out, cond)
     best = [r for r in rows if r["seed"] == "best" and r["walked"] == "1"]
     if not best:
@@ -321,11 +322,13 @@ def main(argv):
     study = study_rows(argv[2] if len(argv) == 3 else DEFAULT_STUDY)
     data = {c: seeds(out, c) for c in CONDITIONS}
     reference = "pow"
-    if os.path.exists(os.path.join(out, CONTROL, "seeds.csv")):
+    if any(os.path.exists(os.path.join(out, CONTROL, f)) for f in ("cases.csv", "seeds.csv")):
         data[CONTROL] = seeds(out, CONTROL)
         reference = CONTROL
+    read = ", ".join(f"{c} {os.path.basename(read_seeds(out, c)[0])}" for c in data)
     print("The patient against the study: mean +- SD over each condition's seeds "
-          "(each seed's best of the last round; n seeds walked), beside seeds/004.\n")
+          "(each seed's best of the last round, in its objective's first case; n seeds "
+          f"walked), beside seeds/004. Read from: {read}.\n")
     print("\n".join(measures_table(data, study)))
     print("\nIssue 13's done-when list on these numbers:\n")
     print("\n".join(checks_table(data, study)))

@@ -71,10 +71,11 @@ for c in pow_continued mc ijl rjl irjl dynbal; do
     one "$c" "$out/pow/profile.yaml" "$out/pow/walker.yaml"
 done
 
-# the table: the tuned point (seeds.csv's "best" row) and the range of the
-# seeds' own bests in the last round, each in its objective's first case
-# (cases.csv; seeds.csv has the means over POW's three push-off cases); the outcome of the 30 s check run of
-# the tuned pair (after.json); how many of its push-off-scaled runs walked
+# the table: the tuned point (the "best" row) and the range of the seeds'
+# own bests in the last round, each in its objective's first case (cases.csv:
+# POW's nominal case, its measures, whether it walked and its peak torque;
+# seeds.csv has them over POW's three push-off cases); the outcome of the
+# 30 s check run of the tuned pair (after.json); how many of its push-off-scaled runs walked
 # (robustness.csv, beside the base pair's), and of its runs from other
 # starts (starts.csv)
 # (each awk finds its column by the header's name: `k` below)
@@ -130,7 +131,8 @@ first_case() { # CONDITION -> a file of seeds.csv's columns: the seeds' bests an
     [ -f "$c" ] || { printf '%s' "$out/$1/seeds.csv"; return; }
     awk -F, 'NR == 1 { printf "round,seed"; for (i = 5; i <= NF; i++) printf ",%s", $i; print ""; next }
         $1 == "base" || seen[$1]++ { next }
-        { printf "0,%s", $1; for (i = 5; i <= NF; i++) printf ",%s", $i; print "" }' "$c" >"$tables/$1.csv"
+        { printf "-,%s", $1; for (i = 5; i <= NF; i++) printf ",%s", $i; print "" }' "$c" >"$tables/$1.csv" ||
+        { echo "tune-study: cannot read $c" >&2; exit 1; }
     printf '%s' "$tables/$1.csv"
 }
 json() { # FILE KEY -> value

@@ -118,7 +118,7 @@ grep -q "^# Base profile .*, walker set .* with feed-forward excitations (the ob
 
 # cases: every candidate walks in each, and its cost is theirs together; the
 # runs spread over the jobs and the ranks and the result stays the same
-{ cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; } >"$tmp/cases.yaml"
+{ cat $obj; echo 'cases: [{}, {init_speed_m_s: 1.3}]'; echo 'validation: [{init_speed_m_s: 1.3}, {push_off_scale: 1.05}]'; } >"$tmp/cases.yaml"
 { cat $obj; echo 'cases: [{}]'; } >"$tmp/one_case.yaml"
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/c" >"$tmp/c.log"
 grep -q '10 s per candidate in each of 2 case(s)' "$tmp/c.log" || fail "two cases: $(head -n 1 "$tmp/c.log")"
@@ -134,13 +134,18 @@ cmp "$tmp/c/cases.csv" "$tmp/cm/cases.csv" || fail "with cases, mpirun and the l
     fail "cases.csv's rows: $(cat "$tmp/c/cases.csv")"
 grep -q '^ankle-tune: the objective.s 2 case(s), 10 s each; walked: base [0-2]/2 seed .* best [0-2]/2$' "$tmp/c.log" ||
     fail "no line for the objective's cases: $(grep case "$tmp/c.log")"
-awk -F, 'FNR == 1 { next } NR == FNR { if ($2 != "best") seeds[$2] = $5; next }
+awk -F, 'FNR == 1 { next } NR == FNR { if ($2 != "best") { seeds[$2] = $5; n++ }; next }
          ($1 in seeds) { sum[$1] += $7; k[$1]++ }
          END { for (s in seeds) { d = sum[s] / k[s] - seeds[s]; if (k[s] != 2 || d > 2e-6 || d < -2e-6) exit 1 }
-               exit length(seeds) != 2 }' "$tmp/c/seeds.csv" "$tmp/c/cases.csv" ||
+               exit n != 2 }' "$tmp/c/seeds.csv" "$tmp/c/cases.csv" ||
     fail "seeds.csv's metabolic costs are not the means of cases.csv's: $(cat "$tmp/c/seeds.csv" "$tmp/c/cases.csv")"
-[ "$(awk -F, '$1 == "base" { print $7 }' "$tmp/c/cases.csv" | sort -u | wc -l)" -eq 2 ] ||
-    fail "the base costs the same in both cases: they did not run as labelled"
+base_in() { grep "^base,$2," "$1/cases.csv" | cut -d, -f6-; } # its measures (the cost's weights are the run's)
+[ "$(base_in "$tmp/c" 1,1)" = "$(base_in "$tmp/a" 1,1)" ] && [ "$(base_in "$tmp/c" 1,1)" != "$(base_in "$tmp/c" 1.3,1)" ] ||
+    fail "the base's runs are not labelled with their cases: $(grep '^base,' "$tmp/c/cases.csv" "$tmp/a/cases.csv")"
+# a validation case that is one of the objective's: each pair's run again, the same numbers
+[ "$(grep ',1\.3,1,' "$tmp/c/validation.csv")" = "$(grep ',1\.3,1,' "$tmp/c/cases.csv")" ] &&
+    [ "$(grep -c ',1,1\.05,' "$tmp/c/validation.csv")" -eq 4 ] ||
+    fail "validation.csv against cases.csv: $(cat "$tmp/c/validation.csv" "$tmp/c/cases.csv")"
 [ "$(base_cost "$tmp/c.log")" != "$(base_cost "$tmp/a.log")" ] ||
     fail "the second case did not change the base cost: $(base_cost "$tmp/c.log")"
 $tune "$tmp/one_case.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 1 -o "$tmp/o" >/dev/null
@@ -149,6 +154,7 @@ cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "cases: [{}] is not the defaul
 { cat "$tmp/one_case.yaml"; echo 'validation: []'; } >"$tmp/no_validation.yaml"
 $tune "$tmp/no_validation.yaml" "${base[@]}" "${small[@]}" --generations 2 -o "$tmp/o" --resume >"$tmp/o.log"
 [ ! -e "$tmp/o/validation.csv" ] && ! grep -q validation "$tmp/o.log" || fail "validation: [] left a validation"
+cmp "$tmp/a/cases.csv" "$tmp/o/cases.csv" || fail "the resumed run without validation: another cases.csv"
 cmp "$tmp/a/seeds.csv" "$tmp/o/seeds.csv" || fail "the resumed run without validation differs"
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 1 --jobs 2 -o "$tmp/cr" >/dev/null
 $tune "$tmp/cases.yaml" "${base[@]}" "${small[@]}" --generations 2 --jobs 2 -o "$tmp/cr" --resume >/dev/null
@@ -156,6 +162,7 @@ cmp "$tmp/c/seeds.csv" "$tmp/cr/seeds.csv" || fail "with cases, the resumed run 
 st=0; $tune $obj "${base[@]}" "${small[@]}" --generations 3 -o "$tmp/c" --resume >/dev/null 2>"$tmp/err" || st=$?
 [ $st -ne 0 ] && grep -q 'state.tune: written for another' "$tmp/err" ||
     fail "a state written with two cases resumed with one: exit $st $(cat "$tmp/err")"
+cmp "$tmp/c/cases.csv" "$tmp/cm/cases.csv" || fail "a refused resume did not keep the run's cases.csv"
 { cat $obj; echo 'cases: [{push_off_scale: 1.2}]'; } >"$tmp/scaled.yaml"
 st=0; $tune "$tmp/scaled.yaml" --profile profiles/pass.yaml --walker sim_plant/walker/params/walker_pass.yaml \
     "${small[@]}" --generations 1 -o "$tmp/s" >/dev/null 2>"$tmp/err" || st=$?

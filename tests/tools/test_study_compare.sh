@@ -103,6 +103,7 @@ awk -F, 'NR == 1 { printf "pair,init_speed_m_s,push_off_scale,outcome"; for (i =
                                         for (i = 3; i <= NF; i++) printf ",%s", (i == 5 && c == 1) ? $i + 1 : $i; print "" } }' \
     "$tmp/pow/seeds.csv" >"$tmp/pow/cases.csv"
 out=$(python3 tools/study-compare.py "$tmp")
+grep -qF "Read from: pass seeds.csv, pow cases.csv, mc seeds.csv," <<<"$out" || fail "the files read: $(head -n 1 <<<"$out")"
 check "POW's metabolic cost at least 12 % below PASS (basal included)" "does not hold" "0.0 % below"
 rm "$tmp/pow/cases.csv"
 out=$(python3 tools/study-compare.py "$tmp")

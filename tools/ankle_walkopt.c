@@ -36,6 +36,7 @@
 #include "firmware/host/file_replace.h"
 #include "firmware/host/profile_yaml.h"
 #include "firmware/device.h"
+#include "firmware/profile_bin.h"
 #include "sim_plant/analysis/push_off.h"
 #include "sim_plant/sil/sil.h"
 #include "sim_plant/walker/walker_params.h"
@@ -66,7 +67,7 @@ static const char usage[] =
     "Each number moves by --std-factor of its value plus 0.01 per unit of sigma (1), but a\n"
     "feed-forward pattern's start, rise and fall by --ff-timing-step cycles (0.02) and\n"
     "its peak by --ff-peak-step (0.05), so a pattern of peak 0 moves. --resume needs the\n"
-    "options of the run it continues (its state holds the optimiser, not the steps).\n"
+    "options, initial set and steps of the run it continues (--generations may grow).\n"
     "Exit status: 0 done, 1 a file could not be read or written, 2 usage.\n";
 
 #define MAX_JOBS        64 /* worker processes at once */
@@ -222,24 +223,82 @@ static int evaluate_all(const opts *o, const problem *pb, const double *pop, int
 /* Far above the largest walker state: WALKER_PARAMS_MAX_VECTOR (780) parameters give C
  * and B 2 x 780^2 hex floats, about 27 MB. */
 #define STATE_MAX_BYTES (64u << 20)
+/* The state's first line: the search it belongs to (search_fingerprint), then cmaes_save's. */
+#define STATE_HEAD     "ankle-walkopt state, search "
+#define STATE_HEAD_LEN (sizeof STATE_HEAD - 1 + 9) /* "xxxxxxxx\n" */
 
-/* The optimiser state: a regular file, read whole, then checked by cmaes_load. */
-static cmaes *load_state(const char *path)
+static size_t append_values(char *buf, size_t n, size_t at, const double *v, int count)
+{
+    for (int k = 0; k < count && at < n; k++)
+        at += (size_t)snprintf(buf + at, n - at, "|%a", v[k]);
+    return at < n ? at : n - 1;
+}
+
+/* What a resumed run must share with the run that wrote the state: every
+ * option but --generations, --jobs and the files written, and the initial
+ * point and steps (so the --init set's numbers), as exact hex floats. The
+ * profile is named, not read. */
+static uint32_t search_fingerprint(const opts *o, const problem *pb)
+{
+    static char text[4 * 4096 + (2 * WALKER_PARAMS_MAX_VECTOR + 2 * MAX_LIST_VALUES) * 32];
+    const int head =
+        snprintf(text, sizeof text, "%s|%s|%llu|%d|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%d",
+                 o->init, o->profile, (unsigned long long)o->seed, o->pop, o->duration_s, o->v_lo,
+                 o->v_hi, o->std_factor, o->kin_weight, o->grf_weight, o->ff_timing_step_cycles,
+                 o->ff_peak_step, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual,
+                 o->w_wbam, o->sensor_noise, o->split_legs);
+    size_t at = head < 0 ? 0 : (size_t)head < sizeof text ? (size_t)head : sizeof text - 1;
+    at = append_values(text, sizeof text, at, o->scales.v, o->scales.n);
+    at = append_values(text, sizeof text, at, o->speeds.v, o->speeds.n);
+    at = append_values(text, sizeof text, at, pb->x0, pb->n);
+    at = append_values(text, sizeof text, at, pb->std, pb->n);
+    return prof_crc32((const uint8_t *)text, at);
+}
+
+/* The search a state's first line names; -1 when it has none. */
+static int state_search(const char *buf, size_t len, uint32_t *search)
+{
+    unsigned v;
+    char end;
+    if (len < STATE_HEAD_LEN || memcmp(buf, STATE_HEAD, sizeof STATE_HEAD - 1) != 0 ||
+        sscanf(buf + sizeof STATE_HEAD - 1, "%8x%c", &v, &end) != 2 || end != '\n')
+        return -1;
+    *search = v;
+    return 0;
+}
+
+/* The optimiser state of the search fingerprinted `search`: a regular file, read
+ * whole, its first line checked, the rest by cmaes_load. */
+static cmaes *load_state(const char *path, uint32_t search)
 {
     char *buf, why[256];
     size_t len;
+    uint32_t written;
     if (file_read_regular(path, STATE_MAX_BYTES, &buf, &len, why, sizeof why) != 0) {
         fprintf(stderr, "ankle-walkopt: cannot resume from %s: %s\n", path, why);
         return NULL;
     }
-    FILE *f = len > 0 ? fmemopen(buf, len, "r") : NULL;
-    cmaes *c = f ? cmaes_load(f) : NULL;
-    if (f)
-        fclose(f);
-    free(buf);
-    if (!c)
-        fprintf(stderr, "ankle-walkopt: cannot resume from %s: not a valid optimiser state\n",
+    cmaes *c = NULL;
+    if (state_search(buf, len, &written) != 0)
+        fprintf(stderr,
+                "ankle-walkopt: cannot resume from %s: no '" STATE_HEAD
+                "' line (not a state, or one of an older ankle-walkopt)\n",
                 path);
+    else if (written != search)
+        fprintf(stderr,
+                "ankle-walkopt: cannot resume from %s: written for another search (other "
+                "options than --generations and --jobs, another --init set or other steps)\n",
+                path);
+    else {
+        FILE *f = fmemopen(buf + STATE_HEAD_LEN, len - STATE_HEAD_LEN, "r");
+        c = f ? cmaes_load(f) : NULL;
+        if (f)
+            fclose(f);
+        if (!c)
+            fprintf(stderr, "ankle-walkopt: cannot resume from %s: not a valid optimiser state\n",
+                    path);
+    }
+    free(buf);
     return c;
 }
 
@@ -249,14 +308,15 @@ static int cmp(const void *a, const void *b)
     return isnan(x) ? 1 : isnan(y) ? -1 : (x > y) - (x < y);
 }
 
-/* The optimiser state to path, replaced atomically (an interrupt never leaves half a file);
- * 0, or -1 with "cannot write PATH: REASON" in err. */
-static int save_state(const cmaes *c, const char *path, char *err, size_t n)
+/* The optimiser state of the search fingerprinted `search` to path, replaced
+ * atomically (an interrupt never leaves half a file); 0, or -1 with "cannot
+ * write PATH: REASON" in err. */
+static int save_state(const cmaes *c, uint32_t search, const char *path, char *err, size_t n)
 {
     file_replace r;
     if (file_replace_begin(&r, path, err, n) != 0)
         return -1;
-    if (cmaes_save(c, r.f) != 0) {
+    if (fprintf(r.f, STATE_HEAD "%08x\n", (unsigned)search) < 0 || cmaes_save(c, r.f) != 0) {
         file_replace_abort(&r);
         snprintf(err, n, "cannot write %s: write error", path);
         return -1;
@@ -421,7 +481,7 @@ static cmaes *start_optimiser(const opts *o, const problem *pb)
         const double z0[WALKER_PARAMS_MAX_VECTOR] = {0};
         return cmaes_new(pb->n, z0, 1.0, o->pop, o->seed);
     }
-    cmaes *c = load_state(o->state);
+    cmaes *c = load_state(o->state, search_fingerprint(o, pb));
     if (c && cmaes_dim(c) != pb->n) {
         fprintf(stderr, "ankle-walkopt: %s has %d parameters, %s has %d\n", o->state, cmaes_dim(c),
                 o->init, pb->n);
@@ -532,7 +592,7 @@ static int save_result(const walkopt *w)
              o->kin_weight, o->grf_weight, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual,
              o->w_wbam, scales, speeds, noise, o->split_legs ? " --split-legs" : "");
     if (walker_params_save(o->out, &set, header, err, sizeof err) != 0 ||
-        save_state(w->c, o->state, err, sizeof err) != 0) {
+        save_state(w->c, search_fingerprint(o, &w->pb), o->state, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-walkopt: %s\n", err);
         return -1;
     }

@@ -22,6 +22,21 @@ $opt "${common[@]}" --generations 1 --jobs 2 -o "$tmp/c.yaml" >/dev/null
 $opt "${common[@]}" --generations 3 --jobs 2 -o "$tmp/c.yaml" --resume >/dev/null
 cmp -s <(grep -v '^#' "$tmp/a.yaml") <(grep -v '^#' "$tmp/c.yaml") || fail "resumed run differs"
 cmp -s "$tmp/a.yaml.cmaes" "$tmp/c.yaml.cmaes" || fail "resumed optimiser state differs"
+# a resume refuses the state of another search, and leaves it as it was
+cp "$tmp/c.yaml.cmaes" "$tmp/c.state"
+refused() { # OPTIONS... -> exit 1 and the reason, the state untouched
+    local st=0
+    $opt "${common[@]}" --generations 4 -o "$tmp/c.yaml" --resume "$@" >/dev/null 2>"$tmp/err" || st=$?
+    [ $st -eq 1 ] && grep -q "cannot resume from $tmp/c.yaml.cmaes: written for another search" "$tmp/err" &&
+        cmp -s "$tmp/c.yaml.cmaes" "$tmp/c.state" || fail "resumed with $*: exit $st $(cat "$tmp/err")"
+}
+refused --kin-weight 0.123
+refused --std-factor 0.06
+refused --init sim_plant/walker/params/walker_pow.yaml
+sed 1d "$tmp/c.state" >"$tmp/old.cmaes" # as an older ankle-walkopt wrote it
+st=0; $opt "${common[@]}" --generations 4 --state "$tmp/old.cmaes" -o "$tmp/c.yaml" --resume >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q "no 'ankle-walkopt state, search ' line" "$tmp/err" ||
+    fail "a state without its search line: exit $st $(cat "$tmp/err")"
 
 # a different seed explores differently
 $opt "${common[@]}" --generations 3 --seed 10 -o "$tmp/d.yaml" >/dev/null
@@ -98,6 +113,9 @@ awk -v s="$(ff_start "$tmp/fft.yaml")" -v b="$(ff_start "$tmp/ff0.3.yaml")" \
     'BEGIN { exit !(s != "" && b != "" && (s - 0.5)^2 < 1e-6 && (b - 0.5)^2 > 1e-6) }' ||
     fail "feed-forward start after one generation: $(ff_start "$tmp/fft.yaml") with step 0.0001, $(ff_start "$tmp/ff0.3.yaml") with 0.02"
 ! grep -q -- '--ff-' "$tmp/u.yaml" || fail "the steps of patterns the set has not are in its header"
+st=0; $opt "${walking[@]}" --init "$tmp/ff.yaml" --generations 2 --jobs 2 --ff-peak-step 0.3001 -o "$tmp/ff0.3.yaml" --resume \
+    >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q "written for another search" "$tmp/err" || fail "resumed with another feed-forward step: exit $st $(cat "$tmp/err")"
 # a passive foot has no push-off to scale: refused before any candidate runs
 if $opt --init sim_plant/walker/params/walker_pass.yaml --profile profiles/pass.yaml -o "$tmp/p.yaml" \
     --push-off-scales 0.8,1.2 2>"$tmp/err"; then fail "scales on a passive profile accepted"; fi

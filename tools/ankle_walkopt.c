@@ -25,6 +25,7 @@
  * when push-off, speed or its senses change is no patient to tune a profile
  * against.
  */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -67,7 +68,8 @@ static const char usage[] =
     "Each number moves by --std-factor of its value plus 0.01 per unit of sigma (1), but a\n"
     "feed-forward pattern's start, rise and fall by --ff-timing-step cycles (0.02) and\n"
     "its peak by --ff-peak-step (0.05), so a pattern of peak 0 moves. --resume needs the\n"
-    "options, initial set and steps of the run it continues (--generations may grow).\n"
+    "options, initial set, steps and profile file of the run it continues (--generations\n"
+    "and --jobs may change).\n"
     "Exit status: 0 done, 1 a file could not be read or written, 2 usage.\n";
 
 #define MAX_JOBS        64 /* worker processes at once */
@@ -105,6 +107,7 @@ typedef struct {
     problem pb;
     cmaes *c;
     int lambda;
+    uint32_t search;             /* search_fingerprint's, in the state's first line */
     double *pop, *cost, *sorted; /* a generation's candidates, their costs, the costs in order */
     struct timespec t0;
 } walkopt;
@@ -227,43 +230,70 @@ static int evaluate_all(const opts *o, const problem *pb, const double *pop, int
 #define STATE_HEAD     "ankle-walkopt state, search "
 #define STATE_HEAD_LEN (sizeof STATE_HEAD - 1 + 9) /* "xxxxxxxx\n" */
 
-static size_t append_values(char *buf, size_t n, size_t at, const double *v, int count)
+static void write_values(FILE *f, const char *what, const double *v, int count)
 {
-    for (int k = 0; k < count && at < n; k++)
-        at += (size_t)snprintf(buf + at, n - at, "|%a", v[k]);
-    return at < n ? at : n - 1;
+    fprintf(f, "%s %d:", what, count);
+    for (int k = 0; k < count; k++)
+        fprintf(f, " %.17g", v[k]);
+    fputc('\n', f);
+}
+
+/* The text search_fingerprint takes the CRC of; 0, or -1 on a write error. */
+static int write_search(FILE *f, const opts *o, const problem *pb, const char *prof, size_t len)
+{
+    fprintf(f,
+            "seed %llu duration %.17g speed %.17g:%.17g kin %.17g grf %.17g effort %.17g "
+            "knee %.17g %.17g wbam %.17g noise %.17g\n",
+            (unsigned long long)o->seed, o->duration_s, o->v_lo, o->v_hi, o->kin_weight,
+            o->grf_weight, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual, o->w_wbam,
+            o->sensor_noise);
+    write_values(f, "push-off scales", o->scales.v, o->scales.n);
+    write_values(f, "starting speeds", o->speeds.v, o->speeds.n);
+    write_values(f, "steps", pb->std, pb->n);
+    if (walker_params_write(f, &pb->base, NULL) != 0 || fwrite(prof, 1, len, f) != len)
+        return -1;
+    return 0;
 }
 
 /* What a resumed run must share with the run that wrote the state: every
- * option but --generations, --jobs and the files written, and the initial
- * point and steps (so the --init set's numbers), as exact hex floats. The
- * profile is named, not read. */
-static uint32_t search_fingerprint(const opts *o, const problem *pb)
+ * option but --generations, --jobs, --pop (checked against the state's),
+ * -o and --state; the initial set as it is searched (after --split-legs)
+ * and its numbers' steps; the profile file's bytes. 0, or -1 after saying
+ * why. */
+static int search_fingerprint(const opts *o, const problem *pb, uint32_t *search)
 {
-    static char text[4 * 4096 + (2 * WALKER_PARAMS_MAX_VECTOR + 2 * MAX_LIST_VALUES) * 32];
-    const int head =
-        snprintf(text, sizeof text, "%s|%s|%llu|%d|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%a|%d",
-                 o->init, o->profile, (unsigned long long)o->seed, o->pop, o->duration_s, o->v_lo,
-                 o->v_hi, o->std_factor, o->kin_weight, o->grf_weight, o->ff_timing_step_cycles,
-                 o->ff_peak_step, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual,
-                 o->w_wbam, o->sensor_noise, o->split_legs);
-    size_t at = head < 0 ? 0 : (size_t)head < sizeof text ? (size_t)head : sizeof text - 1;
-    at = append_values(text, sizeof text, at, o->scales.v, o->scales.n);
-    at = append_values(text, sizeof text, at, o->speeds.v, o->speeds.n);
-    at = append_values(text, sizeof text, at, pb->x0, pb->n);
-    at = append_values(text, sizeof text, at, pb->std, pb->n);
-    return prof_crc32((const uint8_t *)text, at);
+    char *prof, *text = NULL, why[256];
+    size_t prof_len, len = 0;
+    if (file_read_regular(o->profile, PROF_YAML_MAX_BYTES, &prof, &prof_len, why, sizeof why) !=
+        0) {
+        fprintf(stderr, "ankle-walkopt: %s: %s\n", o->profile, why);
+        return -1;
+    }
+    FILE *f = open_memstream(&text, &len);
+    const int bad = !f || write_search(f, o, pb, prof, prof_len) != 0;
+    if ((f && fclose(f) != 0) || bad) {
+        fprintf(stderr, "ankle-walkopt: out of memory\n");
+        free(prof);
+        free(text);
+        return -1;
+    }
+    *search = prof_crc32((const uint8_t *)text, len);
+    free(prof);
+    free(text);
+    return 0;
 }
 
 /* The search a state's first line names; -1 when it has none. */
 static int state_search(const char *buf, size_t len, uint32_t *search)
 {
-    unsigned v;
-    char end;
+    const char *hex = buf + sizeof STATE_HEAD - 1;
     if (len < STATE_HEAD_LEN || memcmp(buf, STATE_HEAD, sizeof STATE_HEAD - 1) != 0 ||
-        sscanf(buf + sizeof STATE_HEAD - 1, "%8x%c", &v, &end) != 2 || end != '\n')
+        buf[STATE_HEAD_LEN - 1] != '\n')
         return -1;
-    *search = v;
+    for (int k = 0; k < 8; k++)
+        if (!isxdigit((unsigned char)hex[k]))
+            return -1;
+    *search = (uint32_t)strtoul(hex, NULL, 16);
     return 0;
 }
 
@@ -474,17 +504,26 @@ static int load_initial(walkopt *w)
     return 0;
 }
 
-/* Resumed from the state file, or new around the initial set; NULL after saying why. */
-static cmaes *start_optimiser(const opts *o, const problem *pb)
+/* Resumed from the state file of the search fingerprinted `search`, or new
+ * around the initial set; NULL after saying why. */
+static cmaes *start_optimiser(const opts *o, const problem *pb, uint32_t search)
 {
     if (!o->resume) {
         const double z0[WALKER_PARAMS_MAX_VECTOR] = {0};
         return cmaes_new(pb->n, z0, 1.0, o->pop, o->seed);
     }
-    cmaes *c = load_state(o->state, search_fingerprint(o, pb));
+    cmaes *c = load_state(o->state, search);
     if (c && cmaes_dim(c) != pb->n) {
         fprintf(stderr, "ankle-walkopt: %s has %d parameters, %s has %d\n", o->state, cmaes_dim(c),
                 o->init, pb->n);
+        cmaes_free(c);
+        return NULL;
+    }
+    if (c && o->pop != 0 && o->pop != cmaes_lambda(c)) {
+        fprintf(stderr,
+                "ankle-walkopt: cannot resume from %s: its search has %d candidates a "
+                "generation, --pop says %d\n",
+                o->state, cmaes_lambda(c), o->pop);
         cmaes_free(c);
         return NULL;
     }
@@ -533,7 +572,8 @@ static int set_up(walkopt *w)
         snprintf(w->state_path, sizeof w->state_path, "%s.cmaes", w->o.out);
         w->o.state = w->state_path;
     }
-    if (load_initial(w) != 0 || !(w->c = start_optimiser(&w->o, &w->pb)))
+    if (load_initial(w) != 0 || search_fingerprint(&w->o, &w->pb, &w->search) != 0 ||
+        !(w->c = start_optimiser(&w->o, &w->pb, w->search)))
         return -1;
     w->lambda = cmaes_lambda(w->c);
     const size_t lambda = (size_t)w->lambda;
@@ -583,16 +623,17 @@ static int save_result(const walkopt *w)
     snprintf(header, sizeof header,
              "Walker parameters found by ankle-walkopt (generation %d, cost %.4f).\n"
              "Reproduce: build/ankle-walkopt --init %s -o %s --profile %s --seed %llu\n"
-             "  --generations %d --pop %d --duration %g --speed %g:%g --std-factor %g%s\n"
-             "  --kin-weight %g --grf-weight %g --w-effort %g --w-knee-intact %g "
-             "--w-knee-residual %g\n"
-             "  --w-wbam %g%s%s%s%s (any --jobs)",
+             "  --generations %d --pop %d --duration %.15g --speed %.15g:%.15g --std-factor "
+             "%.15g%s\n"
+             "  --kin-weight %.15g --grf-weight %.15g --w-effort %.15g --w-knee-intact %.15g "
+             "--w-knee-residual %.15g\n"
+             "  --w-wbam %.15g%s%s%s%s (any --jobs)",
              cmaes_generation(w->c), best, o->init, o->out, o->profile, (unsigned long long)o->seed,
              o->generations, w->lambda, o->duration_s, o->v_lo, o->v_hi, o->std_factor, ff,
              o->kin_weight, o->grf_weight, o->w_effort_extra, o->w_knee_intact, o->w_knee_residual,
              o->w_wbam, scales, speeds, noise, o->split_legs ? " --split-legs" : "");
     if (walker_params_save(o->out, &set, header, err, sizeof err) != 0 ||
-        save_state(w->c, search_fingerprint(o, &w->pb), o->state, err, sizeof err) != 0) {
+        save_state(w->c, w->search, o->state, err, sizeof err) != 0) {
         fprintf(stderr, "ankle-walkopt: %s\n", err);
         return -1;
     }

@@ -30,12 +30,44 @@ refused() { # OPTIONS... -> exit 1 and the reason, the state untouched
     [ $st -eq 1 ] && grep -q "cannot resume from $tmp/c.yaml.cmaes: written for another search" "$tmp/err" &&
         cmp -s "$tmp/c.yaml.cmaes" "$tmp/c.state" || fail "resumed with $*: exit $st $(cat "$tmp/err")"
 }
-refused --kin-weight 0.123
-refused --std-factor 0.06
-refused --init sim_plant/walker/params/walker_pow.yaml
+for other in "--seed 8" "--duration 3" "--speed 1.1:1.4" "--std-factor 0.06" "--kin-weight 0.123" \
+    "--grf-weight 2" "--w-effort 1" "--w-knee-intact 1" "--w-knee-residual 1" "--w-wbam 1" \
+    "--push-off-scales 0.9" "--init-speeds 1.1" "--push-off-scales 0.9,1.1" "--sensor-noise 1" "--split-legs" \
+    "--init sim_plant/walker/params/walker_pow.yaml"; do
+    # shellcheck disable=SC2086 # each is an option and its value
+    refused $other
+done
+# an edited set (a number outside the searched vector) or profile at the same path is another search
+sed 's/^  liftoff_threshold: .*/  liftoff_threshold: -0.9/' sim_plant/walker/params/walker.yaml >"$tmp/edited.yaml"
+cmp -s "$tmp/edited.yaml" sim_plant/walker/params/walker.yaml && fail "the set was not edited"
+cp sim_plant/walker/params/walker.yaml "$tmp/set.yaml"
+cp profiles/pow.yaml "$tmp/prof.yaml"
+mine=(--init "$tmp/set.yaml" --profile "$tmp/prof.yaml" --duration 2 --pop 6 --seed 9 -o "$tmp/e.yaml")
+$opt "${mine[@]}" --generations 1 >/dev/null
+cp "$tmp/e.yaml.cmaes" "$tmp/e.state"
+cp "$tmp/edited.yaml" "$tmp/set.yaml"
+st=0; $opt "${mine[@]}" --generations 2 --resume >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q "written for another search" "$tmp/err" && cmp -s "$tmp/e.yaml.cmaes" "$tmp/e.state" ||
+    fail "resumed with an edited set: exit $st $(cat "$tmp/err")"
+cp sim_plant/walker/params/walker.yaml "$tmp/set.yaml"
+sed -i 's/^name: .*/name: "POW edited"/' "$tmp/prof.yaml" && build/ankle-profile sign "$tmp/prof.yaml" >/dev/null
+st=0; $opt "${mine[@]}" --generations 2 --resume >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q "written for another search" "$tmp/err" || fail "resumed with an edited profile: exit $st $(cat "$tmp/err")"
+cp profiles/pow.yaml "$tmp/prof.yaml"
+$opt "${mine[@]}" --generations 2 --resume >/dev/null || fail "the same set and profile again: not resumed"
+# --pop: the default is the state's, another is refused
+nopop=(--init sim_plant/walker/params/walker.yaml --profile profiles/pow.yaml --duration 2 --seed 9 -o "$tmp/pop.yaml")
+$opt "${nopop[@]}" --generations 1 >/dev/null
+lambda=$(sed -n 's/.* --pop \([0-9]*\) .*/\1/p' "$tmp/pop.yaml")
+$opt "${nopop[@]}" --generations 2 --pop "$lambda" --resume >/dev/null || fail "--pop $lambda: the state's, refused"
+$opt "${nopop[@]}" --generations 3 --resume >/dev/null || fail "no --pop: refused"
+st=0; $opt "${nopop[@]}" --generations 4 --pop 7 --resume >/dev/null 2>"$tmp/err" || st=$?
+[ $st -eq 1 ] && grep -q "its search has $lambda candidates a generation, --pop says 7" "$tmp/err" ||
+    fail "--pop 7 on a state of $lambda: exit $st $(cat "$tmp/err")"
 sed 1d "$tmp/c.state" >"$tmp/old.cmaes" # as an older ankle-walkopt wrote it
+cp "$tmp/old.cmaes" "$tmp/old.state"
 st=0; $opt "${common[@]}" --generations 4 --state "$tmp/old.cmaes" -o "$tmp/c.yaml" --resume >/dev/null 2>"$tmp/err" || st=$?
-[ $st -eq 1 ] && grep -q "no 'ankle-walkopt state, search ' line" "$tmp/err" ||
+[ $st -eq 1 ] && grep -q "no 'ankle-walkopt state, search ' line" "$tmp/err" && cmp -s "$tmp/old.cmaes" "$tmp/old.state" ||
     fail "a state without its search line: exit $st $(cat "$tmp/err")"
 
 # a different seed explores differently
@@ -116,6 +148,8 @@ awk -v s="$(ff_start "$tmp/fft.yaml")" -v b="$(ff_start "$tmp/ff0.3.yaml")" \
 st=0; $opt "${walking[@]}" --init "$tmp/ff.yaml" --generations 2 --jobs 2 --ff-peak-step 0.3001 -o "$tmp/ff0.3.yaml" --resume \
     >/dev/null 2>"$tmp/err" || st=$?
 [ $st -eq 1 ] && grep -q "written for another search" "$tmp/err" || fail "resumed with another feed-forward step: exit $st $(cat "$tmp/err")"
+$opt "${walking[@]}" --init "$tmp/ff.yaml" --generations 2 --jobs 2 --ff-peak-step 0.3 -o "$tmp/ff0.3.yaml" --resume >/dev/null ||
+    fail "the same feed-forward step: not resumed"
 # a passive foot has no push-off to scale: refused before any candidate runs
 if $opt --init sim_plant/walker/params/walker_pass.yaml --profile profiles/pass.yaml -o "$tmp/p.yaml" \
     --push-off-scales 0.8,1.2 2>"$tmp/err"; then fail "scales on a passive profile accepted"; fi

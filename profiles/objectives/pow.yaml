@@ -3,8 +3,9 @@
 # the terms and how they are scaled: profiles/objectives/README.md. Not the
 # study's: every candidate also walks with its push-off scaled by 0.9 and 1.1
 # (cases, for a pair that walks when the device's push-off varies, issue 13's
-# robustness), and its measures are the three walks' means; the variants' searches
-# move from it (profiles/objectives/README.md, "The shipped chain").
+# robustness), and its cost is the three walks' together (seeds.csv; cases.csv has
+# each walk's, the nominal one first); the variants' searches move from it
+# (profiles/objectives/README.md, "The shipped chain").
 format: 1
 name: "POW"
 description: "the powered ankle tracking able-bodied gait: patterns, PD law and the patient's control"

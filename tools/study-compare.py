@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 """The simulated patient against the study (seeds/004), from a tune study.
 
-Usage: tools/study-compare.py OUT [STUDY_CSV]
+Usage: tools/study-compare.py OUT [MORE_OUT...] [--study STUDY_CSV]
 
 OUT holds one folder per condition (pass, pow, mc, ijl, rjl, irjl, dynbal)
 with ankle-tune's cases.csv (or seeds.csv, from an ankle-tune before it);
@@ -14,13 +14,24 @@ its numbers, and of issue 14's (the tuned variants' terms, the peak
 torques, the 30 s checks in OUT/C/after.json, the wall time of each run in
 OUT/times.txt; "not measured" where a file is missing). A difference
 between two conditions is called only where the seeds' ranges do not
-overlap; otherwise it is "within the spread". Each
+overlap; otherwise it is "within the spread". Beside it, an exact one-sided
+permutation test of the difference of the means (every split of the
+pooled seeds into two groups of their sizes; with 3 seeds against 3 the
+smallest p is 1/20, which is the range rule). MORE_OUT are replications
+(OUT2/C: condition C run again from the same tuned POW with a --seed set
+apart from every other run's): their seeds join OUT's in every condition
+they have (a seed value in two is refused:
+the same stream twice); the tuned pairs, their 30 s checks and the times
+are OUT's. Each
 variant is judged against the control (OUT/pow_continued: POW's objective
 run from the tuned POW with the variants' search, so the extra generations
 alone move it too) when there is one, else against POW.
 """
+import argparse
 import csv
+import itertools
 import json
+import math
 import os
 import statistics
 import sys
@@ -28,6 +39,7 @@ import sys
 CONDITIONS = ["pass", "pow", "mc", "ijl", "rjl", "irjl", "dynbal"]
 CONTROL = "pow_continued"
 POWERED = [c for c in CONDITIONS if c != "pass"]
+MAX_SPLITS = 1_000_000  # the permutation test's splits, at most (C(n + m, n))
 PEAK_TORQUE_NM = (104.0, 127.0)  # the study's peak ankle torques (issue 14)
 CHECK_S = 30.0  # every tuned profile walks this long (issue 14)
 WALL_LIMIT_S = 15 * 60  # one condition's tuning on this machine (issue 14)
@@ -104,8 +116,8 @@ def tuned_peak_nm(out, cond):
     return float(best[0]["peak_torque_nm"])
 
 
-def seeds(out, cond):
-    """The last round's seed rows that walked, as dicts of floats."""
+def seed_rows(out, cond):
+    """{seed: its row as floats} of the last round's seeds that walked."""
     path, rows = read_seeds(out, cond)
     rows = [r for r in rows if r["seed"] != "best" and r["walked"] == "1"]
     if not rows:
@@ -114,7 +126,22 @@ def seeds(out, cond):
     if missing:
         raise SystemExit(f"study-compare: {path}: no column {', '.join(missing)} "
                          "(written by an older ankle-tune)")
-    return [{k: float(v) for k, v in r.items() if k not in ("seed",)} for r in rows]
+    return {r["seed"]: {k: float(v) for k, v in r.items() if k != "seed"} for r in rows}
+
+
+def seeds(outs, cond):
+    """The seeds of cond in the first OUT and in every other that has it, as dicts of floats."""
+    pooled = seed_rows(outs[0], cond)
+    for out in outs[1:]:
+        if not os.path.isdir(os.path.join(out, cond)):
+            continue
+        more = seed_rows(out, cond)
+        twice = sorted(set(pooled) & set(more))
+        if twice:
+            raise SystemExit(f"study-compare: {out}/{cond}: seed {twice[0]} is in an earlier OUT too "
+                             "(the same stream twice)")
+        pooled.update(more)
+    return list(pooled.values())
 
 
 def values(rows, measure):
@@ -128,6 +155,27 @@ def mean_sd(xs):
 def fmt(xs, digits):
     m, s = mean_sd(xs)
     return f"{m:.{digits}f} +- {s:.{digits}f}"
+
+
+def permutation_p(a, b, side):
+    """The exact one-sided p of mean(a) - mean(b) being this far below (side -1)
+    or above (+1) zero: the share of all splits of a + b into groups of their
+    sizes whose difference is at least as far; None beyond MAX_SPLITS."""
+    pooled, n = a + b, len(a)
+    if math.comb(len(pooled), n) > MAX_SPLITS:
+        return None
+    total, seen = sum(pooled), statistics.fmean(a) - statistics.fmean(b)
+    hits = splits = 0
+    for group in itertools.combinations(pooled, n):
+        d = sum(group) / n - (total - sum(group)) / len(b)
+        hits += side * (d - seen) >= -1e-12 * (1.0 + abs(seen))
+        splits += 1
+    return hits / splits
+
+
+def p_text(a, b, side):
+    p = permutation_p(a, b, side)
+    return "n/a (too many splits)" if p is None else f"{p:.3f}"
 
 
 def direction(a, b):
@@ -218,7 +266,9 @@ def own_terms_rows(data, reference):
     name = "the control's" if reference == CONTROL else "POW's"
     for c, cols, label in OWN_TERMS:
         ok = all(direction(values(data[c], col), values(data[reference], col)) == -1 for col in cols)
-        numbers = "; ".join(against(data, c, reference, col) for col in cols)
+        numbers = "; ".join(against(data, c, reference, col) + ", p "
+                            + p_text(values(data[c], col), values(data[reference], col), -1)
+                            for col in cols)
         yield check(f"{label} below {name}, beyond the spread", ok, numbers)
     others = [c for c in CONDITIONS if c != "dynbal"]
     lowest = min(others, key=lambda c: min(values(data[c], "wbam_difference")))
@@ -305,27 +355,38 @@ def tuning_table(data, reference, out):
 
 def directions_table(data, reference):
     name = "the control" if reference == CONTROL else "POW (no control run)"
-    lines = [f"| variant | measure | study vs POW | here vs {name} (seeds' ranges) | matching |",
-             "|---|---|---|---|---|"]
+    lines = [f"| variant | measure | study vs POW | here vs {name} (seeds' ranges) | matching | "
+             "p, the study's direction |", "|---|---|---|---|---|---|"]
     for c, col, want in DIRECTIONS:
-        got = direction(values(data[c], col), values(data[reference], col))
+        a, b = values(data[c], col), values(data[reference], col)
+        got = direction(a, b)
         word = {-1: "lower", 1: "higher", 0: "within the spread"}
         match = "yes" if got == want else ("not called" if got == 0 else "no")
-        lines.append(f"| {c.upper()} | {col} | {word[want]} | {word[got]} | {match} |")
+        lines.append(f"| {c.upper()} | {col} | {word[want]} | {word[got]} | {match} | "
+                     f"{p_text(a, b, want)} |")
     return lines
 
 
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog="study-compare.py", description=__doc__.strip().splitlines()[0])
+    ap.add_argument("outs", nargs="+", metavar="OUT", help="a tune study's folder, then replications")
+    ap.add_argument("--study", default=DEFAULT_STUDY, metavar="STUDY_CSV",
+                    help="the study's figures (default: %(default)s)")
+    return ap.parse_args(argv[1:])
+
+
 def main(argv):
-    if len(argv) not in (2, 3):
-        raise SystemExit(__doc__.strip().splitlines()[2])
-    out = argv[1]
-    study = study_rows(argv[2] if len(argv) == 3 else DEFAULT_STUDY)
-    data = {c: seeds(out, c) for c in CONDITIONS}
+    args = parse_args(argv)
+    outs, out = args.outs, args.outs[0]
+    study = study_rows(args.study)
+    data = {c: seeds(outs, c) for c in CONDITIONS}
     reference = "pow"
     if any(os.path.exists(os.path.join(out, CONTROL, f)) for f in ("cases.csv", "seeds.csv")):
-        data[CONTROL] = seeds(out, CONTROL)
+        data[CONTROL] = seeds(outs, CONTROL)
         reference = CONTROL
     read = ", ".join(f"{c} {os.path.basename(read_seeds(out, c)[0])}" for c in data)
+    if len(outs) > 1:
+        read += f"; seeds also from {', '.join(outs[1:])}"
     print("The patient against the study: mean +- SD over each condition's seeds "
           "(each seed's best of the last round, in its objective's first case; n seeds "
           f"walked), beside seeds/004. Read from: {read}.\n")

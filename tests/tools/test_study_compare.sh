@@ -51,11 +51,29 @@ dir DYNBAL wbam_difference lower yes
 dir DYNBAL metabolic_j_per_kg_m "within the spread" "not called"
 grep -qF "| here vs POW (no control run) (seeds' ranges) |" <<<"$out" || fail "no control: not said"
 # issue 14's list: each variant's own terms, DynBal's WBAM the lowest, the peaks, the 30 s checks, the times
-check "MC's metabolic cost below POW's, beyond the spread" "holds" "3.600..3.800 against 4.100..4.300"
-check "IJL's intact knee peak below POW's, beyond the spread" "holds" "3.000..3.200 against 3.900..4.100"
-check "RJL's residual knee peak below POW's, beyond the spread" "holds" "4.000..4.200 against 5.000..5.100"
+# (3 seeds against 3 all below: the most extreme of the 20 splits, p = 1/20)
+check "MC's metabolic cost below POW's, beyond the spread" "holds" "3.600..3.800 against 4.100..4.300, p 0.050"
+check "IJL's intact knee peak below POW's, beyond the spread" "holds" "3.000..3.200 against 3.900..4.100, p 0.050"
+check "RJL's residual knee peak below POW's, beyond the spread" "holds" "4.000..4.200 against 5.000..5.100, p 0.050"
 check "IRJL's intact and residual knee peaks below POW's, beyond the spread" "holds" \
-    "3.000..3.200 against 3.900..4.100; 4.000..4.200 against 5.000..5.100"
+    "3.000..3.200 against 3.900..4.100, p 0.050; 4.000..4.200 against 5.000..5.100, p 0.050"
+grep -qF "| MC | metabolic_j_per_kg_m | lower | lower | yes | 0.050 |" <<<"$out" || fail "MC's p: $(grep -F '| MC |' <<<"$out")"
+grep -qF "| DYNBAL | metabolic_j_per_kg_m | higher | within the spread | not called | 0.700 |" <<<"$out" ||
+    fail "DynBal's metabolic p (the study's direction, higher): $(grep -F '| DYNBAL | metabolic' <<<"$out")"
+cmp -s <(python3 tools/study-compare.py "$tmp" --study sim_plant/analysis/data/study004_results.csv) <(echo "$out") ||
+    fail "--study with the default file gives another output"
+# a replication's seeds join OUT's: MC's three more overlap POW's, so MC no longer holds (n 6)
+rep=$tmp/rep
+mkdir -p "$rep/mc"
+{ head -n 1 "$tmp/mc/seeds.csv"; sed -n '2,4p' "$tmp/pow/seeds.csv" | sed 's/^2,\([123]\),/2,1\1,/'; } >"$rep/mc/seeds.csv"
+out2=$(python3 tools/study-compare.py "$tmp" "$rep")
+grep -qF "| MC | 6 | 3.950 +- 0.288 |" <<<"$out2" || fail "pooled MC row: $(grep -F '| MC | 6' <<<"$out2")"
+grep -F "MC's metabolic cost below POW's" <<<"$out2" | grep -qF "| does not hold | 3.600..4.300 against 4.100..4.300, p 0.167 |" ||
+    fail "pooled MC check: $(grep -F "MC's metabolic" <<<"$out2")"
+grep -qF "; seeds also from $rep" <<<"$out2" || fail "the replication is not named"
+sed -i 's/^2,11,/2,1,/' "$rep/mc/seeds.csv"
+if python3 tools/study-compare.py "$tmp" "$rep" >/dev/null 2>"$tmp/err"; then fail "a seed in both OUTs accepted"; fi
+grep -qF "$rep/mc: seed 1 is in an earlier OUT too" "$tmp/err" || fail "a seed twice: $(cat "$tmp/err")"
 dyn="DynBal's WBAM range difference the smallest of the seven conditions, beyond the spread"
 check "$dyn" "holds" "0.0075..0.0080 against the lowest of the others, IJL's 0.0110..0.0110"
 peaks="the powered conditions' tuned peak torques (mean per-stride peak) within 104..127 N*m"
@@ -66,7 +84,7 @@ check "each tuning run (7) under 15 minutes" "not measured" "no times.txt"
 sed -i '2,4s/^\(2,[123],1,1,[0-9.]*,[0-9.]*,\)4\.[012],/\15.2,/' "$tmp/irjl/seeds.csv"
 out=$(python3 tools/study-compare.py "$tmp")
 check "IRJL's intact and residual knee peaks below POW's, beyond the spread" "does not hold" \
-    "3.000..3.200 against 3.900..4.100; 5.200..5.200 against 5.000..5.100"
+    "3.000..3.200 against 3.900..4.100, p 0.050; 5.200..5.200 against 5.000..5.100, p 1.000"
 sed -i 's/^2,best,0.5,1,9,9,9,9,9,9,1.3,110,/2,best,0.5,1,9,9,9,9,9,9,1.3,127.5,/' "$tmp/ijl/seeds.csv"
 sed -i '2s/,0\.012,4\.5,/,0.005,4.5,/' "$tmp/mc/seeds.csv" # MC's first seed: a WBAM difference below DynBal's
 for c in pass pow mc ijl rjl irjl; do echo '{"outcome": "walked", "sim_s": 30.0}' >"$tmp/$c/after.json"; done
@@ -115,7 +133,7 @@ out=$(python3 tools/study-compare.py "$tmp")
 grep -qF "| here vs the control (seeds' ranges) |" <<<"$out" || fail "control: not used"
 dir MC metabolic_j_per_kg_m "within the spread" "not called"
 check "MC's metabolic cost below the control's, beyond the spread" "does not hold" \
-    "3.600..3.800 against 3.600..3.800 (POW's 4.100..4.300)"
+    "3.600..3.800 against 3.600..3.800 (POW's 4.100..4.300), p 0.700"
 dir IJL knee_intact_bw lower yes
 rm -r "$tmp/pow_continued"
 out=$(python3 tools/study-compare.py "$tmp")

@@ -14,15 +14,16 @@ its numbers, and of issue 14's (the tuned variants' terms, the peak
 torques, the 30 s checks in OUT/C/after.json, the wall time of each run in
 OUT/times.txt; "not measured" where a file is missing). A difference
 between two conditions is called only where the seeds' ranges do not
-overlap; otherwise it is "within the spread". Beside it, an exact one-sided
-permutation test of the difference of the means (every split of the
-pooled seeds into two groups of their sizes; with 3 seeds against 3 the
-smallest p is 1/20, which is the range rule). MORE_OUT are replications
-(OUT2/C: condition C run again from the same tuned POW with a --seed set
-apart from every other run's): their seeds join OUT's in every condition
-they have (a seed value in two is refused:
-the same stream twice); the tuned pairs, their 30 s checks and the times
-are OUT's. Each
+overlap; otherwise it is "within the spread". Beside it, a one-sided
+permutation test of the difference of the means, the seeds taken as
+independent (every split of both conditions' seeds into two groups of
+their sizes, or MAX_SPLITS random ones beyond that; with 3 seeds against
+3 the smallest p is 1/20, which is the range rule; no correction for the
+number of rows). MORE_OUT are replications (OUT2/C: condition C run again
+from the same tuned POW with a --seed set apart from every other run's;
+nothing checks that they are): their seeds join OUT's in every condition
+they have (a seed value in two is refused); the tuned pairs, their 30 s
+checks and the times are OUT's. Each
 variant is judged against the control (OUT/pow_continued: POW's objective
 run from the tuned POW with the variants' search, so the extra generations
 alone move it too) when there is one, else against POW.
@@ -33,13 +34,14 @@ import itertools
 import json
 import math
 import os
+import random
 import statistics
 import sys
 
 CONDITIONS = ["pass", "pow", "mc", "ijl", "rjl", "irjl", "dynbal"]
 CONTROL = "pow_continued"
 POWERED = [c for c in CONDITIONS if c != "pass"]
-MAX_SPLITS = 1_000_000  # the permutation test's splits, at most (C(n + m, n))
+MAX_SPLITS = 200_000  # the permutation test's splits, at most (C(n + m, n)); beyond, as many random
 PEAK_TORQUE_NM = (104.0, 127.0)  # the study's peak ankle torques (issue 14)
 CHECK_S = 30.0  # every tuned profile walks this long (issue 14)
 WALL_LIMIT_S = 15 * 60  # one condition's tuning on this machine (issue 14)
@@ -139,9 +141,17 @@ def seeds(outs, cond):
         twice = sorted(set(pooled) & set(more))
         if twice:
             raise SystemExit(f"study-compare: {out}/{cond}: seed {twice[0]} is in an earlier OUT too "
-                             "(the same stream twice)")
+                             "(a replication needs first seeds of its own)")
         pooled.update(more)
     return list(pooled.values())
+
+
+def check_replications(outs):
+    """Every OUT after the first a folder with at least one condition's."""
+    for out in outs[1:]:
+        if not any(os.path.isdir(os.path.join(out, c)) for c in CONDITIONS + [CONTROL]):
+            raise SystemExit(f"study-compare: {out}: not a folder of conditions (pow, mc, ..., "
+                             f"{CONTROL}) to take more seeds from")
 
 
 def values(rows, measure):
@@ -158,24 +168,27 @@ def fmt(xs, digits):
 
 
 def permutation_p(a, b, side):
-    """The exact one-sided p of mean(a) - mean(b) being this far below (side -1)
-    or above (+1) zero: the share of all splits of a + b into groups of their
-    sizes whose difference is at least as far; None beyond MAX_SPLITS."""
+    """The one-sided p of mean(a) - mean(b) being this far below (side -1) or
+    above (+1) zero, the seeds taken as independent: the share of the splits
+    of a + b into groups of their sizes whose difference is at least as far
+    (ties count). Every split up to MAX_SPLITS, else MAX_SPLITS random ones
+    (a fixed stream) and (hits + 1) / (splits + 1). (p, sampled)."""
     pooled, n = a + b, len(a)
-    if math.comb(len(pooled), n) > MAX_SPLITS:
-        return None
-    total, seen = sum(pooled), statistics.fmean(a) - statistics.fmean(b)
-    hits = splits = 0
-    for group in itertools.combinations(pooled, n):
-        d = sum(group) / n - (total - sum(group)) / len(b)
-        hits += side * (d - seen) >= -1e-12 * (1.0 + abs(seen))
-        splits += 1
-    return hits / splits
+    # the difference of the means grows with the group's sum: compare sums
+    seen, slack = math.fsum(a), 1e-9 * math.fsum(abs(x) for x in pooled)
+    def farther(group):
+        return side * (math.fsum(group) - seen) >= -slack
+    if math.comb(len(pooled), n) <= MAX_SPLITS:
+        hits = [farther(g) for g in itertools.combinations(pooled, n)]
+        return sum(hits) / len(hits), False
+    rng = random.Random(0)
+    hits = sum(farther(rng.sample(pooled, n)) for _ in range(MAX_SPLITS))
+    return (hits + 1) / (MAX_SPLITS + 1), True
 
 
 def p_text(a, b, side):
-    p = permutation_p(a, b, side)
-    return "n/a (too many splits)" if p is None else f"{p:.3f}"
+    p, sampled = permutation_p(a, b, side)
+    return f"{p:.3f}" + (f" (of {MAX_SPLITS} random splits)" if sampled else "")
 
 
 def direction(a, b):
@@ -347,10 +360,13 @@ def wall_row(out, reference):
     return check(name, times[slowest] < WALL_LIMIT_S, f"the longest {slowest.upper()} {times[slowest]:.0f} s")
 
 
-def tuning_table(data, reference, out):
+def tuning_table(data, reference, out, pooled):
     lines = ["| issue 14 asks | result | measured |", "|---|---|---|"]
     lines += own_terms_rows(data, reference)
-    return lines + [peaks_row(out), walks_row(out), wall_row(out, reference)]
+    runs = [peaks_row(out), walks_row(out), wall_row(out, reference)]
+    if pooled:  # the tuned pairs, their checks and times are OUT's alone
+        runs = [r.replace("| ", f"| {out}'s runs: ", 1) for r in runs]
+    return lines + runs
 
 
 def directions_table(data, reference):
@@ -379,6 +395,7 @@ def main(argv):
     args = parse_args(argv)
     outs, out = args.outs, args.outs[0]
     study = study_rows(args.study)
+    check_replications(outs)
     data = {c: seeds(outs, c) for c in CONDITIONS}
     reference = "pow"
     if any(os.path.exists(os.path.join(out, CONTROL, f)) for f in ("cases.csv", "seeds.csv")):
@@ -398,7 +415,7 @@ def main(argv):
     print("\n".join(directions_table(data, reference)))
     print("\nIssue 14's done-when list on these numbers (the variants against "
           + ("the control" if reference == CONTROL else "POW, no control run") + "):\n")
-    print("\n".join(tuning_table(data, reference, out)))
+    print("\n".join(tuning_table(data, reference, out, len(outs) > 1)))
 
 
 if __name__ == "__main__":

@@ -71,6 +71,13 @@ grep -qF "| MC | 6 | 3.950 +- 0.288 |" <<<"$out2" || fail "pooled MC row: $(grep
 grep -F "MC's metabolic cost below POW's" <<<"$out2" | grep -qF "| does not hold | 3.600..4.300 against 4.100..4.300, p 0.167 |" ||
     fail "pooled MC check: $(grep -F "MC's metabolic" <<<"$out2")"
 grep -qF "; seeds also from $rep" <<<"$out2" || fail "the replication is not named"
+grep -qF "| $tmp's runs: every tuned profile walks 30 s |" <<<"$out2" || fail "pooled: the runs' rows are not OUT's: $out2"
+if python3 tools/study-compare.py "$tmp" "$tmp/no-such" >/dev/null 2>"$tmp/err"; then fail "a replication that is not a folder accepted"; fi
+grep -qF "$tmp/no-such: not a folder of conditions" "$tmp/err" || fail "no folder: $(cat "$tmp/err")"
+# beyond MAX_SPLITS the splits are sampled: 13 against 13 all below
+sampled=$(python3 -c 'import importlib.util as u; s = u.spec_from_file_location("c", "tools/study-compare.py"); m = u.module_from_spec(s); s.loader.exec_module(m)
+print(m.p_text([float(i) for i in range(13)], [float(i + 13) for i in range(13)], -1), m.p_text([1.0, 2.0], [3.0, 4.0], +1))')
+[ "$sampled" = "0.000 (of 200000 random splits) 1.000" ] || fail "sampled splits: $sampled"
 sed -i 's/^2,11,/2,1,/' "$rep/mc/seeds.csv"
 if python3 tools/study-compare.py "$tmp" "$rep" >/dev/null 2>"$tmp/err"; then fail "a seed in both OUTs accepted"; fi
 grep -qF "$rep/mc: seed 1 is in an earlier OUT too" "$tmp/err" || fail "a seed twice: $(cat "$tmp/err")"
@@ -142,6 +149,9 @@ sed -i 's/^2,\([123]\),1,1,4\.\([123]\),/2,\1,1,1,5.\2,/' "$tmp/pow/seeds.csv"
 out=$(python3 tools/study-compare.py "$tmp")
 check "POW's metabolic cost at least 12 % below PASS (basal included)" "does not hold" "0.0 % below"
 dir MC metabolic_j_per_kg_m lower yes
+# DynBal's cost below POW's where the study's is above: p of "higher" is 1, not 1/20
+grep -qF "| DYNBAL | metabolic_j_per_kg_m | higher | lower | no | 1.000 |" <<<"$out" ||
+    fail "DynBal's p the other way: $(grep -F '| DYNBAL | metabolic' <<<"$out")"
 sed -i '/^2,best,/d' "$tmp/rjl/seeds.csv"
 if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "a seeds.csv without its best row accepted"; fi
 grep -q "rjl/seeds.csv: no best row that walked" "$tmp/err" || fail "no best row: $(cat "$tmp/err")"

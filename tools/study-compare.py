@@ -55,6 +55,8 @@ DEFAULT_STUDY = os.path.join(HERE, "..", "sim_plant", "analysis", "data", "study
 MEASURES = [  # seeds.csv column, heading, digits
     ("metabolic_j_per_kg_m", "metabolic J/(kg m)", 3),
     ("metabolic_net_j_per_kg_m", "without basal", 3),
+    ("metabolic_uchida2016_j_per_kg_m", "Uchida 2016 J/(kg m)", 3),
+    ("metabolic_uchida2016_net_j_per_kg_m", "without basal", 3),
     ("knee_intact_bw", "intact knee BW", 2),
     ("knee_residual_bw", "residual knee BW", 2),
     ("kinematics_deg", "kinematics RMSE deg", 2),
@@ -243,7 +245,9 @@ def checks_table(data, study):
     m = {c: {col: statistics.fmean(values(data[c], col)) for col, _, _ in MEASURES} for c in data}
     lines = ["| issue 13 asks | result | measured |", "|---|---|---|"]
     for col, need, label in [("metabolic_j_per_kg_m", 12.0, "basal included"),
-                             ("metabolic_net_j_per_kg_m", 15.0, "without basal")]:
+                             ("metabolic_net_j_per_kg_m", 15.0, "without basal"),
+                             ("metabolic_uchida2016_j_per_kg_m", 12.0, "Uchida 2016, basal included"),
+                             ("metabolic_uchida2016_net_j_per_kg_m", 15.0, "Uchida 2016, without basal")]:
         below = 100.0 * (1.0 - m["pow"][col] / m["pass"][col])
         lines.append(check(f"POW's metabolic cost at least {need:.0f} % below PASS ({label})",
                            below >= need, f"{below:.1f} % below"))

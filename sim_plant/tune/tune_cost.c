@@ -42,6 +42,8 @@ void tune_measure(const tune_objective *o, const sil_result *r, bool ran, double
     m->term[TUNE_T_TILT] = p->pelvis_tilt_mean_abs_deg;
     m->term[TUNE_T_PERIODICITY] = 100.0 * p->stride_time_cv;
     m->metabolic_net_j_per_kg_m = p->metabolic_cost_net_j_per_kg_m;
+    m->metabolic_uchida2016_j_per_kg_m = p->metabolic_cost_uchida2016_j_per_kg_m;
+    m->metabolic_uchida2016_net_j_per_kg_m = p->metabolic_cost_uchida2016_net_j_per_kg_m;
     m->wbam_first_half = p->wbam_range_first_half;
     m->wbam_second_half = p->wbam_range_second_half;
     m->peak_torque_nm = r->peak_torque_nm;
@@ -70,6 +72,8 @@ void tune_measures_combine(const tune_measures *each, int n, tune_measures *out)
             fmax(out->net_work_most_j_per_stride, m->net_work_most_j_per_stride);
         out->walking_speed_m_s += m->walking_speed_m_s;
         out->metabolic_net_j_per_kg_m += m->metabolic_net_j_per_kg_m;
+        out->metabolic_uchida2016_j_per_kg_m += m->metabolic_uchida2016_j_per_kg_m;
+        out->metabolic_uchida2016_net_j_per_kg_m += m->metabolic_uchida2016_net_j_per_kg_m;
         out->wbam_first_half += m->wbam_first_half;
         out->wbam_second_half += m->wbam_second_half;
     }
@@ -81,6 +85,8 @@ void tune_measures_combine(const tune_measures *each, int n, tune_measures *out)
     out->net_work_j_per_stride /= n;
     out->walking_speed_m_s /= n;
     out->metabolic_net_j_per_kg_m /= n;
+    out->metabolic_uchida2016_j_per_kg_m /= n;
+    out->metabolic_uchida2016_net_j_per_kg_m /= n;
     out->wbam_first_half /= n;
     out->wbam_second_half /= n;
 }

@@ -192,18 +192,20 @@ int tune_save_walker(const char *dir, const walker_params_set *w, const tune_pro
     "cost,walked,metabolic_j_per_kg_m,knee_intact_bw,knee_residual_bw,wbam_difference,"            \
     "kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,net_work_j_per_stride,"                        \
     "metabolic_net_j_per_kg_m,wbam_first_half,wbam_second_half,tracking_error,pelvis_tilt_deg,"    \
-    "stride_time_cv_pct\n"
+    "stride_time_cv_pct,metabolic_uchida2016_j_per_kg_m,metabolic_uchida2016_net_j_per_kg_m\n"
 
 /* The MEASURE_COLUMNS of one point, and the line's end. */
 static void measure_cells(FILE *f, double cost, const tune_measures *q)
 {
     fprintf(f,
-            "%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f\n",
+            "%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,"
+            "%.6f,%.6f\n",
             cost, q->gait ? 1 : 0, q->term[TUNE_T_METABOLIC], q->term[TUNE_T_KNEE_INTACT],
             q->term[TUNE_T_KNEE_RESIDUAL], q->term[TUNE_T_WBAM], q->term[TUNE_T_KINEMATICS],
             q->term[TUNE_T_GRF], q->walking_speed_m_s, q->peak_torque_nm, q->net_work_j_per_stride,
             q->metabolic_net_j_per_kg_m, q->wbam_first_half, q->wbam_second_half,
-            q->term[TUNE_T_TRACKING], q->term[TUNE_T_TILT], q->term[TUNE_T_PERIODICITY]);
+            q->term[TUNE_T_TRACKING], q->term[TUNE_T_TILT], q->term[TUNE_T_PERIODICITY],
+            q->metabolic_uchida2016_j_per_kg_m, q->metabolic_uchida2016_net_j_per_kg_m);
 }
 
 /* DIR/file begun (replaced atomically at file_replace_commit) with its header line. */

@@ -134,11 +134,18 @@ cmp "$tmp/c/cases.csv" "$tmp/cm/cases.csv" || fail "with cases, mpirun and the l
     fail "cases.csv's rows: $(cat "$tmp/c/cases.csv")"
 grep -q '^ankle-tune: the objective.s 2 case(s), 10 s each; walked: base [0-2]/2 seed .* best [0-2]/2$' "$tmp/c.log" ||
     fail "no line for the objective's cases: $(grep case "$tmp/c.log")"
-awk -F, 'FNR == 1 { next } NR == FNR { if ($2 != "best") { seeds[$2] = $5; n++ }; next }
-         ($1 in seeds) { sum[$1] += $7; k[$1]++ }
-         END { for (s in seeds) { d = sum[s] / k[s] - seeds[s]; if (k[s] != 2 || d > 2e-6 || d < -2e-6) exit 1 }
+# (Wang 2012's and Uchida 2016's: seeds.csv's columns 5 and 20, cases.csv's 7 and 22)
+[ "$(head -n 1 "$tmp/c/seeds.csv" | cut -d, -f5,20,21)" = \
+    "metabolic_j_per_kg_m,metabolic_uchida2016_j_per_kg_m,metabolic_uchida2016_net_j_per_kg_m" ] ||
+    fail "seeds.csv's metabolic columns: $(head -n 1 "$tmp/c/seeds.csv")"
+for cols in 5:7 20:22; do
+    awk -F, -v s_col="${cols%:*}" -v c_col="${cols#*:}" 'FNR == 1 { next }
+         NR == FNR { if ($2 != "best") { seeds[$2] = $s_col; n++ }; next }
+         ($1 in seeds) { sum[$1] += $c_col; k[$1]++ }
+         END { for (s in seeds) { d = sum[s] / k[s] - seeds[s]; if (k[s] != 2 || d > 2e-6 || d < -2e-6 || seeds[s] <= 0) exit 1 }
                exit n != 2 }' "$tmp/c/seeds.csv" "$tmp/c/cases.csv" ||
-    fail "seeds.csv's metabolic costs are not the means of cases.csv's: $(cat "$tmp/c/seeds.csv" "$tmp/c/cases.csv")"
+        fail "seeds.csv's metabolic costs (columns $cols) are not the means of cases.csv's: $(cat "$tmp/c/seeds.csv" "$tmp/c/cases.csv")"
+done
 base_in() { grep "^base,$2," "$1/cases.csv" | cut -d, -f6-; } # its measures (the cost's weights are the run's)
 [ "$(base_in "$tmp/c" 1,1)" = "$(base_in "$tmp/a" 1,1)" ] && [ "$(base_in "$tmp/c" 1,1)" != "$(base_in "$tmp/c" 1.3,1)" ] ||
     fail "the base's runs are not labelled with their cases: $(grep '^base,' "$tmp/c/cases.csv" "$tmp/a/cases.csv")"

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/../.."
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-head="round,seed,cost,walked,metabolic_j_per_kg_m,knee_intact_bw,knee_residual_bw,wbam_difference,kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,net_work_j_per_stride,metabolic_net_j_per_kg_m,wbam_first_half,wbam_second_half,tracking_error,pelvis_tilt_deg"
+head="round,seed,cost,walked,metabolic_j_per_kg_m,knee_intact_bw,knee_residual_bw,wbam_difference,kinematics_deg,grf_bw,speed_m_s,peak_torque_nm,net_work_j_per_stride,metabolic_net_j_per_kg_m,wbam_first_half,wbam_second_half,tracking_error,pelvis_tilt_deg,metabolic_uchida2016_j_per_kg_m,metabolic_uchida2016_net_j_per_kg_m"
 # CONDITION, then per seed: metabolic net knee_i knee_r kin grf w1 w2
 write() {
     local c=$1; shift
@@ -16,10 +16,10 @@ write() {
     echo "$head" >"$tmp/$c/seeds.csv"
     local k=1
     while [ $# -gt 0 ]; do
-        echo "2,$k,1,1,$1,$3,$4,$(awk -v a="$7" -v b="$8" 'BEGIN{print a-b}'),$5,$6,1.3,110,10,$2,$7,$8,1,5" >>"$tmp/$c/seeds.csv"
+        echo "2,$k,1,1,$1,$3,$4,$(awk -v a="$7" -v b="$8" 'BEGIN{print a-b}'),$5,$6,1.3,110,10,$2,$7,$8,1,5,$(awk -v m="$1" 'BEGIN{print m-0.4}'),$(awk -v m="$2" 'BEGIN{print m-0.2}')" >>"$tmp/$c/seeds.csv"
         shift 8; k=$((k + 1))
     done
-    echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5" >>"$tmp/$c/seeds.csv" # only its peak torque is read
+    echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5,9,9" >>"$tmp/$c/seeds.csv" # only its peak torque is read
 }
 #       metabolic net   knee_i knee_r kin  grf   w1    w2
 write pass 5.0 3.8 5.0 5.0 4.0 0.05 0.068 0.042   5.2 4.0 5.2 5.1 4.2 0.05 0.068 0.042   5.4 4.2 5.4 5.2 4.4 0.05 0.068 0.042
@@ -33,10 +33,13 @@ out=$(python3 tools/study-compare.py "$tmp")
 row() { grep "^| $1 |" <<<"$out"; }
 # PASS: mean 5.2, SD 0.2; +23.8 % against POW's 4.2; the study's +36.1
 row PASS | grep -qF '| PASS | 3 | 5.200 +- 0.200 | +23.8 | +36.0 |' || fail "PASS row: $(row PASS)"
+row PASS | grep -qF '| 4.000 +- 0.200 | 4.800 +- 0.200 | 3.800 +- 0.200 |' || fail "PASS's costs without basal and Uchida 2016's: $(row PASS)"
 row MC | grep -qF '| 3.700 +- 0.100 | -11.9 | -7.8 |' || fail "MC row: $(row MC)"
 check() { grep -F "| $1" <<<"$out" | grep -qF "| $2 | $3 |" || fail "check '$1': $(grep -F "| $1" <<<"$out")"; }
 check "POW's metabolic cost at least 12 % below PASS (basal included)" "holds" "19.2 % below"
 check "POW's metabolic cost at least 15 % below PASS (without basal)" "holds" "25.0 % below"
+check "POW's metabolic cost at least 12 % below PASS (Uchida 2016, basal included)" "holds" "20.8 % below"
+check "POW's metabolic cost at least 15 % below PASS (Uchida 2016, without basal)" "holds" "26.3 % below"
 check "PASS's intact knee peak at least 1.0 BW above POW's" "holds" "+1.20 BW"
 check "POW's kinematics RMSE under 5 deg" "holds" "4.60 deg"
 check "POW's GRF RMSE under 0.10 BW" "holds" "0.087 BW"
@@ -155,7 +158,7 @@ grep -qF "| DYNBAL | metabolic_j_per_kg_m | higher | lower | no | 1.000 |" <<<"$
 sed -i '/^2,best,/d' "$tmp/rjl/seeds.csv"
 if python3 tools/study-compare.py "$tmp" >/dev/null 2>"$tmp/err"; then fail "a seeds.csv without its best row accepted"; fi
 grep -q "rjl/seeds.csv: no best row that walked" "$tmp/err" || fail "no best row: $(cat "$tmp/err")"
-echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5" >>"$tmp/rjl/seeds.csv"
+echo "2,best,0.5,1,9,9,9,9,9,9,1.3,110,10,9,9,9,1,5,9,9" >>"$tmp/rjl/seeds.csv"
 # refusals: no best row, a condition missing, a file from an older ankle-tune, no seed that walked
 mv "$tmp/rjl" "$tmp/rjl.x"
 if python3 tools/study-compare.py "$tmp" 2>"$tmp/err"; then fail "a missing condition accepted"; fi

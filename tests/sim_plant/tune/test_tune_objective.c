@@ -248,6 +248,9 @@ static void test_the_shipped_objectives(void **state)
     /* a gait that repeats itself, at the weight the objectives' README measured
      * letting three variants' terms show beyond the spread (1 too little) */
     assert_near(pow.weight[TUNE_T_PERIODICITY], 2.0, 0);
+    /* the tables read POW's first case (cases.csv) as its nominal one */
+    assert_near(pow.cases[0].push_off_scale, 1.0, 0);
+    assert_near(pow.cases[0].init_speed_m_s, 0.0, 0);
     for (size_t i = 0; i < sizeof shipped / sizeof shipped[0]; i++) {
         tune_objective o;
         sy_error e;

@@ -56,7 +56,7 @@ MEASURES = [  # seeds.csv column, heading, digits
     ("metabolic_j_per_kg_m", "metabolic J/(kg m)", 3),
     ("metabolic_net_j_per_kg_m", "without basal", 3),
     ("metabolic_uchida2016_j_per_kg_m", "Uchida 2016 J/(kg m)", 3),
-    ("metabolic_uchida2016_net_j_per_kg_m", "without basal", 3),
+    ("metabolic_uchida2016_net_j_per_kg_m", "Uchida without basal", 3),
     ("knee_intact_bw", "intact knee BW", 2),
     ("knee_residual_bw", "residual knee BW", 2),
     ("kinematics_deg", "kinematics RMSE deg", 2),
@@ -65,6 +65,8 @@ MEASURES = [  # seeds.csv column, heading, digits
     ("wbam_second_half", "WBAM 2nd half", 4),
     ("wbam_difference", "WBAM difference", 4),
 ]
+# columns an ankle-tune before 7086e65 did not write: "not measured" without them
+LATER_COLUMNS = ("metabolic_uchida2016_j_per_kg_m", "metabolic_uchida2016_net_j_per_kg_m")
 STUDY_OF = {  # measure -> the study file's column
     "kinematics_deg": "kinematics_rmse_deg",
     "grf_bw": "grf_rmse_bw",
@@ -126,11 +128,12 @@ def seed_rows(out, cond):
     rows = [r for r in rows if r["seed"] != "best" and r["walked"] == "1"]
     if not rows:
         raise SystemExit(f"study-compare: {path}: no seed walked")
-    missing = [col for col, _, _ in MEASURES if col not in rows[0]]
+    missing = [col for col, _, _ in MEASURES if col not in rows[0] and col not in LATER_COLUMNS]
     if missing:
         raise SystemExit(f"study-compare: {path}: no column {', '.join(missing)} "
                          "(written by an older ankle-tune)")
-    return {r["seed"]: {k: float(v) for k, v in r.items() if k != "seed"} for r in rows}
+    later = {col: math.nan for col in LATER_COLUMNS}
+    return {r["seed"]: {**later, **{k: float(v) for k, v in r.items() if k != "seed"}} for r in rows}
 
 
 def seeds(outs, cond):
@@ -165,6 +168,8 @@ def mean_sd(xs):
 
 
 def fmt(xs, digits):
+    if any(math.isnan(x) for x in xs):
+        return "not measured"
     m, s = mean_sd(xs)
     return f"{m:.{digits}f} +- {s:.{digits}f}"
 
@@ -249,8 +254,9 @@ def checks_table(data, study):
                              ("metabolic_uchida2016_j_per_kg_m", 12.0, "Uchida 2016, basal included"),
                              ("metabolic_uchida2016_net_j_per_kg_m", 15.0, "Uchida 2016, without basal")]:
         below = 100.0 * (1.0 - m["pow"][col] / m["pass"][col])
-        lines.append(check(f"POW's metabolic cost at least {need:.0f} % below PASS ({label})",
-                           below >= need, f"{below:.1f} % below"))
+        name = f"POW's metabolic cost at least {need:.0f} % below PASS ({label})"
+        lines.append(check(name, None, "not measured (a seeds.csv without the column)")
+                     if math.isnan(below) else check(name, below >= need, f"{below:.1f} % below"))
     gap = m["pass"]["knee_intact_bw"] - m["pow"]["knee_intact_bw"]
     lines.append(check("PASS's intact knee peak at least 1.0 BW above POW's", gap >= 1.0,
                        f"{gap:+.2f} BW"))

@@ -146,6 +146,9 @@ for cols in 5:7 20:22; do
                exit n != 2 }' "$tmp/c/seeds.csv" "$tmp/c/cases.csv" ||
         fail "seeds.csv's metabolic costs (columns $cols) are not the means of cases.csv's: $(cat "$tmp/c/seeds.csv" "$tmp/c/cases.csv")"
 done
+# Uchida 2016 without the basal rate: its 1.2 W/kg less per metre walked (columns 22, 23; speed 13)
+awk -F, 'NR > 1 && $6 == 1 { d = $22 - $23 - 1.2 / $13; n++; if (d > 1e-4 || d < -1e-4) exit 1 } END { exit !n }' "$tmp/c/cases.csv" ||
+    fail "Uchida 2016 with and without the basal rate: $(cut -d, -f1-3,13,22,23 "$tmp/c/cases.csv")"
 base_in() { grep "^base,$2," "$1/cases.csv" | cut -d, -f6-; } # its measures (the cost's weights are the run's)
 [ "$(base_in "$tmp/c" 1,1)" = "$(base_in "$tmp/a" 1,1)" ] && [ "$(base_in "$tmp/c" 1,1)" != "$(base_in "$tmp/c" 1.3,1)" ] ||
     fail "the base's runs are not labelled with their cases: $(grep '^base,' "$tmp/c/cases.csv" "$tmp/a/cases.csv")"

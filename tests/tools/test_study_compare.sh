@@ -136,6 +136,16 @@ check "POW's metabolic cost at least 12 % below PASS (basal included)" "does not
 rm "$tmp/pow/cases.csv"
 out=$(python3 tools/study-compare.py "$tmp")
 check "POW's metabolic cost at least 12 % below PASS (basal included)" "holds" "19.2 % below"
+# a seeds.csv of an ankle-tune before the Uchida 2016 columns: those not measured, the rest as before
+cp "$tmp/pass/seeds.csv" "$tmp/pass.seeds"
+cut -d, -f1-18 "$tmp/pass.seeds" >"$tmp/pass/seeds.csv"
+out3=$(python3 tools/study-compare.py "$tmp")
+grep -qF '| PASS | 3 | 5.200 +- 0.200 | +23.8 | +36.0 | 4.000 +- 0.200 | not measured | not measured |' <<<"$out3" ||
+    fail "PASS without the Uchida 2016 columns: $(grep -F '| PASS |' <<<"$out3")"
+grep -qF "| POW's metabolic cost at least 12 % below PASS (Uchida 2016, basal included) | not measured |" <<<"$out3" &&
+    grep -qF "| POW's metabolic cost at least 12 % below PASS (basal included) | holds | 19.2 % below |" <<<"$out3" ||
+    fail "the checks without PASS's Uchida 2016 columns: $(grep -F 'below PASS' <<<"$out3")"
+cp "$tmp/pass.seeds" "$tmp/pass/seeds.csv"
 # with the control, the variants are judged against it: a control as low as
 # MC leaves MC's metabolic change within the spread
 write pow_continued 3.6 2.4 3.9 5.0 4.5 0.08 0.041 0.022   3.7 2.5 4.0 5.0 4.6 0.09 0.041 0.022   3.8 2.6 4.1 5.1 4.7 0.09 0.041 0.022

@@ -316,8 +316,9 @@ static cmaes *load_state(const char *path, uint32_t search)
                 path);
     else if (written != search)
         fprintf(stderr,
-                "ankle-walkopt: cannot resume from %s: written for another search (other "
-                "options than --generations and --jobs, another --init set or other steps)\n",
+                "ankle-walkopt: cannot resume from %s: written for another search (options "
+                "other than --generations, --jobs and --pop, another --init set or profile, "
+                "other steps)\n",
                 path);
     else {
         FILE *f = fmemopen(buf + STATE_HEAD_LEN, len - STATE_HEAD_LEN, "r");

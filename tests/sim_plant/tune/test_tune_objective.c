@@ -228,15 +228,18 @@ static void test_the_shipped_objectives(void **state)
         tune_term term;
         bool profile_moves;
         bool variants_search; /* the control's: from the tuned POW */
+        double share;         /* the condition terms' together, of POW's cost */
     } shipped[] = {
-        {"profiles/objectives/pass.yaml", 0, 0, false, false},
-        {"profiles/objectives/pow.yaml", 0, 0, true, false},
-        {"profiles/objectives/mc.yaml", 1, TUNE_T_METABOLIC, true, true},
-        {"profiles/objectives/ijl.yaml", 1, TUNE_T_KNEE_INTACT, true, true},
-        {"profiles/objectives/rjl.yaml", 1, TUNE_T_KNEE_RESIDUAL, true, true},
-        {"profiles/objectives/irjl.yaml", 2, TUNE_T_KNEE_INTACT, true, true},
-        {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true, true},
-        {"profiles/objectives/pow_continued.yaml", 0, 0, true, true},
+        {"profiles/objectives/pass.yaml", 0, 0, false, false, 0},
+        {"profiles/objectives/pow.yaml", 0, 0, true, false, 0},
+        /* not the study's 20 %: at 20 % the knees' and MC's changes lay within the
+         * spread over seeds in this search (profiles/objectives/README.md) */
+        {"profiles/objectives/mc.yaml", 1, TUNE_T_METABOLIC, true, true, 1.0},
+        {"profiles/objectives/ijl.yaml", 1, TUNE_T_KNEE_INTACT, true, true, 1.0},
+        {"profiles/objectives/rjl.yaml", 1, TUNE_T_KNEE_RESIDUAL, true, true, 1.0},
+        {"profiles/objectives/irjl.yaml", 2, TUNE_T_KNEE_INTACT, true, true, 1.0},
+        {"profiles/objectives/dynbal.yaml", 1, TUNE_T_WBAM, true, true, 0.2}, /* the study's */
+        {"profiles/objectives/pow_continued.yaml", 0, 0, true, true, 0},
     };
     tune_objective pow, control;
     sy_error pe;
@@ -268,7 +271,7 @@ static void test_the_shipped_objectives(void **state)
             share += o.condition[c].share;
         if (o.n_conditions) {
             assert_int_equal(o.condition[0].term, shipped[i].term);
-            assert_near(share, 0.2, 1e-12); /* the study's 20 % of POW's cost */
+            assert_near(share, shipped[i].share, 1e-12);
         }
         assert_true(o.evaluation_s >= 20.0); /* the study's protocol */
         assert_true(o.moves.walker);

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The study's IRJL condition (seeds/004, Eq. 1 and Table 1) as an ankle-tune objective;
 # the terms and how they are scaled: profiles/objectives/README.md. Not the
-# study's: its term at 100 % of POW's cost, not 20 % (README, "The terms at 100 %").
+# study's: its two terms at 50 % of POW's cost each, not 10 % (README, "The terms at 100 %").
 format: 1
 name: "IRJL"
 description: "POW plus both knees' contact force peaks, 50 % of POW's cost each; start from the tuned POW"

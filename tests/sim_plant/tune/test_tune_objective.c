@@ -251,6 +251,12 @@ static void test_the_shipped_objectives(void **state)
     /* a gait that repeats itself, at the weight the objectives' README measured
      * letting three variants' terms show beyond the spread (1 too little) */
     assert_near(pow.weight[TUNE_T_PERIODICITY], 2.0, 0);
+    /* IRJL: both knees, half each */
+    tune_objective irjl;
+    assert_int_equal(tune_objective_load("profiles/objectives/irjl.yaml", &irjl, &pe), 0);
+    assert_int_equal(irjl.condition[1].term, TUNE_T_KNEE_RESIDUAL);
+    assert_near(irjl.condition[0].share, 0.5, 0);
+    assert_near(irjl.condition[1].share, 0.5, 0);
     /* the tables read POW's first case (cases.csv) as its nominal one */
     assert_near(pow.cases[0].push_off_scale, 1.0, 0);
     assert_near(pow.cases[0].init_speed_m_s, 0.0, 0);

@@ -167,7 +167,9 @@ json() { # FILE KEY -> value
     for ct in mc:metabolic_j_per_kg_m ijl:knee_intact_bw rjl:knee_residual_bw \
         irjl:knee_intact_bw irjl:knee_residual_bw dynbal:wbam_difference; do
         c=${ct%%:*} t=${ct#*:}
-        v=$(first_case "$c") k=$(first_case pow_continued) p=$(first_case pow)
+        v=$(first_case "$c") # (one assignment each: a file that cannot be read stops the study)
+        k=$(first_case pow_continued)
+        p=$(first_case pow)
         vv="$out/$c/validation.csv" kv="$out/pow_continued/validation.csv"
         printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "${c^^}" "$t" "$(best "$v" "$t")" \
             "$(range "$v" "$t")" "$(best "$k" "$t")" "$(range "$k" "$t")" \

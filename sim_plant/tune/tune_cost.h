@@ -23,8 +23,8 @@ typedef struct {
     /* reported beside the terms (seeds.csv), not costed */
     double metabolic_net_j_per_kg_m; /* without the basal rate */
     double wbam_first_half, wbam_second_half;
-    double metabolic_uchida2016_j_per_kg_m,
-        metabolic_uchida2016_net_j_per_kg_m; /* the other model */
+    /* Uchida 2016's metabolic cost, with and without the basal rate */
+    double metabolic_uchida2016_j_per_kg_m, metabolic_uchida2016_net_j_per_kg_m;
 } tune_measures;
 
 /* The measures of run r (ran: r holds a result) for an evaluation of duration_s. */
